@@ -1,0 +1,1 @@
+//! Multipole method (HYDRO.md) — in progress.

@@ -1,0 +1,1 @@
+//! WAMIT .1/.3 files.

@@ -1,0 +1,50 @@
+//! One module per subcommand. Each exposes a clap `Args` struct and
+//! `run(&Args) -> Result<(), CliError>`.
+
+pub mod evaluate;
+pub mod hydro;
+
+use std::fmt;
+
+/// A failed command: bad input (exit code 2, like clap's own usage errors) or
+/// a failure while doing the work, such as I/O (exit code 1).
+#[derive(Debug)]
+pub enum CliError {
+    /// The user asked for something invalid: flags, values, designs, files.
+    Input(String),
+    /// The request was valid but could not be carried out (I/O, ...).
+    Failure(String),
+}
+
+impl CliError {
+    /// Process exit code for this error.
+    pub fn exit_code(&self) -> u8 {
+        match self {
+            CliError::Input(_) => 2,
+            CliError::Failure(_) => 1,
+        }
+    }
+
+    /// Wraps any displayable error as bad input.
+    pub fn input(err: impl fmt::Display) -> Self {
+        CliError::Input(err.to_string())
+    }
+
+    /// Wraps any displayable error as a failure.
+    pub fn failure(err: impl fmt::Display) -> Self {
+        CliError::Failure(err.to_string())
+    }
+}
+
+impl fmt::Display for CliError {
+    fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
+        match self {
+            CliError::Input(msg) | CliError::Failure(msg) => f.write_str(msg),
+        }
+    }
+}
+
+/// Serialises a complex number as the `[re, im]` pair used in all JSON output.
+pub fn complex_pair(z: num_complex::Complex64) -> [f64; 2] {
+    [z.re, z.im]
+}

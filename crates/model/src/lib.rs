@@ -22,19 +22,22 @@ pub mod buoy;
 pub mod drag;
 pub mod environment;
 pub mod error;
+pub mod evaluation;
 pub mod hydro;
 pub mod modal;
 pub mod power;
 pub mod response;
 
-pub use buoy::{Buoy, BuoySpec, MassOffset};
-pub use drag::{DragModel, DragSettings, DragStatus};
+pub use buoy::{Buoy, BuoySpec, MassDistribution, OffsetPosition};
+pub use drag::{DragModel, DragOutcome, DragSettings, DragStatus};
 pub use environment::{Environment, WaterDepth};
 pub use error::ModelError;
+pub use evaluation::{evaluate, Evaluation, WaveCase};
+pub use hydro::table::HydroTable;
 pub use hydro::{HydroCoefficients, HydroSource, SphereGeometry};
-pub use modal::ModalAnalysis;
-pub use power::{PowerSplit, WaveEnergyFlux};
-pub use response::{PtoSettings, Response};
+pub use modal::{ModalAnalysis, ModalResponse};
+pub use power::{CaptureLimits, DepthFactor, PowerSplit, WaveEnergyFlux};
+pub use response::{solve_response, PtoSettings, Response};
 
 /// Complex number used for phasors throughout (exp(+j omega t) convention).
 pub type Complex = num_complex::Complex64;

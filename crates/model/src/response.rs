@@ -1,1 +1,289 @@
-//! (in progress)
+//! Forced response at one frequency (SPEC section 3) with the drag fixed
+//! point (section 4) and the absorbed power (section 5).
+//!
+//! Equation of motion for the velocity phasor u = (u_x, u_z, u_theta):
+//! [ j omega (M + A) + B + B_vis + B_pto J^T J + K / (j omega) ] u = F_exc A_w,
+//! exp(+j omega t). Displacements are x = u / (j omega).
+
+use nalgebra::{Matrix3, Vector3};
+use serde::{Deserialize, Serialize};
+
+use crate::buoy::Buoy;
+use crate::drag::{DragOutcome, DragSettings, DragStatus};
+use crate::error::{finite, non_negative, positive, ModelError};
+use crate::hydro::HydroCoefficients;
+use crate::power::PowerSplit;
+use crate::Complex;
+
+/// PTO and mooring settings: the design variables of the optimiser.
+#[derive(Debug, Clone, Copy, PartialEq, Serialize, Deserialize)]
+pub struct PtoSettings {
+    /// PTO spring stiffness K_pto, N/m (negative only for reactive control).
+    pub stiffness_n_m: f64,
+    /// PTO damping B_pto, N s/m (>= 0).
+    pub damping_n_s_m: f64,
+    /// Nominal tether length L (attachment point to anchor or riser top), m.
+    pub tether_length_m: f64,
+}
+
+impl PtoSettings {
+    /// Checks the settings are finite, B_pto >= 0, and 0 < L <= the room under
+    /// the buoy ([`Buoy::max_tether_length_m`]).
+    pub fn validate(&self, buoy: &Buoy) -> Result<(), ModelError> {
+        finite("pto_stiffness_n_m", self.stiffness_n_m)?;
+        non_negative("pto_damping_n_s_m", self.damping_n_s_m)?;
+        let l = positive("tether_length_m", self.tether_length_m)?;
+        let room = buoy.max_tether_length_m();
+        if l > room {
+            return Err(ModelError::InvalidInput {
+                field: "tether_length_m",
+                value: l,
+                rule: format!(
+                    "must be <= {room:.6} m, the room under the buoy (h - f - r cos alpha)"
+                ),
+            });
+        }
+        Ok(())
+    }
+}
+
+/// The response of one design to one regular wave.
+#[derive(Debug, Clone, Copy, PartialEq, Serialize, Deserialize)]
+pub struct Response {
+    /// Wave frequency, rad/s.
+    pub omega_rad_s: f64,
+    /// Incident wave amplitude A_w, m.
+    pub wave_amplitude_m: f64,
+    /// Velocity phasors (surge m/s, heave m/s, pitch rad/s).
+    pub velocity: Vector3<Complex>,
+    /// Displacement phasors x = u / (j omega) (surge m, heave m, pitch rad).
+    pub displacement: Vector3<Complex>,
+    /// Excitation force phasors F_exc A_w (surge N, heave N, pitch N m).
+    pub excitation: Vector3<Complex>,
+    /// Tether extension dL = J x, m.
+    pub tether_extension_m: Complex,
+    /// Tether extension velocity dL_dot = J u, m/s.
+    pub tether_velocity_m_s: Complex,
+    /// Mean absorbed power and its split.
+    pub power: PowerSplit,
+    /// The drag linearisation used.
+    pub drag: DragOutcome,
+}
+
+/// The linear system of one design at one frequency, everything but the
+/// drag dampers assembled once so the drag fixed point only adds a diagonal.
+#[derive(Debug, Clone, Copy)]
+pub struct LinearSystem {
+    /// Frequency, rad/s.
+    pub omega_rad_s: f64,
+    /// Impedance without drag, N s/m (complex).
+    pub impedance: Matrix3<Complex>,
+    /// Excitation force vector F_exc A_w, N.
+    pub force: Vector3<Complex>,
+    /// PTO Jacobian (0, 1, r sin alpha).
+    pub jacobian: Vector3<f64>,
+    /// PTO damping, N s/m.
+    pub pto_damping_n_s_m: f64,
+    /// 1/2 rho C_D S, kg/m: drag damper per unit velocity amplitude before c_lin.
+    pub drag_scale_kg_m: f64,
+}
+
+impl LinearSystem {
+    /// Assembles the system. Inputs are assumed validated.
+    pub fn new(
+        buoy: &Buoy,
+        hydro: &HydroCoefficients,
+        pto: &PtoSettings,
+        wave_amplitude_m: f64,
+    ) -> Self {
+        let w = hydro.omega_rad_s;
+        let jw = Complex::new(0.0, w);
+        let mut mass = buoy.mass_matrix();
+        mass[(0, 0)] += hydro.added_mass_surge_kg;
+        mass[(1, 1)] += hydro.added_mass_heave_kg;
+        let j = buoy.pto_jacobian().transpose();
+        let mut damping = j * j.transpose() * pto.damping_n_s_m;
+        damping[(0, 0)] += hydro.damping_surge_n_s_m;
+        damping[(1, 1)] += hydro.damping_heave_n_s_m;
+        let stiffness = buoy.stiffness_matrix(pto.stiffness_n_m, pto.tether_length_m);
+        let impedance =
+            mass.map(|v| jw * v) + damping.map(Complex::from) + stiffness.map(|v| v / jw);
+        let force = Vector3::new(
+            hydro.excitation_surge_n_m * wave_amplitude_m,
+            hydro.excitation_heave_n_m * wave_amplitude_m,
+            Complex::new(0.0, 0.0),
+        );
+        let r = buoy.radius_m();
+        let drag_scale_kg_m =
+            0.5 * buoy.env.rho_kg_m3 * buoy.spec.drag_coefficient * std::f64::consts::PI * r * r;
+        Self {
+            omega_rad_s: w,
+            impedance,
+            force,
+            jacobian: j,
+            pto_damping_n_s_m: pto.damping_n_s_m,
+            drag_scale_kg_m,
+        }
+    }
+
+    /// Velocity for given linear drag dampers (surge, heave), N s/m. `None`
+    /// if the impedance is singular.
+    pub fn velocity(&self, b_surge: f64, b_heave: f64) -> Option<Vector3<Complex>> {
+        let mut z = self.impedance;
+        z[(0, 0)] += b_surge;
+        z[(1, 1)] += b_heave;
+        z.lu().solve(&self.force)
+    }
+}
+
+/// Solves the forced response of `buoy` with `pto` in a regular wave of
+/// amplitude `wave_amplitude_m` at the frequency of `hydro`, linearising drag
+/// by the fixed point of SPEC section 4. Errors only for invalid input; a
+/// fixed point that does not converge is reported in `drag.status`.
+pub fn solve_response(
+    buoy: &Buoy,
+    hydro: &HydroCoefficients,
+    pto: &PtoSettings,
+    wave_amplitude_m: f64,
+    drag: &DragSettings,
+) -> Result<Response, ModelError> {
+    positive("omega_rad_s", hydro.omega_rad_s)?;
+    non_negative("wave_amplitude_m", wave_amplitude_m)?;
+    positive("drag.rel_tol", drag.rel_tol)?;
+    positive("drag.initial_velocity_m_s", drag.initial_velocity_m_s)?;
+    pto.validate(buoy)?;
+    let system = LinearSystem::new(buoy, hydro, pto, wave_amplitude_m);
+    let (velocity, outcome) = drag_fixed_point(&system, drag.model.factor(), drag)
+        .ok_or_else(|| ModelError::InvalidDesign("singular impedance matrix".into()))?;
+    Ok(assemble(buoy, &system, velocity, outcome, wave_amplitude_m))
+}
+
+/// Runs the drag fixed point on an assembled system with linearisation
+/// factor `c_lin`. Returns the velocity at the final dampers and the outcome;
+/// `None` if the impedance is singular.
+pub fn drag_fixed_point(
+    system: &LinearSystem,
+    c_lin: f64,
+    settings: &DragSettings,
+) -> Option<(Vector3<Complex>, DragOutcome)> {
+    let scale = c_lin * system.drag_scale_kg_m;
+    if scale <= 0.0 {
+        let u = system.velocity(0.0, 0.0)?;
+        return Some((
+            u,
+            DragOutcome {
+                status: DragStatus::Off,
+                iterations: 1,
+                residual: 0.0,
+                damping_surge_n_s_m: 0.0,
+                damping_heave_n_s_m: 0.0,
+            },
+        ));
+    }
+    // Paper's scheme (Fig. 7) on amplitudes: U <- (U + |u(b(U))|) / 2,
+    // stopping when U reproduces itself to the relative tolerance.
+    let mut amp = [settings.initial_velocity_m_s; 2];
+    let mut iterations = 0;
+    loop {
+        let (bx, bz) = (scale * amp[0], scale * amp[1]);
+        let u = system.velocity(bx, bz)?;
+        iterations += 1;
+        let got = [u[0].norm(), u[1].norm()];
+        let residual = (0..2)
+            .map(|i| (got[i] - amp[i]).abs() / amp[i].max(got[i]).max(f64::MIN_POSITIVE))
+            .fold(0.0, f64::max);
+        let done = residual <= settings.rel_tol;
+        if done || iterations >= settings.max_iterations {
+            let status = if done {
+                DragStatus::Converged
+            } else {
+                DragStatus::NotConverged
+            };
+            return Some((
+                u,
+                DragOutcome {
+                    status,
+                    iterations,
+                    residual,
+                    damping_surge_n_s_m: bx,
+                    damping_heave_n_s_m: bz,
+                },
+            ));
+        }
+        for i in 0..2 {
+            // A zero amplitude would zero its damper; keep it tiny but positive.
+            amp[i] = (0.5 * (amp[i] + got[i])).max(1e-300);
+        }
+    }
+}
+
+/// Builds the [`Response`] from a solved velocity.
+pub fn assemble(
+    buoy: &Buoy,
+    system: &LinearSystem,
+    velocity: Vector3<Complex>,
+    drag: DragOutcome,
+    wave_amplitude_m: f64,
+) -> Response {
+    let jw = Complex::new(0.0, system.omega_rad_s);
+    let displacement = velocity.map(|v| v / jw);
+    let j = system.jacobian.map(Complex::from);
+    let tether_velocity_m_s = j.dot(&velocity);
+    let tether_extension_m = j.dot(&displacement);
+    let b = system.pto_damping_n_s_m;
+    let lever = buoy.pitch_lever_m();
+    let (uz, ut) = (velocity[1], velocity[2]);
+    let power = PowerSplit {
+        total_w: 0.5 * b * tether_velocity_m_s.norm_sqr(),
+        heave_w: 0.5 * b * uz.norm_sqr(),
+        pitch_w: 0.5 * b * lever * lever * ut.norm_sqr(),
+        cross_w: b * lever * (uz * ut.conj()).re,
+    };
+    Response {
+        omega_rad_s: system.omega_rad_s,
+        wave_amplitude_m,
+        velocity,
+        displacement,
+        excitation: system.force,
+        tether_extension_m,
+        tether_velocity_m_s,
+        power,
+        drag,
+    }
+}
+
+/// One sample of the motion in the x-z plane (P21).
+#[derive(Debug, Clone, Copy, PartialEq, Serialize, Deserialize)]
+pub struct TrajectorySample {
+    /// Time within the period, s.
+    pub t_s: f64,
+    /// Surge displacement of the centre, m.
+    pub x_m: f64,
+    /// Heave displacement of the centre, m.
+    pub z_m: f64,
+    /// Pitch angle, rad.
+    pub theta_rad: f64,
+}
+
+impl Response {
+    /// `count` samples of x(t) = Re{x e^{j omega t}} (and z, theta) evenly
+    /// over one period, starting at t = 0.
+    pub fn trajectory(&self, count: usize) -> Vec<TrajectorySample> {
+        let period = 2.0 * std::f64::consts::PI / self.omega_rad_s;
+        (0..count)
+            .map(|i| {
+                let t = period * i as f64 / count as f64;
+                let e = Complex::from_polar(1.0, self.omega_rad_s * t);
+                TrajectorySample {
+                    t_s: t,
+                    x_m: (self.displacement[0] * e).re,
+                    z_m: (self.displacement[1] * e).re,
+                    theta_rad: (self.displacement[2] * e).re,
+                }
+            })
+            .collect()
+    }
+}
+
+#[cfg(test)]
+mod tests;

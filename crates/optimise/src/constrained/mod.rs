@@ -1,0 +1,1 @@
+//! Constrained sub-problems (SOCP) — in progress.

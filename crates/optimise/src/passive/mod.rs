@@ -1,0 +1,1 @@
+//! Passive (K >= 0, B >= 0) optimisation — in progress.

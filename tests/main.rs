@@ -1,1 +1,6 @@
+//! Integration tests through the real `spamd` binary (one test binary, as
+//! ripgrep does). Each module drives one subcommand.
 
+mod support;
+
+mod evaluate;

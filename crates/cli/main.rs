@@ -8,8 +8,6 @@ use std::process::ExitCode;
 
 use clap::{Parser, Subcommand};
 
-use commands::CliError;
-
 /// Design-optimisation engine for single-tether submerged spherical point
 /// absorbers (Meng et al. 2018, SPAMD).
 #[derive(Debug, Parser)]

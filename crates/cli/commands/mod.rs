@@ -1,6 +1,7 @@
 //! One module per subcommand. Each exposes a clap `Args` struct and
 //! `run(&Args) -> Result<(), CliError>`.
 
+pub mod common;
 pub mod evaluate;
 pub mod hydro;
 

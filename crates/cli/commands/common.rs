@@ -1,0 +1,67 @@
+//! Options shared by several subcommands: buoy presets, drag model, the
+//! coefficient source.
+
+use spamd_model::{
+    Buoy, BuoySpec, DragModel, Environment, HydroCoefficients, HydroSource, HydroTable,
+};
+
+use super::CliError;
+
+/// The paper's buoy presets.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, clap::ValueEnum)]
+pub enum BuoyPreset {
+    /// The SPAMD of the paper's Table 1.
+    Spamd,
+    /// The paper's generic buoy: same hull and mass, mass spread uniformly.
+    Generic,
+}
+
+impl BuoyPreset {
+    /// The validated buoy for this preset.
+    pub fn buoy(self) -> Result<Buoy, CliError> {
+        let spec = match self {
+            BuoyPreset::Spamd => BuoySpec::paper_spamd(),
+            BuoyPreset::Generic => BuoySpec::paper_spamd().generic(),
+        };
+        Buoy::new(spec, Environment::default()).map_err(CliError::input)
+    }
+}
+
+/// Drag linearisation as a flag value.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, clap::ValueEnum)]
+pub enum DragArg {
+    /// The paper's: b = 1/2 rho C_D S |U|.
+    Amplitude,
+    /// Equal energy per cycle: 8/(3 pi) of the paper's.
+    Lorentz,
+    /// No viscous drag.
+    Off,
+}
+
+impl From<DragArg> for DragModel {
+    fn from(d: DragArg) -> Self {
+        match d {
+            DragArg::Amplitude => DragModel::Amplitude,
+            DragArg::Lorentz => DragModel::Lorentz,
+            DragArg::Off => DragModel::Off,
+        }
+    }
+}
+
+/// Hydrodynamic coefficients for a preset buoy at `omega_rad_s`.
+pub fn paper_hydro(_buoy: &Buoy, omega_rad_s: f64) -> Result<HydroCoefficients, CliError> {
+    HydroTable::paper_panel()
+        .coefficients(omega_rad_s)
+        .map_err(|e| CliError::Input(format!("--omega: {e}")))
+}
+
+/// Checks a flag value is finite and > 0.
+pub fn positive_flag(flag: &str, value: f64) -> Result<f64, CliError> {
+    if value.is_finite() && value > 0.0 {
+        Ok(value)
+    } else {
+        Err(CliError::Input(format!(
+            "{flag}: must be finite and > 0, got {value}"
+        )))
+    }
+}

@@ -23,6 +23,14 @@ enum Command {
     Evaluate(commands::evaluate::Args),
     /// Hydrodynamic coefficients of a submerged sphere (multipole method).
     Hydro(commands::hydro::Args),
+    /// Run a study file (parallel, resumable, shardable).
+    Run(commands::study::RunArgs),
+    /// Validate study files without running them.
+    Check(commands::study::CheckArgs),
+    /// Print the JSON Schema of study files.
+    Schema(commands::study::SchemaArgs),
+    /// Merge shard output folders into one.
+    Merge(commands::study::MergeArgs),
 }
 
 fn main() -> ExitCode {
@@ -30,6 +38,10 @@ fn main() -> ExitCode {
     let result = match &cli.command {
         Command::Evaluate(args) => commands::evaluate::run(args),
         Command::Hydro(args) => commands::hydro::run(args),
+        Command::Run(args) => commands::study::run(args),
+        Command::Check(args) => commands::study::check(args),
+        Command::Schema(args) => commands::study::schema(args),
+        Command::Merge(args) => commands::study::merge_shards(args),
     };
     match result {
         Ok(()) => ExitCode::SUCCESS,

@@ -4,6 +4,7 @@
 pub mod common;
 pub mod evaluate;
 pub mod hydro;
+pub mod study;
 
 use std::fmt;
 

@@ -1,1 +1,33 @@
-//! placeholder
+//! # spamd-study
+//!
+//! Declarative JSON studies for spamd. A study file ([`wire::StudyFile`]) is
+//! parsed with unknown fields rejected, validated into a [`Study`]
+//! ([`validate`]), planned into independent [`plan::Case`]s on one thread,
+//! and executed on a rayon pool ([`runner`]) into an output folder
+//! ([`output`]) that survives crashes and interrupts (resume) and can be split
+//! across machines (shards) and merged.
+//!
+//! Conventions: units in field names, angles in files in degrees, complex
+//! numbers as `[re, im]` with time factor exp(+j omega t). Output content
+//! is sorted by case index and never depends on thread count or scheduling.
+
+pub mod domain;
+pub mod error;
+mod execute;
+mod execute_optimise;
+pub mod hydro_bank;
+mod locate;
+pub mod output;
+pub mod plan;
+pub mod record;
+pub mod runner;
+pub mod schema;
+mod summary;
+mod summary_optimise;
+pub mod validate;
+pub mod wire;
+
+pub use domain::Study;
+pub use error::StudyError;
+pub use runner::{merge, run_study, NoProgress, Progress, RunOptions, RunReport};
+pub use validate::parse_study;

@@ -136,10 +136,14 @@ impl HydroTable {
         Self::new(rows, g_m_s2, depth)
     }
 
-    /// The bundled panel table of the paper's geometry (g = 9.81, h = 60 m).
-    pub fn paper_panel() -> Self {
-        Self::from_json(PAPER_PANEL_JSON, 9.81, WaterDepth::Finite(60.0))
-            .expect("bundled panel table is valid")
+    /// The bundled panel table of the paper's geometry (g = 9.81, h = 60 m),
+    /// parsed once per process.
+    pub fn paper_panel() -> &'static Self {
+        static TABLE: std::sync::OnceLock<HydroTable> = std::sync::OnceLock::new();
+        TABLE.get_or_init(|| {
+            Self::from_json(PAPER_PANEL_JSON, 9.81, WaterDepth::Finite(60.0))
+                .expect("bundled panel table is valid")
+        })
     }
 
     /// The tabulated rows.

@@ -1,0 +1,214 @@
+//! `spamd run`, `spamd check`, `spamd schema`, `spamd merge`: the study runner.
+
+use std::io::IsTerminal;
+use std::path::PathBuf;
+use std::sync::atomic::{AtomicBool, AtomicUsize, Ordering};
+use std::sync::{Arc, Mutex};
+use std::time::{Duration, Instant};
+
+use indicatif::{ProgressBar, ProgressStyle};
+use spamd_study::plan::Shard;
+use spamd_study::{merge, parse_study, run_study, Progress, RunOptions, StudyError};
+
+use super::CliError;
+
+fn study_error(e: StudyError) -> CliError {
+    if e.is_input() {
+        CliError::Input(e.to_string())
+    } else {
+        CliError::Failure(e.to_string())
+    }
+}
+
+fn read_study(path: &PathBuf) -> Result<String, CliError> {
+    std::fs::read_to_string(path).map_err(|e| CliError::Input(format!("{}: {e}", path.display())))
+}
+
+/// Arguments of `spamd check`.
+#[derive(Debug, clap::Args)]
+pub struct CheckArgs {
+    /// Study files to validate.
+    #[arg(required = true)]
+    studies: Vec<PathBuf>,
+}
+
+/// Validates study files without running them.
+pub fn check(args: &CheckArgs) -> Result<(), CliError> {
+    for path in &args.studies {
+        let text = read_study(path)?;
+        let study = parse_study(&text, &path.display().to_string()).map_err(study_error)?;
+        let cases = spamd_study::plan::plan(&study).len();
+        println!("{}: ok ({:?}, {} variants, {} cases)", path.display(), study.kind, study.variants.len(), cases);
+    }
+    Ok(())
+}
+
+/// Arguments of `spamd schema`.
+#[derive(Debug, clap::Args)]
+pub struct SchemaArgs {}
+
+/// Prints the JSON Schema of study files.
+pub fn schema(_: &SchemaArgs) -> Result<(), CliError> {
+    print!("{}", spamd_study::schema::study_schema_json());
+    Ok(())
+}
+
+/// Arguments of `spamd run`.
+#[derive(Debug, clap::Args)]
+pub struct RunArgs {
+    /// The study file.
+    study: PathBuf,
+    /// Output folder (default: out/<study file stem>).
+    #[arg(long)]
+    out: Option<PathBuf>,
+    /// Worker threads (default: all cores).
+    #[arg(long)]
+    threads: Option<usize>,
+    /// Continue an interrupted run in --out with only the missing cases.
+    #[arg(long)]
+    resume: bool,
+    /// Run shard K of N (1-based), e.g. 2/8.
+    #[arg(long, value_parser = Shard::parse)]
+    shard: Option<Shard>,
+    /// No progress output.
+    #[arg(long)]
+    quiet: bool,
+}
+
+/// Runs a study.
+pub fn run(args: &RunArgs) -> Result<(), CliError> {
+    let text = read_study(&args.study)?;
+    let out = args.out.clone().unwrap_or_else(|| {
+        let stem = args.study.file_stem().map(|s| s.to_string_lossy().into_owned()).unwrap_or_else(|| "study".into());
+        PathBuf::from("out").join(stem)
+    });
+    let cancel = Arc::new(AtomicBool::new(false));
+    let flag = cancel.clone();
+    // A second Ctrl-C is not caught: it ends the process; the folder stays resumable.
+    let _ = ctrlc::set_handler(move || {
+        if flag.swap(true, Ordering::SeqCst) {
+            std::process::exit(130);
+        }
+        eprintln!("\ninterrupt: finishing cases in flight; finished cases are kept (resume with --resume)");
+    });
+    let options = RunOptions {
+        out_dir: out.clone(),
+        resume: args.resume,
+        shard: args.shard,
+        threads: args.threads,
+    };
+    let progress = TerminalProgress::new(args.quiet);
+    let report =
+        run_study(&text, &args.study.display().to_string(), &options, &progress, &cancel).map_err(study_error)?;
+    if !args.quiet {
+        eprintln!(
+            "{}: {} cases ({} computed, {} reused{})",
+            out.display(),
+            report.planned,
+            report.computed,
+            report.reused,
+            if report.failed > 0 { format!(", {} failed", report.failed) } else { String::new() }
+        );
+    }
+    if report.interrupted {
+        return Err(CliError::Failure(format!(
+            "interrupted after {} of {} cases; continue with: spamd run {} --out {} --resume",
+            report.reused + report.computed,
+            report.planned,
+            args.study.display(),
+            out.display()
+        )));
+    }
+    if report.failed > 0 {
+        return Err(CliError::Failure(format!("{} cases failed; see \"error\" in results.jsonl", report.failed)));
+    }
+    Ok(())
+}
+
+/// Arguments of `spamd merge`.
+#[derive(Debug, clap::Args)]
+pub struct MergeArgs {
+    /// Shard output folders of one study.
+    #[arg(required = true)]
+    inputs: Vec<PathBuf>,
+    /// Output folder (must be empty or absent).
+    #[arg(long)]
+    out: PathBuf,
+}
+
+/// Merges shard folders.
+pub fn merge_shards(args: &MergeArgs) -> Result<(), CliError> {
+    let report = merge(&args.inputs, &args.out).map_err(study_error)?;
+    eprintln!("{}: merged {} cases from {} folders", args.out.display(), report.planned, args.inputs.len());
+    Ok(())
+}
+
+/// An indicatif bar on a terminal; a plain line every few seconds otherwise.
+struct TerminalProgress {
+    bar: Option<ProgressBar>,
+    quiet: bool,
+    done: AtomicUsize,
+    total: AtomicUsize,
+    started: Instant,
+    last_line: Mutex<Instant>,
+}
+
+impl TerminalProgress {
+    fn new(quiet: bool) -> Self {
+        let bar = (!quiet && std::io::stderr().is_terminal()).then(|| {
+            let bar = ProgressBar::new(0);
+            bar.set_style(
+                ProgressStyle::with_template("{bar:40} {pos}/{len} cases  {per_sec}  eta {eta}")
+                    .expect("valid template"),
+            );
+            bar
+        });
+        Self {
+            bar,
+            quiet,
+            done: AtomicUsize::new(0),
+            total: AtomicUsize::new(0),
+            started: Instant::now(),
+            last_line: Mutex::new(Instant::now()),
+        }
+    }
+}
+
+impl Progress for TerminalProgress {
+    fn start(&self, planned: usize, pending: usize) {
+        self.total.store(pending, Ordering::SeqCst);
+        if self.quiet {
+            return;
+        }
+        eprintln!("running {pending} of {planned} cases");
+        if let Some(bar) = &self.bar {
+            bar.set_length(pending as u64);
+        }
+    }
+
+    fn advance(&self) {
+        let done = self.done.fetch_add(1, Ordering::SeqCst) + 1;
+        if self.quiet {
+            return;
+        }
+        if let Some(bar) = &self.bar {
+            bar.inc(1);
+            return;
+        }
+        let mut last = self.last_line.lock().expect("progress lock");
+        let total = self.total.load(Ordering::SeqCst);
+        if last.elapsed() >= Duration::from_secs(5) || done == total {
+            *last = Instant::now();
+            let secs = self.started.elapsed().as_secs_f64();
+            let rate = done as f64 / secs.max(1e-9);
+            let eta = (total - done) as f64 / rate.max(1e-9);
+            eprintln!("{done}/{total} cases, {rate:.1} cases/s, eta {eta:.0} s");
+        }
+    }
+
+    fn finish(&self) {
+        if let Some(bar) = &self.bar {
+            bar.finish_and_clear();
+        }
+    }
+}

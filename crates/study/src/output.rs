@@ -1,0 +1,226 @@
+//! The output folder: `study.json` (the study file as run), `manifest.json`,
+//! `results.jsonl` (one record per finished case, appended and flushed as
+//! cases finish), and at the end `results.csv` and `summary.json`.
+//! Final files are sorted by case index, so their content does not depend on
+//! thread count, scheduling, interruptions or sharding.
+
+use std::fs::{self, File, OpenOptions};
+use std::io::{BufWriter, Write};
+use std::path::{Path, PathBuf};
+
+use serde::{Deserialize, Serialize};
+use serde_json::Value;
+use sha2::{Digest, Sha256};
+
+use crate::error::StudyError;
+use crate::plan::Shard;
+
+/// File names inside an output folder.
+pub const MANIFEST: &str = "manifest.json";
+/// The study file as run.
+pub const STUDY_COPY: &str = "study.json";
+/// One JSON record per line.
+pub const RESULTS_JSONL: &str = "results.jsonl";
+/// Flattened scalar columns.
+pub const RESULTS_CSV: &str = "results.csv";
+/// Per-study summary.
+pub const SUMMARY: &str = "summary.json";
+
+/// State of a run.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Serialize, Deserialize)]
+#[serde(rename_all = "snake_case")]
+pub enum RunState {
+    /// Started, not finished (or killed).
+    Running,
+    /// Stopped on request; resumable.
+    Interrupted,
+    /// Every planned case is in the results.
+    Complete,
+}
+
+/// `manifest.json`.
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct Manifest {
+    /// Version of spamd that wrote the folder.
+    pub spamd_version: String,
+    /// Study name.
+    pub study_name: String,
+    /// SHA-256 of the study file bytes.
+    pub study_sha256: String,
+    /// Cases in the whole study.
+    pub case_count: usize,
+    /// The shard this folder holds, if any.
+    pub shard: Option<Shard>,
+    /// Cases this folder is to hold.
+    pub planned_cases: usize,
+    /// Start of the first run, RFC 3339 UTC.
+    pub started_at: String,
+    /// End of the run that completed it, RFC 3339 UTC.
+    pub finished_at: Option<String>,
+    /// Run state.
+    pub state: RunState,
+}
+
+/// SHA-256 of `bytes` as hex.
+pub fn sha256_hex(bytes: &[u8]) -> String {
+    Sha256::digest(bytes).iter().map(|b| format!("{b:02x}")).collect()
+}
+
+/// Now as RFC 3339 UTC, seconds precision.
+pub fn now_rfc3339() -> String {
+    humantime::format_rfc3339_seconds(std::time::SystemTime::now()).to_string()
+}
+
+fn io<T>(path: &Path, r: std::io::Result<T>) -> Result<T, StudyError> {
+    r.map_err(|e| StudyError::io(path, e))
+}
+
+/// Reads `manifest.json` of `dir`, if present.
+pub fn read_manifest(dir: &Path) -> Result<Option<Manifest>, StudyError> {
+    let path = dir.join(MANIFEST);
+    if !path.exists() {
+        return Ok(None);
+    }
+    let text = io(&path, fs::read_to_string(&path))?;
+    serde_json::from_str(&text).map(Some).map_err(|e| StudyError::Output {
+        dir: dir.to_path_buf(),
+        message: format!("{MANIFEST} is not a spamd manifest ({e})"),
+    })
+}
+
+/// Writes a file atomically (temporary file, then rename).
+pub fn write_atomic(path: &Path, content: &[u8]) -> Result<(), StudyError> {
+    let tmp = path.with_extension("tmp");
+    {
+        let mut f = io(&tmp, File::create(&tmp))?;
+        io(&tmp, f.write_all(content))?;
+        io(&tmp, f.sync_all())?;
+    }
+    io(path, fs::rename(&tmp, path))
+}
+
+/// Writes `manifest.json`.
+pub fn write_manifest(dir: &Path, m: &Manifest) -> Result<(), StudyError> {
+    let text = serde_json::to_string_pretty(m).expect("manifest serialises") + "\n";
+    write_atomic(&dir.join(MANIFEST), text.as_bytes())
+}
+
+/// Loads `results.jsonl`, repairing a torn last line (from a kill mid-write)
+/// by truncating the file after the last complete record. A bad line
+/// anywhere else is corruption and an error.
+pub fn load_records(dir: &Path) -> Result<Vec<Value>, StudyError> {
+    let path = dir.join(RESULTS_JSONL);
+    if !path.exists() {
+        return Ok(Vec::new());
+    }
+    let text = io(&path, fs::read_to_string(&path))?;
+    let mut records = Vec::new();
+    let mut good_len = 0;
+    let lines: Vec<&str> = text.split_inclusive('\n').collect();
+    for (i, line) in lines.iter().enumerate() {
+        let complete = line.ends_with('\n');
+        match serde_json::from_str::<Value>(line.trim_end()) {
+            Ok(v) if complete && v.get("case").and_then(Value::as_u64).is_some() => {
+                records.push(v);
+                good_len += line.len();
+            }
+            _ if i + 1 == lines.len() => break, // torn last line: dropped below
+            _ => {
+                return Err(StudyError::Output {
+                    dir: dir.to_path_buf(),
+                    message: format!("{RESULTS_JSONL} line {} is not a result record: the folder is corrupt", i + 1),
+                })
+            }
+        }
+    }
+    if good_len < text.len() {
+        let f = io(&path, OpenOptions::new().write(true).open(&path))?;
+        io(&path, f.set_len(good_len as u64))?;
+    }
+    Ok(records)
+}
+
+/// Appends records to `results.jsonl`, one line each, flushed per record.
+pub struct RecordWriter {
+    path: PathBuf,
+    out: BufWriter<File>,
+}
+
+impl RecordWriter {
+    /// Opens `results.jsonl` of `dir` for appending.
+    pub fn open(dir: &Path) -> Result<Self, StudyError> {
+        let path = dir.join(RESULTS_JSONL);
+        let file = io(&path, OpenOptions::new().create(true).append(true).open(&path))?;
+        Ok(Self {
+            path,
+            out: BufWriter::new(file),
+        })
+    }
+
+    /// Appends one record and flushes it to the OS.
+    pub fn append(&mut self, record: &Value) -> Result<(), StudyError> {
+        let mut line = serde_json::to_string(record).expect("records serialise");
+        line.push('\n');
+        io(&self.path, self.out.write_all(line.as_bytes()))?;
+        io(&self.path, self.out.flush())
+    }
+}
+
+/// Sorted records as JSON lines.
+pub fn jsonl(records: &[Value]) -> String {
+    records.iter().map(|r| serde_json::to_string(r).expect("records serialise") + "\n").collect()
+}
+
+/// Flattens scalars of a record into dotted columns; `[re, im]` pairs
+/// become `.re`/`.im`; arrays longer than 16 (trajectories) are left out.
+fn flatten(prefix: &str, v: &Value, out: &mut Vec<(String, String)>) {
+    match v {
+        Value::Object(m) => {
+            for (k, x) in m {
+                let key = if prefix.is_empty() { k.clone() } else { format!("{prefix}.{k}") };
+                flatten(&key, x, out);
+            }
+        }
+        Value::Array(a) if a.len() == 2 && a.iter().all(Value::is_number) && !prefix.ends_with("_rad_s") => {
+            out.push((format!("{prefix}.re"), a[0].to_string()));
+            out.push((format!("{prefix}.im"), a[1].to_string()));
+        }
+        Value::Array(a) if a.len() <= 16 => {
+            for (i, x) in a.iter().enumerate() {
+                flatten(&format!("{prefix}.{i}"), x, out);
+            }
+        }
+        Value::Array(_) => {}
+        Value::String(s) => out.push((prefix.to_string(), s.clone())),
+        Value::Null => out.push((prefix.to_string(), String::new())),
+        other => out.push((prefix.to_string(), other.to_string())),
+    }
+}
+
+/// Sorted records as CSV: the union of flattened columns, `case` first,
+/// the rest sorted by name; missing cells empty.
+pub fn csv(records: &[Value]) -> Result<String, StudyError> {
+    let rows: Vec<Vec<(String, String)>> = records
+        .iter()
+        .map(|r| {
+            let mut cells = Vec::new();
+            flatten("", r, &mut cells);
+            cells
+        })
+        .collect();
+    let mut columns: Vec<String> = rows.iter().flatten().map(|(k, _)| k.clone()).collect();
+    columns.sort();
+    columns.dedup();
+    columns.retain(|c| c != "case");
+    columns.insert(0, "case".into());
+    let mut w = ::csv::Writer::from_writer(Vec::new());
+    let fail = |e: ::csv::Error| StudyError::Request(format!("csv: {e}"));
+    w.write_record(&columns).map_err(fail)?;
+    for row in &rows {
+        let map: std::collections::HashMap<&str, &str> = row.iter().map(|(k, v)| (k.as_str(), v.as_str())).collect();
+        w.write_record(columns.iter().map(|c| map.get(c.as_str()).copied().unwrap_or(""))).map_err(fail)?;
+    }
+    let bytes = w.into_inner().map_err(|e| StudyError::Request(format!("csv: {e}")))?;
+    Ok(String::from_utf8(bytes).expect("csv of UTF-8 cells is UTF-8"))
+}

@@ -1,0 +1,32 @@
+//! `summary.json`: per-variant digests of the sorted records.
+
+use serde_json::{json, Value};
+
+use crate::domain::Study;
+
+/// Summarises sorted `records` of `study`.
+pub fn summarise(study: &Study, records: &[Value]) -> Value {
+    let errors = records.iter().filter(|r| r["status"] == "error").count();
+    let variants: Vec<Value> = study
+        .variants
+        .iter()
+        .map(|v| {
+            let mine: Vec<&Value> = records.iter().filter(|r| r["variant"] == v.index).collect();
+            let mut s = json!({
+                "variant": v.index,
+                "buoy": v.buoy_name,
+                "parameters": v.parameters.iter().map(|(n, x)| (n.clone(), json!(x))).collect::<serde_json::Map<_, _>>(),
+                "cases": mine.len(),
+            });
+            crate::summary_optimise::extend(study, v, &mine, &mut s);
+            s
+        })
+        .collect();
+    json!({
+        "study": study.name,
+        "kind": study.kind,
+        "case_count": records.len(),
+        "errors": errors,
+        "variants": variants,
+    })
+}

@@ -1,0 +1,505 @@
+//! Wire type to domain type: every rule checked, every error naming the JSON
+//! path, its line and column, the value and the rule.
+
+use spamd_model::{
+    Buoy, BuoySpec, ModelError, DepthFactor, DragModel, DragSettings, Environment, MassDistribution, OffsetPosition,
+    PtoSettings, WaterDepth, WaveCase,
+};
+
+use crate::domain::{HydroChoice, Study, Variant};
+use crate::error::{JsonPath, StudyError};
+use crate::locate::locate;
+use crate::wire::*;
+
+/// Parameters a design sweep may vary.
+pub const SWEEPABLE: &[&str] = &[
+    "buoy.radius_m",
+    "buoy.submergence_m",
+    "buoy.water_depth_m",
+    "buoy.weight_to_buoyancy",
+    "buoy.mass_ratio",
+    "buoy.offset_radius_m",
+    "buoy.offset_angle_deg",
+    "buoy.drag_coefficient",
+    "wave.amplitude_m",
+    "optimiser.tether_min_m",
+    "optimiser.tether_max_m",
+];
+
+/// Parses and validates a study file. `file` names it in errors.
+pub fn parse_study(text: &str, file: &str) -> Result<Study, StudyError> {
+    let wire = parse_wire(text, file)?;
+    validate(&wire, text, file)
+}
+
+/// Parses the wire type, with the JSON path, line and column of any error.
+pub fn parse_wire(text: &str, file: &str) -> Result<StudyFile, StudyError> {
+    let de = &mut serde_json::Deserializer::from_str(text);
+    serde_path_to_error::deserialize::<_, StudyFile>(de).map_err(|err| {
+        let path = err.path().to_string();
+        let inner = err.into_inner();
+        StudyError::Parse {
+            file: file.to_string(),
+            path: if path == "." { "$".into() } else { path },
+            line: inner.line(),
+            column: inner.column(),
+            message: inner.to_string().split(" at line ").next().unwrap_or_default().to_string(),
+        }
+    })
+}
+
+struct Ctx<'a> {
+    text: &'a str,
+    file: &'a str,
+}
+
+impl Ctx<'_> {
+    fn err(&self, path: &JsonPath, value: impl std::fmt::Display, rule: impl Into<String>) -> StudyError {
+        let (line, column) = locate(self.text, path).unwrap_or((0, 0));
+        StudyError::Invalid {
+            file: self.file.to_string(),
+            path: path.to_string(),
+            line,
+            column,
+            value: value.to_string(),
+            rule: rule.into(),
+        }
+    }
+
+    fn positive(&self, path: &JsonPath, v: f64) -> Result<f64, StudyError> {
+        if v.is_finite() && v > 0.0 {
+            Ok(v)
+        } else {
+            Err(self.err(path, v, "must be finite and > 0"))
+        }
+    }
+}
+
+fn root() -> JsonPath {
+    JsonPath::default()
+}
+
+/// Validates a parsed study file. `text` is the raw file (for positions).
+pub fn validate(w: &StudyFile, text: &str, file: &str) -> Result<Study, StudyError> {
+    let cx = Ctx { text, file };
+    if w.schema_version != SCHEMA_VERSION {
+        return Err(cx.err(
+            &root().key("schema_version"),
+            w.schema_version,
+            format!("must be {SCHEMA_VERSION} (the version this spamd reads)"),
+        ));
+    }
+    if w.name.trim().is_empty() {
+        return Err(cx.err(&root().key("name"), "\"\"", "must not be empty"));
+    }
+    let env = Environment {
+        rho_kg_m3: cx.positive(&root().key("environment").key("rho_kg_m3"), w.environment.rho_kg_m3)?,
+        g_m_s2: cx.positive(&root().key("environment").key("g_m_s2"), w.environment.g_m_s2)?,
+    };
+    let frequencies_rad_s = values(&cx, &root().key("frequencies"), &w.frequencies)?;
+    for (i, &f) in frequencies_rad_s.iter().enumerate() {
+        cx.positive(&root().key("frequencies").index(i), f)?;
+    }
+    if w.buoys.is_empty() {
+        return Err(cx.err(&root().key("buoys"), "[]", "must list at least one buoy"));
+    }
+    let hydro = HydroChoice {
+        source: w.hydro.source,
+        rel_tol: w.hydro.rel_tol,
+    };
+    let tol = w.hydro.rel_tol;
+    if !(tol.is_finite() && tol > 0.0 && tol < 1e-2) {
+        return Err(cx.err(&root().key("hydro").key("rel_tol"), tol, "must be in (0, 1e-2)"));
+    }
+    let regime_tol = w.optimiser.regime_tol.unwrap_or(0.1);
+    cx.positive(&root().key("optimiser").key("regime_tol"), regime_tol)?;
+
+    let grid = parameter_grid(&cx, w)?;
+    let mut variants = Vec::new();
+    for (b, buoy_wire) in w.buoys.iter().enumerate() {
+        for point in &grid {
+            let v = variant(&cx, w, env, b, buoy_wire, point, variants.len())?;
+            variants.push(v);
+        }
+    }
+    if hydro.source == HydroSourceWire::PaperPanel {
+        check_paper_panel(&cx, &variants, &frequencies_rad_s)?;
+    }
+
+    let designs = designs(&cx, w, &variants)?;
+    let tether_lengths_m = match (&w.tether_lengths_m, w.kind) {
+        (Some(v), _) => {
+            let path = root().key("tether_lengths_m");
+            let lengths = values(&cx, &path, v)?;
+            for (i, &l) in lengths.iter().enumerate() {
+                cx.positive(&path.index(i), l)?;
+                for var in &variants {
+                    if l > var.buoy.max_tether_length_m() {
+                        return Err(cx.err(
+                            &path.index(i),
+                            l,
+                            format!(
+                                "must fit under buoy '{}': <= {:.6} m (h - f - r cos alpha)",
+                                var.buoy_name,
+                                var.buoy.max_tether_length_m()
+                            ),
+                        ));
+                    }
+                }
+            }
+            lengths
+        }
+        (None, StudyKind::TetherSweep) => {
+            return Err(cx.err(&root(), "no tether_lengths_m", "a tether_sweep needs tether_lengths_m"))
+        }
+        (None, _) => Vec::new(),
+    };
+    if w.kind == StudyKind::DesignSweep && w.parameters.is_empty() {
+        return Err(cx.err(&root(), "no parameters", "a design_sweep needs at least one entry in parameters"));
+    }
+    if w.kind != StudyKind::DesignSweep && !w.parameters.is_empty() {
+        return Err(cx.err(&root().key("parameters"), "[...]", "only a design_sweep takes parameters"));
+    }
+    if w.trajectory_samples > 10_000 {
+        return Err(cx.err(&root().key("trajectory_samples"), w.trajectory_samples, "must be <= 10000"));
+    }
+    Ok(Study {
+        name: w.name.clone(),
+        kind: w.kind,
+        variants,
+        frequencies_rad_s,
+        hydro,
+        method: w.optimiser.method,
+        regime_tol,
+        designs,
+        tether_lengths_m,
+        compare_generic: w.compare_generic,
+        trajectory_samples: w.trajectory_samples,
+    })
+}
+
+/// Expands a list or range.
+fn values(cx: &Ctx, path: &JsonPath, v: &ValuesWire) -> Result<Vec<f64>, StudyError> {
+    match v {
+        ValuesWire::List(list) => {
+            if list.is_empty() {
+                return Err(cx.err(&path.key("list"), "[]", "must not be empty"));
+            }
+            Ok(list.clone())
+        }
+        ValuesWire::Range(r) => {
+            let p = path.key("range");
+            if r.count == 0 {
+                return Err(cx.err(&p.key("count"), 0, "must be >= 1 (an empty range)"));
+            }
+            if r.count > 1_000_000 {
+                return Err(cx.err(&p.key("count"), r.count, "must be <= 1000000"));
+            }
+            if !r.from.is_finite() {
+                return Err(cx.err(&p.key("from"), r.from, "must be finite"));
+            }
+            if !r.to.is_finite() || r.to < r.from {
+                return Err(cx.err(&p.key("to"), r.to, format!("must be finite and >= from = {}", r.from)));
+            }
+            if r.spacing == Spacing::Geometric && r.from <= 0.0 {
+                return Err(cx.err(&p.key("from"), r.from, "must be > 0 for geometric spacing"));
+            }
+            let n = r.count;
+            Ok((0..n)
+                .map(|i| {
+                    let t = if n == 1 { 0.0 } else { i as f64 / (n - 1) as f64 };
+                    match r.spacing {
+                        Spacing::Linear => r.from + (r.to - r.from) * t,
+                        Spacing::Geometric => r.from * (r.to / r.from).powf(t),
+                    }
+                })
+                .collect())
+        }
+    }
+}
+
+type GridPoint = Vec<(usize, String, f64)>;
+
+/// The Cartesian product of the swept parameters, first parameter slowest.
+fn parameter_grid(cx: &Ctx, w: &StudyFile) -> Result<Vec<GridPoint>, StudyError> {
+    let mut grid: Vec<GridPoint> = vec![Vec::new()];
+    for (i, p) in w.parameters.iter().enumerate() {
+        let path = root().key("parameters").index(i);
+        if !SWEEPABLE.contains(&p.name.as_str()) {
+            return Err(cx.err(
+                &path.key("name"),
+                format!("\"{}\"", p.name),
+                format!("must be one of {}", SWEEPABLE.join(", ")),
+            ));
+        }
+        if w.parameters[..i].iter().any(|q| q.name == p.name) {
+            return Err(cx.err(&path.key("name"), format!("\"{}\"", p.name), "is swept twice"));
+        }
+        let vals = values(cx, &path.key("values"), &p.values)?;
+        grid = grid
+            .into_iter()
+            .flat_map(|point| {
+                vals.iter().map(move |&v| {
+                    let mut next = point.clone();
+                    next.push((i, p.name.clone(), v));
+                    next
+                })
+            })
+            .collect();
+        if grid.len() > 10_000_000 {
+            return Err(cx.err(&root().key("parameters"), grid.len(), "the grid must have <= 1e7 points"));
+        }
+    }
+    Ok(grid)
+}
+
+#[allow(clippy::too_many_arguments)]
+fn variant(
+    cx: &Ctx,
+    w: &StudyFile,
+    env: Environment,
+    b: usize,
+    bw: &BuoyWire,
+    point: &GridPoint,
+    index: usize,
+) -> Result<Variant, StudyError> {
+    let bpath = root().key("buoys").index(b);
+    let mut bw = bw.clone();
+    let mut amplitude = w.wave.amplitude_m;
+    let mut tmin = w.optimiser.tether_min_m;
+    let mut tmax = w.optimiser.tether_max_m;
+    for (i, name, v) in point {
+        let ppath = root().key("parameters").index(*i).key("values");
+        match name.as_str() {
+            "buoy.radius_m" => bw.radius_m = Some(*v),
+            "buoy.submergence_m" => bw.submergence_m = Some(*v),
+            "buoy.water_depth_m" => bw.water_depth_m = Some(DepthWire::Metres(*v)),
+            "buoy.weight_to_buoyancy" => bw.weight_to_buoyancy = Some(*v),
+            "buoy.mass_ratio" => bw.mass_ratio = Some(*v),
+            "buoy.drag_coefficient" => bw.drag_coefficient = Some(*v),
+            "buoy.offset_radius_m" | "buoy.offset_angle_deg" => {
+                let base = match bw.offset.clone() {
+                    Some(o) => o,
+                    None => preset_offset(bw.preset),
+                };
+                let OffsetWire::Polar { radius_m, angle_deg } = base else {
+                    return Err(cx.err(&ppath, v, format!("{name} needs buoys[{b}] with a polar offset")));
+                };
+                bw.offset = Some(if name == "buoy.offset_radius_m" {
+                    OffsetWire::Polar { radius_m: *v, angle_deg }
+                } else {
+                    OffsetWire::Polar { radius_m, angle_deg: *v }
+                });
+            }
+            "wave.amplitude_m" => amplitude = *v,
+            "optimiser.tether_min_m" => tmin = Some(*v),
+            "optimiser.tether_max_m" => tmax = Some(*v),
+            _ => unreachable!("checked against SWEEPABLE"),
+        }
+    }
+    let where_ = |path: &JsonPath| -> JsonPath {
+        if point.is_empty() {
+            path.clone()
+        } else {
+            root().key("parameters")
+        }
+    };
+    let spec = buoy_spec(cx, &bpath, &bw)?;
+    let buoy = Buoy::new(spec, env).map_err(|e| {
+        let desc: Vec<String> = point.iter().map(|(_, n, v)| format!("{n} = {v}")).collect();
+        let (field, value, rule) = match e {
+            ModelError::InvalidInput { field, value, rule } => (Some(field), value.to_string(), rule),
+            other => (None, format!("buoys[{b}]"), other.to_string()),
+        };
+        if desc.is_empty() {
+            let at = field.map_or(bpath.clone(), |f| bpath.key(wire_field(f)));
+            cx.err(&at, value, rule)
+        } else {
+            let rule = format!("{}{rule} (at {})", field.map_or(String::new(), |f| format!("{f}: ")), desc.join(", "));
+            cx.err(&root().key("parameters"), format!("buoys[{b}]"), rule)
+        }
+    })?;
+    let generic = if w.compare_generic && matches!(buoy.spec.mass, MassDistribution::Offset { .. }) {
+        Some(Buoy::new(buoy.spec.generic(), env).map_err(|e| cx.err(&bpath, "generic", e.to_string()))?)
+    } else {
+        None
+    };
+    let wpath = root().key("wave");
+    cx.positive(&where_(&wpath.key("amplitude_m")), amplitude)?;
+    let drag_tol = w.wave.drag_tol;
+    if !(drag_tol.is_finite() && drag_tol > 0.0 && drag_tol < 0.1) {
+        return Err(cx.err(&wpath.key("drag_tol"), drag_tol, "must be in (0, 0.1)"));
+    }
+    let wave = WaveCase {
+        amplitude_m: amplitude,
+        depth_factor: match w.wave.depth_factor {
+            DepthFactorWire::GroupVelocity => DepthFactor::GroupVelocity,
+            DepthFactorWire::Paper => DepthFactor::Paper,
+        },
+        drag: DragSettings {
+            model: match w.wave.drag {
+                DragWire::Amplitude => DragModel::Amplitude,
+                DragWire::Lorentz => DragModel::Lorentz,
+                DragWire::Off => DragModel::Off,
+            },
+            rel_tol: drag_tol,
+            ..DragSettings::default()
+        },
+    };
+    let opath = root().key("optimiser");
+    let r = buoy.radius_m();
+    let room = buoy.max_tether_length_m();
+    let lo = match tmin {
+        Some(v) => cx.positive(&where_(&opath.key("tether_min_m")), v)?,
+        None => r,
+    };
+    let hi = match tmax {
+        Some(v) => {
+            let v = cx.positive(&where_(&opath.key("tether_max_m")), v)?;
+            if v > room {
+                return Err(cx.err(
+                    &where_(&opath.key("tether_max_m")),
+                    v,
+                    format!("must be <= {room:.6} m, the room under buoys[{b}] (h - f - r cos alpha)"),
+                ));
+            }
+            v
+        }
+        None => (9.0 * r).min(room),
+    };
+    if lo >= hi {
+        return Err(cx.err(&where_(&opath.key("tether_min_m")), lo, format!("must be < tether_max_m = {hi}")));
+    }
+    let buoy_name = bw.name.clone().unwrap_or_else(|| match bw.preset {
+        BuoyPresetWire::Spamd => "spamd".into(),
+        BuoyPresetWire::Generic => "generic".into(),
+    });
+    Ok(Variant {
+        index,
+        buoy_name,
+        buoy,
+        generic,
+        wave,
+        tether_min_m: lo,
+        tether_max_m: hi,
+        parameters: point.iter().map(|(_, n, v)| (n.clone(), *v)).collect(),
+    })
+}
+
+/// The wire field a model field came from.
+fn wire_field(model_field: &str) -> &str {
+    match model_field {
+        "offset_radius_m" | "offset_angle_rad" | "offset_x_m" | "offset_z_m" => "offset",
+        other => other,
+    }
+}
+
+fn preset_offset(p: BuoyPresetWire) -> OffsetWire {
+    match p {
+        BuoyPresetWire::Spamd => OffsetWire::Polar { radius_m: 4.5, angle_deg: 30.0 },
+        BuoyPresetWire::Generic => OffsetWire::Uniform,
+    }
+}
+
+fn buoy_spec(cx: &Ctx, path: &JsonPath, bw: &BuoyWire) -> Result<BuoySpec, StudyError> {
+    let base = match bw.preset {
+        BuoyPresetWire::Spamd => BuoySpec::paper_spamd(),
+        BuoyPresetWire::Generic => BuoySpec::paper_spamd().generic(),
+    };
+    let water_depth = match &bw.water_depth_m {
+        None => base.water_depth,
+        Some(DepthWire::Metres(h)) => WaterDepth::Finite(*h),
+        Some(DepthWire::Infinite(s)) if s == "inf" => WaterDepth::Infinite,
+        Some(DepthWire::Infinite(s)) => {
+            return Err(cx.err(&path.key("water_depth_m"), format!("\"{s}\""), "must be a number of metres or \"inf\""))
+        }
+    };
+    let ratio = bw.mass_ratio.unwrap_or(match base.mass {
+        MassDistribution::Offset { mass_ratio, .. } => mass_ratio,
+        MassDistribution::Uniform => 1.0,
+    });
+    let offset = bw.offset.clone().unwrap_or(preset_offset(bw.preset));
+    let mass = match offset {
+        OffsetWire::Uniform => MassDistribution::Uniform,
+        OffsetWire::Polar { radius_m, angle_deg } => MassDistribution::Offset {
+            mass_ratio: ratio,
+            position: OffsetPosition::Polar { radius_m, angle_rad: angle_deg.to_radians() },
+        },
+        OffsetWire::Body { x_m, z_m } => MassDistribution::Offset {
+            mass_ratio: ratio,
+            position: OffsetPosition::Body { x_m, z_m },
+        },
+    };
+    Ok(BuoySpec {
+        radius_m: bw.radius_m.unwrap_or(base.radius_m),
+        submergence_m: bw.submergence_m.unwrap_or(base.submergence_m),
+        water_depth,
+        weight_to_buoyancy: bw.weight_to_buoyancy.unwrap_or(base.weight_to_buoyancy),
+        mass,
+        drag_coefficient: bw.drag_coefficient.unwrap_or(base.drag_coefficient),
+    })
+}
+
+fn check_paper_panel(cx: &Ctx, variants: &[Variant], freqs: &[f64]) -> Result<(), StudyError> {
+    let paper = BuoySpec::paper_spamd().geometry();
+    for v in variants {
+        let g = v.buoy.spec.geometry();
+        let same = (g.radius_m - paper.radius_m).abs() < 1e-9
+            && (g.centre_depth_m - paper.centre_depth_m).abs() < 1e-9
+            && g.water_depth == paper.water_depth
+            && (v.buoy.env.g_m_s2 - 9.81).abs() < 1e-12
+            && (v.buoy.env.rho_kg_m3 - 1025.0).abs() < 1e-9;
+        if !same {
+            return Err(cx.err(
+                &root().key("hydro").key("source"),
+                "\"paper_panel\"",
+                format!(
+                    "the panel table only covers the paper's sphere (r = 5 m, centre 8 m, h = 60 m, rho 1025, g 9.81); buoy '{}' differs: use \"multipole\"",
+                    v.buoy_name
+                ),
+            ));
+        }
+    }
+    for (i, &f) in freqs.iter().enumerate() {
+        if !(0.2..=2.0).contains(&f) {
+            return Err(cx.err(&root().key("frequencies").index(i), f, "must be in [0.2, 2.0] rad/s for the paper_panel source"));
+        }
+    }
+    Ok(())
+}
+
+fn designs(cx: &Ctx, w: &StudyFile, variants: &[Variant]) -> Result<Vec<PtoSettings>, StudyError> {
+    if w.kind != StudyKind::Evaluate {
+        if !w.designs.is_empty() {
+            return Err(cx.err(&root().key("designs"), "[...]", "only an evaluate study takes designs"));
+        }
+        return Ok(Vec::new());
+    }
+    if w.designs.is_empty() {
+        return Err(cx.err(&root(), "no designs", "an evaluate study needs at least one entry in designs"));
+    }
+    let mut out = Vec::new();
+    for (i, d) in w.designs.iter().enumerate() {
+        let pto = PtoSettings {
+            stiffness_n_m: d.pto_stiffness_n_m,
+            damping_n_s_m: d.pto_damping_n_s_m,
+            tether_length_m: d.tether_length_m,
+        };
+        for v in variants {
+            pto.validate(&v.buoy).map_err(|e| match e {
+                // The model names the same fields as the wire type.
+                ModelError::InvalidInput { field, value, rule } => cx.err(
+                    &root().key("designs").index(i).key(field),
+                    value,
+                    format!("{rule} (buoy '{}')", v.buoy_name),
+                ),
+                other => cx.err(&root().key("designs").index(i), "design", other.to_string()),
+            })?;
+        }
+        out.push(pto);
+    }
+    Ok(out)
+}
+
+#[cfg(test)]
+mod tests;

@@ -1,0 +1,253 @@
+//! `spamd run / check / schema / merge` through the real binary.
+
+use std::fs;
+use std::path::{Path, PathBuf};
+use std::process::{Command, Stdio};
+use std::time::{Duration, Instant};
+
+use crate::support::{assert_input_error, spamd};
+
+fn repo() -> PathBuf {
+    PathBuf::from(env!("CARGO_MANIFEST_DIR"))
+}
+
+fn tmp(name: &str) -> PathBuf {
+    let dir = std::env::temp_dir().join(format!("spamd-it-{}-{name}", std::process::id()));
+    let _ = fs::remove_dir_all(&dir);
+    dir
+}
+
+fn run_ok(args: &[&str]) {
+    let out = spamd(args);
+    assert!(out.status.success(), "spamd {args:?}: {}", String::from_utf8_lossy(&out.stderr));
+}
+
+/// Every example study under `studies/`, recursively.
+fn example_studies() -> Vec<PathBuf> {
+    fn walk(dir: &Path, out: &mut Vec<PathBuf>) {
+        for entry in fs::read_dir(dir).unwrap() {
+            let p = entry.unwrap().path();
+            if p.is_dir() {
+                walk(&p, out);
+            } else if p.extension().is_some_and(|e| e == "json") && !p.ends_with("study.schema.json") {
+                out.push(p);
+            }
+        }
+    }
+    let mut v = Vec::new();
+    walk(&repo().join("studies"), &mut v);
+    v.sort();
+    v
+}
+
+/// The files a run leaves, with manifest timestamps blanked.
+fn snapshot(dir: &Path) -> Vec<(String, String)> {
+    let mut files: Vec<(String, String)> = fs::read_dir(dir)
+        .unwrap()
+        .map(|e| e.unwrap().path())
+        .filter(|p| p.is_file())
+        .map(|p| {
+            let name = p.file_name().unwrap().to_string_lossy().into_owned();
+            let mut text = fs::read_to_string(&p).unwrap();
+            if name == "manifest.json" {
+                let mut m: serde_json::Value = serde_json::from_str(&text).unwrap();
+                m["started_at"] = "".into();
+                m["finished_at"] = "".into();
+                text = m.to_string();
+            }
+            (name, text)
+        })
+        .collect();
+    files.sort();
+    files
+}
+
+const EVALUATE: &str = "studies/examples/evaluate-grid.json";
+
+fn study_path(rel: &str) -> String {
+    repo().join(rel).display().to_string()
+}
+
+#[test]
+fn every_example_study_checks() {
+    let studies = example_studies();
+    assert!(studies.len() >= 2, "{studies:?}");
+    for s in &studies {
+        run_ok(&["check", &s.display().to_string()]);
+    }
+}
+
+#[test]
+fn every_example_study_runs_and_writes_all_files() {
+    for s in example_studies() {
+        // The paper set is run by its own tests; examples must each take seconds.
+        if s.components().any(|c| c.as_os_str() == "paper") {
+            continue;
+        }
+        let out = tmp(&format!("example-{}", s.file_stem().unwrap().to_string_lossy()));
+        run_ok(&["run", &s.display().to_string(), "--out", &out.display().to_string(), "--quiet"]);
+        for f in ["manifest.json", "study.json", "results.jsonl", "results.csv", "summary.json"] {
+            assert!(out.join(f).is_file(), "{} lacks {f}", out.display());
+        }
+        let manifest: serde_json::Value = serde_json::from_str(&fs::read_to_string(out.join("manifest.json")).unwrap()).unwrap();
+        assert_eq!(manifest["state"], "complete");
+        let lines = fs::read_to_string(out.join("results.jsonl")).unwrap().lines().count();
+        assert_eq!(lines as u64, manifest["case_count"].as_u64().unwrap());
+    }
+}
+
+#[test]
+fn results_do_not_depend_on_thread_count() {
+    let (a, b) = (tmp("threads1"), tmp("threads2"));
+    let s = study_path(EVALUATE);
+    run_ok(&["run", &s, "--out", &a.display().to_string(), "--threads", "1", "--quiet"]);
+    run_ok(&["run", &s, "--out", &b.display().to_string(), "--threads", "2", "--quiet"]);
+    assert_eq!(snapshot(&a), snapshot(&b));
+}
+
+#[test]
+fn shards_merge_into_the_single_run() {
+    let s = study_path(EVALUATE);
+    let single = tmp("single");
+    run_ok(&["run", &s, "--out", &single.display().to_string(), "--quiet"]);
+    let shards: Vec<PathBuf> = (1..=3).map(|k| tmp(&format!("shard{k}"))).collect();
+    for (k, dir) in shards.iter().enumerate() {
+        let spec = format!("{}/3", k + 1);
+        run_ok(&["run", &s, "--out", &dir.display().to_string(), "--shard", &spec, "--quiet"]);
+    }
+    let merged = tmp("merged");
+    let mut args = vec!["merge".to_string()];
+    args.extend(shards.iter().map(|d| d.display().to_string()));
+    args.extend(["--out".to_string(), merged.display().to_string()]);
+    run_ok(&args.iter().map(String::as_str).collect::<Vec<_>>());
+    assert_eq!(snapshot(&single), snapshot(&merged));
+    // An incomplete set of shards is refused.
+    let partial = tmp("partial");
+    let out = spamd(&["merge", &shards[0].display().to_string(), "--out", &partial.display().to_string()]);
+    assert_eq!(out.status.code(), Some(2));
+    assert!(String::from_utf8_lossy(&out.stderr).contains("shard is missing"));
+}
+
+#[test]
+fn resume_repairs_a_torn_last_line_and_matches_an_uninterrupted_run() {
+    let s = study_path(EVALUATE);
+    let full = tmp("full");
+    run_ok(&["run", &s, "--out", &full.display().to_string(), "--quiet"]);
+    // Simulate a crash: a few records, then half a line, manifest still running.
+    let crashed = tmp("crashed");
+    fs::create_dir_all(&crashed).unwrap();
+    let jsonl = fs::read_to_string(full.join("results.jsonl")).unwrap();
+    let lines: Vec<&str> = jsonl.lines().collect();
+    let mut partial: String = [lines[5], lines[2], lines[7]].iter().map(|l| format!("{l}\n")).collect();
+    partial.push_str(&lines[9][..lines[9].len() / 2]);
+    fs::write(crashed.join("results.jsonl"), partial).unwrap();
+    fs::copy(full.join("study.json"), crashed.join("study.json")).unwrap();
+    let mut m: serde_json::Value = serde_json::from_str(&fs::read_to_string(full.join("manifest.json")).unwrap()).unwrap();
+    m["state"] = "running".into();
+    m["finished_at"] = serde_json::Value::Null;
+    fs::write(crashed.join("manifest.json"), m.to_string()).unwrap();
+    let out = spamd(&["run", &s, "--out", &crashed.display().to_string(), "--resume"]);
+    assert!(out.status.success(), "{}", String::from_utf8_lossy(&out.stderr));
+    assert!(String::from_utf8_lossy(&out.stderr).contains("3 reused"));
+    assert_eq!(snapshot(&full), snapshot(&crashed));
+}
+
+#[test]
+fn kill_9_mid_run_then_resume_equals_uninterrupted_run() {
+    let s = study_path("studies/examples/tether-sweep.json");
+    let full = tmp("kill-full");
+    run_ok(&["run", &s, "--out", &full.display().to_string(), "--quiet"]);
+    let killed = tmp("kill-killed");
+    let mut child = Command::new(env!("CARGO_BIN_EXE_spamd"))
+        .args(["run", &s, "--out", &killed.display().to_string(), "--quiet", "--threads", "1"])
+        .stdout(Stdio::null())
+        .stderr(Stdio::null())
+        .spawn()
+        .unwrap();
+    let start = Instant::now();
+    let results = killed.join("results.jsonl");
+    while start.elapsed() < Duration::from_secs(30) {
+        let n = fs::read_to_string(&results).map(|t| t.lines().count()).unwrap_or(0);
+        if n >= 3 {
+            break;
+        }
+        std::thread::sleep(Duration::from_millis(2));
+    }
+    child.kill().unwrap(); // SIGKILL
+    child.wait().unwrap();
+    let out = spamd(&["run", &s, "--out", &killed.display().to_string(), "--resume", "--quiet"]);
+    assert!(out.status.success(), "{}", String::from_utf8_lossy(&out.stderr));
+    assert_eq!(snapshot(&full), snapshot(&killed));
+}
+
+#[test]
+fn used_foreign_and_changed_folders_are_refused() {
+    let s = study_path(EVALUATE);
+    let dir = tmp("used");
+    run_ok(&["run", &s, "--out", &dir.display().to_string(), "--quiet"]);
+    assert_input_error(&["run", &s, "--out", &dir.display().to_string()], &["--resume"]);
+    // Changed study file: resume refuses to mix.
+    let changed = tmp("changed.json");
+    fs::write(&changed, fs::read_to_string(repo().join(EVALUATE)).unwrap().replace("0.48", "0.5")).unwrap();
+    assert_input_error(
+        &["run", &changed.display().to_string(), "--out", &dir.display().to_string(), "--resume"],
+        &["different study file"],
+    );
+    // A folder that is not ours.
+    let foreign = tmp("foreign");
+    fs::create_dir_all(&foreign).unwrap();
+    fs::write(foreign.join("notes.txt"), "mine").unwrap();
+    assert_input_error(&["run", &s, "--out", &foreign.display().to_string()], &["not a spamd output folder"]);
+    assert_eq!(fs::read_dir(&foreign).unwrap().count(), 1, "nothing written");
+}
+
+fn bad_study(name: &str, edit: impl Fn(&mut serde_json::Value)) -> PathBuf {
+    let mut v: serde_json::Value = serde_json::from_str(&fs::read_to_string(repo().join(EVALUATE)).unwrap()).unwrap();
+    edit(&mut v);
+    let p = tmp(&format!("{name}.json"));
+    fs::write(&p, serde_json::to_string_pretty(&v).unwrap()).unwrap();
+    p
+}
+
+#[test]
+fn bad_studies_give_documented_errors_and_write_nothing() {
+    let cases: Vec<(PathBuf, Vec<&str>)> = vec![
+        (bad_study("unknown", |v| v["colour"] = "red".into()), vec!["unknown field `colour`", ":"]),
+        (bad_study("type", |v| v["frequencies"] = "fast".into()), vec!["frequencies"]),
+        (bad_study("range", |v| v["buoys"][1]["mass_ratio"] = (-1.0).into()), vec!["buoys[1].mass_ratio", "> 0", "-1"]),
+        (
+            bad_study("unstable", |v| {
+                v["buoys"][0]["weight_to_buoyancy"] = 0.8.into();
+                v["buoys"][0]["mass_ratio"] = 0.25.into();
+                v["buoys"][0]["offset"] = serde_json::json!({"body": {"x_m": 0.0, "z_m": 4.5}});
+            }),
+            vec!["buoys[0]", "statically unstable"],
+        ),
+        (
+            bad_study("empty", |v| v["frequencies"] = serde_json::json!({"range": {"from": 0.4, "to": 0.6, "count": 0}})),
+            vec!["frequencies.range.count", ">= 1"],
+        ),
+        (bad_study("version", |v| v["schema_version"] = 7.into()), vec!["schema_version", "7"]),
+    ];
+    for (path, needles) in cases {
+        let p = path.display().to_string();
+        assert_input_error(&["check", &p], &needles);
+        let out = tmp("never");
+        assert_input_error(&["run", &p, "--out", &out.display().to_string()], &needles);
+        assert!(!out.exists(), "a bad study wrote {}", out.display());
+    }
+    assert_input_error(&["run", &study_path(EVALUATE), "--shard", "4/3"], &["--shard"]);
+    assert_input_error(&["check", "/nonexistent/study.json"], &["/nonexistent/study.json"]);
+}
+
+#[test]
+fn committed_schema_is_current() {
+    let out = spamd(&["schema"]);
+    assert!(out.status.success());
+    let committed = fs::read_to_string(repo().join("studies/study.schema.json")).unwrap();
+    assert_eq!(
+        String::from_utf8(out.stdout).unwrap(),
+        committed,
+        "studies/study.schema.json is stale: regenerate with `spamd schema > studies/study.schema.json`"
+    );
+}

@@ -27,14 +27,9 @@ pub mod modal;
 pub mod power;
 pub mod response;
 
-pub use buoy::{Buoy, BuoySpec, MassOffset};
-pub use drag::{DragModel, DragSettings, DragStatus};
 pub use environment::{Environment, WaterDepth};
 pub use error::ModelError;
 pub use hydro::{HydroCoefficients, HydroSource, SphereGeometry};
-pub use modal::ModalAnalysis;
-pub use power::{PowerSplit, WaveEnergyFlux};
-pub use response::{PtoSettings, Response};
 
 /// Complex number used for phasors throughout (exp(+j omega t) convention).
 pub type Complex = num_complex::Complex64;

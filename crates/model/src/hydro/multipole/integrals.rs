@@ -1,0 +1,209 @@
+//! The wave integrals J^m_{ns} of HYDRO.md section 3, in lengths scaled by the
+//! radius a (so K, k0 below are K a, k0 a and f, h are f / a, h / a), divided
+//! by (n + s)! so that nothing overflows:
+//!
+//!   Ĵ_L = J_L / L! = PV int_0^inf k^L / L! G(k) dk + i pi Res_L / L!,  L = n + s.
+//!
+//! G depends on n and s only through the parities sigma_n, sigma_s; there are
+//! three kernels, indexed by [`Parity`]. The time factor is exp(-i omega t)
+//! (radiation condition: contour below the pole k0).
+
+use num_complex::Complex64;
+
+use super::quadrature::graded_panels;
+
+/// The pair (sigma_n, sigma_s) a kernel depends on (symmetric in n, s).
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub(crate) enum Parity {
+    /// sigma_n = sigma_s = +1.
+    BothEven = 0,
+    /// sigma_n = sigma_s = -1.
+    BothOdd = 1,
+    /// sigma_n = -sigma_s.
+    Mixed = 2,
+}
+
+impl Parity {
+    /// The class of (sigma_n, sigma_s) given as booleans "sigma = +1".
+    pub(crate) fn of(n_even: bool, s_even: bool) -> Parity {
+        match (n_even, s_even) {
+            (true, true) => Parity::BothEven,
+            (false, false) => Parity::BothOdd,
+            _ => Parity::Mixed,
+        }
+    }
+}
+
+/// A scaled frequency/geometry point: every length divided by the radius.
+#[derive(Debug, Clone, Copy)]
+pub(crate) struct Scaled {
+    /// K a = omega^2 a / g.
+    pub big_k: f64,
+    /// k0 a, the real root of k tanh(k h) = K (equal to K a in deep water).
+    pub k0: f64,
+    /// f / a, centre depth over radius (> 1).
+    pub f: f64,
+    /// h / a, water depth over radius; `None` for deep water.
+    pub h: Option<f64>,
+}
+
+impl Scaled {
+    /// d / a with d = min(f, h - f): the distance to the nearest image plane.
+    pub(crate) fn nearest_plane(&self) -> f64 {
+        match self.h {
+            Some(h) => self.f.min(h - self.f),
+            None => self.f,
+        }
+    }
+
+    /// (q0, E0) = (e^{-2 k0 (h - f)}, e^{-2 k0 h}); zero in deep water.
+    pub(crate) fn q0_e0(&self) -> (f64, f64) {
+        match self.h {
+            Some(h) => (
+                (-2.0 * self.k0 * (h - self.f)).exp(),
+                (-2.0 * self.k0 * h).exp(),
+            ),
+            None => (0.0, 0.0),
+        }
+    }
+
+    /// The three kernels G(k) at real k (overflow-free: only decaying
+    /// exponentials are formed), ordered as [`Parity`].
+    #[inline]
+    fn kernels(&self, k: f64) -> [f64; 3] {
+        let kk = self.big_k;
+        let ef = (-2.0 * k * self.f).exp();
+        match self.h {
+            None => {
+                let t = (k + kk) * ef / (k - kk);
+                [t, t, t]
+            }
+            Some(h) => {
+                let q = (-2.0 * k * (h - self.f)).exp();
+                let e = ef * q;
+                let t = (k + kk) * ef / ((k - kk) - (k + kk) * e);
+                let (p, m) = (1.0 + q, 1.0 - q);
+                [t * p * p + q, t * m * m + q, t * p * m - q]
+            }
+        }
+    }
+}
+
+/// Quadrature resolution (scaled units). The defaults were checked against a
+/// four-times finer layout with 32-point panels (see the tests).
+#[derive(Debug, Clone, Copy)]
+pub(crate) struct QuadratureLayout {
+    /// Longest panel, in units of 1 / d (d = nearest image plane distance).
+    pub max_panel_times_d: f64,
+    /// Panels on each half of the principal-value window.
+    pub window_panels: usize,
+    /// Tail margin: k_max = 1.5 max(k0 + delta, (L + margin) / (2 d)) + margin / (2 d).
+    pub tail_margin: f64,
+}
+
+impl Default for QuadratureLayout {
+    fn default() -> Self {
+        Self {
+            max_panel_times_d: 2.0,
+            window_panels: 2,
+            tail_margin: 40.0,
+        }
+    }
+}
+
+/// Ĵ_L for L = 0..=l_max and the three parity classes.
+#[derive(Debug, Clone)]
+pub(crate) struct WaveIntegrals {
+    values: Vec<[Complex64; 3]>,
+}
+
+impl WaveIntegrals {
+    /// Ĵ_L for the parity class.
+    #[inline]
+    pub(crate) fn get(&self, l: usize, parity: Parity) -> Complex64 {
+        self.values[l][parity as usize]
+    }
+
+    /// Computes every distinct integral up to `l_max` in one pass over one
+    /// shared set of quadrature nodes (the powers k^L / L! come from a
+    /// recurrence, the kernels are evaluated once per node).
+    pub(crate) fn compute(p: &Scaled, l_max: usize, layout: &QuadratureLayout) -> WaveIntegrals {
+        let k0 = p.k0;
+        let delta = k0.min(1.0 / p.f);
+        let d = p.nearest_plane();
+        let margin = layout.tail_margin;
+        let k_max =
+            1.5 * (k0 + delta).max((l_max as f64 + margin) / (2.0 * d)) + margin / (2.0 * d);
+        let max_len = layout.max_panel_times_d / d;
+        let deep = p.h.is_none();
+
+        let mut pv = vec![[0.0f64; 3]; l_max + 1];
+        let accumulate = |k: f64, w: f64, pv: &mut [[f64; 3]]| {
+            let g = p.kernels(k);
+            let mut pow = w; // w k^L / L!
+            for (l, acc) in pv.iter_mut().enumerate() {
+                if l > 0 {
+                    pow *= k / l as f64;
+                }
+                if deep {
+                    acc[0] += pow * g[0];
+                } else if l % 2 == 0 {
+                    acc[0] += pow * g[0];
+                    acc[1] += pow * g[1];
+                } else {
+                    acc[2] += pow * g[2];
+                }
+            }
+        };
+
+        // [0, k0 - delta], graded toward the pole.
+        graded_panels(0.0, k0 - delta, k0, max_len, |k, w| {
+            accumulate(k, w, &mut pv)
+        });
+        // Window folded onto [0, delta]: F(k0 + t) + F(k0 - t) (the odd
+        // singular part Res / (k - k0) cancels exactly in the sum).
+        let win = delta / layout.window_panels as f64;
+        graded_panels(0.0, delta, -win, win, |t, w| {
+            accumulate(k0 + t, w, &mut pv);
+            accumulate(k0 - t, w, &mut pv);
+        });
+        // [k0 + delta, k_max], graded away from the pole.
+        graded_panels(k0 + delta, k_max, k0, max_len, |k, w| {
+            accumulate(k, w, &mut pv)
+        });
+
+        // Residues Res_L / L! = 2 k0^{L+1} / L! e^{-2 k0 f} P / D.
+        let (q0, e0) = p.q0_e0();
+        let base = match p.h {
+            Some(h) => 2.0 * (-2.0 * k0 * p.f).exp() / (1.0 - e0 * e0 + 4.0 * k0 * h * e0),
+            None => 2.0 * (-2.0 * k0 * p.f).exp(),
+        };
+        let factors = [
+            (1.0 + q0) * (1.0 + q0),
+            (1.0 - q0) * (1.0 - q0),
+            (1.0 + q0) * (1.0 - q0),
+        ];
+        let mut pow = k0; // k0^{L+1} / L!
+        let values = pv
+            .iter()
+            .enumerate()
+            .map(|(l, acc)| {
+                if l > 0 {
+                    pow *= k0 / l as f64;
+                }
+                let r = std::f64::consts::PI * base * pow;
+                if deep {
+                    let z = Complex64::new(acc[0], r);
+                    [z, z, z]
+                } else {
+                    [
+                        Complex64::new(acc[0], r * factors[0]),
+                        Complex64::new(acc[1], r * factors[1]),
+                        Complex64::new(acc[2], r * factors[2]),
+                    ]
+                }
+            })
+            .collect();
+        WaveIntegrals { values }
+    }
+}

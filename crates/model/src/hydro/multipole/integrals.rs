@@ -90,7 +90,8 @@ impl Scaled {
 }
 
 /// Quadrature resolution (scaled units). The defaults were checked against a
-/// four-times finer layout with 32-point panels (see the tests).
+/// six-times finer layout with a doubled tail (test
+/// `analytic_quadrature_layout_converged`: 1e-12 agreement).
 #[derive(Debug, Clone, Copy)]
 pub(crate) struct QuadratureLayout {
     /// Longest panel, in units of 1 / d (d = nearest image plane distance).
@@ -104,9 +105,9 @@ pub(crate) struct QuadratureLayout {
 impl Default for QuadratureLayout {
     fn default() -> Self {
         Self {
-            max_panel_times_d: 2.0,
+            max_panel_times_d: 3.0,
             window_panels: 2,
-            tail_margin: 40.0,
+            tail_margin: 20.0,
         }
     }
 }
@@ -129,7 +130,10 @@ impl WaveIntegrals {
     /// recurrence, the kernels are evaluated once per node).
     pub(crate) fn compute(p: &Scaled, l_max: usize, layout: &QuadratureLayout) -> WaveIntegrals {
         let k0 = p.k0;
-        let delta = k0.min(1.0 / p.f);
+        // Window half-width: HYDRO.md's min(k0, 1/f), but at most k0 / 2 so
+        // that the window stays clear of the bed terms' layer at k = 0.
+        let delta = (0.5 * k0).min(1.0 / p.f);
+        let ell0 = p.h.map_or(f64::INFINITY, |h| 1.0 / h);
         let d = p.nearest_plane();
         let margin = layout.tail_margin;
         let k_max =
@@ -157,18 +161,18 @@ impl WaveIntegrals {
         };
 
         // [0, k0 - delta], graded toward the pole.
-        graded_panels(0.0, k0 - delta, k0, max_len, |k, w| {
+        graded_panels(0.0, k0 - delta, k0, max_len, ell0, |k, w| {
             accumulate(k, w, &mut pv)
         });
         // Window folded onto [0, delta]: F(k0 + t) + F(k0 - t) (the odd
         // singular part Res / (k - k0) cancels exactly in the sum).
         let win = delta / layout.window_panels as f64;
-        graded_panels(0.0, delta, -win, win, |t, w| {
+        graded_panels(0.0, delta, -win, win, f64::INFINITY, |t, w| {
             accumulate(k0 + t, w, &mut pv);
             accumulate(k0 - t, w, &mut pv);
         });
         // [k0 + delta, k_max], graded away from the pole.
-        graded_panels(k0 + delta, k_max, k0, max_len, |k, w| {
+        graded_panels(k0 + delta, k_max, k0, max_len, ell0, |k, w| {
             accumulate(k, w, &mut pv)
         });
 

@@ -57,15 +57,18 @@ pub(crate) fn panel_rule() -> &'static [(f64, f64); POINTS_PER_PANEL] {
     })
 }
 
-/// Calls `visit(x, w)` for every node of a composite rule on `[lo, hi]` made of
-/// panels whose length never exceeds `min(distance to the pole, max_len)`, so
-/// the panels are graded geometrically toward a pole at `pole` (outside the
-/// interval) and uniform far from it.
+/// Calls `visit(x, w)` for every node of a composite rule on `[lo, hi]`
+/// (`lo >= 0`) whose panels are graded geometrically toward a pole at `pole`
+/// (outside the interval: a panel is never longer than its distance to the
+/// pole), toward k = 0 on the scale `ell0` (the bed terms e^{-2 k h} vary on
+/// that scale near k = 0; pass `f64::INFINITY` for none) and never longer
+/// than `max_len`.
 pub(crate) fn graded_panels(
     lo: f64,
     hi: f64,
     pole: f64,
     max_len: f64,
+    ell0: f64,
     mut visit: impl FnMut(f64, f64),
 ) {
     if hi <= lo {
@@ -79,29 +82,24 @@ pub(crate) fn graded_panels(
             visit(mid + half * x, half * w);
         }
     };
+    let floor = 1e-12 * (hi - lo);
     if pole <= lo {
-        // Grade upward from lo.
+        // March upward from lo, away from the pole.
         let mut a = lo;
         while a < hi {
-            let len = (a - pole).min(max_len).max(1e-300);
-            let b = if a + len >= hi * (1.0 - 1e-12) {
-                hi
-            } else {
-                a + len
-            };
+            let len = (a - pole).min(max_len).min(a + ell0).max(floor);
+            let b = if a + len >= hi - floor { hi } else { a + len };
             emit(a, b);
             a = b;
         }
     } else {
-        // Pole at or above hi: grade downward from hi.
+        // Pole at or above hi: march downward from hi, away from the pole
+        // and toward k = 0 (halving, so the panel's lower end stays at least
+        // its length away from -ell0).
         let mut b = hi;
         while b > lo {
-            let len = (pole - b).min(max_len).max(1e-300);
-            let a = if b - len <= lo + 1e-12 * (hi - lo) {
-                lo
-            } else {
-                b - len
-            };
+            let len = (pole - b).min(max_len).min(0.5 * (b + ell0)).max(floor);
+            let a = if b - len <= lo + floor { lo } else { b - len };
             emit(a, b);
             b = a;
         }
@@ -142,8 +140,18 @@ mod tests {
         let exact = (-1.0f64).exp() - (-9.0f64).exp();
         for pole in [0.5, 9.5] {
             let mut s = 0.0;
-            graded_panels(1.0, 9.0, pole, 2.0, |x, w| s += w * (-x).exp());
+            graded_panels(1.0, 9.0, pole, 2.0, f64::INFINITY, |x, w| {
+                s += w * (-x).exp()
+            });
             assert!((s - exact).abs() < 1e-14 * exact, "pole={pole} s={s}");
+        }
+        // A boundary layer at 0: int_0^3 e^{-500 x} dx = (1 - e^{-1500}) / 500.
+        for pole in [-1.0, 4.0] {
+            let mut s = 0.0;
+            graded_panels(0.0, 3.0, pole, 1.0, 1.0 / 250.0, |x, w| {
+                s += w * (-500.0 * x).exp()
+            });
+            assert!((s * 500.0 - 1.0).abs() < 1e-13, "pole={pole} s={s}");
         }
     }
 }

@@ -1,10 +1,468 @@
-//! `spamd hydro` (in progress).
+//! `spamd hydro`: hydrodynamic coefficients of a submerged sphere by the
+//! multipole method, as a table, JSON, and optionally WAMIT `.1`/`.3` files.
+//!
+//! Conventions: exp(+j omega t); excitation per unit wave amplitude (N/m)
+//! for a wave toward +x with its crest over the sphere centre at t = 0.
+
+use std::io::Write as _;
+use std::path::PathBuf;
+
+use serde::Serialize;
+use spamd_model::hydro::multipole::{Multipole, MultipoleResult, MultipoleSettings};
+use spamd_model::hydro::wamit::write_wamit;
+use spamd_model::{Environment, ModelError, SphereGeometry, WaterDepth};
+
+use super::{complex_pair, CliError};
 
 /// Arguments of `spamd hydro`.
 #[derive(Debug, clap::Args)]
-pub struct Args {}
+#[command(group(clap::ArgGroup::new("frequencies").required(true).multiple(false).args(["omega", "omega_range"])))]
+pub struct Args {
+    /// Sphere radius a, m.
+    #[arg(long, value_name = "M", allow_negative_numbers = true)]
+    pub radius: f64,
+    /// Depth of the sphere centre below the free surface f, m (> radius).
+    #[arg(long = "centre-depth", value_name = "M", allow_negative_numbers = true)]
+    pub centre_depth: f64,
+    /// Water depth h in m (> centre depth + radius), or `inf` for deep water.
+    #[arg(
+        long = "water-depth",
+        value_name = "M|inf",
+        allow_negative_numbers = true
+    )]
+    pub water_depth: String,
+    /// Comma-separated wave frequencies, rad/s (each > 0).
+    #[arg(long, value_name = "W1,W2,...", allow_negative_numbers = true)]
+    pub omega: Option<String>,
+    /// Evenly spaced frequencies FROM:TO:COUNT, rad/s, both ends included
+    /// (0 < FROM <= TO, COUNT >= 1).
+    #[arg(
+        long = "omega-range",
+        value_name = "FROM:TO:COUNT",
+        allow_negative_numbers = true
+    )]
+    pub omega_range: Option<String>,
+    /// Water density, kg/m^3.
+    #[arg(
+        long,
+        default_value_t = 1025.0,
+        value_name = "KG_M3",
+        allow_negative_numbers = true
+    )]
+    pub rho: f64,
+    /// Gravitational acceleration, m/s^2.
+    #[arg(
+        long,
+        default_value_t = 9.81,
+        value_name = "M_S2",
+        allow_negative_numbers = true
+    )]
+    pub g: f64,
+    /// Target relative accuracy of the multipole truncation, in (0, 1).
+    #[arg(long, default_value_t = 1e-8, allow_negative_numbers = true)]
+    pub tol: f64,
+    /// Print a JSON array (one object per frequency) instead of a table.
+    #[arg(long)]
+    pub json: bool,
+    /// Also write WAMIT files PREFIX.1 and PREFIX.3 (L = 1 m).
+    #[arg(long, value_name = "PREFIX")]
+    pub wamit: Option<PathBuf>,
+}
+
+/// One JSON output object.
+#[derive(Debug, Serialize)]
+struct JsonRow {
+    omega_rad_s: f64,
+    wavenumber_rad_m: f64,
+    added_mass_surge_kg: f64,
+    added_mass_heave_kg: f64,
+    damping_surge_n_s_m: f64,
+    damping_heave_n_s_m: f64,
+    excitation_surge_n_m: [f64; 2],
+    excitation_heave_n_m: [f64; 2],
+    truncation_order: usize,
+}
+
+/// Parses a positive, finite frequency given to `flag`.
+fn positive_omega(flag: &str, text: &str) -> Result<f64, CliError> {
+    let t = text.trim();
+    let v: f64 = t
+        .parse()
+        .map_err(|_| CliError::Input(format!("{flag}: `{t}` is not a number")))?;
+    if !(v.is_finite() && v > 0.0) {
+        return Err(CliError::Input(format!(
+            "{flag} = {t}: each frequency must be finite and > 0 rad/s"
+        )));
+    }
+    Ok(v)
+}
+
+/// Parses `--omega W1,W2,...`.
+fn parse_omega_list(text: &str) -> Result<Vec<f64>, CliError> {
+    text.split(',')
+        .map(|item| positive_omega("--omega", item))
+        .collect()
+}
+
+/// Parses `--omega-range FROM:TO:COUNT` into COUNT evenly spaced values.
+fn parse_omega_range(text: &str) -> Result<Vec<f64>, CliError> {
+    let parts: Vec<&str> = text.split(':').collect();
+    if parts.len() != 3 {
+        return Err(CliError::Input(format!(
+            "--omega-range = {text}: expected FROM:TO:COUNT (three fields separated by `:`)"
+        )));
+    }
+    let from = positive_omega("--omega-range FROM", parts[0])?;
+    let to = positive_omega("--omega-range TO", parts[1])?;
+    let count_text = parts[2].trim();
+    let count: usize = count_text.parse().map_err(|_| {
+        CliError::Input(format!(
+            "--omega-range COUNT = {count_text}: must be an integer >= 1"
+        ))
+    })?;
+    if count < 1 {
+        return Err(CliError::Input(format!(
+            "--omega-range COUNT = {count}: must be >= 1"
+        )));
+    }
+    if to < from {
+        return Err(CliError::Input(format!(
+            "--omega-range = {text}: TO ({to}) must be >= FROM ({from})"
+        )));
+    }
+    if count == 1 {
+        return Ok(vec![from]);
+    }
+    let step = (to - from) / (count - 1) as f64;
+    Ok((0..count)
+        .map(|i| {
+            if i + 1 == count {
+                to
+            } else {
+                from + step * i as f64
+            }
+        })
+        .collect())
+}
+
+/// Parses `--water-depth`: metres or `inf`.
+fn parse_depth(text: &str) -> Result<WaterDepth, CliError> {
+    let t = text.trim();
+    if matches!(
+        t.to_ascii_lowercase().as_str(),
+        "inf" | "infinite" | "infinity"
+    ) {
+        return Ok(WaterDepth::Infinite);
+    }
+    let h: f64 = t.parse().map_err(|_| {
+        CliError::Input(format!(
+            "--water-depth: `{t}` is neither a depth in metres nor `inf`"
+        ))
+    })?;
+    if h.is_infinite() && h > 0.0 {
+        return Ok(WaterDepth::Infinite);
+    }
+    Ok(WaterDepth::Finite(h))
+}
+
+/// Maps a model field name back to the flag the user typed.
+fn flag_of(field: &str) -> &str {
+    match field {
+        "radius_m" => "--radius",
+        "centre_depth_m" => "--centre-depth",
+        "water_depth_m" => "--water-depth",
+        "rho_kg_m3" => "--rho",
+        "g_m_s2" => "--g",
+        "rel_tol" => "--tol",
+        "omega_rad_s" => "--omega",
+        other => other,
+    }
+}
+
+/// Turns a model error into bad-input CLI error naming the flag.
+fn input_error(err: ModelError) -> CliError {
+    match err {
+        ModelError::InvalidInput { field, value, rule } => {
+            CliError::Input(format!("{} = {value}: {rule}", flag_of(field)))
+        }
+        other => CliError::input(other),
+    }
+}
+
+/// Computes every requested frequency (validating everything first).
+fn compute(args: &Args) -> Result<(Vec<MultipoleResult>, Environment), CliError> {
+    let omegas = match (&args.omega, &args.omega_range) {
+        (Some(list), None) => parse_omega_list(list)?,
+        (None, Some(range)) => parse_omega_range(range)?,
+        _ => {
+            return Err(CliError::Input(
+                "exactly one of --omega and --omega-range is required".into(),
+            ))
+        }
+    };
+    let geometry = SphereGeometry {
+        radius_m: args.radius,
+        centre_depth_m: args.centre_depth,
+        water_depth: parse_depth(&args.water_depth)?,
+    };
+    let env = Environment {
+        rho_kg_m3: args.rho,
+        g_m_s2: args.g,
+    };
+    let settings = MultipoleSettings {
+        rel_tol: args.tol,
+        ..MultipoleSettings::default()
+    };
+    let solver = Multipole::new(geometry, env, settings).map_err(input_error)?;
+    let results = omegas
+        .iter()
+        .map(|&w| solver.solve(w).map_err(input_error))
+        .collect::<Result<Vec<_>, _>>()?;
+    Ok((results, env))
+}
+
+/// Renders the JSON array.
+fn render_json(results: &[MultipoleResult]) -> Result<String, CliError> {
+    let rows: Vec<JsonRow> = results
+        .iter()
+        .map(|r| {
+            let c = &r.coefficients;
+            JsonRow {
+                omega_rad_s: c.omega_rad_s,
+                wavenumber_rad_m: c.wavenumber_rad_m,
+                added_mass_surge_kg: c.added_mass_surge_kg,
+                added_mass_heave_kg: c.added_mass_heave_kg,
+                damping_surge_n_s_m: c.damping_surge_n_s_m,
+                damping_heave_n_s_m: c.damping_heave_n_s_m,
+                excitation_surge_n_m: complex_pair(c.excitation_surge_n_m),
+                excitation_heave_n_m: complex_pair(c.excitation_heave_n_m),
+                truncation_order: r.truncation_order,
+            }
+        })
+        .collect();
+    serde_json::to_string_pretty(&rows).map_err(CliError::failure)
+}
+
+/// Renders the aligned table.
+fn render_table(results: &[MultipoleResult]) -> String {
+    let mut out = String::new();
+    out.push_str("# multipole (Linton 1991); exp(+j omega t); excitation per unit wave amplitude, phase relative to the crest over the centre\n");
+    let header = [
+        "omega[rad/s]",
+        "k[rad/m]",
+        "A11[kg]",
+        "A33[kg]",
+        "B11[N s/m]",
+        "B33[N s/m]",
+        "|X1|[N/m]",
+        "argX1[deg]",
+        "|X3|[N/m]",
+        "argX3[deg]",
+        "N",
+    ];
+    let widths = [12, 12, 13, 13, 13, 13, 13, 11, 13, 11, 4];
+    let line: Vec<String> = header
+        .iter()
+        .zip(widths)
+        .map(|(h, w)| format!("{h:>w$}"))
+        .collect();
+    out.push_str(&line.join(" "));
+    out.push('\n');
+    for r in results {
+        let c = &r.coefficients;
+        let cells = [
+            format!("{:.6}", c.omega_rad_s),
+            format!("{:.6}", c.wavenumber_rad_m),
+            format!("{:.6e}", c.added_mass_surge_kg),
+            format!("{:.6e}", c.added_mass_heave_kg),
+            format!("{:.6e}", c.damping_surge_n_s_m),
+            format!("{:.6e}", c.damping_heave_n_s_m),
+            format!("{:.6e}", c.excitation_surge_n_m.norm()),
+            format!("{:.4}", c.excitation_surge_n_m.arg().to_degrees()),
+            format!("{:.6e}", c.excitation_heave_n_m.norm()),
+            format!("{:.4}", c.excitation_heave_n_m.arg().to_degrees()),
+            format!("{}", r.truncation_order),
+        ];
+        let line: Vec<String> = cells
+            .iter()
+            .zip(widths)
+            .map(|(s, w)| format!("{s:>w$}"))
+            .collect();
+        out.push_str(&line.join(" "));
+        out.push('\n');
+    }
+    out
+}
+
+/// Computes, writes the WAMIT files if asked, and returns the text to print.
+fn execute(args: &Args) -> Result<String, CliError> {
+    let (results, env) = compute(args)?;
+    if let Some(prefix) = &args.wamit {
+        let rows: Vec<_> = results.iter().map(|r| r.coefficients).collect();
+        let (dot1, dot3) = write_wamit(&rows, &env);
+        for (ext, text) in [("1", dot1), ("3", dot3)] {
+            let mut path = prefix.clone().into_os_string();
+            path.push(".");
+            path.push(ext);
+            let path = PathBuf::from(path);
+            std::fs::write(&path, text)
+                .map_err(|e| CliError::Failure(format!("cannot write {}: {e}", path.display())))?;
+        }
+    }
+    if args.json {
+        let mut s = render_json(&results)?;
+        s.push('\n');
+        Ok(s)
+    } else {
+        Ok(render_table(&results))
+    }
+}
 
 /// Runs `spamd hydro`.
-pub fn run(_args: &Args) -> Result<(), super::CliError> {
-    Err(super::CliError::Input("spamd hydro is not available yet".into()))
+pub fn run(args: &Args) -> Result<(), CliError> {
+    let text = execute(args)?;
+    let mut stdout = std::io::stdout().lock();
+    stdout
+        .write_all(text.as_bytes())
+        .and_then(|()| stdout.flush())
+        .map_err(|e| CliError::Failure(format!("cannot write to stdout: {e}")))
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    fn args(omega: Option<&str>, range: Option<&str>) -> Args {
+        Args {
+            radius: 5.0,
+            centre_depth: 8.0,
+            water_depth: "60".into(),
+            omega: omega.map(String::from),
+            omega_range: range.map(String::from),
+            rho: 1025.0,
+            g: 9.81,
+            tol: 1e-8,
+            json: true,
+            wamit: None,
+        }
+    }
+
+    fn input_message(r: Result<String, CliError>) -> String {
+        match r {
+            Err(CliError::Input(msg)) => msg,
+            other => panic!("expected bad input, got {other:?}"),
+        }
+    }
+
+    #[test]
+    fn json_has_documented_keys_and_values() {
+        let out = execute(&args(Some("0.5,0.8"), None)).unwrap();
+        let v: serde_json::Value = serde_json::from_str(&out).unwrap();
+        let rows = v.as_array().unwrap();
+        assert_eq!(rows.len(), 2);
+        for key in [
+            "omega_rad_s",
+            "wavenumber_rad_m",
+            "added_mass_surge_kg",
+            "added_mass_heave_kg",
+            "damping_surge_n_s_m",
+            "damping_heave_n_s_m",
+            "excitation_surge_n_m",
+            "excitation_heave_n_m",
+            "truncation_order",
+        ] {
+            assert!(rows[0].get(key).is_some(), "missing {key}");
+        }
+        assert!((rows[1]["omega_rad_s"].as_f64().unwrap() - 0.8).abs() < 1e-15);
+        assert_eq!(rows[0]["excitation_heave_n_m"].as_array().unwrap().len(), 2);
+        // Added mass of the paper's sphere is about 0.55 rho V.
+        let mass = 1025.0 * 4.0 / 3.0 * std::f64::consts::PI * 125.0;
+        let a33 = rows[0]["added_mass_heave_kg"].as_f64().unwrap() / mass;
+        assert!(a33 > 0.4 && a33 < 0.8, "{a33}");
+    }
+
+    #[test]
+    fn table_lists_every_frequency_with_units() {
+        let mut a = args(None, Some("0.4:1.2:5"));
+        a.json = false;
+        let out = execute(&a).unwrap();
+        assert!(out.contains("A33[kg]") && out.contains("omega[rad/s]"));
+        assert_eq!(out.lines().count(), 2 + 5);
+    }
+
+    #[test]
+    fn range_parsing() {
+        let v = parse_omega_range("0.2:1.0:5").unwrap();
+        assert_eq!(v.len(), 5);
+        assert!((v[1] - 0.4).abs() < 1e-12 && (v[4] - 1.0).abs() < 1e-15);
+        assert_eq!(parse_omega_range("0.5:0.5:1").unwrap().len(), 1);
+        for bad in [
+            "0.2:1.0",
+            "0.2:1.0:0",
+            "0.2:1.0:x",
+            "-1:1:3",
+            "1:0.5:3",
+            "a:1:2",
+            "0.2:1.0:2.5",
+        ] {
+            assert!(
+                matches!(parse_omega_range(bad), Err(CliError::Input(_))),
+                "{bad}"
+            );
+        }
+        assert_eq!(parse_depth("inf").unwrap(), WaterDepth::Infinite);
+        assert_eq!(parse_depth("60").unwrap(), WaterDepth::Finite(60.0));
+        assert!(parse_depth("deep").is_err());
+    }
+
+    #[test]
+    fn bad_input_names_flag_value_and_rule() {
+        let mut a = args(Some("0.5"), None);
+        a.centre_depth = 4.0;
+        let msg = input_message(execute(&a));
+        assert!(
+            msg.contains("--centre-depth") && msg.contains('4') && msg.contains("must exceed"),
+            "{msg}"
+        );
+        let msg = input_message(execute(&args(Some("0.5,-1"), None)));
+        assert!(
+            msg.contains("--omega") && msg.contains("-1") && msg.contains("> 0"),
+            "{msg}"
+        );
+        let msg = input_message(execute(&args(Some("0.5,,1"), None)));
+        assert!(msg.contains("--omega"), "{msg}");
+        let msg = input_message(execute(&args(None, Some("0.5:1:0"))));
+        assert!(msg.contains("COUNT") && msg.contains(">= 1"), "{msg}");
+        let mut a = args(Some("0.5"), None);
+        a.water_depth = "12".into();
+        let msg = input_message(execute(&a));
+        assert!(msg.contains("--water-depth") && msg.contains("12"), "{msg}");
+        let mut a = args(Some("0.5"), None);
+        a.tol = 2.0;
+        assert!(input_message(execute(&a)).contains("--tol"));
+        let mut a = args(Some("0.5"), None);
+        a.rho = -1.0;
+        assert!(input_message(execute(&a)).contains("--rho"));
+        assert!(input_message(execute(&args(None, None))).contains("exactly one"));
+        assert_eq!(CliError::Input(String::new()).exit_code(), 2);
+    }
+
+    #[test]
+    fn wamit_files_written_and_io_failure_reported() {
+        let dir = std::env::temp_dir().join(format!("spamd-hydro-test-{}", std::process::id()));
+        std::fs::create_dir_all(&dir).unwrap();
+        let mut a = args(Some("0.5,0.8,1.1"), None);
+        a.wamit = Some(dir.join("sphere"));
+        execute(&a).unwrap();
+        let dot1 = std::fs::read_to_string(dir.join("sphere.1")).unwrap();
+        let dot3 = std::fs::read_to_string(dir.join("sphere.3")).unwrap();
+        assert_eq!(dot1.lines().count(), 6);
+        assert_eq!(dot3.lines().count(), 6);
+        std::fs::remove_dir_all(&dir).unwrap();
+        a.wamit = Some(dir.join("missing-subdir").join("sphere"));
+        match execute(&a) {
+            Err(e @ CliError::Failure(_)) => assert_eq!(e.exit_code(), 1),
+            other => panic!("expected failure, got {other:?}"),
+        }
+    }
 }

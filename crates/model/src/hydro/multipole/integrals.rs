@@ -105,7 +105,7 @@ pub(crate) struct QuadratureLayout {
 impl Default for QuadratureLayout {
     fn default() -> Self {
         Self {
-            max_panel_times_d: 3.0,
+            max_panel_times_d: 4.0,
             window_panels: 2,
             tail_margin: 20.0,
         }
@@ -141,40 +141,54 @@ impl WaveIntegrals {
         let max_len = layout.max_panel_times_d / d;
         let deep = p.h.is_none();
 
-        let mut pv = vec![[0.0f64; 3]; l_max + 1];
-        let accumulate = |k: f64, w: f64, pv: &mut [[f64; 3]]| {
-            let g = p.kernels(k);
-            let mut pow = w; // w k^L / L!
-            for (l, acc) in pv.iter_mut().enumerate() {
-                if l > 0 {
-                    pow *= k / l as f64;
-                }
-                if deep {
-                    acc[0] += pow * g[0];
-                } else if l % 2 == 0 {
-                    acc[0] += pow * g[0];
-                    acc[1] += pow * g[1];
-                } else {
-                    acc[2] += pow * g[2];
-                }
-            }
-        };
-
+        // Shared nodes: the kernels are evaluated once per node, then each
+        // L is a pass over the node arrays (k^L / L! by recurrence across L;
+        // independent across nodes, so the passes vectorise).
+        let mut nodes: Vec<(f64, f64)> = Vec::with_capacity(1024);
         // [0, k0 - delta], graded toward the pole.
         graded_panels(0.0, k0 - delta, k0, max_len, ell0, |k, w| {
-            accumulate(k, w, &mut pv)
+            nodes.push((k, w))
         });
         // Window folded onto [0, delta]: F(k0 + t) + F(k0 - t) (the odd
         // singular part Res / (k - k0) cancels exactly in the sum).
         let win = delta / layout.window_panels as f64;
         graded_panels(0.0, delta, -win, win, f64::INFINITY, |t, w| {
-            accumulate(k0 + t, w, &mut pv);
-            accumulate(k0 - t, w, &mut pv);
+            nodes.push((k0 + t, w));
+            nodes.push((k0 - t, w));
         });
         // [k0 + delta, k_max], graded away from the pole.
         graded_panels(k0 + delta, k_max, k0, max_len, ell0, |k, w| {
-            accumulate(k, w, &mut pv)
+            nodes.push((k, w))
         });
+
+        let n_nodes = nodes.len();
+        let classes = if deep { 1 } else { 3 };
+        let ks: Vec<f64> = nodes.iter().map(|n| n.0).collect();
+        let mut wg = vec![0.0f64; classes * n_nodes];
+        for (i, &(k, w)) in nodes.iter().enumerate() {
+            let g = p.kernels(k);
+            for c in 0..classes {
+                wg[c * n_nodes + i] = w * g[c];
+            }
+        }
+        let mut pow = vec![1.0f64; n_nodes];
+        let mut pv = vec![[0.0f64; 3]; l_max + 1];
+        for (l, acc) in pv.iter_mut().enumerate() {
+            if l > 0 {
+                let inv = 1.0 / l as f64;
+                for (pw, &k) in pow.iter_mut().zip(&ks) {
+                    *pw *= k * inv;
+                }
+            }
+            if deep {
+                acc[0] = dot(&pow, &wg[..n_nodes]);
+            } else if l % 2 == 0 {
+                acc[0] = dot(&pow, &wg[..n_nodes]);
+                acc[1] = dot(&pow, &wg[n_nodes..2 * n_nodes]);
+            } else {
+                acc[2] = dot(&pow, &wg[2 * n_nodes..]);
+            }
+        }
 
         // Residues Res_L / L! = 2 k0^{L+1} / L! e^{-2 k0 f} P / D.
         let (q0, e0) = p.q0_e0();
@@ -210,4 +224,19 @@ impl WaveIntegrals {
             .collect();
         WaveIntegrals { values }
     }
+}
+
+/// Dot product with four partial sums (lets the compiler use SIMD).
+#[inline]
+fn dot(a: &[f64], b: &[f64]) -> f64 {
+    let mut acc = [0.0f64; 4];
+    let (ca, cb) = (a.chunks_exact(4), b.chunks_exact(4));
+    let (ra, rb) = (ca.remainder(), cb.remainder());
+    for (x, y) in ca.zip(cb) {
+        for j in 0..4 {
+            acc[j] += x[j] * y[j];
+        }
+    }
+    let tail: f64 = ra.iter().zip(rb).map(|(x, y)| x * y).sum();
+    (acc[0] + acc[1]) + (acc[2] + acc[3]) + tail
 }

@@ -32,17 +32,18 @@ pub(crate) fn ln_factorials(n_max: usize) -> Vec<f64> {
     out
 }
 
-/// Binomial coefficient C(l, k) from a table of ln factorials.
-#[inline]
-fn binomial(ln_fact: &[f64], l: usize, k: usize) -> f64 {
-    let c = (ln_fact[l] - ln_fact[k] - ln_fact[l - k]).exp();
-    // Below 2^53 the binomial is an exactly representable integer: rounding
-    // removes the exp/ln rounding error.
-    if c < 9.0e15 {
-        c.round()
-    } else {
-        c
+/// Pascal's triangle C(l, k) for l = 0..=l_max, row-major with stride
+/// l_max + 1 (exact integers up to 2^53, correctly rounded sums beyond).
+fn pascal(l_max: usize) -> Vec<f64> {
+    let stride = l_max + 1;
+    let mut c = vec![0.0f64; stride * stride];
+    for l in 0..=l_max {
+        c[l * stride] = 1.0;
+        for k in 1..=l {
+            c[l * stride + k] = c[(l - 1) * stride + k - 1] + c[(l - 1) * stride + k];
+        }
     }
+    c
 }
 
 /// Incident-wave coefficients b_s, s = 1..N, for order m:
@@ -79,6 +80,8 @@ pub(crate) fn solve_order(
     ln_fact: &[f64],
 ) -> Option<OrderSolution> {
     let b = incident(p, m, n_order, ln_fact);
+    let stride = 2 * n_order + 1;
+    let binomial = pascal(2 * n_order);
     let mut mat = DMatrix::<Complex64>::zeros(n_order, n_order);
     for s in 1..=n_order {
         let s_even = (s + m) % 2 == 0;
@@ -87,7 +90,7 @@ pub(crate) fn solve_order(
             let l = n + s;
             // C(n+s, n-m) (n+s)! / ((n-m)! (s+m)!) = C(l, n - m); n >= m holds for m <= 1.
             let a_tilde =
-                integrals.get(l, Parity::of(n_even, s_even)) * binomial(ln_fact, l, n - m);
+                integrals.get(l, Parity::of(n_even, s_even)) * binomial[l * stride + n - m];
             let mut entry = a_tilde * s as f64;
             if n == s {
                 entry -= Complex64::new((s + 1) as f64, 0.0);

@@ -20,9 +20,10 @@ fn phase_deg(z: Complex) -> f64 {
     z.arg().to_degrees()
 }
 
-/// Runs one check-value case; returns the largest deviations measured
-/// (relative magnitude, phase degrees).
-fn check_case(case_index: usize) -> (f64, f64) {
+/// Runs one check-value case; returns the largest deviations measured:
+/// relative magnitude, absolute magnitude (the file prints 7 decimals) and
+/// phase in degrees (4 decimals printed).
+fn check_case(case_index: usize) -> (f64, f64, f64) {
     let doc: serde_json::Value = serde_json::from_str(CHECK_VALUES).unwrap();
     let case = &doc["cases"][case_index];
     let f_a = case["centre_depth_over_radius"].as_f64().unwrap();
@@ -37,7 +38,7 @@ fn check_case(case_index: usize) -> (f64, f64) {
     .unwrap();
     let v = 4.0 / 3.0 * std::f64::consts::PI * a.powi(3);
     let (rho, g) = (env.rho_kg_m3, env.g_m_s2);
-    let (mut worst_rel, mut worst_phase) = (0.0f64, 0.0f64);
+    let (mut worst_rel, mut worst_abs, mut worst_phase) = (0.0f64, 0.0f64, 0.0f64);
     for row in case["rows"].as_array().unwrap() {
         // k a is given exactly (K a is k a tanh(k h) rounded to 6 digits):
         // derive K from it, and check the rounded K a is consistent.
@@ -77,6 +78,7 @@ fn check_case(case_index: usize) -> (f64, f64) {
                 "case {case_index} k_a {k_a} {key}: got {value:.9}, expected {expected}"
             );
             worst_rel = worst_rel.max((value - expected).abs() / expected.abs());
+            worst_abs = worst_abs.max((value - expected).abs());
         }
         for (key, z) in [
             ("excitation_heave_phase_deg", c.excitation_heave_n_m),
@@ -93,31 +95,43 @@ fn check_case(case_index: usize) -> (f64, f64) {
             worst_phase = worst_phase.max(diff.abs());
         }
     }
-    (worst_rel, worst_phase)
+    (worst_rel, worst_abs, worst_phase)
 }
 
 #[test]
 fn xval_multipole_finite_depth_f15_h333() {
     let w = check_case(0);
-    eprintln!("case 0 worst {w:?}");
+    eprintln!(
+        "case 0 worst (relative, absolute, phase deg) {:.2e} {:.2e} {:.2e}",
+        w.0, w.1, w.2
+    );
 }
 
 #[test]
 fn xval_multipole_infinite_depth_f15() {
     let w = check_case(1);
-    eprintln!("case 1 worst {w:?}");
+    eprintln!(
+        "case 1 worst (relative, absolute, phase deg) {:.2e} {:.2e} {:.2e}",
+        w.0, w.1, w.2
+    );
 }
 
 #[test]
 fn xval_multipole_infinite_depth_f20() {
     let w = check_case(2);
-    eprintln!("case 2 worst {w:?}");
+    eprintln!(
+        "case 2 worst (relative, absolute, phase deg) {:.2e} {:.2e} {:.2e}",
+        w.0, w.1, w.2
+    );
 }
 
 #[test]
 fn xval_multipole_finite_depth_f20_h50() {
     let w = check_case(3);
-    eprintln!("case 3 worst {w:?}");
+    eprintln!(
+        "case 3 worst (relative, absolute, phase deg) {:.2e} {:.2e} {:.2e}",
+        w.0, w.1, w.2
+    );
 }
 
 #[test]

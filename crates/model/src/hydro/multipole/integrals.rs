@@ -98,7 +98,9 @@ pub(crate) struct QuadratureLayout {
     pub max_panel_times_d: f64,
     /// Panels on each half of the principal-value window.
     pub window_panels: usize,
-    /// Tail margin: k_max = 1.5 max(k0 + delta, (L + margin) / (2 d)) + margin / (2 d).
+    /// Tail margin: k_max = 1.5 max(k0 + delta, (L + margin) / (2 d)) + margin / (2 d)
+    /// (HYDRO.md section 6); when the pole lies beyond
+    /// k_decay = 1.5 (L + margin) / (2 d) + margin / (2 d) the integral stops at k_decay.
     pub tail_margin: f64,
 }
 
@@ -136,6 +138,8 @@ impl WaveIntegrals {
         let ell0 = p.h.map_or(f64::INFINITY, |h| 1.0 / h);
         let d = p.nearest_plane();
         let margin = layout.tail_margin;
+        // Beyond k_decay every integrand k^L e^{-2 d k} is negligible.
+        let k_decay = 1.5 * (l_max as f64 + margin) / (2.0 * d) + margin / (2.0 * d);
         let k_max =
             1.5 * (k0 + delta).max((l_max as f64 + margin) / (2.0 * d)) + margin / (2.0 * d);
         let max_len = layout.max_panel_times_d / d;
@@ -145,21 +149,28 @@ impl WaveIntegrals {
         // L is a pass over the node arrays (k^L / L! by recurrence across L;
         // independent across nodes, so the passes vectorise).
         let mut nodes: Vec<(f64, f64)> = Vec::with_capacity(1024);
-        // [0, k0 - delta], graded toward the pole.
-        graded_panels(0.0, k0 - delta, k0, max_len, ell0, |k, w| {
-            nodes.push((k, w))
-        });
-        // Window folded onto [0, delta]: F(k0 + t) + F(k0 - t) (the odd
-        // singular part Res / (k - k0) cancels exactly in the sum).
-        let win = delta / layout.window_panels as f64;
-        graded_panels(0.0, delta, -win, win, f64::INFINITY, |t, w| {
-            nodes.push((k0 + t, w));
-            nodes.push((k0 - t, w));
-        });
-        // [k0 + delta, k_max], graded away from the pole.
-        graded_panels(k0 + delta, k_max, k0, max_len, ell0, |k, w| {
-            nodes.push((k, w))
-        });
+        if k_decay < k0 - delta {
+            // High frequency: the pole lies where the integrands have
+            // decayed; the principal value is the plain integral up to
+            // k_decay (the residue term is added below as always).
+            graded_panels(0.0, k_decay, k0, max_len, ell0, |k, w| nodes.push((k, w)));
+        } else {
+            // [0, k0 - delta], graded toward the pole.
+            graded_panels(0.0, k0 - delta, k0, max_len, ell0, |k, w| {
+                nodes.push((k, w))
+            });
+            // Window folded onto [0, delta]: F(k0 + t) + F(k0 - t) (the odd
+            // singular part Res / (k - k0) cancels exactly in the sum).
+            let win = delta / layout.window_panels as f64;
+            graded_panels(0.0, delta, -win, win, f64::INFINITY, |t, w| {
+                nodes.push((k0 + t, w));
+                nodes.push((k0 - t, w));
+            });
+            // [k0 + delta, k_max], graded away from the pole.
+            graded_panels(k0 + delta, k_max, k0, max_len, ell0, |k, w| {
+                nodes.push((k, w))
+            });
+        }
 
         let n_nodes = nodes.len();
         let classes = if deep { 1 } else { 3 };

@@ -547,3 +547,46 @@ fn validation_order_cap_is_reported() {
     .unwrap();
     assert!(!free.solve(1.0).unwrap().order_capped);
 }
+
+/// High frequency: the free surface acts as phi = 0, the image of a
+/// dipole changes sign, and the added mass tends to rho V / 2 (1 - 3/8 (a/f)^3)
+/// (heave) and rho V / 2 (1 - 3/16 (a/f)^3) (surge) to O((a/f)^6); the wave
+/// terms vanish like e^{-2 K f}. Also checks nothing overflows far out.
+#[test]
+fn analytic_deep_water_high_frequency_limit() {
+    let a = 1.0;
+    let env = Environment::default();
+    let mass = env.rho_kg_m3 * 4.0 / 3.0 * std::f64::consts::PI;
+    for f_over_a in [3.0, 5.0] {
+        let mp =
+            Multipole::new(sphere(a, f_over_a, None), env, MultipoleSettings::default()).unwrap();
+        let e3 = (a / f_over_a).powi(3);
+        for big_k_a in [1e3, 1e5] {
+            let omega = (big_k_a * env.g_m_s2 / a).sqrt();
+            let r = mp.solve(omega).unwrap();
+            let c = r.coefficients;
+            let heave = c.added_mass_heave_kg / mass;
+            let surge = c.added_mass_surge_kg / mass;
+            let tol = 0.1 * e3 * e3 + 10.0 / (big_k_a * f_over_a);
+            eprintln!(
+                "f/a {f_over_a} K a {big_k_a}: heave - limit {:.2e}, surge - limit {:.2e}",
+                heave - 0.5 * (1.0 - 3.0 / 8.0 * e3),
+                surge - 0.5 * (1.0 - 3.0 / 16.0 * e3)
+            );
+            assert!(
+                (heave - 0.5 * (1.0 - 3.0 / 8.0 * e3)).abs() < tol,
+                "heave {heave}"
+            );
+            assert!(
+                (surge - 0.5 * (1.0 - 3.0 / 16.0 * e3)).abs() < tol,
+                "surge {surge}"
+            );
+            assert!(c.damping_heave_n_s_m.abs() < 1e-12 * mass * omega);
+            assert!(
+                c.excitation_heave_n_m.norm().is_finite()
+                    && c.excitation_surge_n_m.norm().is_finite()
+            );
+            assert!(r.haskind_residual.is_finite() && r.energy_residual.is_finite());
+        }
+    }
+}

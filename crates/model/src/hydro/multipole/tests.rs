@@ -216,7 +216,7 @@ fn analytic_quadrature_layout_converged() {
         (1.02, Some(2.1)),
         (10.0, Some(400.0)),
     ] {
-        for &big_k in &[0.0005f64, 0.005, 0.1, 0.7, 2.0, 4.0] {
+        for &big_k in &[0.0005f64, 0.005, 0.1, 0.7, 2.0, 4.0, 30.0, 300.0] {
             let k0 = match h {
                 Some(h) => crate::hydro::wavenumber_rad_m(big_k.sqrt(), 1.0, WaterDepth::Finite(h))
                     .unwrap(),
@@ -588,5 +588,36 @@ fn analytic_deep_water_high_frequency_limit() {
             );
             assert!(r.haskind_residual.is_finite() && r.energy_residual.is_finite());
         }
+    }
+}
+
+/// A sphere almost touching the surface (gap 0.01 a) needs more than the
+/// default cap of 60 orders: the cap is reported, and the result stays
+/// finite, physical (B > 0) and satisfies the identities.
+#[test]
+fn analytic_near_surface_capped_order_stays_finite() {
+    let mp = Multipole::new(
+        sphere(1.0, 1.01, Some(5.0)),
+        Environment::default(),
+        MultipoleSettings::default(),
+    )
+    .unwrap();
+    assert_eq!(mp.truncation_order(), 60);
+    for omega in [0.5, 2.0, 5.0] {
+        let r = mp.solve(omega).unwrap();
+        assert!(r.order_capped);
+        let c = r.coefficients;
+        for v in [
+            c.added_mass_heave_kg,
+            c.added_mass_surge_kg,
+            c.damping_heave_n_s_m,
+            c.damping_surge_n_s_m,
+        ] {
+            assert!(v.is_finite() && v > 0.0, "{c:?}");
+        }
+        assert!(
+            r.haskind_residual < 1e-9 && r.energy_residual < 1e-9,
+            "{r:?}"
+        );
     }
 }

@@ -149,11 +149,17 @@ impl WaveIntegrals {
         // L is a pass over the node arrays (k^L / L! by recurrence across L;
         // independent across nodes, so the passes vectorise).
         let mut nodes: Vec<(f64, f64)> = Vec::with_capacity(1024);
-        if k_decay < k0 - delta {
+        // Nodes from tail_start on are in increasing k: each L stops at its
+        // own k_max (HYDRO.md section 6), the largest L at the shared one.
+        let mut tail_start = 0;
+        let shortcut = k_decay < k0 - delta;
+        if shortcut {
             // High frequency: the pole lies where the integrands have
             // decayed; the principal value is the plain integral up to
             // k_decay (the residue term is added below as always).
             graded_panels(0.0, k_decay, k0, max_len, ell0, |k, w| nodes.push((k, w)));
+            // Generated from the top down: reverse into increasing k.
+            nodes.reverse();
         } else {
             // [0, k0 - delta], graded toward the pole.
             graded_panels(0.0, k0 - delta, k0, max_len, ell0, |k, w| {
@@ -167,6 +173,7 @@ impl WaveIntegrals {
                 nodes.push((k0 - t, w));
             });
             // [k0 + delta, k_max], graded away from the pole.
+            tail_start = nodes.len();
             graded_panels(k0 + delta, k_max, k0, max_len, ell0, |k, w| {
                 nodes.push((k, w))
             });
@@ -191,13 +198,21 @@ impl WaveIntegrals {
                     *pw *= k * inv;
                 }
             }
-            if deep {
-                acc[0] = dot(&pow, &wg[..n_nodes]);
-            } else if l % 2 == 0 {
-                acc[0] = dot(&pow, &wg[..n_nodes]);
-                acc[1] = dot(&pow, &wg[n_nodes..2 * n_nodes]);
+            let tail_l = (l as f64 + margin) / (2.0 * d);
+            let cut = if shortcut {
+                1.5 * tail_l + margin / (2.0 * d)
             } else {
-                acc[2] = dot(&pow, &wg[2 * n_nodes..]);
+                1.5 * (k0 + delta).max(tail_l) + margin / (2.0 * d)
+            };
+            let used = tail_start + ks[tail_start..].partition_point(|&k| k <= cut);
+            let pw = &pow[..used];
+            if deep {
+                acc[0] = dot(pw, &wg[..used]);
+            } else if l % 2 == 0 {
+                acc[0] = dot(pw, &wg[..used]);
+                acc[1] = dot(pw, &wg[n_nodes..n_nodes + used]);
+            } else {
+                acc[2] = dot(pw, &wg[2 * n_nodes..2 * n_nodes + used]);
             }
         }
 

@@ -148,7 +148,7 @@ fn slot(mode: i64) -> Option<usize> {
 /// the wavenumber recomputed from omega for `depth`. Errors
 /// ([`ModelError::InvalidTable`]) name the file, the line and the problem:
 /// malformed numbers, wrong column counts, negative damping, duplicate or
-/// missing entries, Mod/Pha inconsistent with Re/Im.
+/// missing entries, Mod/Pha inconsistent with Re/Im, no usable row at all.
 pub fn read_wamit(
     dot1: &str,
     dot3: &str,
@@ -212,6 +212,11 @@ pub fn read_wamit(
         *entry = Some((v[3] * rho, v[4] * rho * omega));
     }
 
+    if periods.is_empty() {
+        return Err(ModelError::InvalidTable(
+            "WAMIT .1: no added-mass/damping rows with a positive period".into(),
+        ));
+    }
     for (idx, line) in dot3.lines().enumerate() {
         let line_no = idx + 1;
         let Some(v) = numbers(".3", line_no, line)? else {
@@ -481,6 +486,9 @@ mod tests {
         );
         let msg = err_text(read_wamit(&neg, &dot3, &env, depth));
         assert!(msg.contains("line 1") && msg.contains("damping"), "{msg}");
+        // Nothing to read.
+        let msg = err_text(read_wamit("\n  \n", &dot3, &env, depth));
+        assert!(msg.contains("no added-mass"), "{msg}");
         // Non-integer mode.
         let msg = err_text(read_wamit("10.0 1.5 1.5 1.0 1.0\n", &dot3, &env, depth));
         assert!(msg.contains("line 1") && msg.contains("integer"), "{msg}");

@@ -25,6 +25,27 @@
 //! radiation and diffraction problems of the same m and is factored once.
 //! N is chosen from the geometry: the error falls by about rho_c^2 per order,
 //! rho_c = a / (d + sqrt(d^2 - a^2)), d = min(f, h - f).
+//!
+//! # Example
+//!
+//! ```
+//! use spamd_model::hydro::multipole::{Multipole, MultipoleSettings};
+//! use spamd_model::{Environment, HydroSource, SphereGeometry, WaterDepth};
+//!
+//! let sphere = SphereGeometry {
+//!     radius_m: 5.0,
+//!     centre_depth_m: 8.0,
+//!     water_depth: WaterDepth::Finite(60.0),
+//! };
+//! let solver = Multipole::new(sphere, Environment::default(), MultipoleSettings::default())?;
+//! let c = solver.coefficients(0.8)?;
+//! let rho_v = 1025.0 * 4.0 / 3.0 * std::f64::consts::PI * 125.0;
+//! assert!((c.added_mass_heave_kg / rho_v - 0.6).abs() < 0.1);
+//! // Richer: the truncation order and the identity residuals.
+//! let r = solver.solve(0.8)?;
+//! assert!(r.truncation_order >= 10 && r.energy_residual < 1e-9);
+//! # Ok::<(), spamd_model::ModelError>(())
+//! ```
 
 mod integrals;
 mod quadrature;

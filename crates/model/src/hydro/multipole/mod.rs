@@ -72,8 +72,8 @@ pub struct MultipoleSettings {
     /// Default 1e-8.
     pub rel_tol: f64,
     /// Cap on the truncation order N, 1..=[`MAX_ORDER_LIMIT`]. Default 60
-    /// (1e-8 needs N ~ 13 at the paper's geometry and ~ 24 for a top gap of
-    /// 0.1 a; the cap only binds for a sphere almost touching a boundary).
+    /// (1e-8 needs N = 13 at the paper's geometry and N = 25 for a top gap
+    /// of 0.1 a; the cap only binds for a sphere almost touching a boundary).
     pub max_order: usize,
 }
 
@@ -119,8 +119,9 @@ pub struct MultipoleResult {
     /// Largest relative mismatch |X_direct - X_Haskind| / |X_direct| over
     /// surge and heave (an exact identity at every N: rounding level).
     pub haskind_residual: f64,
-    /// Largest relative mismatch between B and k0 |X|^2 / (c rho g C_g)
-    /// over surge and heave (exact at every N: rounding level).
+    /// Largest relative mismatch between B and k0 |X|^2 / (c rho g C_g),
+    /// c = 4 for heave and 8 for surge, over both modes (energy identity,
+    /// exact at every N: rounding level).
     pub energy_residual: f64,
 }
 

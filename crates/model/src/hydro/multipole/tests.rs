@@ -621,3 +621,51 @@ fn analytic_near_surface_capped_order_stays_finite() {
         );
     }
 }
+
+/// The finite-depth kernel tends to the deep-water one: with the bed 200
+/// radii down its image terms are O((a / 2(h - f))^3) ~ 1e-8 and k0 = K.
+#[test]
+fn analytic_finite_depth_tends_to_deep_water() {
+    let env = Environment::default();
+    let deep = Multipole::new(sphere(1.0, 1.5, None), env, MultipoleSettings::default()).unwrap();
+    let finite = Multipole::new(
+        sphere(1.0, 1.5, Some(201.5)),
+        env,
+        MultipoleSettings::default(),
+    )
+    .unwrap();
+    for big_k_a in [0.3, 1.0, 2.5] {
+        let omega = (big_k_a * env.g_m_s2).sqrt();
+        let a = deep.coefficients(omega).unwrap();
+        let b = finite.coefficients(omega).unwrap();
+        let pairs = [
+            (a.added_mass_heave_kg, b.added_mass_heave_kg),
+            (a.added_mass_surge_kg, b.added_mass_surge_kg),
+            (a.damping_heave_n_s_m, b.damping_heave_n_s_m),
+            (a.damping_surge_n_s_m, b.damping_surge_n_s_m),
+        ];
+        for (x, y) in pairs {
+            assert!((x - y).abs() < 1e-6 * x.abs(), "K a {big_k_a}: {x} vs {y}");
+        }
+        for (x, y) in [
+            (a.excitation_heave_n_m, b.excitation_heave_n_m),
+            (a.excitation_surge_n_m, b.excitation_surge_n_m),
+        ] {
+            assert!(
+                (x - y).norm() < 1e-6 * x.norm(),
+                "K a {big_k_a}: {x} vs {y}"
+            );
+        }
+        // And the bed is felt when it is close (the test can fail).
+        let shallow = Multipole::new(
+            sphere(1.0, 1.5, Some(3.0)),
+            env,
+            MultipoleSettings::default(),
+        )
+        .unwrap();
+        let c = shallow.coefficients(omega).unwrap();
+        assert!(
+            (c.added_mass_heave_kg - a.added_mass_heave_kg).abs() > 1e-3 * a.added_mass_heave_kg
+        );
+    }
+}

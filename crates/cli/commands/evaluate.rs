@@ -6,7 +6,5 @@ pub struct Args {}
 
 /// Runs `spamd evaluate`.
 pub fn run(_args: &Args) -> Result<(), super::CliError> {
-    Err(super::CliError::Input(
-        "spamd evaluate is not available yet".into(),
-    ))
+    Err(super::CliError::Input("spamd evaluate is not available yet".into()))
 }

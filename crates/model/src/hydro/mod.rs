@@ -45,9 +45,7 @@ impl SphereGeometry {
             return Err(ModelError::InvalidInput {
                 field: "centre_depth_m",
                 value: f,
-                rule: format!(
-                    "must exceed radius_m = {a} (the sphere would pierce the free surface)"
-                ),
+                rule: format!("must exceed radius_m = {a} (the sphere would pierce the free surface)"),
             });
         }
         if let WaterDepth::Finite(h) = self.water_depth {

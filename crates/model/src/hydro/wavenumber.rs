@@ -7,11 +7,7 @@ use crate::error::{positive, ModelError};
 /// real positive wavenumber k (rad/m). Robust from kh << 1 to kh >> 1: Newton
 /// on f(k) = k tanh(kh) - K from a start that bounds the root from above
 /// (the iteration is then monotone), to machine precision.
-pub fn wavenumber_rad_m(
-    omega_rad_s: f64,
-    g_m_s2: f64,
-    depth: WaterDepth,
-) -> Result<f64, ModelError> {
+pub fn wavenumber_rad_m(omega_rad_s: f64, g_m_s2: f64, depth: WaterDepth) -> Result<f64, ModelError> {
     positive("omega_rad_s", omega_rad_s)?;
     positive("g_m_s2", g_m_s2)?;
     let k_deep = omega_rad_s * omega_rad_s / g_m_s2;

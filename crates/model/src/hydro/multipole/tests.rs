@@ -669,3 +669,38 @@ fn analytic_finite_depth_tends_to_deep_water() {
         );
     }
 }
+
+/// Far outside the wave band nothing overflows or turns NaN: at omega -> 0
+/// the damping vanishes like K^3, at omega = 100 rad/s the wave terms
+/// underflow to zero and the added mass is the phi = 0 image value.
+#[test]
+fn analytic_extreme_frequencies_stay_finite() {
+    for h in [Some(60.0), None] {
+        let mp = Multipole::new(
+            sphere(5.0, 8.0, h),
+            Environment::default(),
+            MultipoleSettings::default(),
+        )
+        .unwrap();
+        for omega in [1e-4, 1e-2, 10.0, 100.0] {
+            let r = mp.solve(omega).unwrap();
+            let c = r.coefficients;
+            for v in [
+                c.added_mass_heave_kg,
+                c.added_mass_surge_kg,
+                c.damping_heave_n_s_m,
+                c.damping_surge_n_s_m,
+            ] {
+                assert!(v.is_finite() && v >= 0.0, "h {h:?} omega {omega}: {c:?}");
+            }
+            assert!(
+                c.excitation_heave_n_m.norm().is_finite()
+                    && c.excitation_surge_n_m.norm().is_finite()
+            );
+            assert!(
+                r.haskind_residual < 1e-9 && r.energy_residual < 1e-9,
+                "h {h:?} omega {omega}: {r:?}"
+            );
+        }
+    }
+}

@@ -19,7 +19,11 @@ fn tmp(name: &str) -> PathBuf {
 
 fn run_ok(args: &[&str]) {
     let out = spamd(args);
-    assert!(out.status.success(), "spamd {args:?}: {}", String::from_utf8_lossy(&out.stderr));
+    assert!(
+        out.status.success(),
+        "spamd {args:?}: {}",
+        String::from_utf8_lossy(&out.stderr)
+    );
 }
 
 /// Every example study under `studies/`, recursively.
@@ -29,7 +33,9 @@ fn example_studies() -> Vec<PathBuf> {
             let p = entry.unwrap().path();
             if p.is_dir() {
                 walk(&p, out);
-            } else if p.extension().is_some_and(|e| e == "json") && !p.ends_with("study.schema.json") {
+            } else if p.extension().is_some_and(|e| e == "json")
+                && !p.ends_with("study.schema.json")
+            {
                 out.push(p);
             }
         }
@@ -84,14 +90,33 @@ fn every_example_study_runs_and_writes_all_files() {
         if s.components().any(|c| c.as_os_str() == "paper") {
             continue;
         }
-        let out = tmp(&format!("example-{}", s.file_stem().unwrap().to_string_lossy()));
-        run_ok(&["run", &s.display().to_string(), "--out", &out.display().to_string(), "--quiet"]);
-        for f in ["manifest.json", "study.json", "results.jsonl", "results.csv", "summary.json"] {
+        let out = tmp(&format!(
+            "example-{}",
+            s.file_stem().unwrap().to_string_lossy()
+        ));
+        run_ok(&[
+            "run",
+            &s.display().to_string(),
+            "--out",
+            &out.display().to_string(),
+            "--quiet",
+        ]);
+        for f in [
+            "manifest.json",
+            "study.json",
+            "results.jsonl",
+            "results.csv",
+            "summary.json",
+        ] {
             assert!(out.join(f).is_file(), "{} lacks {f}", out.display());
         }
-        let manifest: serde_json::Value = serde_json::from_str(&fs::read_to_string(out.join("manifest.json")).unwrap()).unwrap();
+        let manifest: serde_json::Value =
+            serde_json::from_str(&fs::read_to_string(out.join("manifest.json")).unwrap()).unwrap();
         assert_eq!(manifest["state"], "complete");
-        let lines = fs::read_to_string(out.join("results.jsonl")).unwrap().lines().count();
+        let lines = fs::read_to_string(out.join("results.jsonl"))
+            .unwrap()
+            .lines()
+            .count();
         assert_eq!(lines as u64, manifest["case_count"].as_u64().unwrap());
     }
 }
@@ -100,8 +125,24 @@ fn every_example_study_runs_and_writes_all_files() {
 fn results_do_not_depend_on_thread_count() {
     let (a, b) = (tmp("threads1"), tmp("threads2"));
     let s = study_path(EVALUATE);
-    run_ok(&["run", &s, "--out", &a.display().to_string(), "--threads", "1", "--quiet"]);
-    run_ok(&["run", &s, "--out", &b.display().to_string(), "--threads", "2", "--quiet"]);
+    run_ok(&[
+        "run",
+        &s,
+        "--out",
+        &a.display().to_string(),
+        "--threads",
+        "1",
+        "--quiet",
+    ]);
+    run_ok(&[
+        "run",
+        &s,
+        "--out",
+        &b.display().to_string(),
+        "--threads",
+        "2",
+        "--quiet",
+    ]);
     assert_eq!(snapshot(&a), snapshot(&b));
 }
 
@@ -113,7 +154,15 @@ fn shards_merge_into_the_single_run() {
     let shards: Vec<PathBuf> = (1..=3).map(|k| tmp(&format!("shard{k}"))).collect();
     for (k, dir) in shards.iter().enumerate() {
         let spec = format!("{}/3", k + 1);
-        run_ok(&["run", &s, "--out", &dir.display().to_string(), "--shard", &spec, "--quiet"]);
+        run_ok(&[
+            "run",
+            &s,
+            "--out",
+            &dir.display().to_string(),
+            "--shard",
+            &spec,
+            "--quiet",
+        ]);
     }
     let merged = tmp("merged");
     let mut args = vec!["merge".to_string()];
@@ -123,7 +172,12 @@ fn shards_merge_into_the_single_run() {
     assert_eq!(snapshot(&single), snapshot(&merged));
     // An incomplete set of shards is refused.
     let partial = tmp("partial");
-    let out = spamd(&["merge", &shards[0].display().to_string(), "--out", &partial.display().to_string()]);
+    let out = spamd(&[
+        "merge",
+        &shards[0].display().to_string(),
+        "--out",
+        &partial.display().to_string(),
+    ]);
     assert_eq!(out.status.code(), Some(2));
     assert!(String::from_utf8_lossy(&out.stderr).contains("shard is missing"));
 }
@@ -138,16 +192,30 @@ fn resume_repairs_a_torn_last_line_and_matches_an_uninterrupted_run() {
     fs::create_dir_all(&crashed).unwrap();
     let jsonl = fs::read_to_string(full.join("results.jsonl")).unwrap();
     let lines: Vec<&str> = jsonl.lines().collect();
-    let mut partial: String = [lines[5], lines[2], lines[7]].iter().map(|l| format!("{l}\n")).collect();
+    let mut partial: String = [lines[5], lines[2], lines[7]]
+        .iter()
+        .map(|l| format!("{l}\n"))
+        .collect();
     partial.push_str(&lines[9][..lines[9].len() / 2]);
     fs::write(crashed.join("results.jsonl"), partial).unwrap();
     fs::copy(full.join("study.json"), crashed.join("study.json")).unwrap();
-    let mut m: serde_json::Value = serde_json::from_str(&fs::read_to_string(full.join("manifest.json")).unwrap()).unwrap();
+    let mut m: serde_json::Value =
+        serde_json::from_str(&fs::read_to_string(full.join("manifest.json")).unwrap()).unwrap();
     m["state"] = "running".into();
     m["finished_at"] = serde_json::Value::Null;
     fs::write(crashed.join("manifest.json"), m.to_string()).unwrap();
-    let out = spamd(&["run", &s, "--out", &crashed.display().to_string(), "--resume"]);
-    assert!(out.status.success(), "{}", String::from_utf8_lossy(&out.stderr));
+    let out = spamd(&[
+        "run",
+        &s,
+        "--out",
+        &crashed.display().to_string(),
+        "--resume",
+    ]);
+    assert!(
+        out.status.success(),
+        "{}",
+        String::from_utf8_lossy(&out.stderr)
+    );
     assert!(String::from_utf8_lossy(&out.stderr).contains("3 reused"));
     assert_eq!(snapshot(&full), snapshot(&crashed));
 }
@@ -159,7 +227,15 @@ fn kill_9_mid_run_then_resume_equals_uninterrupted_run() {
     run_ok(&["run", &s, "--out", &full.display().to_string(), "--quiet"]);
     let killed = tmp("kill-killed");
     let mut child = Command::new(env!("CARGO_BIN_EXE_spamd"))
-        .args(["run", &s, "--out", &killed.display().to_string(), "--quiet", "--threads", "1"])
+        .args([
+            "run",
+            &s,
+            "--out",
+            &killed.display().to_string(),
+            "--quiet",
+            "--threads",
+            "1",
+        ])
         .stdout(Stdio::null())
         .stderr(Stdio::null())
         .spawn()
@@ -167,7 +243,9 @@ fn kill_9_mid_run_then_resume_equals_uninterrupted_run() {
     let start = Instant::now();
     let results = killed.join("results.jsonl");
     while start.elapsed() < Duration::from_secs(30) {
-        let n = fs::read_to_string(&results).map(|t| t.lines().count()).unwrap_or(0);
+        let n = fs::read_to_string(&results)
+            .map(|t| t.lines().count())
+            .unwrap_or(0);
         if n >= 3 {
             break;
         }
@@ -175,8 +253,19 @@ fn kill_9_mid_run_then_resume_equals_uninterrupted_run() {
     }
     child.kill().unwrap(); // SIGKILL
     child.wait().unwrap();
-    let out = spamd(&["run", &s, "--out", &killed.display().to_string(), "--resume", "--quiet"]);
-    assert!(out.status.success(), "{}", String::from_utf8_lossy(&out.stderr));
+    let out = spamd(&[
+        "run",
+        &s,
+        "--out",
+        &killed.display().to_string(),
+        "--resume",
+        "--quiet",
+    ]);
+    assert!(
+        out.status.success(),
+        "{}",
+        String::from_utf8_lossy(&out.stderr)
+    );
     assert_eq!(snapshot(&full), snapshot(&killed));
 }
 
@@ -185,24 +274,47 @@ fn used_foreign_and_changed_folders_are_refused() {
     let s = study_path(EVALUATE);
     let dir = tmp("used");
     run_ok(&["run", &s, "--out", &dir.display().to_string(), "--quiet"]);
-    assert_input_error(&["run", &s, "--out", &dir.display().to_string()], &["--resume"]);
+    assert_input_error(
+        &["run", &s, "--out", &dir.display().to_string()],
+        &["--resume"],
+    );
     // Changed study file: resume refuses to mix.
     let changed = tmp("changed.json");
-    fs::write(&changed, fs::read_to_string(repo().join(EVALUATE)).unwrap().replace("0.48", "0.5")).unwrap();
+    fs::write(
+        &changed,
+        fs::read_to_string(repo().join(EVALUATE))
+            .unwrap()
+            .replace("0.48", "0.5"),
+    )
+    .unwrap();
     assert_input_error(
-        &["run", &changed.display().to_string(), "--out", &dir.display().to_string(), "--resume"],
+        &[
+            "run",
+            &changed.display().to_string(),
+            "--out",
+            &dir.display().to_string(),
+            "--resume",
+        ],
         &["different study file"],
     );
     // A folder that is not ours.
     let foreign = tmp("foreign");
     fs::create_dir_all(&foreign).unwrap();
     fs::write(foreign.join("notes.txt"), "mine").unwrap();
-    assert_input_error(&["run", &s, "--out", &foreign.display().to_string()], &["not a spamd output folder"]);
-    assert_eq!(fs::read_dir(&foreign).unwrap().count(), 1, "nothing written");
+    assert_input_error(
+        &["run", &s, "--out", &foreign.display().to_string()],
+        &["not a spamd output folder"],
+    );
+    assert_eq!(
+        fs::read_dir(&foreign).unwrap().count(),
+        1,
+        "nothing written"
+    );
 }
 
 fn bad_study(name: &str, edit: impl Fn(&mut serde_json::Value)) -> PathBuf {
-    let mut v: serde_json::Value = serde_json::from_str(&fs::read_to_string(repo().join(EVALUATE)).unwrap()).unwrap();
+    let mut v: serde_json::Value =
+        serde_json::from_str(&fs::read_to_string(repo().join(EVALUATE)).unwrap()).unwrap();
     edit(&mut v);
     let p = tmp(&format!("{name}.json"));
     fs::write(&p, serde_json::to_string_pretty(&v).unwrap()).unwrap();
@@ -212,9 +324,18 @@ fn bad_study(name: &str, edit: impl Fn(&mut serde_json::Value)) -> PathBuf {
 #[test]
 fn bad_studies_give_documented_errors_and_write_nothing() {
     let cases: Vec<(PathBuf, Vec<&str>)> = vec![
-        (bad_study("unknown", |v| v["colour"] = "red".into()), vec!["unknown field `colour`", ":"]),
-        (bad_study("type", |v| v["frequencies"] = "fast".into()), vec!["frequencies"]),
-        (bad_study("range", |v| v["buoys"][1]["mass_ratio"] = (-1.0).into()), vec!["buoys[1].mass_ratio", "> 0", "-1"]),
+        (
+            bad_study("unknown", |v| v["colour"] = "red".into()),
+            vec!["unknown field `colour`", ":"],
+        ),
+        (
+            bad_study("type", |v| v["frequencies"] = "fast".into()),
+            vec!["frequencies"],
+        ),
+        (
+            bad_study("range", |v| v["buoys"][1]["mass_ratio"] = (-1.0).into()),
+            vec!["buoys[1].mass_ratio", "> 0", "-1"],
+        ),
         (
             bad_study("unstable", |v| {
                 v["buoys"][0]["weight_to_buoyancy"] = 0.8.into();
@@ -224,10 +345,16 @@ fn bad_studies_give_documented_errors_and_write_nothing() {
             vec!["buoys[0]", "statically unstable"],
         ),
         (
-            bad_study("empty", |v| v["frequencies"] = serde_json::json!({"range": {"from": 0.4, "to": 0.6, "count": 0}})),
+            bad_study("empty", |v| {
+                v["frequencies"] =
+                    serde_json::json!({"range": {"from": 0.4, "to": 0.6, "count": 0}})
+            }),
             vec!["frequencies.range.count", ">= 1"],
         ),
-        (bad_study("version", |v| v["schema_version"] = 7.into()), vec!["schema_version", "7"]),
+        (
+            bad_study("version", |v| v["schema_version"] = 7.into()),
+            vec!["schema_version", "7"],
+        ),
     ];
     for (path, needles) in cases {
         let p = path.display().to_string();
@@ -236,8 +363,14 @@ fn bad_studies_give_documented_errors_and_write_nothing() {
         assert_input_error(&["run", &p, "--out", &out.display().to_string()], &needles);
         assert!(!out.exists(), "a bad study wrote {}", out.display());
     }
-    assert_input_error(&["run", &study_path(EVALUATE), "--shard", "4/3"], &["--shard"]);
-    assert_input_error(&["check", "/nonexistent/study.json"], &["/nonexistent/study.json"]);
+    assert_input_error(
+        &["run", &study_path(EVALUATE), "--shard", "4/3"],
+        &["--shard"],
+    );
+    assert_input_error(
+        &["check", "/nonexistent/study.json"],
+        &["/nonexistent/study.json"],
+    );
 }
 
 #[test]

@@ -1,9 +1,8 @@
 //! Options shared by several subcommands: buoy presets, drag model, the
 //! coefficient source.
 
-use spamd_model::{
-    Buoy, BuoySpec, DragModel, Environment, HydroCoefficients, HydroSource, HydroTable,
-};
+use spamd_model::hydro::multipole::{Multipole, MultipoleSettings};
+use spamd_model::{Buoy, BuoySpec, DragModel, Environment, HydroCoefficients, HydroSource};
 
 use super::CliError;
 
@@ -48,10 +47,11 @@ impl From<DragArg> for DragModel {
     }
 }
 
-/// Hydrodynamic coefficients for a preset buoy at `omega_rad_s`.
-pub fn paper_hydro(_buoy: &Buoy, omega_rad_s: f64) -> Result<HydroCoefficients, CliError> {
-    HydroTable::paper_panel()
-        .coefficients(omega_rad_s)
+/// Hydrodynamic coefficients of `buoy`'s sphere at `omega_rad_s` from the
+/// default source, the multipole solver (tolerance 1e-8).
+pub fn buoy_hydro(buoy: &Buoy, omega_rad_s: f64) -> Result<HydroCoefficients, CliError> {
+    Multipole::new(buoy.spec.geometry(), buoy.env, MultipoleSettings::default())
+        .and_then(|m| m.coefficients(omega_rad_s))
         .map_err(|e| CliError::Input(format!("--omega: {e}")))
 }
 

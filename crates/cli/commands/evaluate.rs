@@ -3,7 +3,7 @@
 use serde_json::json;
 use spamd_model::{evaluate, DragSettings, Evaluation, PtoSettings, WaveCase};
 
-use super::common::{paper_hydro, positive_flag, BuoyPreset, DragArg};
+use super::common::{buoy_hydro, positive_flag, BuoyPreset, DragArg};
 use super::{complex_pair, CliError};
 
 /// Arguments of `spamd evaluate`.
@@ -41,7 +41,7 @@ pub fn run(args: &Args) -> Result<(), CliError> {
     positive_flag("--omega", args.omega)?;
     positive_flag("--wave-amplitude", args.wave_amplitude)?;
     let buoy = args.buoy.buoy()?;
-    let hydro = paper_hydro(&buoy, args.omega)?;
+    let hydro = buoy_hydro(&buoy, args.omega)?;
     let pto = PtoSettings {
         stiffness_n_m: args.pto_stiffness,
         damping_n_s_m: args.pto_damping,

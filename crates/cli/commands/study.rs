@@ -38,7 +38,13 @@ pub fn check(args: &CheckArgs) -> Result<(), CliError> {
         let text = read_study(path)?;
         let study = parse_study(&text, &path.display().to_string()).map_err(study_error)?;
         let cases = spamd_study::plan::plan(&study).len();
-        println!("{}: ok ({:?}, {} variants, {} cases)", path.display(), study.kind, study.variants.len(), cases);
+        println!(
+            "{}: ok ({:?}, {} variants, {} cases)",
+            path.display(),
+            study.kind,
+            study.variants.len(),
+            cases
+        );
     }
     Ok(())
 }
@@ -79,7 +85,11 @@ pub struct RunArgs {
 pub fn run(args: &RunArgs) -> Result<(), CliError> {
     let text = read_study(&args.study)?;
     let out = args.out.clone().unwrap_or_else(|| {
-        let stem = args.study.file_stem().map(|s| s.to_string_lossy().into_owned()).unwrap_or_else(|| "study".into());
+        let stem = args
+            .study
+            .file_stem()
+            .map(|s| s.to_string_lossy().into_owned())
+            .unwrap_or_else(|| "study".into());
         PathBuf::from("out").join(stem)
     });
     let cancel = Arc::new(AtomicBool::new(false));
@@ -98,8 +108,14 @@ pub fn run(args: &RunArgs) -> Result<(), CliError> {
         threads: args.threads,
     };
     let progress = TerminalProgress::new(args.quiet);
-    let report =
-        run_study(&text, &args.study.display().to_string(), &options, &progress, &cancel).map_err(study_error)?;
+    let report = run_study(
+        &text,
+        &args.study.display().to_string(),
+        &options,
+        &progress,
+        &cancel,
+    )
+    .map_err(study_error)?;
     if !args.quiet {
         eprintln!(
             "{}: {} cases ({} computed, {} reused{})",
@@ -107,7 +123,11 @@ pub fn run(args: &RunArgs) -> Result<(), CliError> {
             report.planned,
             report.computed,
             report.reused,
-            if report.failed > 0 { format!(", {} failed", report.failed) } else { String::new() }
+            if report.failed > 0 {
+                format!(", {} failed", report.failed)
+            } else {
+                String::new()
+            }
         );
     }
     if report.interrupted {
@@ -120,7 +140,10 @@ pub fn run(args: &RunArgs) -> Result<(), CliError> {
         )));
     }
     if report.failed > 0 {
-        return Err(CliError::Failure(format!("{} cases failed; see \"error\" in results.jsonl", report.failed)));
+        return Err(CliError::Failure(format!(
+            "{} cases failed; see \"error\" in results.jsonl",
+            report.failed
+        )));
     }
     Ok(())
 }
@@ -139,7 +162,12 @@ pub struct MergeArgs {
 /// Merges shard folders.
 pub fn merge_shards(args: &MergeArgs) -> Result<(), CliError> {
     let report = merge(&args.inputs, &args.out).map_err(study_error)?;
-    eprintln!("{}: merged {} cases from {} folders", args.out.display(), report.planned, args.inputs.len());
+    eprintln!(
+        "{}: merged {} cases from {} folders",
+        args.out.display(),
+        report.planned,
+        args.inputs.len()
+    );
     Ok(())
 }
 

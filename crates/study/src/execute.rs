@@ -15,16 +15,24 @@ use crate::record::{evaluation_json, hydro_json};
 /// `variant`, `buoy`, `omega_rad_s` and the swept `parameters`.
 pub fn run_case(study: &Study, case: &Case, bank: &HydroBank) -> Value {
     let variant = &study.variants[case.variant];
-    let hydro = bank.get(&variant.buoy, case.omega_rad_s);
+    let (hydro, truncation_order) = bank.get(&variant.buoy, case.omega_rad_s);
     let mut record = Map::new();
     record.insert("case".into(), json!(case.index));
     record.insert("variant".into(), json!(case.variant));
     record.insert("buoy".into(), json!(variant.buoy_name));
     record.insert("omega_rad_s".into(), json!(case.omega_rad_s));
-    let params: Map<String, Value> = variant.parameters.iter().map(|(n, v)| (n.clone(), json!(v))).collect();
+    let params: Map<String, Value> = variant
+        .parameters
+        .iter()
+        .map(|(n, v)| (n.clone(), json!(v)))
+        .collect();
     record.insert("parameters".into(), Value::Object(params));
     let result: Result<Map<String, Value>, String> = match case.item {
-        Item::Hydro => Ok(hydro_json(hydro)),
+        Item::Hydro => {
+            let mut m = hydro_json(hydro);
+            m.insert("truncation_order".into(), json!(truncation_order));
+            Ok(m)
+        }
         Item::Design(d) => {
             let pto = &study.designs[d];
             evaluate(&variant.buoy, hydro, pto, &variant.wave)
@@ -38,7 +46,9 @@ pub fn run_case(study: &Study, case: &Case, bank: &HydroBank) -> Value {
                 })
                 .map_err(|e| e.to_string())
         }
-        Item::Tether(_) | Item::Optimum => crate::execute_optimise::run(study, case, variant, hydro),
+        Item::Tether(_) | Item::Optimum => {
+            crate::execute_optimise::run(study, case, variant, hydro)
+        }
     };
     match result {
         Ok(fields) => {

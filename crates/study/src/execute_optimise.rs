@@ -8,6 +8,11 @@ use crate::domain::{Study, Variant};
 use crate::plan::Case;
 
 /// Runs an optimisation case.
-pub fn run(_study: &Study, _case: &Case, _v: &Variant, _h: &HydroCoefficients) -> Result<Map<String, Value>, String> {
+pub fn run(
+    _study: &Study,
+    _case: &Case,
+    _v: &Variant,
+    _h: &HydroCoefficients,
+) -> Result<Map<String, Value>, String> {
     Err("optimisation studies need the optimiser crate".into())
 }

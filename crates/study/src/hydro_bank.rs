@@ -4,6 +4,7 @@
 use std::collections::HashMap;
 
 use rayon::prelude::*;
+use spamd_model::hydro::multipole::{Multipole, MultipoleSettings};
 use spamd_model::{Buoy, HydroCoefficients, HydroSource, HydroTable, ModelError};
 
 use crate::domain::{HydroChoice, Study};
@@ -11,6 +12,9 @@ use crate::wire::HydroSourceWire;
 
 /// Key of a coefficient set: the bits of every input that changes it.
 type Key = [u64; 6];
+
+/// Coefficients and the multipole truncation order (`None` for a table).
+type Entry = (HydroCoefficients, Option<usize>);
 
 fn key(buoy: &Buoy, omega_rad_s: f64) -> Key {
     let g = buoy.spec.geometry();
@@ -27,7 +31,7 @@ fn key(buoy: &Buoy, omega_rad_s: f64) -> Key {
 /// All coefficient sets a study needs.
 #[derive(Debug, Default)]
 pub struct HydroBank {
-    map: HashMap<Key, HydroCoefficients>,
+    map: HashMap<Key, Entry>,
 }
 
 impl HydroBank {
@@ -44,7 +48,7 @@ impl HydroBank {
                 }
             }
         }
-        let computed: Result<Vec<(Key, HydroCoefficients)>, ModelError> = wanted
+        let computed: Result<Vec<(Key, Entry)>, ModelError> = wanted
             .par_iter()
             .map(|(k, buoy, w)| Ok((*k, coefficients(&study.hydro, buoy, *w)?)))
             .collect();
@@ -53,17 +57,33 @@ impl HydroBank {
         })
     }
 
-    /// The coefficients of `buoy`'s sphere at `omega_rad_s` (must have been built).
-    pub fn get(&self, buoy: &Buoy, omega_rad_s: f64) -> &HydroCoefficients {
-        &self.map[&key(buoy, omega_rad_s)]
+    /// The coefficients of `buoy`'s sphere at `omega_rad_s` (must have been
+    /// built) and the multipole truncation order, if any.
+    pub fn get(&self, buoy: &Buoy, omega_rad_s: f64) -> (&HydroCoefficients, Option<usize>) {
+        let (h, order) = &self.map[&key(buoy, omega_rad_s)];
+        (h, *order)
     }
 }
 
-/// Coefficients from the chosen source.
-pub fn coefficients(choice: &HydroChoice, _buoy: &Buoy, omega_rad_s: f64) -> Result<HydroCoefficients, ModelError> {
+/// Coefficients from the chosen source, with the multipole truncation order
+/// used (`None` for a table).
+pub fn coefficients(
+    choice: &HydroChoice,
+    buoy: &Buoy,
+    omega_rad_s: f64,
+) -> Result<Entry, ModelError> {
     match choice.source {
-        HydroSourceWire::PaperPanel | HydroSourceWire::Multipole => {
-            HydroTable::paper_panel().coefficients(omega_rad_s)
+        HydroSourceWire::PaperPanel => {
+            Ok((HydroTable::paper_panel().coefficients(omega_rad_s)?, None))
+        }
+        HydroSourceWire::Multipole => {
+            let settings = MultipoleSettings {
+                rel_tol: choice.rel_tol,
+                ..MultipoleSettings::default()
+            };
+            let solved =
+                Multipole::new(buoy.spec.geometry(), buoy.env, settings)?.solve(omega_rad_s)?;
+            Ok((solved.coefficients, Some(solved.truncation_order)))
         }
     }
 }

@@ -64,7 +64,10 @@ pub struct Manifest {
 
 /// SHA-256 of `bytes` as hex.
 pub fn sha256_hex(bytes: &[u8]) -> String {
-    Sha256::digest(bytes).iter().map(|b| format!("{b:02x}")).collect()
+    Sha256::digest(bytes)
+        .iter()
+        .map(|b| format!("{b:02x}"))
+        .collect()
 }
 
 /// Now as RFC 3339 UTC, seconds precision.
@@ -83,10 +86,12 @@ pub fn read_manifest(dir: &Path) -> Result<Option<Manifest>, StudyError> {
         return Ok(None);
     }
     let text = io(&path, fs::read_to_string(&path))?;
-    serde_json::from_str(&text).map(Some).map_err(|e| StudyError::Output {
-        dir: dir.to_path_buf(),
-        message: format!("{MANIFEST} is not a spamd manifest ({e})"),
-    })
+    serde_json::from_str(&text)
+        .map(Some)
+        .map_err(|e| StudyError::Output {
+            dir: dir.to_path_buf(),
+            message: format!("{MANIFEST} is not a spamd manifest ({e})"),
+        })
 }
 
 /// Writes a file atomically (temporary file, then rename).
@@ -129,7 +134,10 @@ pub fn load_records(dir: &Path) -> Result<Vec<Value>, StudyError> {
             _ => {
                 return Err(StudyError::Output {
                     dir: dir.to_path_buf(),
-                    message: format!("{RESULTS_JSONL} line {} is not a result record: the folder is corrupt", i + 1),
+                    message: format!(
+                        "{RESULTS_JSONL} line {} is not a result record: the folder is corrupt",
+                        i + 1
+                    ),
                 })
             }
         }
@@ -151,7 +159,10 @@ impl RecordWriter {
     /// Opens `results.jsonl` of `dir` for appending.
     pub fn open(dir: &Path) -> Result<Self, StudyError> {
         let path = dir.join(RESULTS_JSONL);
-        let file = io(&path, OpenOptions::new().create(true).append(true).open(&path))?;
+        let file = io(
+            &path,
+            OpenOptions::new().create(true).append(true).open(&path),
+        )?;
         Ok(Self {
             path,
             out: BufWriter::new(file),
@@ -169,7 +180,10 @@ impl RecordWriter {
 
 /// Sorted records as JSON lines.
 pub fn jsonl(records: &[Value]) -> String {
-    records.iter().map(|r| serde_json::to_string(r).expect("records serialise") + "\n").collect()
+    records
+        .iter()
+        .map(|r| serde_json::to_string(r).expect("records serialise") + "\n")
+        .collect()
 }
 
 /// Flattens scalars of a record into dotted columns; `[re, im]` pairs
@@ -178,11 +192,17 @@ fn flatten(prefix: &str, v: &Value, out: &mut Vec<(String, String)>) {
     match v {
         Value::Object(m) => {
             for (k, x) in m {
-                let key = if prefix.is_empty() { k.clone() } else { format!("{prefix}.{k}") };
+                let key = if prefix.is_empty() {
+                    k.clone()
+                } else {
+                    format!("{prefix}.{k}")
+                };
                 flatten(&key, x, out);
             }
         }
-        Value::Array(a) if a.len() == 2 && a.iter().all(Value::is_number) && !prefix.ends_with("_rad_s") => {
+        Value::Array(a)
+            if a.len() == 2 && a.iter().all(Value::is_number) && !prefix.ends_with("_rad_s") =>
+        {
             out.push((format!("{prefix}.re"), a[0].to_string()));
             out.push((format!("{prefix}.im"), a[1].to_string()));
         }
@@ -218,9 +238,17 @@ pub fn csv(records: &[Value]) -> Result<String, StudyError> {
     let fail = |e: ::csv::Error| StudyError::Request(format!("csv: {e}"));
     w.write_record(&columns).map_err(fail)?;
     for row in &rows {
-        let map: std::collections::HashMap<&str, &str> = row.iter().map(|(k, v)| (k.as_str(), v.as_str())).collect();
-        w.write_record(columns.iter().map(|c| map.get(c.as_str()).copied().unwrap_or(""))).map_err(fail)?;
+        let map: std::collections::HashMap<&str, &str> =
+            row.iter().map(|(k, v)| (k.as_str(), v.as_str())).collect();
+        w.write_record(
+            columns
+                .iter()
+                .map(|c| map.get(c.as_str()).copied().unwrap_or("")),
+        )
+        .map_err(fail)?;
     }
-    let bytes = w.into_inner().map_err(|e| StudyError::Request(format!("csv: {e}")))?;
+    let bytes = w
+        .into_inner()
+        .map_err(|e| StudyError::Request(format!("csv: {e}")))?;
     Ok(String::from_utf8(bytes).expect("csv of UTF-8 cells is UTF-8"))
 }

@@ -39,7 +39,11 @@ pub fn plan(study: &Study) -> Vec<Case> {
     let items: Vec<Item> = match study.kind {
         StudyKind::Hydro => vec![Item::Hydro],
         StudyKind::Evaluate => (0..study.designs.len()).map(Item::Design).collect(),
-        StudyKind::TetherSweep => study.tether_lengths_m.iter().map(|&l| Item::Tether(l)).collect(),
+        StudyKind::TetherSweep => study
+            .tether_lengths_m
+            .iter()
+            .map(|&l| Item::Tether(l))
+            .collect(),
         StudyKind::FrequencySweep | StudyKind::DesignSweep => vec![Item::Optimum],
     };
     let mut cases = Vec::new();
@@ -75,7 +79,10 @@ impl Shard {
     pub fn parse(text: &str) -> Result<Self, String> {
         let bad = || format!("--shard: expected K/N with 1 <= K <= N, got {text:?}");
         let (k, n) = text.split_once('/').ok_or_else(bad)?;
-        let (index, count): (usize, usize) = (k.trim().parse().map_err(|_| bad())?, n.trim().parse().map_err(|_| bad())?);
+        let (index, count): (usize, usize) = (
+            k.trim().parse().map_err(|_| bad())?,
+            n.trim().parse().map_err(|_| bad())?,
+        );
         if index == 0 || count == 0 || index > count {
             return Err(bad());
         }

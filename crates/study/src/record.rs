@@ -31,11 +31,21 @@ pub fn hydro_json(h: &HydroCoefficients) -> Map<String, Value> {
 
 /// Everything about one evaluation as a JSON object: response, power split,
 /// RCW and limits, modes, modal response, drag.
-pub fn evaluation_json(e: &Evaluation, buoy: &Buoy, trajectory_samples: usize) -> Map<String, Value> {
+pub fn evaluation_json(
+    e: &Evaluation,
+    buoy: &Buoy,
+    trajectory_samples: usize,
+) -> Map<String, Value> {
     let r = &e.response;
     let m = &e.modal;
     let shapes: Vec<[f64; 3]> = (0..3)
-        .map(|i| [m.mode_shapes[(0, i)], m.mode_shapes[(1, i)], m.mode_shapes[(2, i)]])
+        .map(|i| {
+            [
+                m.mode_shapes[(0, i)],
+                m.mode_shapes[(1, i)],
+                m.mode_shapes[(2, i)],
+            ]
+        })
         .collect();
     let amplitude = |i: usize| r.displacement[i].norm();
     let mut v = into_map(json!({

@@ -96,19 +96,26 @@ pub fn run_study(
         if !owned.contains(&idx) || done.insert(idx, r).is_some() {
             return Err(StudyError::Output {
                 dir: dir.clone(),
-                message: format!("{RESULTS_JSONL} holds case {idx}, which this run does not own or holds twice"),
+                message: format!(
+                    "{RESULTS_JSONL} holds case {idx}, which this run does not own or holds twice"
+                ),
             });
         }
     }
     let reused = done.len();
-    let pending: Vec<Case> = mine.iter().copied().filter(|c| !done.contains_key(&c.index)).collect();
+    let pending: Vec<Case> = mine
+        .iter()
+        .copied()
+        .filter(|c| !done.contains_key(&c.index))
+        .collect();
 
     progress.start(mine.len(), pending.len());
     let writer = Mutex::new(RecordWriter::open(dir)?);
     let write_error: Mutex<Option<StudyError>> = Mutex::new(None);
     let fresh: Mutex<Vec<Value>> = Mutex::new(Vec::with_capacity(pending.len()));
     let built = pool.install(|| -> Result<(), StudyError> {
-        let bank = HydroBank::build(&study).map_err(|e| StudyError::Request(format!("hydrodynamics: {e}")))?;
+        let bank = HydroBank::build(&study)
+            .map_err(|e| StudyError::Request(format!("hydrodynamics: {e}")))?;
         pending.par_iter().for_each(|case| {
             if cancel.load(Ordering::SeqCst) {
                 return;
@@ -142,7 +149,13 @@ pub fn run_study(
     let records: Vec<Value> = done.into_values().collect();
     let failed = records.iter().filter(|r| r["status"] == "error").count();
     if interrupted {
-        write_manifest(dir, &Manifest { state: RunState::Interrupted, ..manifest })?;
+        write_manifest(
+            dir,
+            &Manifest {
+                state: RunState::Interrupted,
+                ..manifest
+            },
+        )?;
     } else {
         finalise(dir, &study, &records, manifest)?;
     }
@@ -175,10 +188,16 @@ fn prepare_dir(
     options: &RunOptions,
 ) -> Result<Manifest, StudyError> {
     let hash = sha256_hex(text.as_bytes());
-    let out_err = |message: String| StudyError::Output { dir: dir.to_path_buf(), message };
+    let out_err = |message: String| StudyError::Output {
+        dir: dir.to_path_buf(),
+        message,
+    };
     let previous = if dir.exists() {
         let prev = read_manifest(dir)?;
-        let non_empty = fs::read_dir(dir).map_err(|e| StudyError::io(dir, e))?.next().is_some();
+        let non_empty = fs::read_dir(dir)
+            .map_err(|e| StudyError::io(dir, e))?
+            .next()
+            .is_some();
         match (&prev, non_empty) {
             (None, true) => {
                 return Err(out_err(format!(
@@ -220,10 +239,17 @@ fn prepare_dir(
 }
 
 /// Writes the sorted final files and the completed manifest.
-fn finalise(dir: &Path, study: &Study, records: &[Value], manifest: Manifest) -> Result<(), StudyError> {
+fn finalise(
+    dir: &Path,
+    study: &Study,
+    records: &[Value],
+    manifest: Manifest,
+) -> Result<(), StudyError> {
     write_atomic(&dir.join(RESULTS_JSONL), jsonl(records).as_bytes())?;
     write_atomic(&dir.join(RESULTS_CSV), csv(records)?.as_bytes())?;
-    let summary = serde_json::to_string_pretty(&summarise(study, records)).expect("summary serialises") + "\n";
+    let summary = serde_json::to_string_pretty(&summarise(study, records))
+        .expect("summary serialises")
+        + "\n";
     write_atomic(&dir.join(SUMMARY), summary.as_bytes())?;
     write_manifest(
         dir,
@@ -243,16 +269,25 @@ pub fn merge(inputs: &[PathBuf], out: &Path) -> Result<RunReport, StudyError> {
     }
     let mut manifests = Vec::new();
     for d in inputs {
-        let m = read_manifest(d)?.ok_or_else(|| StudyError::Merge(format!("{}: no {MANIFEST}", d.display())))?;
+        let m = read_manifest(d)?
+            .ok_or_else(|| StudyError::Merge(format!("{}: no {MANIFEST}", d.display())))?;
         if m.state != RunState::Complete {
-            return Err(StudyError::Merge(format!("{}: run is {:?}, not complete: resume it first", d.display(), m.state)));
+            return Err(StudyError::Merge(format!(
+                "{}: run is {:?}, not complete: resume it first",
+                d.display(),
+                m.state
+            )));
         }
         manifests.push(m);
     }
     let first = &manifests[0];
     for (d, m) in inputs.iter().zip(&manifests) {
         if m.study_sha256 != first.study_sha256 {
-            return Err(StudyError::Merge(format!("{}: a different study (sha256 {})", d.display(), m.study_sha256)));
+            return Err(StudyError::Merge(format!(
+                "{}: a different study (sha256 {})",
+                d.display(),
+                m.study_sha256
+            )));
         }
     }
     let text_path = inputs[0].join(STUDY_COPY);
@@ -264,7 +299,9 @@ pub fn merge(inputs: &[PathBuf], out: &Path) -> Result<RunReport, StudyError> {
         for r in load_records(d)? {
             let idx = r["case"].as_u64().expect("loaded records have a case") as usize;
             if all.insert(idx, r).is_some() {
-                return Err(StudyError::Merge(format!("case {idx} appears in more than one input")));
+                return Err(StudyError::Merge(format!(
+                    "case {idx} appears in more than one input"
+                )));
             }
         }
     }
@@ -273,12 +310,24 @@ pub fn merge(inputs: &[PathBuf], out: &Path) -> Result<RunReport, StudyError> {
             "case {missing} of {total} is in none of the inputs: a shard is missing"
         )));
     }
-    if out.exists() && fs::read_dir(out).map_err(|e| StudyError::io(out, e))?.next().is_some() {
-        return Err(StudyError::Output { dir: out.to_path_buf(), message: "must be empty or not exist".into() });
+    if out.exists()
+        && fs::read_dir(out)
+            .map_err(|e| StudyError::io(out, e))?
+            .next()
+            .is_some()
+    {
+        return Err(StudyError::Output {
+            dir: out.to_path_buf(),
+            message: "must be empty or not exist".into(),
+        });
     }
     fs::create_dir_all(out).map_err(|e| StudyError::io(out, e))?;
     write_atomic(&out.join(STUDY_COPY), text.as_bytes())?;
-    let started = manifests.iter().map(|m| m.started_at.clone()).min().expect("non-empty");
+    let started = manifests
+        .iter()
+        .map(|m| m.started_at.clone())
+        .min()
+        .expect("non-empty");
     let manifest = Manifest {
         spamd_version: env!("CARGO_PKG_VERSION").into(),
         study_name: study.name.clone(),
@@ -293,5 +342,11 @@ pub fn merge(inputs: &[PathBuf], out: &Path) -> Result<RunReport, StudyError> {
     let records: Vec<Value> = all.into_values().collect();
     let failed = records.iter().filter(|r| r["status"] == "error").count();
     finalise(out, &study, &records, manifest)?;
-    Ok(RunReport { planned: total, reused: total, computed: 0, failed, interrupted: false })
+    Ok(RunReport {
+        planned: total,
+        reused: total,
+        computed: 0,
+        failed,
+        interrupted: false,
+    })
 }

@@ -2,8 +2,8 @@
 //! path, its line and column, the value and the rule.
 
 use spamd_model::{
-    Buoy, BuoySpec, ModelError, DepthFactor, DragModel, DragSettings, Environment, MassDistribution, OffsetPosition,
-    PtoSettings, WaterDepth, WaveCase,
+    Buoy, BuoySpec, DepthFactor, DragModel, DragSettings, Environment, MassDistribution,
+    ModelError, OffsetPosition, PtoSettings, WaterDepth, WaveCase,
 };
 
 use crate::domain::{HydroChoice, Study, Variant};
@@ -43,7 +43,12 @@ pub fn parse_wire(text: &str, file: &str) -> Result<StudyFile, StudyError> {
             path: if path == "." { "$".into() } else { path },
             line: inner.line(),
             column: inner.column(),
-            message: inner.to_string().split(" at line ").next().unwrap_or_default().to_string(),
+            message: inner
+                .to_string()
+                .split(" at line ")
+                .next()
+                .unwrap_or_default()
+                .to_string(),
         }
     })
 }
@@ -54,7 +59,12 @@ struct Ctx<'a> {
 }
 
 impl Ctx<'_> {
-    fn err(&self, path: &JsonPath, value: impl std::fmt::Display, rule: impl Into<String>) -> StudyError {
+    fn err(
+        &self,
+        path: &JsonPath,
+        value: impl std::fmt::Display,
+        rule: impl Into<String>,
+    ) -> StudyError {
         let (line, column) = locate(self.text, path).unwrap_or((0, 0));
         StudyError::Invalid {
             file: self.file.to_string(),
@@ -93,8 +103,14 @@ pub fn validate(w: &StudyFile, text: &str, file: &str) -> Result<Study, StudyErr
         return Err(cx.err(&root().key("name"), "\"\"", "must not be empty"));
     }
     let env = Environment {
-        rho_kg_m3: cx.positive(&root().key("environment").key("rho_kg_m3"), w.environment.rho_kg_m3)?,
-        g_m_s2: cx.positive(&root().key("environment").key("g_m_s2"), w.environment.g_m_s2)?,
+        rho_kg_m3: cx.positive(
+            &root().key("environment").key("rho_kg_m3"),
+            w.environment.rho_kg_m3,
+        )?,
+        g_m_s2: cx.positive(
+            &root().key("environment").key("g_m_s2"),
+            w.environment.g_m_s2,
+        )?,
     };
     let frequencies_rad_s = values(&cx, &root().key("frequencies"), &w.frequencies)?;
     for (i, &f) in frequencies_rad_s.iter().enumerate() {
@@ -109,7 +125,11 @@ pub fn validate(w: &StudyFile, text: &str, file: &str) -> Result<Study, StudyErr
     };
     let tol = w.hydro.rel_tol;
     if !(tol.is_finite() && tol > 0.0 && tol < 1e-2) {
-        return Err(cx.err(&root().key("hydro").key("rel_tol"), tol, "must be in (0, 1e-2)"));
+        return Err(cx.err(
+            &root().key("hydro").key("rel_tol"),
+            tol,
+            "must be in (0, 1e-2)",
+        ));
     }
     let regime_tol = w.optimiser.regime_tol.unwrap_or(0.1);
     cx.positive(&root().key("optimiser").key("regime_tol"), regime_tol)?;
@@ -150,18 +170,34 @@ pub fn validate(w: &StudyFile, text: &str, file: &str) -> Result<Study, StudyErr
             lengths
         }
         (None, StudyKind::TetherSweep) => {
-            return Err(cx.err(&root(), "no tether_lengths_m", "a tether_sweep needs tether_lengths_m"))
+            return Err(cx.err(
+                &root(),
+                "no tether_lengths_m",
+                "a tether_sweep needs tether_lengths_m",
+            ))
         }
         (None, _) => Vec::new(),
     };
     if w.kind == StudyKind::DesignSweep && w.parameters.is_empty() {
-        return Err(cx.err(&root(), "no parameters", "a design_sweep needs at least one entry in parameters"));
+        return Err(cx.err(
+            &root(),
+            "no parameters",
+            "a design_sweep needs at least one entry in parameters",
+        ));
     }
     if w.kind != StudyKind::DesignSweep && !w.parameters.is_empty() {
-        return Err(cx.err(&root().key("parameters"), "[...]", "only a design_sweep takes parameters"));
+        return Err(cx.err(
+            &root().key("parameters"),
+            "[...]",
+            "only a design_sweep takes parameters",
+        ));
     }
     if w.trajectory_samples > 10_000 {
-        return Err(cx.err(&root().key("trajectory_samples"), w.trajectory_samples, "must be <= 10000"));
+        return Err(cx.err(
+            &root().key("trajectory_samples"),
+            w.trajectory_samples,
+            "must be <= 10000",
+        ));
     }
     Ok(Study {
         name: w.name.clone(),
@@ -199,7 +235,11 @@ fn values(cx: &Ctx, path: &JsonPath, v: &ValuesWire) -> Result<Vec<f64>, StudyEr
                 return Err(cx.err(&p.key("from"), r.from, "must be finite"));
             }
             if !r.to.is_finite() || r.to < r.from {
-                return Err(cx.err(&p.key("to"), r.to, format!("must be finite and >= from = {}", r.from)));
+                return Err(cx.err(
+                    &p.key("to"),
+                    r.to,
+                    format!("must be finite and >= from = {}", r.from),
+                ));
             }
             if r.spacing == Spacing::Geometric && r.from <= 0.0 {
                 return Err(cx.err(&p.key("from"), r.from, "must be > 0 for geometric spacing"));
@@ -207,7 +247,11 @@ fn values(cx: &Ctx, path: &JsonPath, v: &ValuesWire) -> Result<Vec<f64>, StudyEr
             let n = r.count;
             Ok((0..n)
                 .map(|i| {
-                    let t = if n == 1 { 0.0 } else { i as f64 / (n - 1) as f64 };
+                    let t = if n == 1 {
+                        0.0
+                    } else {
+                        i as f64 / (n - 1) as f64
+                    };
                     match r.spacing {
                         Spacing::Linear => r.from + (r.to - r.from) * t,
                         Spacing::Geometric => r.from * (r.to / r.from).powf(t),
@@ -233,7 +277,11 @@ fn parameter_grid(cx: &Ctx, w: &StudyFile) -> Result<Vec<GridPoint>, StudyError>
             ));
         }
         if w.parameters[..i].iter().any(|q| q.name == p.name) {
-            return Err(cx.err(&path.key("name"), format!("\"{}\"", p.name), "is swept twice"));
+            return Err(cx.err(
+                &path.key("name"),
+                format!("\"{}\"", p.name),
+                "is swept twice",
+            ));
         }
         let vals = values(cx, &path.key("values"), &p.values)?;
         grid = grid
@@ -247,7 +295,11 @@ fn parameter_grid(cx: &Ctx, w: &StudyFile) -> Result<Vec<GridPoint>, StudyError>
             })
             .collect();
         if grid.len() > 10_000_000 {
-            return Err(cx.err(&root().key("parameters"), grid.len(), "the grid must have <= 1e7 points"));
+            return Err(cx.err(
+                &root().key("parameters"),
+                grid.len(),
+                "the grid must have <= 1e7 points",
+            ));
         }
     }
     Ok(grid)
@@ -282,13 +334,27 @@ fn variant(
                     Some(o) => o,
                     None => preset_offset(bw.preset),
                 };
-                let OffsetWire::Polar { radius_m, angle_deg } = base else {
-                    return Err(cx.err(&ppath, v, format!("{name} needs buoys[{b}] with a polar offset")));
+                let OffsetWire::Polar {
+                    radius_m,
+                    angle_deg,
+                } = base
+                else {
+                    return Err(cx.err(
+                        &ppath,
+                        v,
+                        format!("{name} needs buoys[{b}] with a polar offset"),
+                    ));
                 };
                 bw.offset = Some(if name == "buoy.offset_radius_m" {
-                    OffsetWire::Polar { radius_m: *v, angle_deg }
+                    OffsetWire::Polar {
+                        radius_m: *v,
+                        angle_deg,
+                    }
                 } else {
-                    OffsetWire::Polar { radius_m, angle_deg: *v }
+                    OffsetWire::Polar {
+                        radius_m,
+                        angle_deg: *v,
+                    }
                 });
             }
             "wave.amplitude_m" => amplitude = *v,
@@ -308,19 +374,29 @@ fn variant(
     let buoy = Buoy::new(spec, env).map_err(|e| {
         let desc: Vec<String> = point.iter().map(|(_, n, v)| format!("{n} = {v}")).collect();
         let (field, value, rule) = match e {
-            ModelError::InvalidInput { field, value, rule } => (Some(field), value.to_string(), rule),
+            ModelError::InvalidInput { field, value, rule } => {
+                (Some(field), value.to_string(), rule)
+            }
             other => (None, format!("buoys[{b}]"), other.to_string()),
         };
         if desc.is_empty() {
             let at = field.map_or(bpath.clone(), |f| bpath.key(wire_field(f)));
             cx.err(&at, value, rule)
         } else {
-            let rule = format!("{}{rule} (at {})", field.map_or(String::new(), |f| format!("{f}: ")), desc.join(", "));
+            let rule = format!(
+                "{}{rule} (at {})",
+                field.map_or(String::new(), |f| format!("{f}: ")),
+                desc.join(", ")
+            );
             cx.err(&root().key("parameters"), format!("buoys[{b}]"), rule)
         }
     })?;
-    let generic = if w.compare_generic && matches!(buoy.spec.mass, MassDistribution::Offset { .. }) {
-        Some(Buoy::new(buoy.spec.generic(), env).map_err(|e| cx.err(&bpath, "generic", e.to_string()))?)
+    let generic = if w.compare_generic && matches!(buoy.spec.mass, MassDistribution::Offset { .. })
+    {
+        Some(
+            Buoy::new(buoy.spec.generic(), env)
+                .map_err(|e| cx.err(&bpath, "generic", e.to_string()))?,
+        )
     } else {
         None
     };
@@ -360,7 +436,9 @@ fn variant(
                 return Err(cx.err(
                     &where_(&opath.key("tether_max_m")),
                     v,
-                    format!("must be <= {room:.6} m, the room under buoys[{b}] (h - f - r cos alpha)"),
+                    format!(
+                        "must be <= {room:.6} m, the room under buoys[{b}] (h - f - r cos alpha)"
+                    ),
                 ));
             }
             v
@@ -368,7 +446,11 @@ fn variant(
         None => (9.0 * r).min(room),
     };
     if lo >= hi {
-        return Err(cx.err(&where_(&opath.key("tether_min_m")), lo, format!("must be < tether_max_m = {hi}")));
+        return Err(cx.err(
+            &where_(&opath.key("tether_min_m")),
+            lo,
+            format!("must be < tether_max_m = {hi}"),
+        ));
     }
     let buoy_name = bw.name.clone().unwrap_or_else(|| match bw.preset {
         BuoyPresetWire::Spamd => "spamd".into(),
@@ -396,7 +478,10 @@ fn wire_field(model_field: &str) -> &str {
 
 fn preset_offset(p: BuoyPresetWire) -> OffsetWire {
     match p {
-        BuoyPresetWire::Spamd => OffsetWire::Polar { radius_m: 4.5, angle_deg: 30.0 },
+        BuoyPresetWire::Spamd => OffsetWire::Polar {
+            radius_m: 4.5,
+            angle_deg: 30.0,
+        },
         BuoyPresetWire::Generic => OffsetWire::Uniform,
     }
 }
@@ -411,7 +496,11 @@ fn buoy_spec(cx: &Ctx, path: &JsonPath, bw: &BuoyWire) -> Result<BuoySpec, Study
         Some(DepthWire::Metres(h)) => WaterDepth::Finite(*h),
         Some(DepthWire::Infinite(s)) if s == "inf" => WaterDepth::Infinite,
         Some(DepthWire::Infinite(s)) => {
-            return Err(cx.err(&path.key("water_depth_m"), format!("\"{s}\""), "must be a number of metres or \"inf\""))
+            return Err(cx.err(
+                &path.key("water_depth_m"),
+                format!("\"{s}\""),
+                "must be a number of metres or \"inf\"",
+            ))
         }
     };
     let ratio = bw.mass_ratio.unwrap_or(match base.mass {
@@ -421,9 +510,15 @@ fn buoy_spec(cx: &Ctx, path: &JsonPath, bw: &BuoyWire) -> Result<BuoySpec, Study
     let offset = bw.offset.clone().unwrap_or(preset_offset(bw.preset));
     let mass = match offset {
         OffsetWire::Uniform => MassDistribution::Uniform,
-        OffsetWire::Polar { radius_m, angle_deg } => MassDistribution::Offset {
+        OffsetWire::Polar {
+            radius_m,
+            angle_deg,
+        } => MassDistribution::Offset {
             mass_ratio: ratio,
-            position: OffsetPosition::Polar { radius_m, angle_rad: angle_deg.to_radians() },
+            position: OffsetPosition::Polar {
+                radius_m,
+                angle_rad: angle_deg.to_radians(),
+            },
         },
         OffsetWire::Body { x_m, z_m } => MassDistribution::Offset {
             mass_ratio: ratio,
@@ -462,7 +557,11 @@ fn check_paper_panel(cx: &Ctx, variants: &[Variant], freqs: &[f64]) -> Result<()
     }
     for (i, &f) in freqs.iter().enumerate() {
         if !(0.2..=2.0).contains(&f) {
-            return Err(cx.err(&root().key("frequencies").index(i), f, "must be in [0.2, 2.0] rad/s for the paper_panel source"));
+            return Err(cx.err(
+                &root().key("frequencies").index(i),
+                f,
+                "must be in [0.2, 2.0] rad/s for the paper_panel source",
+            ));
         }
     }
     Ok(())
@@ -471,12 +570,20 @@ fn check_paper_panel(cx: &Ctx, variants: &[Variant], freqs: &[f64]) -> Result<()
 fn designs(cx: &Ctx, w: &StudyFile, variants: &[Variant]) -> Result<Vec<PtoSettings>, StudyError> {
     if w.kind != StudyKind::Evaluate {
         if !w.designs.is_empty() {
-            return Err(cx.err(&root().key("designs"), "[...]", "only an evaluate study takes designs"));
+            return Err(cx.err(
+                &root().key("designs"),
+                "[...]",
+                "only an evaluate study takes designs",
+            ));
         }
         return Ok(Vec::new());
     }
     if w.designs.is_empty() {
-        return Err(cx.err(&root(), "no designs", "an evaluate study needs at least one entry in designs"));
+        return Err(cx.err(
+            &root(),
+            "no designs",
+            "an evaluate study needs at least one entry in designs",
+        ));
     }
     let mut out = Vec::new();
     for (i, d) in w.designs.iter().enumerate() {

@@ -23,10 +23,18 @@ fn arb_json() -> impl Strategy<Value = Value> {
     let leaf = prop_oneof![
         Just(Value::Null),
         any::<bool>().prop_map(Value::from),
-        any::<f64>().prop_map(|f| serde_json::Number::from_f64(f).map_or(Value::Null, Value::Number)),
+        any::<f64>()
+            .prop_map(|f| serde_json::Number::from_f64(f).map_or(Value::Null, Value::Number)),
         any::<i64>().prop_map(Value::from),
         "[a-z_]{0,12}".prop_map(Value::from),
-        prop_oneof![Just("spamd"), Just("evaluate"), Just("inf"), Just("multipole"), Just("range")].prop_map(Value::from),
+        prop_oneof![
+            Just("spamd"),
+            Just("evaluate"),
+            Just("inf"),
+            Just("multipole"),
+            Just("range")
+        ]
+        .prop_map(Value::from),
     ];
     leaf.prop_recursive(4, 48, 6, |inner| {
         prop_oneof![
@@ -35,8 +43,24 @@ fn arb_json() -> impl Strategy<Value = Value> {
                 prop_oneof![
                     "[a-z_]{1,10}".boxed(),
                     prop::sample::select(vec![
-                        "schema_version", "name", "kind", "buoys", "frequencies", "list", "range", "from", "to",
-                        "count", "designs", "radius_m", "offset", "polar", "body", "wave", "parameters", "values",
+                        "schema_version",
+                        "name",
+                        "kind",
+                        "buoys",
+                        "frequencies",
+                        "list",
+                        "range",
+                        "from",
+                        "to",
+                        "count",
+                        "designs",
+                        "radius_m",
+                        "offset",
+                        "polar",
+                        "body",
+                        "wave",
+                        "parameters",
+                        "values",
                     ])
                     .prop_map(String::from)
                     .boxed(),

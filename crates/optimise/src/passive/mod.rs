@@ -1,1 +1,107 @@
-//! Passive (K >= 0, B >= 0) optimisation — in progress.
+//! Passive PTO optimisation (SPEC section 8): maximise the mean absorbed
+//! power over the PTO stiffness K >= 0, damping B >= 0 and the nominal tether
+//! length L in [L_min, L_max], per wave frequency and globally over L; tether
+//! and frequency sweeps; operating regimes (SPEC section 7).
+//!
+//! ## Conventions
+//!
+//! - SI units; names carry them (`_n_m`, `_n_s_m`, `_m`, `_w`, `_rad_s`).
+//! - The objective is the mean power P = 1/2 B |dL_dot|^2 of the model crate
+//!   with its drag linearisation (the [`WaveCase`] chooses it). Inside the
+//!   search the drag fixed point is solved by Newton's method to ~1e-13
+//!   relative so the objective is smooth enough for finite differences; the
+//!   reported [`Optimum::evaluation`] is recomputed by
+//!   [`spamd_model::evaluate`] (the model's own fixed point).
+//! - Bounds are handled by smooth transforms that reach them:
+//!   K = s_K x^2, B = s_B e^y, L = L_min + (L_max - L_min) sin^2 z.
+//!   An optimum on a bound (K = 0, L = L_min) is a stationary point in the
+//!   transformed variable; final results within a tiny distance of a bound
+//!   are snapped onto it and re-checked.
+//! - Global over L: a coarse scan of L (seeded by the closed-form impedance
+//!   match at each length, see [`closed_form`]) followed by local refinement of
+//!   the best few scan points with Nelder-Mead or L-BFGS (argmin).
+//! - Non-convergence is data ([`Status`]); `Err` is for invalid input only.
+//! - Pure and single-threaded: callers parallelise over cases.
+
+pub mod closed_form;
+mod global;
+mod lbfgs;
+mod nelder_mead;
+pub mod objective;
+mod problem;
+mod regime;
+mod sweep;
+mod transform;
+
+#[cfg(test)]
+mod tests;
+
+pub use global::optimise_frequency;
+pub use problem::{Bounds, Method, Problem, Settings, TetherChoice, Variable};
+pub use regime::{classify_regime, regime_boundaries, Regime, RegimeBoundary};
+pub use sweep::{
+    frequency_sweep, paired_sweep, tether_sweep, FrequencySweep, PairedPoint, SweepPoint,
+};
+
+use serde::Serialize;
+use spamd_model::{Evaluation, ModelError, PtoSettings};
+
+// Re-exported for the signatures' convenience.
+pub use spamd_model::{HydroCoefficients, WaveCase};
+
+/// How a local or global optimisation ended.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Hash, Serialize, serde::Deserialize)]
+#[serde(rename_all = "snake_case")]
+pub enum Status {
+    /// The local refinement met its tolerance.
+    Converged,
+    /// The local refinement stopped at its iteration cap; the result is the
+    /// best point found.
+    MaxIterations,
+    /// The local solver failed (see [`Optimum::note`]); the result is the best
+    /// point found before the failure (at worst the seed).
+    Failed,
+}
+
+/// The best design found at one frequency.
+#[derive(Debug, Clone, Serialize)]
+pub struct Optimum {
+    /// Optimal PTO stiffness, damping and tether length.
+    pub pto: PtoSettings,
+    /// Mean absorbed power at the optimum, W (from [`Optimum::evaluation`]).
+    pub power_w: f64,
+    /// Relative capture width at the optimum (from [`Optimum::evaluation`]).
+    pub rcw: f64,
+    /// Objective evaluations used (each a full drag fixed point).
+    pub evaluations: usize,
+    /// How the local refinement ended.
+    pub status: Status,
+    /// Full evaluation at the optimum (power split, velocities, modes, psi,
+    /// flux, limits).
+    pub evaluation: Evaluation,
+    /// True when L sits on its lower bound (within 1e-6 of the range); false
+    /// for a fixed tether.
+    pub at_lower_tether_bound: bool,
+    /// True when L sits on its upper bound (within 1e-6 of the range).
+    pub at_upper_tether_bound: bool,
+    /// Why the status is not `Converged`, if known.
+    pub note: Option<String>,
+}
+
+/// Invalid input to the optimiser.
+#[derive(Debug, Clone, PartialEq, thiserror::Error)]
+pub enum OptimiseError {
+    /// The model rejected the input (buoy, hydro, wave, PTO values).
+    #[error(transparent)]
+    Model(#[from] ModelError),
+    /// An optimiser input outside its allowed range.
+    #[error("{field}: {rule}, got {value}")]
+    InvalidInput {
+        /// The offending field, e.g. `tether.min`.
+        field: &'static str,
+        /// The value given.
+        value: f64,
+        /// The rule it broke.
+        rule: String,
+    },
+}

@@ -284,8 +284,22 @@ fn snap(
         let range = max - min;
         for bound in [min, max] {
             let best = found.best;
-            if (best.l - bound).abs() <= BOUND_TOL * range || (best.l - bound).abs() > 1e-3 * range
-            {
+            let distance = (best.l - bound).abs();
+            if distance > 1e-3 * range || distance == 0.0 {
+                continue;
+            }
+            if distance <= BOUND_TOL * range {
+                // Too close for a re-optimisation to matter: put it there.
+                let mut amp = [1.0, 1.0];
+                let p = model.power(&model.at_length(bound), best.k, best.b, &mut amp);
+                *evaluations += 1;
+                if p >= best.power_w * (1.0 - tol) {
+                    found.best = Best {
+                        power_w: p,
+                        l: bound,
+                        ..best
+                    };
+                }
                 continue;
             }
             let res = refine_from(

@@ -38,7 +38,7 @@ pub fn tether_sweep(
         if let Some((k, b)) = previous {
             let p = model.power(&model.at_length(l), k, b, &mut amp);
             evaluations += 1;
-            if p.is_finite() && !(p <= start.2) {
+            if p.is_finite() && (start.2.is_nan() || p > start.2) {
                 start = (k, b, p);
             }
         }

@@ -1,0 +1,235 @@
+//! `spamd optimise`: the globally optimal passive PTO (K >= 0, B >= 0) and
+//! tether length of the paper's SPAMD or generic buoy at one wave frequency.
+//!
+//! Hydrodynamic coefficients come from the bundled panel table for the
+//! paper's geometry (0.2-2.0 rad/s) for now.
+
+use spamd_model::{
+    Buoy, BuoySpec, DragModel, DragSettings, Environment, HydroSource, HydroTable, WaveCase,
+};
+use spamd_optimise::passive::{
+    classify_regime, optimise_frequency, Bounds, Method, OptimiseError, Problem, Settings,
+    TetherChoice,
+};
+
+use super::CliError;
+
+/// Which of the paper's buoys to optimise.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, clap::ValueEnum)]
+pub enum BuoyChoice {
+    /// The SPAMD of the paper's Table 1 (offset mass).
+    Spamd,
+    /// The generic buoy: same hull and mass, spread uniformly over the shell.
+    Generic,
+}
+
+/// Local refinement method.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, clap::ValueEnum)]
+pub enum MethodChoice {
+    /// Nelder-Mead (derivative free).
+    NelderMead,
+    /// L-BFGS with More-Thuente line search and finite-difference gradients.
+    Lbfgs,
+}
+
+/// Drag linearisation.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, clap::ValueEnum)]
+pub enum DragChoice {
+    /// The paper's: b = 1/2 rho C_D S |U|.
+    Amplitude,
+    /// Equal energy per cycle: 8/(3 pi) times the paper's.
+    Lorentz,
+    /// No viscous drag.
+    Off,
+}
+
+/// Arguments of `spamd optimise`.
+#[derive(Debug, clap::Args)]
+pub struct Args {
+    /// Wave frequency omega, rad/s (the table covers 0.2-2.0).
+    #[arg(long, allow_negative_numbers = true)]
+    pub omega: f64,
+    /// Which buoy.
+    #[arg(long, value_enum, default_value = "spamd")]
+    pub buoy: BuoyChoice,
+    /// Hold the tether length fixed at L metres.
+    #[arg(
+        long,
+        value_name = "L",
+        conflicts_with = "tether_range",
+        allow_negative_numbers = true
+    )]
+    pub tether_length: Option<f64>,
+    /// Search the tether length in MIN:MAX metres (default: r to 9 r,
+    /// clipped to the room under the buoy).
+    #[arg(long, value_name = "MIN:MAX", allow_hyphen_values = true)]
+    pub tether_range: Option<String>,
+    /// Local refinement method.
+    #[arg(long, value_enum, default_value = "nelder-mead")]
+    pub method: MethodChoice,
+    /// Drag linearisation.
+    #[arg(long, value_enum, default_value = "amplitude")]
+    pub drag: DragChoice,
+    /// Incident wave amplitude A_w, metres.
+    #[arg(long, default_value_t = 0.1, allow_negative_numbers = true)]
+    pub wave_amplitude: f64,
+    /// Print one JSON object instead of text.
+    #[arg(long)]
+    pub json: bool,
+}
+
+fn parse_range(text: &str) -> Result<Bounds, CliError> {
+    let bad = |why: &str| CliError::Input(format!("--tether-range {text}: {why}"));
+    let (a, b) = text
+        .split_once(':')
+        .ok_or_else(|| bad("must be MIN:MAX in metres, e.g. 5:45"))?;
+    let min: f64 = a
+        .trim()
+        .parse()
+        .map_err(|_| bad("MIN is not a number (expected MIN:MAX in metres)"))?;
+    let max: f64 = b
+        .trim()
+        .parse()
+        .map_err(|_| bad("MAX is not a number (expected MIN:MAX in metres)"))?;
+    Ok(Bounds { min, max })
+}
+
+/// Names the flag behind an optimiser input error.
+fn flag_error(err: OptimiseError, args: &Args) -> CliError {
+    if let OptimiseError::InvalidInput { field, .. } = &err {
+        let flag = match *field {
+            "tether" => Some(format!(
+                "--tether-length {}",
+                args.tether_length.unwrap_or(f64::NAN)
+            )),
+            f if f.starts_with("tether.") => Some(match &args.tether_range {
+                Some(r) => format!("--tether-range {r}"),
+                None => "default tether range".to_string(),
+            }),
+            "wave_amplitude_m" => Some(format!("--wave-amplitude {}", args.wave_amplitude)),
+            "omega_rad_s" => Some(format!("--omega {}", args.omega)),
+            _ => None,
+        };
+        if let Some(flag) = flag {
+            return CliError::Input(format!("{flag}: {err}"));
+        }
+    }
+    CliError::input(err)
+}
+
+/// Runs `spamd optimise`.
+pub fn run(args: &Args) -> Result<(), CliError> {
+    if !(args.omega.is_finite() && args.omega > 0.0) {
+        return Err(CliError::Input(format!(
+            "--omega {}: must be finite and > 0 (rad/s)",
+            args.omega
+        )));
+    }
+    if !(args.wave_amplitude.is_finite() && args.wave_amplitude > 0.0) {
+        return Err(CliError::Input(format!(
+            "--wave-amplitude {}: must be finite and > 0 (metres)",
+            args.wave_amplitude
+        )));
+    }
+    let spec = match args.buoy {
+        BuoyChoice::Spamd => BuoySpec::paper_spamd(),
+        BuoyChoice::Generic => BuoySpec::paper_spamd().generic(),
+    };
+    let buoy = Buoy::new(spec, Environment::default()).map_err(CliError::input)?;
+    let hydro = HydroTable::paper_panel()
+        .coefficients(args.omega)
+        .map_err(|e| CliError::Input(format!("--omega {}: {e}", args.omega)))?;
+    let mut problem = Problem::paper(&buoy);
+    if let Some(l) = args.tether_length {
+        problem.tether = TetherChoice::Fixed(l);
+    } else if let Some(r) = &args.tether_range {
+        problem.tether = TetherChoice::Range(parse_range(r)?);
+    }
+    let drag = match args.drag {
+        DragChoice::Amplitude => DragModel::Amplitude,
+        DragChoice::Lorentz => DragModel::Lorentz,
+        DragChoice::Off => DragModel::Off,
+    };
+    let wave = WaveCase {
+        amplitude_m: args.wave_amplitude,
+        drag: DragSettings::with_model(drag),
+        ..WaveCase::default()
+    };
+    let method = match args.method {
+        MethodChoice::NelderMead => Method::NelderMead,
+        MethodChoice::Lbfgs => Method::Lbfgs,
+    };
+    let settings = Settings::with_method(method);
+    let opt = optimise_frequency(&buoy, &hydro, &wave, &problem, &settings)
+        .map_err(|e| flag_error(e, args))?;
+    let regime = classify_regime(&opt, args.omega, settings.regime_tol);
+    let ev = &opt.evaluation;
+    let power = ev.response.power;
+    let freqs = ev.modal.natural_frequencies_rad_s;
+    if args.json {
+        let bounds = match problem.tether {
+            TetherChoice::Fixed(_) => serde_json::Value::Null,
+            TetherChoice::Range(b) => serde_json::json!([b.min, b.max]),
+        };
+        let out = serde_json::json!({
+            "omega_rad_s": args.omega,
+            "buoy": match args.buoy { BuoyChoice::Spamd => "spamd", BuoyChoice::Generic => "generic" },
+            "method": method,
+            "drag": drag,
+            "wave_amplitude_m": args.wave_amplitude,
+            "tether_bounds_m": bounds,
+            "tether_length_m": opt.pto.tether_length_m,
+            "pto_stiffness_n_m": opt.pto.stiffness_n_m,
+            "pto_damping_n_s_m": opt.pto.damping_n_s_m,
+            "power_w": opt.power_w,
+            "rcw": opt.rcw,
+            "evaluations": opt.evaluations,
+            "status": opt.status,
+            "status_note": opt.note,
+            "regime": regime,
+            "at_lower_tether_bound": opt.at_lower_tether_bound,
+            "natural_frequencies_rad_s": freqs,
+            "power_heave_w": power.heave_w,
+            "power_pitch_w": power.pitch_w,
+            "power_cross_w": power.cross_w,
+            "psi_deg": ev.modal_response.psi_deg,
+            "capture_limits_rcw": ev.limits,
+            "wave_power_w_m": ev.flux.power_per_metre_w_m,
+        });
+        let text = serde_json::to_string_pretty(&out).map_err(CliError::failure)?;
+        println!("{text}");
+    } else {
+        println!(
+            "optimum at omega = {} rad/s ({:?} buoy, {:?}, drag {:?})",
+            args.omega, args.buoy, method, drag
+        );
+        println!(
+            "  tether length L   {:.6} m{}",
+            opt.pto.tether_length_m,
+            if opt.at_lower_tether_bound {
+                " (at lower bound)"
+            } else {
+                ""
+            }
+        );
+        println!("  PTO stiffness K   {:.6e} N/m", opt.pto.stiffness_n_m);
+        println!("  PTO damping B     {:.6e} N s/m", opt.pto.damping_n_s_m);
+        println!(
+            "  power             {:.6e} W (heave {:.4e}, pitch {:.4e}, cross {:.4e})",
+            opt.power_w, power.heave_w, power.pitch_w, power.cross_w
+        );
+        println!(
+            "  RCW               {:.6} (limit {:.4})",
+            opt.rcw, ev.limits.total_rcw
+        );
+        println!(
+            "  modes             {:.4}, {:.4}, {:.4} rad/s; psi {:.2} deg; regime {:?}",
+            freqs[0], freqs[1], freqs[2], ev.modal_response.psi_deg, regime
+        );
+        println!(
+            "  status            {:?} after {} evaluations",
+            opt.status, opt.evaluations
+        );
+    }
+    Ok(())
+}

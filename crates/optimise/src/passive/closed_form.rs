@@ -102,7 +102,7 @@ pub struct PassiveMatch {
 }
 
 /// Seed (K, B) at a fixed length: the closed form with the drag dampers
-/// frozen, iterated with the drag fixed point (at most 25 rounds). Returns
+/// frozen, iterated with the drag fixed point (at most 12 rounds, to 1e-6 relative in K and B: a seed, not an optimum). Returns
 /// (K, B, power in W) of the best round; `amp` carries the drag amplitudes.
 pub(crate) fn frozen_drag_seed(
     model: &PowerModel,
@@ -116,7 +116,7 @@ pub(crate) fn frozen_drag_seed(
     let omega = model.omega_rad_s();
     let mut best: Option<(f64, f64, f64)> = None;
     let mut prev = (f64::NAN, f64::NAN);
-    let rounds = if model.drag_on() { 25 } else { 1 };
+    let rounds = if model.drag_on() { 12 } else { 1 };
     for _ in 0..rounds {
         let mut z = sys.impedance;
         if model.drag_on() {
@@ -131,7 +131,7 @@ pub(crate) fn frozen_drag_seed(
         if p.is_finite() && best.is_none_or(|bp| p > bp.2) {
             best = Some((k, b, p));
         }
-        let close = |a: f64, c: f64| (a - c).abs() <= 1e-10 * a.abs().max(c.abs()).max(1.0);
+        let close = |a: f64, c: f64| (a - c).abs() <= 1e-6 * a.abs().max(c.abs()).max(1.0);
         if close(k, prev.0) && close(b, prev.1) {
             break;
         }

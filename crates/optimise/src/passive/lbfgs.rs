@@ -60,7 +60,7 @@ pub(crate) fn refine(
     let mut previous = f64::NEG_INFINITY;
     for _ in 0..3 {
         let solver = LBFGS::new(MoreThuenteLineSearch::new(), MEMORY)
-            .with_tolerance_grad(1e-9)
+            .with_tolerance_grad(1e-7)
             .and_then(|s| s.with_tolerance_cost(1e-3 * rel_tol));
         let solver = match solver {
             Ok(s) => s,

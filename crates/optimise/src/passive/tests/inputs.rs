@@ -89,3 +89,22 @@ fn serde_names_follow_the_api() {
     assert_eq!(s.method, Method::Lbfgs);
     assert_eq!(s.tether_scan_points, Settings::default().tether_scan_points);
 }
+
+#[test]
+fn zero_fixed_damping_absorbs_nothing_without_failing() {
+    let buoy = spamd();
+    let problem = Problem {
+        damping: Variable::Fixed(0.0),
+        ..Problem::paper(&buoy)
+    };
+    let o = optimise_frequency(
+        &buoy,
+        &hydro(0.6),
+        &WaveCase::default(),
+        &problem,
+        &Settings::default(),
+    )
+    .unwrap();
+    assert!(o.power_w.abs() < 1e-300 && o.pto.damping_n_s_m.abs() < 1e-300);
+    assert!(o.power_w.is_finite() && o.rcw.is_finite());
+}

@@ -86,7 +86,8 @@ fn evaluate_rejects_bad_input_with_exit_code_2() {
     assert_input_error(&bad("--tether-length", "80"), &["tether_length", "80"]);
     assert_input_error(&bad("--omega", "0"), &["--omega"]);
     assert_input_error(&bad("--omega", "nan"), &["--omega"]);
-    assert_input_error(&bad("--omega", "9"), &["omega"]);
+    assert_input_error(&bad("--omega", "inf"), &["--omega"]);
+    assert_input_error(&bad("--omega", "-0.5"), &["--omega"]);
     assert_input_error(&bad("--pto-stiffness", "abc"), &["--pto-stiffness"]);
     assert_input_error(&with(&["--drag", "quadratic"]), &["--drag"]);
     assert_input_error(&with(&["--buoy", "cube"]), &["--buoy"]);

@@ -222,7 +222,8 @@ fn resume_repairs_a_torn_last_line_and_matches_an_uninterrupted_run() {
 
 #[test]
 fn kill_9_mid_run_then_resume_equals_uninterrupted_run() {
-    let s = study_path("studies/examples/tether-sweep.json");
+    // 500 cases of about a millisecond each on one thread: killed early.
+    let s = study_path("studies/paper/tether-sweep.json");
     let full = tmp("kill-full");
     run_ok(&["run", &s, "--out", &full.display().to_string(), "--quiet"]);
     let killed = tmp("kill-killed");
@@ -253,6 +254,8 @@ fn kill_9_mid_run_then_resume_equals_uninterrupted_run() {
     }
     child.kill().unwrap(); // SIGKILL
     child.wait().unwrap();
+    let at_kill = fs::read_to_string(&results).unwrap_or_default().lines().count();
+    assert!((3..500).contains(&at_kill), "killed after {at_kill} of 500 cases");
     let out = spamd(&[
         "run",
         &s,

@@ -23,6 +23,8 @@ enum Command {
     Evaluate(commands::evaluate::Args),
     /// Hydrodynamic coefficients of a submerged sphere (multipole method).
     Hydro(commands::hydro::Args),
+    /// Optimal PTO stiffness, damping and tether length at one frequency.
+    Optimise(commands::optimise::Args),
     /// Run a study file (parallel, resumable, shardable).
     Run(commands::study::RunArgs),
     /// Validate study files without running them.
@@ -38,6 +40,7 @@ fn main() -> ExitCode {
     let result = match &cli.command {
         Command::Evaluate(args) => commands::evaluate::run(args),
         Command::Hydro(args) => commands::hydro::run(args),
+        Command::Optimise(args) => commands::optimise::run(args),
         Command::Run(args) => commands::study::run(args),
         Command::Check(args) => commands::study::check(args),
         Command::Schema(args) => commands::study::schema(args),

@@ -16,6 +16,14 @@ pub enum BuoyPreset {
 }
 
 impl BuoyPreset {
+    /// The preset's name as the flag takes it.
+    pub fn name(self) -> &'static str {
+        match self {
+            BuoyPreset::Spamd => "spamd",
+            BuoyPreset::Generic => "generic",
+        }
+    }
+
     /// The validated buoy for this preset.
     pub fn buoy(self) -> Result<Buoy, CliError> {
         let spec = match self {

@@ -503,6 +503,10 @@ fn buoy_spec(cx: &Ctx, path: &JsonPath, bw: &BuoyWire) -> Result<BuoySpec, Study
             ))
         }
     };
+    if let Some(r) = bw.mass_ratio {
+        // Checked even where a uniform buoy would ignore it: a typo is not silent.
+        cx.positive(&path.key("mass_ratio"), r)?;
+    }
     let ratio = bw.mass_ratio.unwrap_or(match base.mass {
         MassDistribution::Offset { mass_ratio, .. } => mass_ratio,
         MassDistribution::Uniform => 1.0,

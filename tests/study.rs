@@ -254,8 +254,14 @@ fn kill_9_mid_run_then_resume_equals_uninterrupted_run() {
     }
     child.kill().unwrap(); // SIGKILL
     child.wait().unwrap();
-    let at_kill = fs::read_to_string(&results).unwrap_or_default().lines().count();
-    assert!((3..500).contains(&at_kill), "killed after {at_kill} of 500 cases");
+    let at_kill = fs::read_to_string(&results)
+        .unwrap_or_default()
+        .lines()
+        .count();
+    assert!(
+        (3..500).contains(&at_kill),
+        "killed after {at_kill} of 500 cases"
+    );
     let out = spamd(&[
         "run",
         &s,

@@ -453,3 +453,117 @@ fn xval_passive_infeasibility_is_real() {
     // design is feasible it stops near, not at, the least violation.
     assert!(found <= best * (1.0 + 1e-2));
 }
+
+/// The paper's sweep with its limits plus a taut tether: each frequency
+/// unconstrained and constrained.
+fn worked_example(
+    model: DragModel,
+    amplitude_m: f64,
+) -> Vec<(ConstrainedReport, ConstrainedReport)> {
+    let b = spamd();
+    let table = HydroTable::paper_panel();
+    let s = ConstrainedSettings::default();
+    let wv = WaveCase {
+        amplitude_m,
+        ..wave(model)
+    };
+    let omegas: Vec<f64> = (0..30)
+        .map(|i| 0.34 + (1.4 - 0.34) * i as f64 / 29.0)
+        .collect();
+    let lim = Limits::paper().with_taut_margin(0.0);
+    let con = constrained_sweep(&b, &table, &omegas, &wv, paper_range(), &lim, &s).unwrap();
+    let free =
+        constrained_sweep(&b, &table, &omegas, &wv, paper_range(), &Limits::none(), &s).unwrap();
+    free.into_iter().zip(con).collect()
+}
+
+fn names(v: &[LimitName]) -> String {
+    if v.is_empty() {
+        "-".into()
+    } else {
+        v.iter().map(|n| n.as_str()).collect::<Vec<_>>().join("+")
+    }
+}
+
+/// Prints the table and checks the orderings; returns the constrained
+/// reactive RCW per frequency.
+fn print_and_check(title: &str, rows: &[(ConstrainedReport, ConstrainedReport)]) -> Vec<f64> {
+    println!("{title}");
+    println!("omega | RCW free: pas rea any | RCW lim: pas rea any | kept: pas rea any | binds: pas / rea / any | at rea: heave m, pitch deg, |f|/F_pre");
+    let mut out = Vec::new();
+    for (f, c) in rows {
+        let frac = |a: f64, b: f64| if b > 0.0 { a / b } else { f64::NAN };
+        let v = |n: LimitName| {
+            c.limit_values
+                .iter()
+                .find(|x| x.name == n)
+                .map_or(0.0, |x| x.ratio)
+        };
+        println!(
+            "{:.3} | {:.3} {:.3} {:.3} | {:.3} {:.3} {:.3} | {:.3} {:.3} {:.3} | {} / {} / {} | {:.2} {:.2} {:.3}",
+            c.omega_rad_s,
+            f.passive_rcw,
+            f.reactive_rcw,
+            f.any_force_rcw,
+            c.passive_rcw,
+            c.reactive_rcw,
+            c.any_force_rcw,
+            frac(c.passive_rcw, f.passive_rcw),
+            frac(c.reactive_rcw, f.reactive_rcw),
+            frac(c.any_force_rcw, f.any_force_rcw),
+            names(&c.passive.active),
+            names(&c.active_constraints),
+            names(&c.any_force.active),
+            v(LimitName::Heave) * 3.0,
+            v(LimitName::Pitch) * 10.0,
+            v(LimitName::Taut),
+        );
+        for r in [f, c] {
+            assert!(r.passive.feasible);
+            assert!(r.passive.power_w <= r.reactive_bound_w * (1.0 + 1e-7));
+            assert!(r.reactive_bound_w <= r.any_force_bound_w * (1.0 + 1e-7));
+        }
+        assert!(c.passive.power_w <= f.passive.power_w * (1.0 + 1e-6));
+        assert!(c.reactive_bound_w <= f.reactive_bound_w * (1.0 + 1e-6));
+        assert!(c.any_force_bound_w <= f.any_force_bound_w * (1.0 + 1e-7));
+        out.push(c.reactive_rcw);
+    }
+    out
+}
+
+#[test]
+fn regress_paper_worked_example() {
+    let drag = print_and_check(
+        "paper limits + taut tether, drag amplitude, A_w = 0.1 m",
+        &worked_example(DragModel::Amplitude, 0.1),
+    );
+    let linear = print_and_check(
+        "paper limits + taut tether, drag off, A_w = 0.1 m",
+        &worked_example(DragModel::Off, 0.1),
+    );
+    // Constrained reactive RCW at 0.34, 0.742 and 1.4 rad/s (this code,
+    // first run; nothing binds with drag at A_w = 0.1 m).
+    let got = [
+        drag[0], drag[11], drag[29], linear[0], linear[11], linear[29],
+    ];
+    let pinned = [
+        0.510_379_863_056,
+        2.678_822_170_203,
+        0.595_864_662_948,
+        2.454_519_818_837,
+        4.009_412_339_003,
+        0.599_733_852_171,
+    ];
+    for (g, p) in got.iter().zip(pinned) {
+        assert!(rel(*g, p) < 1e-6, "{g} vs {p}");
+    }
+}
+
+#[test]
+#[ignore = "slow; run for the report: A_w = 1 m"]
+fn regress_paper_worked_example_one_metre_wave() {
+    print_and_check(
+        "paper limits + taut tether, drag amplitude, A_w = 1 m",
+        &worked_example(DragModel::Amplitude, 1.0),
+    );
+}

@@ -151,6 +151,17 @@ pub struct ConstrainedSettings {
     /// A passive design is feasible when its largest relative violation is
     /// below this (default 1e-3).
     pub feasibility_tol: f64,
+    /// Skip the reactive SOCP when the unconstrained optimum
+    /// f* = -v0 / (2 Re G) already meets every limit (it is then the exact
+    /// constrained optimum, all duals 0). Default true; false forces a
+    /// clarabel solve every time.
+    pub socp_shortcut: bool,
+    /// Accelerate the drag fixed point around the reactive SOCP by
+    /// Broyden's method on r(U) = |u(U)| - U, starting from (and falling
+    /// back to) the paper's relaxation U <- (U + |u|)/2. Same fixed point,
+    /// same tolerance and cap (`WaveCase::drag`). Default true; false is the
+    /// plain relaxation of SPEC section 4.
+    pub drag_acceleration: bool,
 }
 
 impl Default for ConstrainedSettings {
@@ -164,6 +175,8 @@ impl Default for ConstrainedSettings {
             passive_margin: 1e-6,
             passive_candidates: 3,
             feasibility_tol: 1e-3,
+            socp_shortcut: true,
+            drag_acceleration: true,
         }
     }
 }

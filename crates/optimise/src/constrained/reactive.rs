@@ -52,7 +52,8 @@ pub struct ReactiveOptimum {
     pub active: Vec<LimitName>,
     /// The drag linearisation at the returned point.
     pub drag: DragOutcome,
-    /// Interior-point iterations of the last SOCP.
+    /// Interior-point iterations of the last SOCP (0 when the unconstrained
+    /// optimum already met every limit and no SOCP was needed).
     pub socp_iterations: u32,
 }
 
@@ -121,9 +122,38 @@ pub(crate) fn solve_plant(
     entries: &[(LimitName, f64)],
     pretension_n: f64,
     active_tol: f64,
+    shortcut: bool,
 ) -> Inner {
     let gr = plant.g.re;
     let v0n = plant.v0.norm();
+    // The concave problem's unconstrained maximiser f* = -v0 / (2 Re G): if
+    // it meets every limit it is the constrained optimum too (all duals 0)
+    // and the SOCP is not needed.
+    if shortcut && gr > 0.0 {
+        let f = -plant.v0 / (2.0 * gr);
+        if f.re.is_finite()
+            && f.im.is_finite()
+            && entries
+                .iter()
+                .all(|&(name, limit)| quantity(plant, name, f) < limit)
+        {
+            let dl_dot = plant.v0 + plant.g * f;
+            return Inner {
+                status: SolveStatus::Solved,
+                force: f,
+                velocity: plant.u0 + plant.w * f,
+                dl_dot,
+                power_w: -0.5 * (f * dl_dot.conj()).re,
+                limits: entries
+                    .iter()
+                    .map(|&(name, limit)| {
+                        limit_value(name, limit, quantity(plant, name, f), Some(0.0), active_tol)
+                    })
+                    .collect(),
+                iterations: 0,
+            };
+        }
+    }
     // Variable scale: the unconstrained optimum's magnitude.
     let mut fs = if gr > 0.0 { v0n / (2.0 * gr) } else { 0.0 };
     if !(fs.is_finite() && fs > 0.0) {
@@ -244,7 +274,7 @@ pub(crate) fn reactive_unchecked(
     let f_pre = buoy.pretension_n;
     let solve = |bx: f64, bz: f64| -> Inner {
         match Plant::new(&system, bx, bz) {
-            Some(plant) => solve_plant(&plant, &entries, f_pre, tol),
+            Some(plant) => solve_plant(&plant, &entries, f_pre, tol, settings.socp_shortcut),
             None => Inner {
                 status: SolveStatus::Failed("singular impedance".into()),
                 force: Complex::new(0.0, 0.0),
@@ -273,6 +303,11 @@ pub(crate) fn reactive_unchecked(
         let ds = &wave.drag;
         let mut amp = [ds.initial_velocity_m_s; 2];
         let mut iterations = 0;
+        // Broyden state: inverse-Jacobian estimate of r(U) = |u(U)| - U,
+        // starting at -1/2 I (the paper's relaxation U <- (U + |u|)/2).
+        let relaxed = [[-0.5, 0.0], [0.0, -0.5]];
+        let mut h = relaxed;
+        let mut last: Option<([f64; 2], [f64; 2], f64)> = None;
         loop {
             let (bx, bz) = (scale * amp[0], scale * amp[1]);
             let inner = solve(bx, bz);
@@ -297,8 +332,49 @@ pub(crate) fn reactive_unchecked(
                 };
                 break (inner, drag);
             }
-            for i in 0..2 {
-                amp[i] = (0.5 * (amp[i] + got[i])).max(1e-300);
+            let r = [got[0] - amp[0], got[1] - amp[1]];
+            if settings.drag_acceleration {
+                match last {
+                    Some((x0, r0, res0)) if residual < res0 => {
+                        let sv = [amp[0] - x0[0], amp[1] - x0[1]];
+                        let y = [r[0] - r0[0], r[1] - r0[1]];
+                        let hy = [
+                            h[0][0] * y[0] + h[0][1] * y[1],
+                            h[1][0] * y[0] + h[1][1] * y[1],
+                        ];
+                        let sh = [
+                            sv[0] * h[0][0] + sv[1] * h[1][0],
+                            sv[0] * h[0][1] + sv[1] * h[1][1],
+                        ];
+                        let den = sh[0] * y[0] + sh[1] * y[1];
+                        if den.abs() > 1e-300 && den.is_finite() {
+                            for i in 0..2 {
+                                for j in 0..2 {
+                                    h[i][j] += (sv[i] - hy[i]) * sh[j] / den;
+                                }
+                            }
+                        } else {
+                            h = relaxed;
+                        }
+                    }
+                    Some(_) => h = relaxed,
+                    None => {}
+                }
+            }
+            last = Some((amp, r, residual));
+            let step = [
+                -(h[0][0] * r[0] + h[0][1] * r[1]),
+                -(h[1][0] * r[0] + h[1][1] * r[1]),
+            ];
+            let next = [amp[0] + step[0], amp[1] + step[1]];
+            if next.iter().all(|v| v.is_finite() && *v > 0.0) {
+                amp = next;
+            } else {
+                // Safeguard: the paper's relaxed step (always positive).
+                h = relaxed;
+                for i in 0..2 {
+                    amp[i] = (0.5 * (amp[i] + got[i])).max(1e-300);
+                }
             }
         }
     };

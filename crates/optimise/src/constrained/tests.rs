@@ -63,8 +63,19 @@ fn haskind(b: &Buoy, h: &HydroCoefficients) -> HydroCoefficients {
 fn analytic_reactive_unconstrained_is_complex_conjugate_optimum() {
     // dL_dot = v0 + G f, P = -1/2 Re{f conj(v0)} - 1/2 Re(G)|f|^2:
     // f* = -v0 / (2 Re G), P* = |v0|^2 / (8 Re G), Z_pto = conj(1/G).
+    // Solved by clarabel (shortcut off), with and without limits that do
+    // not bind.
     let b = spamd();
-    let s = ConstrainedSettings::default();
+    let s = ConstrainedSettings {
+        socp_shortcut: false,
+        ..ConstrainedSettings::default()
+    };
+    let loose = Limits {
+        max_stroke_m: Some(1e3),
+        max_heave_m: Some(1e3),
+        max_pto_force_n: Some(1e9),
+        ..Limits::none()
+    };
     let mut worst = [0.0f64; 4];
     for &w in &FREQS {
         let h = hydro(w);
@@ -74,27 +85,30 @@ fn analytic_reactive_unconstrained_is_complex_conjugate_optimum() {
             let p_star = p.v0.norm_sqr() / (8.0 * p.g.re);
             let f_star = -p.v0 / (2.0 * p.g.re);
             let z_star = (Complex::new(1.0, 0.0) / p.g).conj();
-            let r =
-                reactive_optimum(&b, &h, &wave(DragModel::Off), l, &Limits::none(), &s).unwrap();
-            assert_eq!(r.status, SolveStatus::Solved);
-            let errs = [
-                rel(r.power_w, p_star),
-                (r.force_n - f_star).norm() / f_star.norm(),
-                rel(r.pto_damping_n_s_m, z_star.re),
-                rel(r.pto_stiffness_n_m, -w * z_star.im),
-            ];
-            for (k, e) in errs.iter().enumerate() {
-                worst[k] = worst[k].max(*e);
+            for lim in [Limits::none(), loose] {
+                let r = reactive_optimum(&b, &h, &wave(DragModel::Off), l, &lim, &s).unwrap();
+                assert_eq!(r.status, SolveStatus::Solved);
+                assert!(r.socp_iterations > 0 || lim.is_empty());
+                let errs = [
+                    rel(r.power_w, p_star),
+                    (r.force_n - f_star).norm() / f_star.norm(),
+                    rel(r.pto_damping_n_s_m, z_star.re),
+                    rel(r.pto_stiffness_n_m, -w * z_star.im),
+                ];
+                for (k, e) in errs.iter().enumerate() {
+                    worst[k] = worst[k].max(*e);
+                }
+                // Cross-check on the model: that impedance absorbs P*.
+                let pto = PtoSettings {
+                    stiffness_n_m: r.pto_stiffness_n_m,
+                    damping_n_s_m: r.pto_damping_n_s_m.max(0.0),
+                    tether_length_m: l,
+                };
+                let resp =
+                    solve_response(&b, &h, &pto, 0.1, &DragSettings::with_model(DragModel::Off))
+                        .unwrap();
+                assert!(rel(resp.power.total_w, p_star) < 1e-6);
             }
-            // Cross-check on the model: that impedance absorbs P*.
-            let pto = PtoSettings {
-                stiffness_n_m: r.pto_stiffness_n_m,
-                damping_n_s_m: r.pto_damping_n_s_m.max(0.0),
-                tether_length_m: l,
-            };
-            let resp = solve_response(&b, &h, &pto, 0.1, &DragSettings::with_model(DragModel::Off))
-                .unwrap();
-            assert!(rel(resp.power.total_w, p_star) < 1e-6);
         }
     }
     println!("reactive vs analytic, worst relative errors [P, f, B, K]: {worst:?}");
@@ -566,4 +580,35 @@ fn regress_paper_worked_example_one_metre_wave() {
         "paper limits + taut tether, drag amplitude, A_w = 1 m",
         &worked_example(DragModel::Amplitude, 1.0),
     );
+}
+
+#[test]
+fn xval_drag_acceleration_reaches_the_same_fixed_point() {
+    let b = spamd();
+    let fast = ConstrainedSettings::default();
+    let plain = ConstrainedSettings {
+        drag_acceleration: false,
+        ..ConstrainedSettings::default()
+    };
+    let lim = Limits {
+        max_stroke_m: Some(0.1),
+        ..Limits::paper()
+    };
+    let (mut it_fast, mut it_plain, mut worst) = (0, 0, 0.0f64);
+    for &w in &FREQS {
+        let h = hydro(w);
+        for l in [5.0, 17.0, 40.0] {
+            let wv = wave(DragModel::Amplitude);
+            let a = reactive_optimum(&b, &h, &wv, l, &lim, &fast).unwrap();
+            let p = reactive_optimum(&b, &h, &wv, l, &lim, &plain).unwrap();
+            assert!(a.status.is_optimal() && p.status.is_optimal());
+            assert_eq!(a.drag.status, spamd_model::DragStatus::Converged);
+            worst = worst.max(rel(a.power_w, p.power_w));
+            it_fast += a.drag.iterations;
+            it_plain += p.drag.iterations;
+        }
+    }
+    println!("drag fixed point: iterations {it_fast} (Broyden) vs {it_plain} (relaxation), power rel diff {worst:.2e}");
+    assert!(worst < 1e-6);
+    assert!(it_fast < it_plain);
 }

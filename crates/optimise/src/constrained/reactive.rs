@@ -28,8 +28,11 @@ pub struct ReactiveOptimum {
     /// Nominal tether length L, m.
     pub tether_length_m: f64,
     /// Solver status (the last SOCP's, or the drag fixed point's failure).
-    /// When not optimal the numbers below are zero (infeasible, failed) or
-    /// the last iterate (drag not converged).
+    /// When `Infeasible`, the force and motion are those of the
+    /// least-violation force (the smallest largest value / limit) at the
+    /// drag fixed point of that motion, and `limits` shows by how much each
+    /// limit is exceeded; when `Failed`, the numbers are zero; when
+    /// `DragNotConverged`, they are the last iterate.
     pub status: SolveStatus,
     /// PTO force phasor on the buoy along the tether, N.
     pub force_n: Complex,
@@ -178,23 +181,18 @@ pub(crate) fn solve_plant(
     }
     let sol = socp.solve();
     let zero = Complex::new(0.0, 0.0);
-    let force = if sol.status.is_optimal() {
-        Complex::new(sol.z[0], sol.z[1]) * fs
-    } else {
-        zero
-    };
     let optimal = sol.status.is_optimal();
-    let velocity = if optimal {
-        plant.u0 + plant.w * force
-    } else {
-        Vector3::from_element(zero)
-    };
-    let dl_dot = if optimal {
-        plant.v0 + plant.g * force
+    let force = if optimal {
+        Complex::new(sol.z[0], sol.z[1]) * fs
+    } else if sol.status == SolveStatus::Infeasible {
+        least_violation(plant, entries, fs).unwrap_or(zero)
     } else {
         zero
     };
-    let power_w = if optimal {
+    let known = optimal || sol.status == SolveStatus::Infeasible;
+    let velocity = plant.u0 + plant.w * force;
+    let dl_dot = plant.v0 + plant.g * force;
+    let power_w = if known {
         -0.5 * (force * dl_dot.conj()).re
     } else {
         0.0
@@ -203,7 +201,7 @@ pub(crate) fn solve_plant(
         .iter()
         .enumerate()
         .map(|(k, &(name, limit))| {
-            let value = if optimal {
+            let value = if known {
                 quantity(plant, name, force)
             } else {
                 0.0
@@ -223,6 +221,30 @@ pub(crate) fn solve_plant(
         limits,
         iterations: sol.iterations,
     }
+}
+
+/// The force minimising the largest value / limit (phase 1: minimise t
+/// subject to |alpha f + beta| / (limit d) <= t), for an infeasible set.
+fn least_violation(plant: &Plant, entries: &[(LimitName, f64)], fs: f64) -> Option<Complex> {
+    let mut socp = Socp::new(3);
+    socp.q[2] = 1.0;
+    for &(name, limit) in entries {
+        let (a, b, d) = plant.affine(name);
+        let c = 1.0 / (limit * d);
+        let a = a * fs * c;
+        let b = b * c;
+        socp.cones.push(ComplexCone {
+            re: vec![a.re, -a.im, 0.0],
+            re0: b.re,
+            im: vec![a.im, a.re, 0.0],
+            im0: b.im,
+            bound: Bound::Var(2),
+        });
+    }
+    let sol = socp.solve();
+    sol.status
+        .is_optimal()
+        .then(|| Complex::new(sol.z[0], sol.z[1]) * fs)
 }
 
 /// Sub-problem 1 at fixed tether length: the best tether force under
@@ -317,7 +339,11 @@ pub(crate) fn reactive_unchecked(
                 .map(|i| (got[i] - amp[i]).abs() / amp[i].max(got[i]).max(f64::MIN_POSITIVE))
                 .fold(0.0, f64::max);
             let done = residual <= ds.rel_tol;
-            if !inner.status.is_optimal() || done || iterations >= ds.max_iterations {
+            // An infeasible iterate carries the least-violation motion, so
+            // the dampers can still be updated: the set may be feasible at
+            // the fixed point. Other failures stop the iteration.
+            let usable = inner.status.is_optimal() || inner.status == SolveStatus::Infeasible;
+            if !usable || done || iterations >= ds.max_iterations {
                 let status = if done {
                     DragStatus::Converged
                 } else {

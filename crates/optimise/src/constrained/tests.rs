@@ -362,6 +362,10 @@ fn analytic_infeasible_limits_give_infeasible_status() {
         let r = reactive_optimum(&b, &h, &wave(model), 17.0, &lim, &s).unwrap();
         assert_eq!(r.status, SolveStatus::Infeasible);
         assert!(r.power_w.is_finite() && r.pto_damping_n_s_m.is_finite());
+        // The least-violation force is reported: both limits exceeded.
+        let worst = r.limits.iter().map(|v| v.ratio).fold(0.0, f64::max);
+        assert!(worst.is_finite() && worst > 1.0);
+        assert!(r.limits.iter().all(|v| v.dual_w_per_unit.is_none()));
         let rep = constrained_frequency(&b, &h, &wave(model), paper_range(), &lim, &s).unwrap();
         assert_eq!(rep.reactive.status, SolveStatus::Infeasible);
         assert!(rep.reactive_bound_w.is_finite() && rep.reactive_bound_w.abs() < 1e-300);

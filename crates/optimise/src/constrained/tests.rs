@@ -616,3 +616,40 @@ fn xval_drag_acceleration_reaches_the_same_fixed_point() {
     assert!(worst < 1e-6);
     assert!(it_fast < it_plain);
 }
+
+#[test]
+fn analytic_any_force_stroke_is_met_through_free_pitch() {
+    let s = ConstrainedSettings::default();
+    let wv = wave(DragModel::Off);
+    let stroke = Limits {
+        max_stroke_m: Some(0.05),
+        ..Limits::none()
+    };
+    let h = hydro(0.6);
+    // SPAMD (r sin alpha > 0): pitch is free, so the stroke limit costs
+    // nothing and is met exactly through u_theta.
+    let b = spamd();
+    assert!(b.pitch_lever_m() > 0.0);
+    let free = any_force_optimum(&b, &h, &wv, &Limits::none(), &s).unwrap();
+    let lim = any_force_optimum(&b, &h, &wv, &stroke, &s).unwrap();
+    assert!(rel(lim.power_w, free.power_w) < 1e-9);
+    assert!(lim.limits[0].ratio <= 1.0 + 1e-9 && !lim.limits[0].active);
+    // With a pitch limit too, pitch can no longer absorb the stroke.
+    let both = Limits {
+        max_pitch_rad: Some(1e-3),
+        ..stroke
+    };
+    let r = any_force_optimum(&b, &h, &wv, &both, &s).unwrap();
+    assert!(r.power_w < free.power_w * (1.0 - 1e-3));
+    assert!(r.active.contains(&LimitName::Stroke));
+    // Generic buoy (tether through the centre): stroke = heave velocity / omega.
+    let g = Buoy::new(BuoySpec::paper_spamd().generic(), Environment::default()).unwrap();
+    let heave = Limits {
+        max_heave_m: Some(0.05),
+        ..Limits::none()
+    };
+    let a = any_force_optimum(&g, &h, &wv, &stroke, &s).unwrap();
+    let c = any_force_optimum(&g, &h, &wv, &heave, &s).unwrap();
+    assert!(rel(a.power_w, c.power_w) < 1e-7);
+    assert!(a.active.contains(&LimitName::Stroke));
+}

@@ -12,7 +12,15 @@
 //! 3. [`any_force`]: the best motion for an ideal actuator in all three DOF
 //!    under the amplitude limits (an SOCP in the velocity vector, drag exact).
 //!
-//! passive <= reactive <= any-force, checked in the tests. Non-convergence and
+//! passive <= reactive <= any-force, checked in the tests. Drag off, the
+//! reactive SOCP is the exact optimum at each L and the any-force SOCP the
+//! exact bound. Drag on, the any-force bound stays rigorous (drag enters as
+//! the convex loss 1/2 c_lin (1/2 rho C_D S) |u_i|^3 that every drag fixed
+//! point realises), but the reactive SOCP at its own drag fixed point prices
+//! drag at the linearised damper rather than its marginal cost and can fall
+//! below the passive optimum; the reported reactive value is then the best of
+//! it and a Nelder-Mead refinement over signed K_pto (see
+//! [`ConstrainedReport::reactive_refined`]). Non-convergence and
 //! infeasibility are statuses ([`SolveStatus`]); `Err` is for invalid input.
 
 pub mod any_force;
@@ -507,6 +515,12 @@ pub fn constrained_frequency(
         reactive: best,
         any_force: any,
     })
+}
+
+/// The three powers side by side for each report (passive <= reactive <=
+/// any-force).
+pub fn bound_ladder(reports: &[ConstrainedReport]) -> Vec<BoundLadder> {
+    reports.iter().map(ConstrainedReport::ladder).collect()
 }
 
 /// [`constrained_frequency`] at each of `omegas_rad_s`, coefficients from

@@ -546,6 +546,11 @@ fn print_and_check(title: &str, rows: &[(ConstrainedReport, ConstrainedReport)])
         assert!(c.any_force_bound_w <= f.any_force_bound_w * (1.0 + 1e-7));
         out.push(c.reactive_rcw);
     }
+    let ladder = bound_ladder(&rows.iter().map(|(_, c)| c.clone()).collect::<Vec<_>>());
+    assert!(ladder
+        .iter()
+        .all(|l| l.passive_w <= l.reactive_w * (1.0 + 1e-7)
+            && l.reactive_w <= l.any_force_w * (1.0 + 1e-7)));
     out
 }
 

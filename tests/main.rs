@@ -4,5 +4,6 @@
 mod support;
 
 mod evaluate;
+mod optimise;
 mod paper;
 mod study;

@@ -12,26 +12,39 @@ use serde_json::Value;
 use crate::support::spamd;
 
 fn run_paper(name: &str) -> (Vec<Value>, Value) {
-    let study = PathBuf::from(env!("CARGO_MANIFEST_DIR")).join(format!("studies/paper/{name}.json"));
+    let study =
+        PathBuf::from(env!("CARGO_MANIFEST_DIR")).join(format!("studies/paper/{name}.json"));
     let out = std::env::temp_dir().join(format!("spamd-paper-{}-{name}", std::process::id()));
     let _ = fs::remove_dir_all(&out);
-    let o = spamd(&["run", &study.display().to_string(), "--out", &out.display().to_string(), "--quiet"]);
+    let o = spamd(&[
+        "run",
+        &study.display().to_string(),
+        "--out",
+        &out.display().to_string(),
+        "--quiet",
+    ]);
     assert!(o.status.success(), "{}", String::from_utf8_lossy(&o.stderr));
     let records = fs::read_to_string(out.join("results.jsonl"))
         .unwrap()
         .lines()
         .map(|l| serde_json::from_str(l).unwrap())
         .collect();
-    let summary = serde_json::from_str(&fs::read_to_string(out.join("summary.json")).unwrap()).unwrap();
+    let summary =
+        serde_json::from_str(&fs::read_to_string(out.join("summary.json")).unwrap()).unwrap();
     (records, summary)
 }
 
 fn f(v: &Value, key: &str) -> f64 {
-    v[key].as_f64().unwrap_or_else(|| panic!("{key} missing in {v}"))
+    v[key]
+        .as_f64()
+        .unwrap_or_else(|| panic!("{key} missing in {v}"))
 }
 
 fn close(got: f64, want: f64, rel: f64, what: &str) {
-    assert!((got - want).abs() <= rel * want.abs(), "{what}: got {got}, pinned {want} (rel tol {rel})");
+    assert!(
+        (got - want).abs() <= rel * want.abs(),
+        "{what}: got {got}, pinned {want} (rel tol {rel})"
+    );
 }
 
 #[test]
@@ -43,24 +56,50 @@ fn regress_paper_frequency_sweep() {
     close(f(&r[0], "q"), 2.6725, 1e-3, "q at 0.34 rad/s");
     close(f(&s["peak_q"], "value"), 2.6725, 1e-3, "peak q");
     // Paper: about 1.8 in Regime II; spamd 1.68-1.80.
-    let q_ii: Vec<f64> = r.iter().filter(|x| x["regime"] == "II").map(|x| f(x, "q")).collect();
+    let q_ii: Vec<f64> = r
+        .iter()
+        .filter(|x| x["regime"] == "II")
+        .map(|x| f(x, "q"))
+        .collect();
     assert_eq!(q_ii.len(), 6);
     assert!(q_ii.iter().all(|q| (1.6..1.85).contains(q)), "{q_ii:?}");
     // Paper: Regime I below ~0.5, II to ~0.74, III above (L at L_min = 5 m).
     let b = s["regime_boundaries"].as_array().unwrap();
     assert_eq!(b.len(), 2);
-    assert_eq!((b[0]["from"].as_str(), b[0]["to"].as_str()), (Some("I"), Some("II")));
+    assert_eq!(
+        (b[0]["from"].as_str(), b[0]["to"].as_str()),
+        (Some("I"), Some("II"))
+    );
     close(f(&b[0], "omega_rad_s"), 0.504483, 1e-5, "I/II boundary");
     close(f(&b[1], "omega_rad_s"), 0.723793, 1e-5, "II/III boundary");
-    close(f(s, "tether_at_lower_bound_from_rad_s"), 0.742069, 1e-5, "L reaches L_min");
+    close(
+        f(s, "tether_at_lower_bound_from_rad_s"),
+        0.742069,
+        1e-5,
+        "L reaches L_min",
+    );
     // Paper: psi about -105 deg at low frequency.
     for x in r.iter().filter(|x| x["regime"] == "I") {
-        assert!((-110.0..-95.0).contains(&f(x, "psi_deg")), "psi {}", f(x, "psi_deg"));
+        assert!(
+            (-110.0..-95.0).contains(&f(x, "psi_deg")),
+            "psi {}",
+            f(x, "psi_deg")
+        );
     }
     // Paper (Appendix B): heave under 3 m, pitch under 10 deg.
     let max = |k: &str| r.iter().map(|x| f(x, k)).fold(0.0, f64::max);
-    close(max("heave_amplitude_m"), 2.0203, 1e-3, "max heave amplitude");
-    close(max("pitch_amplitude_deg"), 5.40, 1e-2, "max pitch amplitude");
+    close(
+        max("heave_amplitude_m"),
+        2.0203,
+        1e-3,
+        "max heave amplitude",
+    );
+    close(
+        max("pitch_amplitude_deg"),
+        5.40,
+        1e-2,
+        "max pitch amplitude",
+    );
     // Pinned powers and settings at three frequencies (one per regime).
     for (i, p, k, b, l) in [
         (4, 7782.0, 1.288e5, 7.775e4, 17.1),
@@ -73,7 +112,12 @@ fn regress_paper_frequency_sweep() {
         close(f(&r[i], "tether_length_m"), l, 1e-2, "L");
     }
     close(f(s, "band_mean_rcw"), 1.37929, 1e-4, "band-mean RCW");
-    close(f(s, "generic_band_mean_rcw"), 0.88484, 1e-4, "generic band-mean RCW");
+    close(
+        f(s, "generic_band_mean_rcw"),
+        0.88484,
+        1e-4,
+        "generic band-mean RCW",
+    );
 }
 
 #[test]
@@ -82,11 +126,19 @@ fn regress_paper_tether_sweep_at_0_48() {
     assert_eq!(r.len(), 500);
     let best = &summary["variants"][0]["per_frequency"][0];
     // Paper: optimal 3 <= L/r <= 4 (shaded range of Fig. 10).
-    close(f(best, "best_tether_length_over_radius"), 3.52, 1e-2, "optimal L/r");
+    close(
+        f(best, "best_tether_length_over_radius"),
+        3.52,
+        1e-2,
+        "optimal L/r",
+    );
     close(f(best, "best_rcw"), 1.27733, 1e-4, "best RCW");
     // Paper: the generic RCW is constant over L (Fig. 8d).
     let (gmin, gmax) = (f(best, "generic_rcw_min"), f(best, "generic_rcw_max"));
-    assert!((gmax - gmin) / gmax < 1e-6, "generic RCW varies: {gmin}..{gmax}");
+    assert!(
+        (gmax - gmin) / gmax < 1e-6,
+        "generic RCW varies: {gmin}..{gmax}"
+    );
     close(gmax, 0.653234, 1e-4, "generic RCW");
     // Paper: under the optimal conditions the PTO velocity is minimised
     // despite maximal RCW. spamd: the slowest tether sits inside the paper's
@@ -96,11 +148,25 @@ fn regress_paper_tether_sweep_at_0_48() {
         let v = x["tether_velocity_m_s"].as_array().unwrap();
         v[0].as_f64().unwrap().hypot(v[1].as_f64().unwrap())
     };
-    let at_best = r.iter().max_by(|a, b| f(a, "rcw").total_cmp(&f(b, "rcw"))).unwrap();
-    let slowest = r.iter().min_by(|a, b| speed(a).total_cmp(&speed(b))).unwrap();
+    let at_best = r
+        .iter()
+        .max_by(|a, b| f(a, "rcw").total_cmp(&f(b, "rcw")))
+        .unwrap();
+    let slowest = r
+        .iter()
+        .min_by(|a, b| speed(a).total_cmp(&speed(b)))
+        .unwrap();
     let l_slowest = f(slowest, "tether_length_over_radius");
-    assert!((3.0..=4.0).contains(&l_slowest), "slowest tether at L/r = {l_slowest}");
-    assert!(speed(at_best) < 0.65 * speed(&r[499]), "|dL| {} vs {} at 9r", speed(at_best), speed(&r[499]));
+    assert!(
+        (3.0..=4.0).contains(&l_slowest),
+        "slowest tether at L/r = {l_slowest}"
+    );
+    assert!(
+        speed(at_best) < 0.65 * speed(&r[499]),
+        "|dL| {} vs {} at 9r",
+        speed(at_best),
+        speed(&r[499])
+    );
 }
 
 #[test]
@@ -111,6 +177,13 @@ fn regress_paper_mass_reading_prose_matches_paper_equations_do_not() {
     let s = &summary["variants"][0];
     let boundaries = s["regime_boundaries"].as_array().unwrap();
     assert_eq!(boundaries.len(), 3, "{boundaries:?}");
-    close(f(&boundaries[0], "omega_rad_s"), 0.358276, 1e-5, "I/II boundary (equation reading)");
-    assert!(r.iter().any(|x| f(x, "omega_rad_s") < 0.65 && x["at_lower_tether_bound"] == true));
+    close(
+        f(&boundaries[0], "omega_rad_s"),
+        0.358276,
+        1e-5,
+        "I/II boundary (equation reading)",
+    );
+    assert!(r
+        .iter()
+        .any(|x| f(x, "omega_rad_s") < 0.65 && x["at_lower_tether_bound"] == true));
 }

@@ -10,6 +10,8 @@ use spamd_optimise::passive::{
 };
 
 use super::common::{buoy_hydro, positive_flag, BuoyPreset, DragArg};
+use spamd_optimise::constrained::{constrained_frequency, ConstrainedSettings, Tether};
+
 use super::CliError;
 
 /// Local refinement method.
@@ -54,6 +56,9 @@ pub struct Args {
     /// Print one JSON object instead of text.
     #[arg(long)]
     pub json: bool,
+    /// Motion, force and taut-tether limits (SPEC 9).
+    #[command(flatten)]
+    pub limits: super::limits::LimitArgs,
 }
 
 fn parse_range(text: &str) -> Result<Bounds, CliError> {
@@ -120,6 +125,28 @@ pub fn run(args: &Args) -> Result<(), CliError> {
     let opt = optimise_frequency(&buoy, &hydro, &wave, &problem, &settings)
         .map_err(|e| flag_error(e, args))?;
     let regime = classify_regime(&opt, args.omega, settings.regime_tol);
+    let constrained = match args.limits.limits(buoy.pretension_n)? {
+        None => None,
+        Some(limits) => {
+            let tether = match problem.tether {
+                TetherChoice::Fixed(length_m) => Tether::Fixed { length_m },
+                TetherChoice::Range(b) => Tether::Range {
+                    min_m: b.min,
+                    max_m: b.max,
+                },
+            };
+            let report = constrained_frequency(
+                &buoy,
+                &hydro,
+                &wave,
+                tether,
+                &limits,
+                &ConstrainedSettings::default(),
+            )
+            .map_err(CliError::input)?;
+            Some(report)
+        }
+    };
     let ev = &opt.evaluation;
     let power = ev.response.power;
     let freqs = ev.modal.natural_frequencies_rad_s;
@@ -128,7 +155,7 @@ pub fn run(args: &Args) -> Result<(), CliError> {
             TetherChoice::Fixed(_) => serde_json::Value::Null,
             TetherChoice::Range(b) => serde_json::json!([b.min, b.max]),
         };
-        let out = serde_json::json!({
+        let mut out = serde_json::json!({
             "omega_rad_s": args.omega,
             "buoy": args.buoy.name(),
             "method": method,
@@ -153,6 +180,9 @@ pub fn run(args: &Args) -> Result<(), CliError> {
             "capture_limits_rcw": ev.limits,
             "wave_power_w_m": ev.flux.power_per_metre_w_m,
         });
+        if let (Some(report), Some(obj)) = (&constrained, out.as_object_mut()) {
+            obj.extend(super::limits::limit_fields(report));
+        }
         let text = serde_json::to_string_pretty(&out).map_err(CliError::failure)?;
         println!("{text}");
     } else {
@@ -187,6 +217,28 @@ pub fn run(args: &Args) -> Result<(), CliError> {
             "  status            {:?} after {} evaluations",
             opt.status, opt.evaluations
         );
+        if let Some(r) = &constrained {
+            let names: Vec<&str> = r.active_constraints.iter().map(|n| n.as_str()).collect();
+            println!("constrained (limits on):");
+            println!(
+                "  passive           {:.6e} W (K {:.4e} N/m, B {:.4e} N s/m, L {:.4} m, feasible {})",
+                r.passive.power_w,
+                r.passive.pto.stiffness_n_m,
+                r.passive.pto.damping_n_s_m,
+                r.passive.pto.tether_length_m,
+                r.passive.feasible
+            );
+            println!("  reactive bound    {:.6e} W", r.reactive_bound_w);
+            println!("  any-force bound   {:.6e} W", r.any_force_bound_w);
+            println!(
+                "  active            {}",
+                if names.is_empty() {
+                    "none".to_string()
+                } else {
+                    names.join(", ")
+                }
+            );
+        }
     }
     Ok(())
 }

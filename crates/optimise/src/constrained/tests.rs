@@ -489,9 +489,9 @@ fn worked_example(
         .map(|i| 0.34 + (1.4 - 0.34) * i as f64 / 29.0)
         .collect();
     let lim = Limits::paper().with_taut_margin(0.0);
-    let con = constrained_sweep(&b, &table, &omegas, &wv, paper_range(), &lim, &s).unwrap();
+    let con = constrained_sweep(&b, table, &omegas, &wv, paper_range(), &lim, &s).unwrap();
     let free =
-        constrained_sweep(&b, &table, &omegas, &wv, paper_range(), &Limits::none(), &s).unwrap();
+        constrained_sweep(&b, table, &omegas, &wv, paper_range(), &Limits::none(), &s).unwrap();
     free.into_iter().zip(con).collect()
 }
 

@@ -1,10 +1,10 @@
 //! `spamd evaluate`: one design at one frequency.
 
-use serde_json::json;
 use spamd_model::{evaluate, DragSettings, Evaluation, PtoSettings, WaveCase};
 
 use super::common::{buoy_hydro, positive_flag, BuoyPreset, DragArg};
-use super::{complex_pair, CliError};
+use super::CliError;
+use spamd_study::record::evaluation_json;
 
 /// Arguments of `spamd evaluate`.
 #[derive(Debug, clap::Args)]
@@ -54,60 +54,14 @@ pub fn run(args: &Args) -> Result<(), CliError> {
     };
     let eval = evaluate(&buoy, &hydro, &pto, &wave).map_err(CliError::input)?;
     if args.json {
-        println!("{}", evaluation_json(&eval, &buoy));
+        println!(
+            "{}",
+            serde_json::Value::Object(evaluation_json(&eval, &buoy, 0))
+        );
     } else {
         print_table(&eval);
     }
     Ok(())
-}
-
-fn dof_object(v: &nalgebra::Vector3<num_complex::Complex64>) -> serde_json::Value {
-    json!({ "surge": complex_pair(v[0]), "heave": complex_pair(v[1]), "pitch": complex_pair(v[2]) })
-}
-
-/// The JSON object describing one evaluation (shared with other commands).
-pub fn evaluation_json(e: &Evaluation, buoy: &spamd_model::Buoy) -> serde_json::Value {
-    let r = &e.response;
-    let m = &e.modal;
-    let shapes: Vec<[f64; 3]> = (0..3)
-        .map(|i| {
-            [
-                m.mode_shapes[(0, i)],
-                m.mode_shapes[(1, i)],
-                m.mode_shapes[(2, i)],
-            ]
-        })
-        .collect();
-    json!({
-        "omega_rad_s": r.omega_rad_s,
-        "wave_amplitude_m": r.wave_amplitude_m,
-        "velocity": dof_object(&r.velocity),
-        "displacement": dof_object(&r.displacement),
-        "tether_extension_m": complex_pair(r.tether_extension_m),
-        "tether_velocity_m_s": complex_pair(r.tether_velocity_m_s),
-        "power_w": r.power.total_w,
-        "power_heave_w": r.power.heave_w,
-        "power_pitch_w": r.power.pitch_w,
-        "power_cross_w": r.power.cross_w,
-        "wave_power_w_m": e.flux.power_per_metre_w_m,
-        "rcw": e.rcw,
-        "rcw_limit_heave": e.limits.heave_rcw,
-        "rcw_limit_total": e.limits.total_rcw,
-        "natural_frequencies_rad_s": m.natural_frequencies_rad_s,
-        "mode_shapes": shapes,
-        "unstable": m.unstable,
-        "decoupled_heave_rad_s": m.decoupled.heave_rad_s,
-        "decoupled_surge_rad_s": m.decoupled.surge_rad_s,
-        "modal_amplitudes": e.modal_response.amplitudes.iter().map(|z| complex_pair(*z)).collect::<Vec<_>>(),
-        "modal_pto_velocities_m_s": e.modal_response.pto_velocities_m_s.map(complex_pair),
-        "psi_deg": e.modal_response.psi_deg,
-        "drag_iterations": r.drag.iterations,
-        "drag_damping_surge_n_s_m": r.drag.damping_surge_n_s_m,
-        "drag_damping_heave_n_s_m": r.drag.damping_heave_n_s_m,
-        "status": r.drag.status,
-        "alpha_deg": buoy.alpha_rad.to_degrees(),
-        "pretension_n": buoy.pretension_n,
-    })
 }
 
 fn print_table(e: &Evaluation) {

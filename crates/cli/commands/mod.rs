@@ -48,7 +48,4 @@ impl fmt::Display for CliError {
     }
 }
 
-/// Serialises a complex number as the `[re, im]` pair used in all JSON output.
-pub fn complex_pair(z: num_complex::Complex64) -> [f64; 2] {
-    [z.re, z.im]
-}
+pub use spamd_study::record::complex_pair;

@@ -32,6 +32,22 @@ impl Default for WaveCase {
     }
 }
 
+impl WaveCase {
+    /// The incident energy flux of this wave at the frequency of `hydro`,
+    /// in the water of `buoy`.
+    pub fn flux(&self, buoy: &Buoy, hydro: &HydroCoefficients) -> WaveEnergyFlux {
+        WaveEnergyFlux::new(
+            buoy.env.rho_kg_m3,
+            buoy.env.g_m_s2,
+            hydro.omega_rad_s,
+            hydro.wavenumber_rad_m,
+            buoy.spec.water_depth.metres(),
+            self.amplitude_m,
+            self.depth_factor,
+        )
+    }
+}
+
 /// A full evaluation of one design at one frequency.
 #[derive(Debug, Clone, Copy, PartialEq, Serialize, Deserialize)]
 pub struct Evaluation {
@@ -58,16 +74,7 @@ pub fn evaluate(
 ) -> Result<Evaluation, ModelError> {
     positive("wave_amplitude_m", wave.amplitude_m)?;
     let response = solve_response(buoy, hydro, pto, wave.amplitude_m, &wave.drag)?;
-    let env = &buoy.env;
-    let flux = WaveEnergyFlux::new(
-        env.rho_kg_m3,
-        env.g_m_s2,
-        hydro.omega_rad_s,
-        hydro.wavenumber_rad_m,
-        buoy.spec.water_depth.metres(),
-        wave.amplitude_m,
-        wave.depth_factor,
-    );
+    let flux = wave.flux(buoy, hydro);
     let singular = || ModelError::InvalidDesign("singular mass or mode-shape matrix".into());
     let modal = ModalAnalysis::new(buoy, hydro, pto).ok_or_else(singular)?;
     let modal_response = modal.modal_response(buoy, &response).ok_or_else(singular)?;

@@ -487,16 +487,7 @@ pub fn constrained_frequency(
         _ => socp_power,
     };
 
-    let env = &buoy.env;
-    let flux = WaveEnergyFlux::new(
-        env.rho_kg_m3,
-        env.g_m_s2,
-        hydro.omega_rad_s,
-        hydro.wavenumber_rad_m,
-        buoy.spec.water_depth.metres(),
-        wave.amplitude_m,
-        wave.depth_factor,
-    );
+    let flux = wave.flux(buoy, hydro);
     let r = buoy.radius_m();
     Ok(ConstrainedReport {
         omega_rad_s: hydro.omega_rad_s,

@@ -23,6 +23,7 @@ fn optimise_json_has_the_documented_fields() {
     }
     assert_eq!(v["status"], "converged");
     assert_eq!(v["regime"], "I");
+    assert_eq!(v["drag_status"], "converged");
     // Paper: optimal 3 <= L/r <= 4 at 0.48 rad/s.
     assert!((15.0..=20.0).contains(&f(&v, "tether_length_m")));
 }

@@ -170,6 +170,8 @@ pub fn run(args: &Args) -> Result<(), CliError> {
             "evaluations": opt.evaluations,
             "status": opt.status,
             "status_note": opt.note,
+            "drag_status": ev.response.drag.status,
+            "drag_iterations": ev.response.drag.iterations,
             "regime": regime,
             "at_lower_tether_bound": opt.at_lower_tether_bound,
             "natural_frequencies_rad_s": freqs,

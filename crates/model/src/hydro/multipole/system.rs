@@ -15,7 +15,7 @@ pub(crate) struct OrderSolution {
     pub x: Vec<Complex64>,
     /// Scattering coefficients ŷ_1..ŷ_N, with y_n = -(i g A_w / (omega a)) ŷ_n.
     pub y: Vec<Complex64>,
-    /// Incident-wave coefficients b_s = a^{s+1} c_s / (-(i g A_w / omega)),
+    /// Incident-wave coefficients b_s = a^s c_s / (-(i g A_w / omega)),
     /// s = 1..N.
     pub b: Vec<Complex64>,
 }

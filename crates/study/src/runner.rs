@@ -168,9 +168,17 @@ pub fn run_study(
     })
 }
 
+/// Most worker threads a run may ask for: far above any machine's cores,
+/// low enough that a typo cannot exhaust the process table.
+pub const MAX_THREADS: usize = 1024;
+
 fn thread_pool(threads: Option<usize>) -> Result<rayon::ThreadPool, StudyError> {
-    if threads == Some(0) {
-        return Err(StudyError::Request("--threads: must be >= 1, got 0".into()));
+    if let Some(n) = threads {
+        if n == 0 || n > MAX_THREADS {
+            return Err(StudyError::Request(format!(
+                "--threads: must be in 1..={MAX_THREADS}, got {n}"
+            )));
+        }
     }
     rayon::ThreadPoolBuilder::new()
         .num_threads(threads.unwrap_or(0))

@@ -27,6 +27,7 @@ pub mod hydro;
 pub mod modal;
 pub mod power;
 pub mod response;
+pub mod sea;
 
 pub use buoy::{Buoy, BuoySpec, MassDistribution, OffsetPosition};
 pub use drag::{DragModel, DragOutcome, DragSettings, DragStatus};

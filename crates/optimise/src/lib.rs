@@ -12,3 +12,4 @@
 
 pub mod constrained;
 pub mod passive;
+pub mod sea_state;

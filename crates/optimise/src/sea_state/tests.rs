@@ -1,0 +1,204 @@
+use super::*;
+use spamd_model::sea::{
+    discretise, FrequencyGrid, Normalisation, ParametricSpectrum, PeriodKind, SeaDragModel,
+    Spectrum, SpectrumShape,
+};
+use spamd_model::{BuoySpec, DragSettings, Environment, HydroSource, HydroTable};
+
+fn spamd() -> Buoy {
+    Buoy::new(BuoySpec::paper_spamd(), Environment::default()).unwrap()
+}
+
+fn generic() -> Buoy {
+    Buoy::new(BuoySpec::paper_spamd().generic(), Environment::default()).unwrap()
+}
+
+fn sea(hs: f64, tp: f64, n: usize) -> (DiscreteSea, Vec<HydroCoefficients>) {
+    let s = Spectrum::Parametric(
+        ParametricSpectrum::new(
+            SpectrumShape::Jonswap { gamma: 3.3 },
+            hs,
+            tp,
+            PeriodKind::Peak,
+        )
+        .unwrap(),
+    );
+    let grid = FrequencyGrid::uniform(0.3, 2.0, n).unwrap();
+    let d = discretise(&s, &grid, Normalisation::AsIs).unwrap();
+    let t = HydroTable::paper_panel();
+    let h = d
+        .omegas_rad_s()
+        .iter()
+        .map(|&w| t.coefficients(w).unwrap())
+        .collect();
+    (d, h)
+}
+
+#[test]
+fn regress_sea_state_optimum_is_a_local_maximum() {
+    let b = spamd();
+    let (d, h) = sea(2.0, 9.0, 32);
+    let drag = SeaDragSettings::default();
+    let problem = Problem::paper(&b);
+    let t0 = std::time::Instant::now();
+    let o = optimise_sea_state(
+        &b,
+        &h,
+        &d,
+        &drag,
+        DepthFactor::GroupVelocity,
+        &problem,
+        &SeaStateSettings::default(),
+    )
+    .unwrap();
+    eprintln!(
+        "sea-state optimum: {:?} P = {:.4e} W, CWR = {:.4}, {} evaluations, {:?}, {:.0} ms",
+        o.pto,
+        o.response.mean_power_w,
+        o.response.capture_width_ratio,
+        o.evaluations,
+        o.status,
+        t0.elapsed().as_secs_f64() * 1e3
+    );
+    assert_eq!(o.response.drag.status, DragStatus::Converged);
+    let p0 = o.response.mean_power_w;
+    assert!(p0 > 0.0);
+    for (dk, db, dl) in [
+        (1.05, 1.0, 1.0),
+        (0.95, 1.0, 1.0),
+        (1.0, 1.05, 1.0),
+        (1.0, 0.95, 1.0),
+        (1.0, 1.0, 1.02),
+        (1.0, 1.0, 0.98),
+    ] {
+        let pto = PtoSettings {
+            stiffness_n_m: o.pto.stiffness_n_m * dk,
+            damping_n_s_m: o.pto.damping_n_s_m * db,
+            tether_length_m: (o.pto.tether_length_m * dl).clamp(5.0, 45.0),
+        };
+        let p = solve_sea_response(&b, &h, &d, &pto, &drag, DepthFactor::GroupVelocity)
+            .unwrap()
+            .mean_power_w;
+        assert!(p <= p0 * (1.0 + 1e-7), "{pto:?}: {p} > {p0}");
+    }
+}
+
+#[test]
+fn analytic_optimised_power_matrix_scales_with_hs_squared_without_drag() {
+    let b = spamd();
+    let off = SeaDragSettings::with_model(SeaDragModel::Off);
+    let problem = Problem::paper(&b);
+    let mut per_hs2 = Vec::new();
+    for hs in [0.5, 1.0, 2.5, 4.0] {
+        let (d, h) = sea(hs, 8.0, 24);
+        let o = optimise_sea_state(
+            &b,
+            &h,
+            &d,
+            &off,
+            DepthFactor::GroupVelocity,
+            &problem,
+            &SeaStateSettings::default(),
+        )
+        .unwrap();
+        per_hs2.push((o.response.mean_power_w / (hs * hs), o.pto));
+    }
+    for (p, pto) in &per_hs2[1..] {
+        let rel = (p / per_hs2[0].0 - 1.0).abs();
+        eprintln!("P/Hs^2 residual {rel:.2e}");
+        assert!(rel < 1e-9, "{rel}");
+        let dk = (pto.stiffness_n_m / per_hs2[0].1.stiffness_n_m - 1.0).abs();
+        assert!(dk < 1e-3, "K differs by {dk}");
+    }
+}
+
+#[test]
+fn xval_per_frequency_reference_bounds_one_setting_without_drag() {
+    let b = generic();
+    let (d, h) = sea(1.5, 10.0, 16);
+    let problem = Problem::paper(&b);
+    let o = optimise_sea_state(
+        &b,
+        &h,
+        &d,
+        &SeaDragSettings::with_model(SeaDragModel::Off),
+        DepthFactor::GroupVelocity,
+        &problem,
+        &SeaStateSettings::default(),
+    )
+    .unwrap();
+    let wave = WaveCase {
+        drag: DragSettings::with_model(spamd_model::DragModel::Off),
+        ..WaveCase::default()
+    };
+    let r = per_frequency_optimal(&b, &h, &d, &wave, &problem, &Settings::default()).unwrap();
+    eprintln!(
+        "per-frequency reference {:.4e} W vs one setting {:.4e} W",
+        r.mean_power_w, o.response.mean_power_w
+    );
+    assert!(r.mean_power_w >= o.response.mean_power_w * (1.0 - 1e-9));
+    assert_eq!(r.components.len(), d.components.len());
+}
+
+#[test]
+fn analytic_annual_energy_weights_caps_and_normalises() {
+    let diagram = ScatterDiagram::new(
+        vec![1.0, 2.0],
+        vec![8.0, 10.0],
+        &[vec![1000.0, 3000.0], vec![0.0, 4766.0]],
+    )
+    .unwrap();
+    let total: f64 = diagram.probability.iter().flatten().sum();
+    assert!((total - 1.0).abs() < 1e-15);
+    let m = vec![vec![Some(1e5), Some(2e5)], vec![Some(5e5), Some(9e5)]];
+    let e = annual_energy(&m, &diagram, None);
+    // Hours: 1000 * 0.1 MW + 3000 * 0.2 MW + 4766 * 0.9 MW = 100 + 600 + 4289.4 MWh.
+    let expected = 100.0 + 600.0 + 4289.4;
+    assert!(
+        (e.annual_energy_mwh - expected).abs() < 1e-9,
+        "{}",
+        e.annual_energy_mwh
+    );
+    let c = annual_energy(&m, &diagram, Some(5e5));
+    let capped = 100.0 + 600.0 + 4766.0 * 0.5;
+    assert!((c.annual_energy_mwh - capped).abs() < 1e-9);
+    assert!((c.capacity_factor.unwrap() - capped / (0.5 * HOURS_PER_YEAR)).abs() < 1e-12);
+    assert!(c.uncapped_mean_power_w > c.mean_power_w);
+    let missing = vec![vec![None, Some(2e5)], vec![Some(5e5), Some(9e5)]];
+    let e = annual_energy(&missing, &diagram, None);
+    assert!((e.covered_probability - (1.0 - 1000.0 / HOURS_PER_YEAR)).abs() < 1e-12);
+}
+
+#[test]
+fn rejects_bad_scatter_diagrams() {
+    assert!(ScatterDiagram::new(vec![1.0], vec![8.0], &[vec![0.0]]).is_err());
+    assert!(ScatterDiagram::new(vec![1.0], vec![8.0], &[vec![-1.0]]).is_err());
+    assert!(ScatterDiagram::new(vec![1.0, 2.0], vec![8.0], &[vec![1.0]]).is_err());
+    assert!(ScatterDiagram::new(vec![1.0], vec![8.0, 9.0], &[vec![1.0]]).is_err());
+    let b = spamd();
+    let (d, h) = sea(1.0, 8.0, 8);
+    let bad = SeaStateSettings {
+        tether_scan_points: 1,
+        ..SeaStateSettings::default()
+    };
+    assert!(optimise_sea_state(
+        &b,
+        &h,
+        &d,
+        &SeaDragSettings::default(),
+        DepthFactor::GroupVelocity,
+        &Problem::paper(&b),
+        &bad
+    )
+    .is_err());
+    assert!(optimise_sea_state(
+        &b,
+        &h[1..],
+        &d,
+        &SeaDragSettings::default(),
+        DepthFactor::GroupVelocity,
+        &Problem::paper(&b),
+        &SeaStateSettings::default()
+    )
+    .is_err());
+}

@@ -31,6 +31,8 @@ pub struct Study {
     pub compare_generic: bool,
     /// Trajectory samples per period to record (0 = none).
     pub trajectory_samples: usize,
+    /// `sea_states`: the sea-state grid and site.
+    pub sea_states: Option<crate::domain_sea::SeaStudy>,
 }
 
 /// The hydrodynamic coefficient source and its tolerance.

@@ -14,6 +14,9 @@ use crate::record::{evaluation_json, hydro_json};
 /// Computes case `case` of `study`. The record always carries `case`,
 /// `variant`, `buoy`, `omega_rad_s` and the swept `parameters`.
 pub fn run_case(study: &Study, case: &Case, bank: &HydroBank) -> Value {
+    if let Item::SeaState(s) = case.item {
+        return crate::execute_sea::run_case(study, case, s, bank);
+    }
     let variant = &study.variants[case.variant];
     let (hydro, truncation_order) = bank.get(&variant.buoy, case.omega_rad_s);
     let mut record = Map::new();
@@ -48,6 +51,9 @@ pub fn run_case(study: &Study, case: &Case, bank: &HydroBank) -> Value {
         }
         Item::Tether(_) | Item::Optimum => {
             crate::execute_optimise::run(study, case, variant, hydro)
+        }
+        Item::SeaState(_) => {
+            Err("internal: a sea-state case reached the regular-wave runner".into())
         }
     };
     match result {

@@ -12,9 +12,11 @@
 //! is sorted by case index and never depends on thread count or scheduling.
 
 pub mod domain;
+pub mod domain_sea;
 pub mod error;
 mod execute;
 mod execute_optimise;
+mod execute_sea;
 pub mod hydro_bank;
 mod locate;
 pub mod output;
@@ -24,8 +26,10 @@ pub mod runner;
 pub mod schema;
 mod summary;
 mod summary_optimise;
+mod summary_sea;
 pub mod validate;
 pub mod wire;
+pub mod wire_sea;
 
 pub use domain::Study;
 pub use error::StudyError;

@@ -16,6 +16,9 @@ pub enum Item {
     Tether(f64),
     /// Optimise K, B and L.
     Optimum,
+    /// Optimise K, B and L for sea state `s` of `Study::sea_states`
+    /// (row-major in (Hs, T)).
+    SeaState(usize),
 }
 
 /// One unit of work.
@@ -45,6 +48,7 @@ pub fn plan(study: &Study) -> Vec<Case> {
             .map(|&l| Item::Tether(l))
             .collect(),
         StudyKind::FrequencySweep | StudyKind::DesignSweep => vec![Item::Optimum],
+        StudyKind::SeaStates => return crate::execute_sea::plan(study),
     };
     let mut cases = Vec::new();
     for v in 0..study.variants.len() {

@@ -199,6 +199,7 @@ pub fn validate(w: &StudyFile, text: &str, file: &str) -> Result<Study, StudyErr
             "must be <= 10000",
         ));
     }
+    let sea_states = sea::sea_study(&cx, w, &frequencies_rad_s)?;
     Ok(Study {
         name: w.name.clone(),
         kind: w.kind,
@@ -211,6 +212,7 @@ pub fn validate(w: &StudyFile, text: &str, file: &str) -> Result<Study, StudyErr
         tether_lengths_m,
         compare_generic: w.compare_generic,
         trajectory_samples: w.trajectory_samples,
+        sea_states,
     })
 }
 
@@ -611,6 +613,8 @@ fn designs(cx: &Ctx, w: &StudyFile, variants: &[Variant]) -> Result<Vec<PtoSetti
     }
     Ok(out)
 }
+
+mod sea;
 
 #[cfg(test)]
 mod tests;

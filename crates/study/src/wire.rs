@@ -56,6 +56,10 @@ pub struct StudyFile {
     /// Samples of the trajectory per period to record at each case (0 = none).
     #[serde(default)]
     pub trajectory_samples: usize,
+    /// `sea_states`: the (Hs, T) grid, spectrum, site occurrence and rated
+    /// power; `frequencies` are then the spectral components.
+    #[serde(default)]
+    pub sea_states: Option<crate::wire_sea::SeaStatesWire>,
 }
 
 fn default_buoys() -> Vec<BuoyWire> {
@@ -80,6 +84,9 @@ pub enum StudyKind {
     FrequencySweep,
     /// A frequency sweep for every point of a parameter grid.
     DesignSweep,
+    /// K, B and L optimised per irregular sea state of an (Hs, T) grid;
+    /// power matrix and annual energy (see `sea_states`).
+    SeaStates,
 }
 
 /// A list of values, or a range.

@@ -1,0 +1,152 @@
+//! Validation of the `sea_states` section.
+
+use spamd_model::sea::{
+    FrequencyGrid, Normalisation, PeriodKind, SeaDragModel, SeaDragSettings, SpectrumShape,
+};
+use spamd_optimise::sea_state::ScatterDiagram;
+
+use super::{root, values, Ctx};
+use crate::domain_sea::SeaStudy;
+use crate::error::{JsonPath, StudyError};
+use crate::wire::{StudyFile, StudyKind, ValuesWire};
+use crate::wire_sea::{PeriodWire, SeaDragWire, SpectrumWire};
+
+/// The path of element `i` of a list (the range itself for a range).
+fn element(path: &JsonPath, v: &ValuesWire, i: usize) -> JsonPath {
+    match v {
+        ValuesWire::List(_) => path.key("list").index(i),
+        ValuesWire::Range(_) => path.key("range"),
+    }
+}
+
+/// Validates `sea_states` for a `sea_states` study (required there, refused
+/// elsewhere). `frequencies_rad_s` are the component centres.
+pub(super) fn sea_study(
+    cx: &Ctx,
+    w: &StudyFile,
+    frequencies_rad_s: &[f64],
+) -> Result<Option<SeaStudy>, StudyError> {
+    let path = root().key("sea_states");
+    let s = match (&w.sea_states, w.kind) {
+        (None, StudyKind::SeaStates) => {
+            return Err(cx.err(
+                &root(),
+                "no sea_states",
+                "a sea_states study needs a sea_states section",
+            ))
+        }
+        (None, _) => return Ok(None),
+        (Some(_), kind) if kind != StudyKind::SeaStates => {
+            return Err(cx.err(&path, "{...}", "only a sea_states study takes sea_states"))
+        }
+        (Some(s), _) => s,
+    };
+    let shape = match s.spectrum {
+        SpectrumWire::PiersonMoskowitz => SpectrumShape::PiersonMoskowitz,
+        SpectrumWire::Jonswap => {
+            let g = s.gamma;
+            if !(g.is_finite() && (1.0..=1e4).contains(&g)) {
+                return Err(cx.err(&path.key("gamma"), g, "must be finite and in [1, 1e4]"));
+            }
+            SpectrumShape::Jonswap { gamma: g }
+        }
+    };
+    let hs_m = values(cx, &path.key("hs_m"), &s.hs_m)?;
+    for (i, &h) in hs_m.iter().enumerate() {
+        cx.positive(&element(&path.key("hs_m"), &s.hs_m, i), h)?;
+    }
+    let periods_s = values(cx, &path.key("periods_s"), &s.periods_s)?;
+    for (i, &t) in periods_s.iter().enumerate() {
+        cx.positive(&element(&path.key("periods_s"), &s.periods_s, i), t)?;
+    }
+    if hs_m.len() * periods_s.len() > 100_000 {
+        return Err(cx.err(
+            &path,
+            hs_m.len() * periods_s.len(),
+            "the (Hs, T) grid must have <= 100000 sea states",
+        ));
+    }
+    let diagram = match &s.occurrence {
+        None => None,
+        Some(o) => {
+            let opath = path.key("occurrence").key("table");
+            if o.table.len() != hs_m.len() {
+                return Err(cx.err(
+                    &opath,
+                    format!("{} rows", o.table.len()),
+                    format!("needs one row per Hs ({} rows)", hs_m.len()),
+                ));
+            }
+            for (i, row) in o.table.iter().enumerate() {
+                if row.len() != periods_s.len() {
+                    return Err(cx.err(
+                        &opath.index(i),
+                        format!("{} columns", row.len()),
+                        format!("needs one column per period ({})", periods_s.len()),
+                    ));
+                }
+                for (j, &v) in row.iter().enumerate() {
+                    if !(v.is_finite() && v >= 0.0) {
+                        return Err(cx.err(&opath.index(i).index(j), v, "must be finite and >= 0"));
+                    }
+                }
+            }
+            Some(
+                ScatterDiagram::new(hs_m.clone(), periods_s.clone(), &o.table)
+                    .map_err(|e| cx.err(&opath, "table", format!("{e} (all entries are 0)")))?,
+            )
+        }
+    };
+    if let Some(r) = s.rated_power_w {
+        cx.positive(&path.key("rated_power_w"), r)?;
+    }
+    let grid = FrequencyGrid::from_centres(frequencies_rad_s).map_err(|e| {
+        cx.err(
+            &root().key("frequencies"),
+            format!("{} values", frequencies_rad_s.len()),
+            format!(
+                "a sea_states study takes its spectral components from frequencies: >= 2 strictly increasing values ({e})"
+            ),
+        )
+    })?;
+    let study = SeaStudy {
+        shape,
+        period: match s.period {
+            PeriodWire::Peak => PeriodKind::Peak,
+            PeriodWire::Energy => PeriodKind::Energy,
+        },
+        hs_m,
+        periods_s,
+        diagram,
+        rated_power_w: s.rated_power_w,
+        normalisation: if s.normalise_variance {
+            Normalisation::Variance
+        } else {
+            Normalisation::AsIs
+        },
+        drag: SeaDragSettings {
+            model: match s.drag {
+                SeaDragWire::Stochastic => SeaDragModel::Stochastic,
+                SeaDragWire::Off => SeaDragModel::Off,
+            },
+            rel_tol: w.wave.drag_tol,
+            ..SeaDragSettings::default()
+        },
+        per_frequency_reference: s.per_frequency_reference,
+        grid,
+    };
+    for k in 0..study.count() {
+        if let Err(e) = study.sea(k) {
+            let (i, j) = study.cell(k);
+            return Err(cx.err(
+                &element(&path.key("periods_s"), &s.periods_s, j),
+                study.periods_s[j],
+                format!(
+                    "sea state Hs = {} m, T = {} s cannot be discretised on frequencies: {e}",
+                    study.hs_m[i], study.periods_s[j]
+                ),
+            ));
+        }
+    }
+    Ok(Some(study))
+}

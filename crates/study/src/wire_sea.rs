@@ -1,0 +1,110 @@
+//! Wire types of the `sea_states` section: an (Hs, T) grid of parametric
+//! spectra, an optional occurrence table (scatter diagram) and rated power.
+//! The component frequencies of every sea state are the study's
+//! `frequencies` (bin centres; bin widths from the midpoints between
+//! neighbours, see `spamd_model::sea::FrequencyGrid::from_centres`).
+
+use schemars::JsonSchema;
+use serde::{Deserialize, Serialize};
+
+use crate::wire::ValuesWire;
+
+/// The irregular-sea grid of a `sea_states` study.
+#[derive(Debug, Clone, Serialize, Deserialize, JsonSchema)]
+#[serde(deny_unknown_fields)]
+pub struct SeaStatesWire {
+    /// Spectrum shape (default jonswap).
+    #[serde(default)]
+    pub spectrum: SpectrumWire,
+    /// JONSWAP peak enhancement factor gamma, in [1, 1e4] (default 3.3;
+    /// ignored for pierson_moskowitz).
+    #[serde(default = "default_gamma")]
+    pub gamma: f64,
+    /// Whether `periods_s` are peak periods Tp (default) or energy periods Te.
+    #[serde(default)]
+    pub period: PeriodWire,
+    /// Significant wave heights Hs, m (> 0): the rows of the grid.
+    pub hs_m: ValuesWire,
+    /// Periods (Tp or Te), s (> 0): the columns of the grid.
+    pub periods_s: ValuesWire,
+    /// Occurrence of each (Hs, T) cell; needed for the annual energy.
+    #[serde(default)]
+    pub occurrence: Option<OccurrenceWire>,
+    /// Rated power, W (> 0): each cell's mean power is capped at it for the
+    /// annual energy, and the capacity factor is reported.
+    #[serde(default)]
+    pub rated_power_w: Option<f64>,
+    /// Scale the component amplitudes so the discrete variance is exactly
+    /// Hs^2 / 16 (default false: as discretised, the ratio is recorded).
+    #[serde(default)]
+    pub normalise_variance: bool,
+    /// Drag linearisation in the sea (default stochastic).
+    #[serde(default)]
+    pub drag: SeaDragWire,
+    /// Also compute the per-frequency-optimal reference power (every
+    /// component with its own regular-wave optimum; slow; default false).
+    #[serde(default)]
+    pub per_frequency_reference: bool,
+}
+
+fn default_gamma() -> f64 {
+    3.3
+}
+
+/// Spectrum shapes.
+#[derive(Debug, Clone, Copy, Default, PartialEq, Eq, Serialize, Deserialize, JsonSchema)]
+#[serde(rename_all = "snake_case")]
+pub enum SpectrumWire {
+    /// JONSWAP (sigma 0.07 / 0.09), gamma from `gamma`.
+    #[default]
+    Jonswap,
+    /// Pierson-Moskowitz / Bretschneider.
+    PiersonMoskowitz,
+}
+
+/// How the periods are given.
+#[derive(Debug, Clone, Copy, Default, PartialEq, Eq, Serialize, Deserialize, JsonSchema)]
+#[serde(rename_all = "snake_case")]
+pub enum PeriodWire {
+    /// Peak period Tp.
+    #[default]
+    Peak,
+    /// Energy period Te = 2 pi m_{-1} / m0.
+    Energy,
+}
+
+/// Drag in a sea state.
+#[derive(Debug, Clone, Copy, Default, PartialEq, Eq, Serialize, Deserialize, JsonSchema)]
+#[serde(rename_all = "snake_case")]
+pub enum SeaDragWire {
+    /// b = sqrt(8/pi) 1/2 rho C_D S sigma_v, shared by all components.
+    #[default]
+    Stochastic,
+    /// No drag.
+    Off,
+}
+
+/// An occurrence table: one row per Hs, one column per period.
+#[derive(Debug, Clone, Serialize, Deserialize, JsonSchema)]
+#[serde(deny_unknown_fields)]
+pub struct OccurrenceWire {
+    /// Unit of the entries (default probability). Any unit is normalised by
+    /// the table's sum.
+    #[serde(default)]
+    pub unit: OccurrenceUnitWire,
+    /// Entries (>= 0, sum > 0), rows = hs_m, columns = periods_s.
+    pub table: Vec<Vec<f64>>,
+}
+
+/// Units of an occurrence table.
+#[derive(Debug, Clone, Copy, Default, PartialEq, Eq, Serialize, Deserialize, JsonSchema)]
+#[serde(rename_all = "snake_case")]
+pub enum OccurrenceUnitWire {
+    /// Probabilities (or any relative frequency).
+    #[default]
+    Probability,
+    /// Percent of the time.
+    Percent,
+    /// Hours per year.
+    HoursPerYear,
+}

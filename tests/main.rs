@@ -4,4 +4,5 @@
 mod support;
 
 mod evaluate;
+mod seas;
 mod study;

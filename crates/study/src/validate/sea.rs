@@ -11,6 +11,10 @@ use crate::error::{JsonPath, StudyError};
 use crate::wire::{StudyFile, StudyKind, ValuesWire};
 use crate::wire_sea::{PeriodWire, SeaDragWire, SpectrumWire};
 
+/// Least fraction of each sea state's variance the component grid must
+/// capture (before any normalisation).
+pub(crate) const MIN_VARIANCE_RATIO: f64 = 0.5;
+
 /// The path of element `i` of a list (the range itself for a range).
 fn element(path: &JsonPath, v: &ValuesWire, i: usize) -> JsonPath {
     match v {
@@ -136,16 +140,32 @@ pub(super) fn sea_study(
         grid,
     };
     for k in 0..study.count() {
-        if let Err(e) = study.sea(k) {
-            let (i, j) = study.cell(k);
-            return Err(cx.err(
-                &element(&path.key("periods_s"), &s.periods_s, j),
-                study.periods_s[j],
-                format!(
-                    "sea state Hs = {} m, T = {} s cannot be discretised on frequencies: {e}",
-                    study.hs_m[i], study.periods_s[j]
-                ),
-            ));
+        let (i, j) = study.cell(k);
+        let at = element(&path.key("periods_s"), &s.periods_s, j);
+        match study.sea(k) {
+            Err(e) => {
+                return Err(cx.err(
+                    &at,
+                    study.periods_s[j],
+                    format!(
+                        "sea state Hs = {} m, T = {} s cannot be discretised on frequencies: {e}",
+                        study.hs_m[i], study.periods_s[j]
+                    ),
+                ))
+            }
+            Ok((_, d)) => {
+                let ratio = d.raw_variance_m2 / d.spectrum_variance_m2;
+                if ratio < MIN_VARIANCE_RATIO {
+                    return Err(cx.err(
+                        &at,
+                        study.periods_s[j],
+                        format!(
+                            "the component frequencies capture {ratio:.3} of the variance of sea state Hs = {} m, T = {} s; it must capture >= {MIN_VARIANCE_RATIO}: widen frequencies",
+                            study.hs_m[i], study.periods_s[j]
+                        ),
+                    ));
+                }
+            }
         }
     }
     Ok(Some(study))

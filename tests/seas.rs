@@ -222,3 +222,66 @@ fn bad_sea_state_studies_are_located_input_errors() {
         let _ = fs::remove_file(&path);
     }
 }
+
+#[test]
+fn design_sweep_ranked_by_annual_energy() {
+    let path = repo()
+        .join("studies/examples/design-annual-energy.json")
+        .display()
+        .to_string();
+    let dir = tmp("design");
+    let out = spamd(&["run", &path, "--out", &dir.display().to_string(), "--quiet"]);
+    assert!(
+        out.status.success(),
+        "{}",
+        String::from_utf8_lossy(&out.stderr)
+    );
+    let summary: serde_json::Value =
+        serde_json::from_str(&fs::read_to_string(dir.join("summary.json")).unwrap()).unwrap();
+    assert_eq!(summary["errors"], 0);
+    assert_eq!(summary["case_count"], 3 * 6);
+    let ranked = summary["ranked_by_annual_energy"].as_array().unwrap();
+    assert_eq!(ranked.len(), 3);
+    let e: Vec<f64> = ranked
+        .iter()
+        .map(|r| r["annual_energy_mwh"].as_f64().unwrap())
+        .collect();
+    assert!(e[0] >= e[1] && e[1] >= e[2] && e[2] > 0.0, "{e:?}");
+    eprintln!(
+        "annual energy by offset angle: {:?}",
+        ranked
+            .iter()
+            .map(|r| (
+                r["parameters"]["buoy.offset_angle_deg"].clone(),
+                r["annual_energy_mwh"].clone()
+            ))
+            .collect::<Vec<_>>()
+    );
+    let _ = fs::remove_dir_all(&dir);
+    // The objective belongs to design sweeps, and needs a scatter diagram.
+    let p = bad("objective-kind", |v| {
+        v["objective"] = "annual_energy".into()
+    });
+    assert_input_error(
+        &["check", &p.display().to_string()],
+        &["objective", "only a design_sweep"],
+    );
+    let p = tmp("objective-occurrence.json");
+    let mut v: serde_json::Value =
+        serde_json::from_str(&fs::read_to_string(&path).unwrap()).unwrap();
+    v["sea_states"]
+        .as_object_mut()
+        .unwrap()
+        .remove("occurrence");
+    fs::write(&p, v.to_string()).unwrap();
+    assert_input_error(
+        &["check", &p.display().to_string()],
+        &["sea_states", "needs sea_states.occurrence"],
+    );
+    v["objective"] = "rcw".into();
+    fs::write(&p, v.to_string()).unwrap();
+    assert_input_error(
+        &["check", &p.display().to_string()],
+        &["sea_states", "objective"],
+    );
+}

@@ -47,6 +47,10 @@ pub fn plan(study: &Study) -> Vec<Case> {
             .iter()
             .map(|&l| Item::Tether(l))
             .collect(),
+        // A design sweep scored by annual energy: cases per sea state.
+        StudyKind::DesignSweep if study.sea_states.is_some() => {
+            return crate::execute_sea::plan(study)
+        }
         StudyKind::FrequencySweep | StudyKind::DesignSweep => vec![Item::Optimum],
         StudyKind::SeaStates => return crate::execute_sea::plan(study),
     };

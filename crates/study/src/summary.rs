@@ -22,11 +22,16 @@ pub fn summarise(study: &Study, records: &[Value]) -> Value {
             s
         })
         .collect();
-    json!({
+    let ranking = crate::summary_sea::ranking(study, &variants);
+    let mut summary = json!({
         "study": study.name,
         "kind": study.kind,
         "case_count": records.len(),
         "errors": errors,
         "variants": variants,
-    })
+    });
+    if let Some(r) = ranking {
+        summary["ranked_by_annual_energy"] = r;
+    }
+    summary
 }

@@ -36,6 +36,9 @@ fn mean(records: &[&Value], key: &str) -> Value {
 pub fn extend(study: &Study, _v: &Variant, records: &[&Value], s: &mut Value) {
     let generic: Vec<&Value> = records.iter().filter_map(|r| r.get("generic")).collect();
     match study.kind {
+        StudyKind::DesignSweep if study.sea_states.is_some() => {
+            crate::summary_sea::extend(study, records, s)
+        }
         StudyKind::FrequencySweep | StudyKind::DesignSweep => {
             let mut sorted: Vec<&Value> = records.to_vec();
             sorted.sort_by(|a, b| {

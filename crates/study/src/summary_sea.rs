@@ -94,3 +94,25 @@ pub fn extend(study: &Study, records: &[&Value], s: &mut Value) {
         .filter(|r| r["optimiser_status"] != "converged" || r["drag_status"] == "not_converged")
         .count());
 }
+
+/// The variants of a study with a scatter diagram, best annual energy first
+/// (`None` without `sea_states` or occurrence table).
+pub fn ranking(study: &Study, variants: &[Value]) -> Option<Value> {
+    study.sea_states.as_ref()?.diagram.as_ref()?;
+    let mut rows: Vec<Value> = variants
+        .iter()
+        .map(|v| {
+            json!({
+                "variant": v["variant"],
+                "buoy": v["buoy"],
+                "parameters": v["parameters"],
+                "annual_energy_mwh": v["annual"]["annual_energy_mwh"],
+                "capacity_factor": v["annual"]["capacity_factor"],
+                "generic_annual_energy_mwh": v["generic"]["annual"]["annual_energy_mwh"],
+            })
+        })
+        .collect();
+    let key = |v: &Value| v["annual_energy_mwh"].as_f64().unwrap_or(f64::NEG_INFINITY);
+    rows.sort_by(|a, b| key(b).total_cmp(&key(a)));
+    Some(json!(rows))
+}

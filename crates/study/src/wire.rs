@@ -60,6 +60,10 @@ pub struct StudyFile {
     /// power; `frequencies` are then the spectral components.
     #[serde(default)]
     pub sea_states: Option<crate::wire_sea::SeaStatesWire>,
+    /// `design_sweep`: score grid points by `rcw` (default) or
+    /// `annual_energy` (needs `sea_states` with an occurrence table).
+    #[serde(default)]
+    pub objective: crate::wire_sea::ObjectiveWire,
 }
 
 fn default_buoys() -> Vec<BuoyWire> {

@@ -9,7 +9,7 @@ use super::{root, values, Ctx};
 use crate::domain_sea::SeaStudy;
 use crate::error::{JsonPath, StudyError};
 use crate::wire::{StudyFile, StudyKind, ValuesWire};
-use crate::wire_sea::{PeriodWire, SeaDragWire, SpectrumWire};
+use crate::wire_sea::{ObjectiveWire, PeriodWire, SeaDragWire, SpectrumWire};
 
 /// Least fraction of each sea state's variance the component grid must
 /// capture (before any normalisation).
@@ -31,20 +31,44 @@ pub(super) fn sea_study(
     frequencies_rad_s: &[f64],
 ) -> Result<Option<SeaStudy>, StudyError> {
     let path = root().key("sea_states");
-    let s = match (&w.sea_states, w.kind) {
-        (None, StudyKind::SeaStates) => {
+    let annual = w.objective == ObjectiveWire::AnnualEnergy;
+    if annual && w.kind != StudyKind::DesignSweep {
+        return Err(cx.err(
+            &root().key("objective"),
+            "\"annual_energy\"",
+            "only a design_sweep takes an objective (a sea_states study always reports annual energy)",
+        ));
+    }
+    let takes_seas = w.kind == StudyKind::SeaStates || annual;
+    let s = match &w.sea_states {
+        None if takes_seas => {
             return Err(cx.err(
                 &root(),
                 "no sea_states",
-                "a sea_states study needs a sea_states section",
+                if annual {
+                    "an annual_energy objective needs a sea_states section"
+                } else {
+                    "a sea_states study needs a sea_states section"
+                },
             ))
         }
-        (None, _) => return Ok(None),
-        (Some(_), kind) if kind != StudyKind::SeaStates => {
-            return Err(cx.err(&path, "{...}", "only a sea_states study takes sea_states"))
+        None => return Ok(None),
+        Some(_) if !takes_seas => {
+            return Err(cx.err(
+                &path,
+                "{...}",
+                "only a sea_states study or a design_sweep with \"objective\": \"annual_energy\" takes sea_states",
+            ))
         }
-        (Some(s), _) => s,
+        Some(s) => s,
     };
+    if annual && s.occurrence.is_none() {
+        return Err(cx.err(
+            &path,
+            "no occurrence",
+            "an annual_energy objective needs sea_states.occurrence",
+        ));
+    }
     let shape = match s.spectrum {
         SpectrumWire::PiersonMoskowitz => SpectrumShape::PiersonMoskowitz,
         SpectrumWire::Jonswap => {

@@ -1,9 +1,10 @@
 //! Integration tests through the real `spamd` binary (one test binary, as
-//! ripgrep does). Each module drives one subcommand.
+//! ripgrep does). Each module drives one subcommand or one study kind.
 
 mod support;
 
 mod evaluate;
 mod optimise;
 mod paper;
+mod seas;
 mod study;

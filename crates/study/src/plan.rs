@@ -16,6 +16,9 @@ pub enum Item {
     Tether(f64),
     /// Optimise K, B and L.
     Optimum,
+    /// Optimise K, B and L for sea state `s` of `Study::sea_states`
+    /// (row-major in (Hs, T)).
+    SeaState(usize),
 }
 
 /// One unit of work.
@@ -44,7 +47,12 @@ pub fn plan(study: &Study) -> Vec<Case> {
             .iter()
             .map(|&l| Item::Tether(l))
             .collect(),
+        // A design sweep scored by annual energy: cases per sea state.
+        StudyKind::DesignSweep if study.sea_states.is_some() => {
+            return crate::execute_sea::plan(study)
+        }
         StudyKind::FrequencySweep | StudyKind::DesignSweep => vec![Item::Optimum],
+        StudyKind::SeaStates => return crate::execute_sea::plan(study),
     };
     let mut cases = Vec::new();
     for v in 0..study.variants.len() {

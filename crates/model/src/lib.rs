@@ -27,6 +27,7 @@ pub mod hydro;
 pub mod modal;
 pub mod power;
 pub mod response;
+pub mod time_domain;
 
 pub use buoy::{Buoy, BuoySpec, MassDistribution, OffsetPosition};
 pub use drag::{DragModel, DragOutcome, DragSettings, DragStatus};

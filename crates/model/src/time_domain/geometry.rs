@@ -108,8 +108,8 @@ impl TetherGeometry {
 /// Exact rigid-body terms of a hull (mass at the centre) plus an offset point
 /// mass m2 at body (x2, z2), rotated to (X2, Z2) = R(theta) (x2, z2).
 ///
-/// Kinetic energy T = 1/2 m (xd^2 + zd^2) + m2 thetad (xd Z2 - zd X2)
-/// + 1/2 Iy thetad^2, so the mass matrix is P4 with (x2, z2) replaced by the
+/// Kinetic energy T = 1/2 m (xd^2 + zd^2) + m2 thetad (xd Z2 - zd X2) +
+/// 1/2 Iy thetad^2, so the mass matrix is P4 with (x2, z2) replaced by the
 /// rotated (X2, Z2), and Lagrange's equations add the centripetal force
 /// (m2 X2 thetad^2, m2 Z2 thetad^2, 0) on the right-hand side. Gravity of m2
 /// gives the pitch moment m2 g X2(theta) (P5 exactly).

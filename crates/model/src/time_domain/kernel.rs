@@ -43,7 +43,8 @@ pub struct KernelSettings {
     pub cutoff_rel: f64,
     /// Largest cutoff frequency searched, rad/s (default 8).
     pub omega_limit_rad_s: f64,
-    /// Truncation time of the kernel t_max, s (default 80).
+    /// Truncation time of the kernel t_max, s (default 50; the paper's
+    /// sphere's kernel is below 1e-8 of K(0) there).
     pub t_max_s: f64,
 }
 
@@ -53,7 +54,7 @@ impl Default for KernelSettings {
             d_omega_rad_s: 0.004,
             cutoff_rel: 1e-10,
             omega_limit_rad_s: 8.0,
-            t_max_s: 80.0,
+            t_max_s: 50.0,
         }
     }
 }

@@ -177,6 +177,9 @@ pub struct PeriodMetrics {
     pub tension_min_n: f64,
     /// Largest tension, N.
     pub tension_max_n: f64,
+    /// Highest heave displacement, m: above the submergence d the sphere
+    /// breaks the surface and the linear hydrodynamics no longer hold.
+    pub heave_max_m: f64,
 }
 
 /// One recorded sample of the time series.
@@ -641,6 +644,7 @@ fn metrics(buf: &[[f64; 10]]) -> PeriodMetrics {
         means: [mean(0), mean(1), mean(2), mean(3)],
         tension_min_n: buf.iter().map(|s| s[4]).fold(f64::INFINITY, f64::min),
         tension_max_n: buf.iter().map(|s| s[4]).fold(f64::NEG_INFINITY, f64::max),
+        heave_max_m: buf.iter().map(|s| s[1]).fold(f64::NEG_INFINITY, f64::max),
     }
 }
 

@@ -31,6 +31,22 @@ pub struct Study {
     pub compare_generic: bool,
     /// Trajectory samples per period to record (0 = none).
     pub trajectory_samples: usize,
+    /// `time_domain_check`: amplitudes and simulator settings.
+    pub time_domain: Option<TimeDomainStudy>,
+}
+
+/// The validated `time_domain` section of a `time_domain_check` study.
+#[derive(Debug, Clone, PartialEq)]
+pub struct TimeDomainStudy {
+    /// Wave amplitudes, m, in file order.
+    pub amplitudes_m: Vec<f64>,
+    /// Check the frequency-domain optimum at each frequency (instead of `Study::designs`).
+    pub optimum: bool,
+    /// Simulator settings (drag is switched off per variant when its
+    /// `wave.drag` is off).
+    pub settings: spamd_model::time_domain::SimulationSettings,
+    /// Radiation kernel settings.
+    pub kernel: spamd_model::time_domain::KernelSettings,
 }
 
 /// The hydrodynamic coefficient source and its tolerance.

@@ -49,6 +49,9 @@ pub fn run_case(study: &Study, case: &Case, bank: &HydroBank) -> Value {
         Item::Tether(_) | Item::Optimum => {
             crate::execute_optimise::run(study, case, variant, hydro)
         }
+        Item::TimeDomain { design, amplitude } => {
+            crate::execute_time_domain::run(study, variant, hydro, design, amplitude)
+        }
     };
     match result {
         Ok(fields) => {

@@ -16,6 +16,14 @@ pub enum Item {
     Tether(f64),
     /// Optimise K, B and L.
     Optimum,
+    /// Time-domain check of `Study::designs[design]` (`None`: the
+    /// frequency-domain optimum) at `TimeDomainStudy::amplitudes_m[amplitude]`.
+    TimeDomain {
+        /// Design index, or `None` for the optimum.
+        design: Option<usize>,
+        /// Amplitude index.
+        amplitude: usize,
+    },
 }
 
 /// One unit of work.
@@ -45,6 +53,7 @@ pub fn plan(study: &Study) -> Vec<Case> {
             .map(|&l| Item::Tether(l))
             .collect(),
         StudyKind::FrequencySweep | StudyKind::DesignSweep => vec![Item::Optimum],
+        StudyKind::TimeDomainCheck => crate::execute_time_domain::items(study),
     };
     let mut cases = Vec::new();
     for v in 0..study.variants.len() {

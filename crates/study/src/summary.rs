@@ -19,6 +19,7 @@ pub fn summarise(study: &Study, records: &[Value]) -> Value {
                 "cases": mine.len(),
             });
             crate::summary_optimise::extend(study, v, &mine, &mut s);
+            crate::summary_time_domain::extend(study, v, &mine, &mut s);
             s
         })
         .collect();

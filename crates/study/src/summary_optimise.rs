@@ -101,6 +101,7 @@ pub fn extend(study: &Study, _v: &Variant, records: &[&Value], s: &mut Value) {
             }
             s["per_frequency"] = json!(per_omega);
         }
+        StudyKind::TimeDomainCheck => {}
         StudyKind::Hydro | StudyKind::Evaluate => {
             s["peak_power_w"] = peak(records, "power_w");
         }

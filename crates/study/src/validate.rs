@@ -199,6 +199,7 @@ pub fn validate(w: &StudyFile, text: &str, file: &str) -> Result<Study, StudyErr
             "must be <= 10000",
         ));
     }
+    let time_domain = time_domain::check(&cx, w, &designs)?;
     Ok(Study {
         name: w.name.clone(),
         kind: w.kind,
@@ -211,6 +212,7 @@ pub fn validate(w: &StudyFile, text: &str, file: &str) -> Result<Study, StudyErr
         tether_lengths_m,
         compare_generic: w.compare_generic,
         trajectory_samples: w.trajectory_samples,
+        time_domain,
     })
 }
 
@@ -572,17 +574,21 @@ fn check_paper_panel(cx: &Ctx, variants: &[Variant], freqs: &[f64]) -> Result<()
 }
 
 fn designs(cx: &Ctx, w: &StudyFile, variants: &[Variant]) -> Result<Vec<PtoSettings>, StudyError> {
-    if w.kind != StudyKind::Evaluate {
+    if !matches!(w.kind, StudyKind::Evaluate | StudyKind::TimeDomainCheck) {
         if !w.designs.is_empty() {
             return Err(cx.err(
                 &root().key("designs"),
                 "[...]",
-                "only an evaluate study takes designs",
+                "only an evaluate or time_domain_check study takes designs",
             ));
         }
         return Ok(Vec::new());
     }
     if w.designs.is_empty() {
+        if w.kind == StudyKind::TimeDomainCheck {
+            // `"design": "optimum"` instead (checked in `time_domain`).
+            return Ok(Vec::new());
+        }
         return Err(cx.err(
             &root(),
             "no designs",
@@ -611,6 +617,8 @@ fn designs(cx: &Ctx, w: &StudyFile, variants: &[Variant]) -> Result<Vec<PtoSetti
     }
     Ok(out)
 }
+
+mod time_domain;
 
 #[cfg(test)]
 mod tests;

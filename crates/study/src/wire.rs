@@ -56,6 +56,21 @@ pub struct StudyFile {
     /// Samples of the trajectory per period to record at each case (0 = none).
     #[serde(default)]
     pub trajectory_samples: usize,
+    /// `time_domain_check`: `"optimum"` checks the frequency-domain optimum
+    /// (K, B, L at each frequency, at `wave.amplitude_m`) instead of `designs`.
+    #[serde(default)]
+    pub design: Option<DesignChoiceWire>,
+    /// `time_domain_check`: wave amplitudes and simulator options.
+    #[serde(default)]
+    pub time_domain: Option<crate::wire_time_domain::TimeDomainWire>,
+}
+
+/// A named design choice.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Serialize, Deserialize, JsonSchema)]
+#[serde(rename_all = "snake_case")]
+pub enum DesignChoiceWire {
+    /// The frequency-domain optimum (K, B and L) at each frequency.
+    Optimum,
 }
 
 fn default_buoys() -> Vec<BuoyWire> {
@@ -80,6 +95,9 @@ pub enum StudyKind {
     FrequencySweep,
     /// A frequency sweep for every point of a parameter grid.
     DesignSweep,
+    /// Time-domain simulation (exact tether, quadratic drag) of designs at
+    /// several wave amplitudes, compared with the frequency-domain model.
+    TimeDomainCheck,
 }
 
 /// A list of values, or a range.

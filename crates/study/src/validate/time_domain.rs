@@ -1,0 +1,133 @@
+//! Validation of a `time_domain_check` study: its `time_domain` section and
+//! the `design` / `designs` choice.
+
+use spamd_model::time_domain::{DragVelocity, KernelSettings, SimulationSettings, TetherModel};
+use spamd_model::PtoSettings;
+
+use super::{root, Ctx};
+use crate::domain::TimeDomainStudy;
+use crate::error::StudyError;
+use crate::wire::{HydroSourceWire, StudyFile, StudyKind};
+use crate::wire_time_domain::{DragVelocityWire, TetherModelWire};
+
+/// The validated time-domain section, `None` for other kinds (which must not
+/// have one).
+pub(super) fn check(
+    cx: &Ctx,
+    w: &StudyFile,
+    designs: &[PtoSettings],
+) -> Result<Option<TimeDomainStudy>, StudyError> {
+    if w.kind != StudyKind::TimeDomainCheck {
+        if w.time_domain.is_some() {
+            return Err(cx.err(
+                &root().key("time_domain"),
+                "{...}",
+                "only a time_domain_check study takes time_domain",
+            ));
+        }
+        if w.design.is_some() {
+            return Err(cx.err(
+                &root().key("design"),
+                "\"optimum\"",
+                "only a time_domain_check study takes design",
+            ));
+        }
+        return Ok(None);
+    }
+    let Some(td) = &w.time_domain else {
+        return Err(cx.err(
+            &root(),
+            "no time_domain",
+            "a time_domain_check needs time_domain with amplitudes_m",
+        ));
+    };
+    let optimum = w.design.is_some();
+    if optimum && !designs.is_empty() {
+        return Err(cx.err(
+            &root().key("designs"),
+            "[...]",
+            "give either designs or \"design\": \"optimum\", not both",
+        ));
+    }
+    if !optimum && designs.is_empty() {
+        return Err(cx.err(
+            &root(),
+            "no designs",
+            "a time_domain_check needs designs or \"design\": \"optimum\"",
+        ));
+    }
+    if w.hydro.source != HydroSourceWire::Multipole {
+        return Err(cx.err(
+            &root().key("hydro").key("source"),
+            "paper_panel",
+            "a time_domain_check needs the multipole source (the radiation kernel needs B(omega) up to ~4 rad/s)",
+        ));
+    }
+    let p = root().key("time_domain");
+    if td.amplitudes_m.is_empty() {
+        return Err(cx.err(&p.key("amplitudes_m"), "[]", "must not be empty"));
+    }
+    for (i, &a) in td.amplitudes_m.iter().enumerate() {
+        cx.positive(&p.key("amplitudes_m").index(i), a)?;
+    }
+    if !(16..=10_000).contains(&td.steps_per_period) {
+        return Err(cx.err(
+            &p.key("steps_per_period"),
+            td.steps_per_period,
+            "must be in 16..=10000",
+        ));
+    }
+    if !(td.ramp_periods.is_finite() && (0.0..=1000.0).contains(&td.ramp_periods)) {
+        return Err(cx.err(
+            &p.key("ramp_periods"),
+            td.ramp_periods,
+            "must be in [0, 1000]",
+        ));
+    }
+    let min_periods = 10usize.max(td.ramp_periods.ceil() as usize + 2);
+    if td.max_periods < min_periods || td.max_periods > 100_000 {
+        return Err(cx.err(
+            &p.key("max_periods"),
+            td.max_periods,
+            format!("must be in {min_periods}..=100000 (the ramp plus two periods, at least 10)"),
+        ));
+    }
+    let tol = td.steady_tol;
+    if !(tol.is_finite() && tol > 0.0 && tol < 1.0) {
+        return Err(cx.err(&p.key("steady_tol"), tol, "must be in (0, 1)"));
+    }
+    cx.positive(&p.key("kernel_t_max_s"), td.kernel_t_max_s)?;
+    if td.kernel_t_max_s > 1000.0 {
+        return Err(cx.err(
+            &p.key("kernel_t_max_s"),
+            td.kernel_t_max_s,
+            "must be <= 1000",
+        ));
+    }
+    // Drag is switched off per variant at run time when `wave.drag` is off.
+    let settings = SimulationSettings {
+        steps_per_period: td.steps_per_period,
+        ramp_periods: td.ramp_periods,
+        min_periods,
+        max_periods: td.max_periods,
+        steady_tol: tol,
+        drag: match td.drag_velocity {
+            DragVelocityWire::Body => DragVelocity::Body,
+            DragVelocityWire::Relative => DragVelocity::Relative,
+        },
+        tether: match td.tether {
+            TetherModelWire::Exact => TetherModel::Exact,
+            TetherModelWire::Linear => TetherModel::Linear,
+        },
+        record_every: td.series_every,
+    };
+    Ok(Some(TimeDomainStudy {
+        amplitudes_m: td.amplitudes_m.clone(),
+        optimum,
+        settings,
+        kernel: KernelSettings {
+            t_max_s: td.kernel_t_max_s,
+            ..KernelSettings::default()
+        },
+    }))
+}

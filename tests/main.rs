@@ -5,3 +5,4 @@ mod support;
 
 mod evaluate;
 mod study;
+mod time_domain;

@@ -2,7 +2,7 @@
 //! renderer on their output.
 
 use std::fs;
-use std::path::PathBuf;
+use std::path::{Path, PathBuf};
 
 use crate::support::{assert_input_error, spamd};
 
@@ -21,7 +21,7 @@ fn write_study(name: &str, study: &serde_json::Value) -> (PathBuf, PathBuf) {
     (path, dir.join("out"))
 }
 
-fn run(study: &PathBuf, out: &PathBuf) -> (Vec<serde_json::Value>, serde_json::Value) {
+fn run(study: &Path, out: &Path) -> (Vec<serde_json::Value>, serde_json::Value) {
     let o = spamd(&[
         "run",
         &study.display().to_string(),

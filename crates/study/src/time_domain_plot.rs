@@ -52,6 +52,9 @@ const SERIES: &[(&str, &str)] = &[
     ("stroke_ratio", "stroke"),
 ];
 
+/// (variant, omega bits, design label).
+type GroupKey = (u64, u64, String);
+
 fn plot_err(dir: &Path, e: impl std::fmt::Display) -> StudyError {
     StudyError::Output {
         dir: dir.to_path_buf(),
@@ -65,7 +68,7 @@ fn plot_err(dir: &Path, e: impl std::fmt::Display) -> StudyError {
 /// paths written. Slack cases are marked with a cross on the power curve.
 pub fn render_time_domain_check(dir: &Path) -> Result<Vec<PathBuf>, StudyError> {
     let records = load_records(dir)?;
-    let mut groups: Vec<((u64, u64, String), Vec<&Value>)> = Vec::new();
+    let mut groups: Vec<(GroupKey, Vec<&Value>)> = Vec::new();
     for r in &records {
         if r.get("power_ratio").is_none() {
             continue;

@@ -10,7 +10,7 @@
 //! - [`kernel`]: radiation impulse-response kernel K(t) and A_inf from the
 //!   multipole B(omega), A(omega), with the check that they give A, B back.
 //! - [`geometry`]: exact tether geometry (P8, P11-P13) and rigid-body terms.
-//! - [`simulate`]: the RK4 simulator, steady-state detection, outputs and
+//! - [`mod@simulate`]: the RK4 simulator, steady-state detection, outputs and
 //!   the comparison with the frequency-domain response.
 //!
 //! Use [`TimeDomainModel`] to sample the radiation spectrum of one sphere once

@@ -15,6 +15,21 @@
 //!
 //! Use [`TimeDomainModel`] to sample the radiation spectrum of one sphere once
 //! and simulate many designs and amplitudes with it.
+//!
+//! ## Measured accuracy (paper's SPAMD, its optimum at 0.48 rad/s; tests)
+//!
+//! - Kernel (d omega = 0.004 rad/s, cutoff 4.4 rad/s where B < 1e-10 max B,
+//!   t_max = 50 s): A(omega) back to 1.2e-7 relative, B(omega) to 3e-7 of
+//!   max(B11, B33) at 0.48 rad/s (7e-5 at 0.2 rad/s, where B is small).
+//! - Drag off, 1 mm wave, 200 steps per period: first-harmonic phasors of
+//!   surge, heave and pitch within 4.4e-5 of the frequency-domain ones,
+//!   mean power within 9e-5; 3.2e-4 at 100 steps, 1.1e-5 at 400 (about
+//!   second order, the trapezoid convolution).
+//! - Energy balance over the final period (P_exc - P_pto - P_rad - P_drag)
+//!   / P_exc: 4.4e-5 at 200 steps per period (3.3e-4 at 100, 7e-6 at 400).
+//! - Drag on, 0.1 m: time-domain power 1.052 times the frequency-domain
+//!   model's with the paper's amplitude linearisation (c = 1), 0.998 times
+//!   the Lorentz (c = 8 / (3 pi)) one.
 
 pub mod geometry;
 pub mod kernel;

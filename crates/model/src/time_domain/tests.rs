@@ -282,3 +282,55 @@ fn analytic_static_equilibrium_and_linearisation() {
         }
     }
 }
+
+/// Cost and step convergence (run with --ignored --nocapture; prints only).
+#[test]
+#[ignore]
+fn explore_cost_and_step_convergence() {
+    let t0 = std::time::Instant::now();
+    let m = TimeDomainModel::new(&multipole(), KernelSettings::default()).unwrap();
+    let t_spec = t0.elapsed();
+    let buoy = spamd();
+    let h = hydro(OMEGA);
+    for spp in [100, 200, 400] {
+        let st = SimulationSettings {
+            steps_per_period: spp,
+            ..settings(DragVelocity::Off, TetherModel::Exact)
+        };
+        let t1 = std::time::Instant::now();
+        let k = m.kernel(OMEGA, &st).unwrap();
+        let t_kernel = t1.elapsed();
+        let t2 = std::time::Instant::now();
+        let sim = simulate(&buoy, &OPTIMUM, &h, &k, 1e-3, &st).unwrap();
+        let t_sim = t2.elapsed();
+        let fd = solve_response(
+            &buoy,
+            &h,
+            &OPTIMUM,
+            1e-3,
+            &DragSettings::with_model(DragModel::Off),
+        )
+        .unwrap();
+        let c = sim.compare(&fd);
+        eprintln!(
+            "spp {spp}: spectrum {t_spec:?} kernel {t_kernel:?} sim {t_sim:?} steps {} ({:.0} steps/s) power-1 {:.2e} phasor {:?} energy {:.2e}",
+            sim.steps,
+            sim.steps as f64 / t_sim.as_secs_f64(),
+            c.power_ratio - 1.0,
+            c.phasor_rel_errors,
+            sim.energy_residual
+        );
+    }
+    for amp in [0.1, 2.0] {
+        let st = settings(DragVelocity::Body, TetherModel::Exact);
+        let t2 = std::time::Instant::now();
+        let sim = m.simulate(&buoy, &OPTIMUM, &h, amp, &st).unwrap();
+        let t_sim = t2.elapsed();
+        eprintln!(
+            "drag {amp} m: {t_sim:?} steps {} ({:.0} steps/s) {:?}",
+            sim.steps,
+            sim.steps as f64 / t_sim.as_secs_f64(),
+            sim.status
+        );
+    }
+}

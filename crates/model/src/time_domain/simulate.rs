@@ -390,12 +390,25 @@ impl History<'_> {
         if n > 0 {
             let reach = (k.len() - 1 - off) / 2; // largest n - j with a kernel sample
             let j_min = n.saturating_sub(reach);
-            for j in j_min..=n {
-                let w = if j == 0 || j == n { 0.5 } else { 1.0 };
-                let kk = k[2 * (n - j) + off];
-                let vj = self.vel[j];
-                sum[0] += w * kk[0] * vj[0];
-                sum[1] += w * kk[1] * vj[1];
+            // Full weights over j_min..=n, newest first (kernel lag 0, 1, ... steps).
+            for (kk, vj) in k[off..]
+                .iter()
+                .step_by(2)
+                .zip(self.vel[j_min..=n].iter().rev())
+            {
+                sum[0] += kk[0] * vj[0];
+                sum[1] += kk[1] * vj[1];
+            }
+            // Trapezoid end corrections: half weight at j = n and at j = 0.
+            let kn = k[off];
+            let vn = self.vel[n];
+            sum[0] -= 0.5 * kn[0] * vn[0];
+            sum[1] -= 0.5 * kn[1] * vn[1];
+            if j_min == 0 {
+                let k0 = k[2 * n + off];
+                let v0 = self.vel[0];
+                sum[0] -= 0.5 * k0[0] * v0[0];
+                sum[1] -= 0.5 * k0[1] * v0[1];
             }
             sum[0] *= dt;
             sum[1] *= dt;

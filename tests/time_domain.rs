@@ -83,6 +83,7 @@ fn xval_optimum_at_the_paper_operating_point() {
     assert_eq!(svgs.len(), 1);
     let svg = fs::read_to_string(&svgs[0]).unwrap();
     assert!(svg.contains("<svg") && svg.contains("<polyline"), "{svg}");
+    let _ = fs::remove_dir_all(out.parent().unwrap());
 }
 
 #[test]
@@ -118,6 +119,7 @@ fn xval_small_amplitude_design_without_drag_matches() {
         .as_array()
         .unwrap();
     assert_eq!(series.len(), r["steps"].as_u64().unwrap() as usize / 50);
+    let _ = fs::remove_dir_all(out.parent().unwrap());
 }
 
 #[test]
@@ -207,5 +209,6 @@ fn analytic_bad_time_domain_studies_are_located_input_errors() {
     for (name, study, needles) in cases {
         let (path, _) = write_study(&format!("bad-{name}"), &study);
         assert_input_error(&["check", &path.display().to_string()], &needles);
+        let _ = fs::remove_dir_all(path.parent().unwrap());
     }
 }

@@ -7,9 +7,12 @@
 //! point), held fixed across the amplitudes: the check asks how far the
 //! linear model of that one design drifts as the wave grows.
 
+use std::collections::HashMap;
+use std::sync::{Arc, Mutex, OnceLock};
+
 use serde_json::{json, Map, Value};
 use spamd_model::hydro::multipole::{Multipole, MultipoleSettings};
-use spamd_model::time_domain::{DragVelocity, TimeDomainModel};
+use spamd_model::time_domain::{DragVelocity, KernelSettings, TimeDomainModel};
 use spamd_model::{solve_response, DragModel, DragSettings, HydroCoefficients, PtoSettings};
 use spamd_optimise::passive::{optimise_frequency, Bounds, Problem, TetherChoice, Variable};
 
@@ -32,6 +35,52 @@ pub fn items(study: &Study) -> Vec<Item> {
             (0..td.amplitudes_m.len()).map(move |amplitude| Item::TimeDomain { design, amplitude })
         })
         .collect()
+}
+
+/// Sampled radiation spectra, shared by every case of the process with the
+/// same sphere, fluid, multipole tolerance and kernel settings (sampling
+/// costs about 1100 multipole solves; the result is deterministic, so a
+/// race only computes it twice).
+type SpectrumKey = [u64; 10];
+static SPECTRA: OnceLock<Mutex<HashMap<SpectrumKey, Arc<TimeDomainModel>>>> = OnceLock::new();
+
+fn spectrum(
+    study: &Study,
+    v: &Variant,
+    kernel: KernelSettings,
+) -> Result<Arc<TimeDomainModel>, String> {
+    let g = v.buoy.spec.geometry();
+    let key = [
+        g.radius_m.to_bits(),
+        g.centre_depth_m.to_bits(),
+        g.water_depth.metres().to_bits(),
+        v.buoy.env.rho_kg_m3.to_bits(),
+        v.buoy.env.g_m_s2.to_bits(),
+        study.hydro.rel_tol.to_bits(),
+        kernel.d_omega_rad_s.to_bits(),
+        kernel.cutoff_rel.to_bits(),
+        kernel.omega_limit_rad_s.to_bits(),
+        kernel.t_max_s.to_bits(),
+    ];
+    let cache = SPECTRA.get_or_init(|| Mutex::new(HashMap::new()));
+    if let Some(m) = cache.lock().map_err(|e| e.to_string())?.get(&key) {
+        return Ok(m.clone());
+    }
+    let multipole = Multipole::new(
+        g,
+        v.buoy.env,
+        MultipoleSettings {
+            rel_tol: study.hydro.rel_tol,
+            ..MultipoleSettings::default()
+        },
+    )
+    .map_err(|e| e.to_string())?;
+    let model = Arc::new(TimeDomainModel::new(&multipole, kernel).map_err(|e| e.to_string())?);
+    cache
+        .lock()
+        .map_err(|e| e.to_string())?
+        .insert(key, model.clone());
+    Ok(model)
 }
 
 fn dof(v: [f64; 3]) -> Value {
@@ -85,16 +134,7 @@ pub fn run(
     if !drag_on {
         settings.drag = DragVelocity::Off;
     }
-    let multipole = Multipole::new(
-        v.buoy.spec.geometry(),
-        v.buoy.env,
-        MultipoleSettings {
-            rel_tol: study.hydro.rel_tol,
-            ..MultipoleSettings::default()
-        },
-    )
-    .map_err(|e| e.to_string())?;
-    let model = TimeDomainModel::new(&multipole, td.kernel).map_err(|e| e.to_string())?;
+    let model = spectrum(study, v, td.kernel)?;
     let kernel = model
         .kernel(hydro.omega_rad_s, &settings)
         .map_err(|e| e.to_string())?;

@@ -8,3 +8,4 @@ mod optimise;
 mod paper;
 mod seas;
 mod study;
+mod time_domain;

@@ -28,6 +28,7 @@ pub mod modal;
 pub mod power;
 pub mod response;
 pub mod sea;
+pub mod time_domain;
 
 pub use buoy::{Buoy, BuoySpec, MassDistribution, OffsetPosition};
 pub use drag::{DragModel, DragOutcome, DragSettings, DragStatus};

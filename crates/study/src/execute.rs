@@ -55,6 +55,9 @@ pub fn run_case(study: &Study, case: &Case, bank: &HydroBank) -> Value {
         Item::SeaState(_) => {
             Err("internal: a sea-state case reached the regular-wave runner".into())
         }
+        Item::TimeDomain { design, amplitude } => {
+            crate::execute_time_domain::run(study, variant, hydro, design, amplitude)
+        }
     };
     match result {
         Ok(fields) => {

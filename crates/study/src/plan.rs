@@ -19,6 +19,14 @@ pub enum Item {
     /// Optimise K, B and L for sea state `s` of `Study::sea_states`
     /// (row-major in (Hs, T)).
     SeaState(usize),
+    /// Time-domain check of `Study::designs[design]` (`None`: the
+    /// frequency-domain optimum) at `TimeDomainStudy::amplitudes_m[amplitude]`.
+    TimeDomain {
+        /// Design index, or `None` for the optimum.
+        design: Option<usize>,
+        /// Amplitude index.
+        amplitude: usize,
+    },
 }
 
 /// One unit of work.
@@ -53,6 +61,7 @@ pub fn plan(study: &Study) -> Vec<Case> {
         }
         StudyKind::FrequencySweep | StudyKind::DesignSweep => vec![Item::Optimum],
         StudyKind::SeaStates => return crate::execute_sea::plan(study),
+        StudyKind::TimeDomainCheck => crate::execute_time_domain::items(study),
     };
     let mut cases = Vec::new();
     for v in 0..study.variants.len() {

@@ -200,6 +200,7 @@ pub fn validate(w: &StudyFile, text: &str, file: &str) -> Result<Study, StudyErr
         ));
     }
     let sea_states = sea::sea_study(&cx, w, &frequencies_rad_s)?;
+    let time_domain = time_domain::check(&cx, w, &designs)?;
     Ok(Study {
         name: w.name.clone(),
         kind: w.kind,
@@ -213,6 +214,7 @@ pub fn validate(w: &StudyFile, text: &str, file: &str) -> Result<Study, StudyErr
         compare_generic: w.compare_generic,
         trajectory_samples: w.trajectory_samples,
         sea_states,
+        time_domain,
     })
 }
 
@@ -574,17 +576,21 @@ fn check_paper_panel(cx: &Ctx, variants: &[Variant], freqs: &[f64]) -> Result<()
 }
 
 fn designs(cx: &Ctx, w: &StudyFile, variants: &[Variant]) -> Result<Vec<PtoSettings>, StudyError> {
-    if w.kind != StudyKind::Evaluate {
+    if !matches!(w.kind, StudyKind::Evaluate | StudyKind::TimeDomainCheck) {
         if !w.designs.is_empty() {
             return Err(cx.err(
                 &root().key("designs"),
                 "[...]",
-                "only an evaluate study takes designs",
+                "only an evaluate or time_domain_check study takes designs",
             ));
         }
         return Ok(Vec::new());
     }
     if w.designs.is_empty() {
+        if w.kind == StudyKind::TimeDomainCheck {
+            // `"design": "optimum"` instead (checked in `time_domain`).
+            return Ok(Vec::new());
+        }
         return Err(cx.err(
             &root(),
             "no designs",
@@ -615,6 +621,7 @@ fn designs(cx: &Ctx, w: &StudyFile, variants: &[Variant]) -> Result<Vec<PtoSetti
 }
 
 mod sea;
+mod time_domain;
 
 #[cfg(test)]
 mod tests;

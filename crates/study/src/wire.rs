@@ -64,6 +64,21 @@ pub struct StudyFile {
     /// `annual_energy` (needs `sea_states` with an occurrence table).
     #[serde(default)]
     pub objective: crate::wire_sea::ObjectiveWire,
+    /// `time_domain_check`: `"optimum"` checks the frequency-domain optimum
+    /// (K, B, L at each frequency, at `wave.amplitude_m`) instead of `designs`.
+    #[serde(default)]
+    pub design: Option<DesignChoiceWire>,
+    /// `time_domain_check`: wave amplitudes and simulator options.
+    #[serde(default)]
+    pub time_domain: Option<crate::wire_time_domain::TimeDomainWire>,
+}
+
+/// A named design choice.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Serialize, Deserialize, JsonSchema)]
+#[serde(rename_all = "snake_case")]
+pub enum DesignChoiceWire {
+    /// The frequency-domain optimum (K, B and L) at each frequency.
+    Optimum,
 }
 
 fn default_buoys() -> Vec<BuoyWire> {
@@ -91,6 +106,9 @@ pub enum StudyKind {
     /// K, B and L optimised per irregular sea state of an (Hs, T) grid;
     /// power matrix and annual energy (see `sea_states`).
     SeaStates,
+    /// Time-domain simulation (exact tether, quadratic drag) of designs at
+    /// several wave amplitudes, compared with the frequency-domain model.
+    TimeDomainCheck,
 }
 
 /// A list of values, or a range.

@@ -33,6 +33,8 @@ enum Command {
     Schema(commands::study::SchemaArgs),
     /// Merge shard output folders into one.
     Merge(commands::study::MergeArgs),
+    /// Draw the figures of a finished run folder as SVG (DIR/figures/).
+    Plot(commands::plot::Args),
 }
 
 fn main() -> ExitCode {
@@ -45,6 +47,7 @@ fn main() -> ExitCode {
         Command::Check(args) => commands::study::check(args),
         Command::Schema(args) => commands::study::schema(args),
         Command::Merge(args) => commands::study::merge_shards(args),
+        Command::Plot(args) => commands::plot::run(args),
     };
     match result {
         Ok(()) => ExitCode::SUCCESS,

@@ -5,6 +5,7 @@ pub mod common;
 pub mod evaluate;
 pub mod hydro;
 pub mod optimise;
+pub mod plot;
 pub mod study;
 
 use std::fmt;

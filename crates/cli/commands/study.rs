@@ -79,6 +79,9 @@ pub struct RunArgs {
     /// No progress output.
     #[arg(long)]
     quiet: bool,
+    /// After a complete run, draw its figures into OUT/figures/ (as `spamd plot`).
+    #[arg(long)]
+    plots: bool,
 }
 
 /// Runs a study.
@@ -144,6 +147,13 @@ pub fn run(args: &RunArgs) -> Result<(), CliError> {
             "{} cases failed; see \"error\" in results.jsonl",
             report.failed
         )));
+    }
+    if args.plots && args.shard.is_some() {
+        eprintln!(
+            "--plots: a shard holds part of the study; merge the shards, then run spamd plot"
+        );
+    } else if args.plots {
+        super::plot::render_and_print(&out)?;
     }
     Ok(())
 }

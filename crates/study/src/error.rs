@@ -52,6 +52,9 @@ pub enum StudyError {
     /// A bad command-line request to the runner (shard spec, thread count).
     #[error("{0}")]
     Request(String),
+    /// A run folder cannot be plotted (missing, incomplete, unreadable records) or a figure failed to draw.
+    #[error("plot: {0}")]
+    Plot(String),
     /// Reading or writing a file failed.
     #[error("{path}: {source}")]
     Io {

@@ -19,6 +19,7 @@ pub mod hydro_bank;
 mod locate;
 pub mod output;
 pub mod plan;
+pub mod plot;
 pub mod record;
 pub mod runner;
 pub mod schema;

@@ -1,0 +1,809 @@
+//! Shared figure machinery: a figure is a grid of [`Panel`]s, each a list of
+//! [`Series`] in data coordinates with optional regime [`Band`]s and a
+//! secondary y axis. [`save`] lays the grid out on one SVG and returns the
+//! number of series drawn.
+//!
+//! Layout rules, so that no text overlaps: every panel reserves a strip above
+//! its plotting area for its title (left) and the regime labels (over their
+//! bands); legends are drawn inside the plotting area in the corner that
+//! covers the fewest data points. Lines are clipped to the axes in data
+//! space, so reference lines that leave the range (such as the 3/k limit)
+//! never draw outside the frame.
+
+use std::path::Path;
+
+use plotters::coord::types::RangedCoordf64;
+use plotters::coord::Shift;
+use plotters::prelude::*;
+use plotters::style::text_anchor::{HPos, Pos, VPos};
+
+use crate::error::StudyError;
+
+/// Font family used for all text (registered with the embedded DejaVu Sans).
+pub const FONT: &str = "sans-serif";
+/// Tick label size, px.
+pub const TICK_PX: u32 = 16;
+/// Axis description size, px.
+pub const AXIS_PX: u32 = 18;
+/// Panel title size, px.
+pub const TITLE_PX: u32 = 19;
+/// Figure title size, px.
+pub const FIGURE_TITLE_PX: u32 = 22;
+/// Legend text size, px.
+pub const LEGEND_PX: u32 = 15;
+
+/// Palette: blue, vermilion, bluish green, reddish purple, orange, sky blue,
+/// yellow-brown, black (Okabe-Ito, colour-blind safe), then greys.
+pub const PALETTE: [RGBColor; 10] = [
+    RGBColor(0, 114, 178),
+    RGBColor(213, 94, 0),
+    RGBColor(0, 158, 115),
+    RGBColor(204, 121, 167),
+    RGBColor(230, 159, 0),
+    RGBColor(86, 180, 233),
+    RGBColor(150, 120, 20),
+    RGBColor(0, 0, 0),
+    RGBColor(120, 120, 120),
+    RGBColor(90, 60, 160),
+];
+
+/// Colour of the SPAMD in comparisons.
+pub const SPAMD: RGBColor = PALETTE[0];
+/// Colour of the generic buoy in comparisons.
+pub const GENERIC: RGBColor = PALETTE[1];
+/// Colour of reference lines (limits, decoupled estimates).
+pub const REFERENCE: RGBColor = RGBColor(70, 70, 70);
+
+/// How a series is stroked.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub enum Stroke {
+    /// Solid line.
+    Solid,
+    /// Long dashes.
+    Dashed,
+    /// Short dashes.
+    Dotted,
+}
+
+/// One line (optionally with point markers) in data coordinates. A
+/// non-finite coordinate breaks the line.
+#[derive(Debug, Clone)]
+pub struct Series {
+    /// Legend text (empty: not in the legend).
+    pub label: String,
+    /// Points in data coordinates.
+    pub points: Vec<(f64, f64)>,
+    /// Colour.
+    pub color: RGBColor,
+    /// Stroke pattern.
+    pub stroke: Stroke,
+    /// Line width, px.
+    pub width: u32,
+    /// Circles at the points.
+    pub markers: bool,
+    /// Drawn against the secondary y axis.
+    pub secondary: bool,
+    /// Takes part in the automatic axis range (reference lines may not).
+    pub fit: bool,
+}
+
+impl Series {
+    /// A solid 2 px line without markers, fitted into the axes.
+    pub fn line(label: impl Into<String>, points: Vec<(f64, f64)>, color: RGBColor) -> Self {
+        Self {
+            label: label.into(),
+            points,
+            color,
+            stroke: Stroke::Solid,
+            width: 2,
+            markers: false,
+            secondary: false,
+            fit: true,
+        }
+    }
+
+    /// This series with markers at its points.
+    pub fn with_markers(mut self) -> Self {
+        self.markers = true;
+        self
+    }
+
+    /// This series with another stroke.
+    pub fn stroked(mut self, stroke: Stroke) -> Self {
+        self.stroke = stroke;
+        self
+    }
+
+    /// This series on the secondary axis.
+    pub fn on_secondary(mut self) -> Self {
+        self.secondary = true;
+        self
+    }
+
+    /// This series left out of the automatic range (clipped if outside).
+    pub fn unfitted(mut self) -> Self {
+        self.fit = false;
+        self
+    }
+
+    /// This series with another width.
+    pub fn widened(mut self, width: u32) -> Self {
+        self.width = width;
+        self
+    }
+
+    fn finite_points(&self) -> impl Iterator<Item = (f64, f64)> + '_ {
+        self.points
+            .iter()
+            .copied()
+            .filter(|(x, y)| x.is_finite() && y.is_finite())
+    }
+}
+
+/// A shaded x interval (an operating regime) with a label above the axes.
+#[derive(Debug, Clone)]
+pub struct Band {
+    /// Left edge, data units.
+    pub x0: f64,
+    /// Right edge, data units.
+    pub x1: f64,
+    /// Label, e.g. "I".
+    pub label: String,
+}
+
+/// One chart of a figure.
+#[derive(Debug, Clone, Default)]
+pub struct Panel {
+    /// Title above the plot, e.g. "(a) Natural frequencies".
+    pub title: String,
+    /// x axis quantity and unit.
+    pub x_label: String,
+    /// y axis quantity and unit.
+    pub y_label: String,
+    /// Secondary y axis quantity and unit (drawn when a series uses it).
+    pub y2_label: String,
+    /// The lines.
+    pub series: Vec<Series>,
+    /// Shaded regimes.
+    pub bands: Vec<Band>,
+    /// Fixed x range (default: the data).
+    pub x_range: Option<(f64, f64)>,
+    /// Fixed y range (default: the fitted data, padded).
+    pub y_range: Option<(f64, f64)>,
+    /// Include y = 0 in the automatic y range.
+    pub y_from_zero: bool,
+    /// Same data scale on both axes (trajectories).
+    pub equal_aspect: bool,
+}
+
+/// A grid of panels in one SVG.
+#[derive(Debug, Clone)]
+pub struct Figure {
+    /// Title across the top.
+    pub title: String,
+    /// Panels, row-major.
+    pub panels: Vec<Panel>,
+    /// Panels per row.
+    pub cols: usize,
+    /// Size of one panel, px.
+    pub panel_px: (u32, u32),
+}
+
+/// Band colours by regime label.
+fn band_color(label: &str) -> RGBAColor {
+    match label {
+        "I" => RGBColor(0, 158, 115).mix(0.13),
+        "II" => RGBColor(230, 159, 0).mix(0.16),
+        "III" => RGBColor(86, 110, 233).mix(0.13),
+        _ => RGBColor(128, 128, 128).mix(0.12),
+    }
+}
+
+fn plot_err(e: impl std::fmt::Display) -> StudyError {
+    StudyError::Plot(e.to_string())
+}
+
+fn text(px: u32) -> TextStyle<'static> {
+    TextStyle::from((FONT, px).into_font()).color(&BLACK)
+}
+
+// Panel layout, px.
+const MARGIN_TOP: u32 = 58;
+const MARGIN_RIGHT: u32 = 24;
+const MARGIN_LEFT: u32 = 8;
+const MARGIN_BOTTOM: u32 = 8;
+const X_LABEL_AREA: u32 = 62;
+const Y_LABEL_AREA: u32 = 96;
+const Y2_LABEL_AREA: u32 = 86;
+
+/// Renders `fig` to the SVG file `path`; returns the number of series drawn
+/// (a series counts once however many clipped pieces it has).
+pub fn save(fig: &Figure, path: &Path) -> Result<usize, StudyError> {
+    super::ensure_font()?;
+    let cols = fig.cols.max(1);
+    let rows = fig.panels.len().div_ceil(cols).max(1);
+    let title_h = 44;
+    let size = (
+        fig.panel_px.0 * cols as u32,
+        fig.panel_px.1 * rows as u32 + title_h,
+    );
+    let mut svg = String::new();
+    let mut drawn = 0;
+    {
+        let root = SVGBackend::with_string(&mut svg, size).into_drawing_area();
+        root.fill(&WHITE).map_err(plot_err)?;
+        let (top, body) = root.split_vertically(title_h);
+        top.draw(&Text::new(
+            fig.title.clone(),
+            (size.0 as i32 / 2, title_h as i32 / 2),
+            text(FIGURE_TITLE_PX).pos(Pos::new(HPos::Center, VPos::Center)),
+        ))
+        .map_err(plot_err)?;
+        let areas = body.split_evenly((rows, cols));
+        for (panel, area) in fig.panels.iter().zip(areas.iter()) {
+            drawn += draw_panel(&root, area, panel)?;
+        }
+        root.present().map_err(plot_err)?;
+    }
+    crate::output::write_atomic(path, svg.as_bytes())?;
+    Ok(drawn)
+}
+
+/// A padded range around `lo..hi`; a degenerate range gets a unit width.
+fn pad(lo: f64, hi: f64, frac: f64) -> (f64, f64) {
+    if !(lo.is_finite() && hi.is_finite()) {
+        return (0.0, 1.0);
+    }
+    let span = hi - lo;
+    if span <= 1e-12 * (lo.abs() + hi.abs()).max(1e-300) {
+        let d = if lo == 0.0 { 1.0 } else { 0.1 * lo.abs() };
+        return (lo - d, hi + d);
+    }
+    (lo - frac * span, hi + frac * span)
+}
+
+fn extent<'a>(series: impl Iterator<Item = &'a Series>, axis_y: bool) -> Option<(f64, f64)> {
+    let mut lo = f64::INFINITY;
+    let mut hi = f64::NEG_INFINITY;
+    for s in series {
+        for (x, y) in s.finite_points() {
+            let v = if axis_y { y } else { x };
+            lo = lo.min(v);
+            hi = hi.max(v);
+        }
+    }
+    (lo <= hi).then_some((lo, hi))
+}
+
+fn y_range_of(panel: &Panel, secondary: bool) -> (f64, f64) {
+    let fitted = panel
+        .series
+        .iter()
+        .filter(|s| s.secondary == secondary && s.fit);
+    let all = panel.series.iter().filter(|s| s.secondary == secondary);
+    let (mut lo, mut hi) = extent(fitted, true)
+        .or_else(|| extent(all, true))
+        .unwrap_or((0.0, 1.0));
+    if panel.y_from_zero {
+        lo = lo.min(0.0);
+        hi = hi.max(0.0);
+    }
+    let (a, b) = pad(lo, hi, 0.06);
+    // Do not pad below zero a quantity that starts at zero.
+    if panel.y_from_zero && lo >= 0.0 {
+        (0.0, b)
+    } else {
+        (a, b)
+    }
+}
+
+/// Decimals for ticks over a span.
+fn decimals(lo: f64, hi: f64) -> usize {
+    let step = (hi - lo).abs() / 6.0;
+    if !(step.is_finite()) || step <= 0.0 {
+        return 2;
+    }
+    let d = -step.log10().floor();
+    d.clamp(0.0, 8.0) as usize
+}
+
+fn tick(v: f64, d: usize) -> String {
+    let s = format!("{v:.d$}");
+    // "-0.00" reads as a glitch.
+    if s.trim_start_matches('-')
+        .chars()
+        .all(|c| c == '0' || c == '.')
+    {
+        s.trim_start_matches('-').to_string()
+    } else {
+        s
+    }
+}
+
+/// Clips the segment p-q to the box (Liang-Barsky).
+fn clip_segment(
+    p: (f64, f64),
+    q: (f64, f64),
+    (x0, x1): (f64, f64),
+    (y0, y1): (f64, f64),
+) -> Option<((f64, f64), (f64, f64))> {
+    let (dx, dy) = (q.0 - p.0, q.1 - p.1);
+    let mut t0 = 0.0_f64;
+    let mut t1 = 1.0_f64;
+    for (pk, qk) in [
+        (-dx, p.0 - x0),
+        (dx, x1 - p.0),
+        (-dy, p.1 - y0),
+        (dy, y1 - p.1),
+    ] {
+        if pk == 0.0 {
+            if qk < 0.0 {
+                return None;
+            }
+        } else {
+            let r = qk / pk;
+            if pk < 0.0 {
+                t0 = t0.max(r);
+            } else {
+                t1 = t1.min(r);
+            }
+        }
+    }
+    (t0 <= t1).then(|| {
+        (
+            (p.0 + t0 * dx, p.1 + t0 * dy),
+            (p.0 + t1 * dx, p.1 + t1 * dy),
+        )
+    })
+}
+
+/// The visible pieces of a polyline inside the box; non-finite points break it.
+pub fn clip_polyline(
+    points: &[(f64, f64)],
+    xr: (f64, f64),
+    yr: (f64, f64),
+) -> Vec<Vec<(f64, f64)>> {
+    let mut pieces: Vec<Vec<(f64, f64)>> = Vec::new();
+    let mut current: Vec<(f64, f64)> = Vec::new();
+    let finite = |p: &(f64, f64)| p.0.is_finite() && p.1.is_finite();
+    let inside = |p: &(f64, f64)| p.0 >= xr.0 && p.0 <= xr.1 && p.1 >= yr.0 && p.1 <= yr.1;
+    if points.len() == 1 && finite(&points[0]) && inside(&points[0]) {
+        return vec![points.to_vec()];
+    }
+    for w in points.windows(2) {
+        let (p, q) = (w[0], w[1]);
+        if !(finite(&p) && finite(&q)) {
+            if !current.is_empty() {
+                pieces.push(std::mem::take(&mut current));
+            }
+            continue;
+        }
+        match clip_segment(p, q, xr, yr) {
+            Some((a, b)) => {
+                if current.last() != Some(&a) {
+                    if !current.is_empty() {
+                        pieces.push(std::mem::take(&mut current));
+                    }
+                    current.push(a);
+                }
+                current.push(b);
+            }
+            None => {
+                if !current.is_empty() {
+                    pieces.push(std::mem::take(&mut current));
+                }
+            }
+        }
+    }
+    if !current.is_empty() {
+        pieces.push(current);
+    }
+    pieces
+}
+
+type Chart<'a, 'b> = ChartContext<'a, SVGBackend<'b>, Cartesian2d<RangedCoordf64, RangedCoordf64>>;
+
+/// Draws one series' clipped pieces and markers on `chart`; true if anything showed.
+fn draw_series_on(
+    chart: &mut Chart<'_, '_>,
+    s: &Series,
+    xr: (f64, f64),
+    yr: (f64, f64),
+) -> Result<bool, StudyError> {
+    let style = ShapeStyle::from(&s.color).stroke_width(s.width);
+    let pieces = clip_polyline(&s.points, xr, yr);
+    let mut any = false;
+    for piece in pieces {
+        any = true;
+        if piece.len() < 2 {
+            continue;
+        }
+        match s.stroke {
+            Stroke::Solid => {
+                chart
+                    .draw_series(LineSeries::new(piece, style))
+                    .map_err(plot_err)?;
+            }
+            Stroke::Dashed => {
+                chart
+                    .draw_series(DashedLineSeries::new(piece, 10, 6, style))
+                    .map_err(plot_err)?;
+            }
+            Stroke::Dotted => {
+                chart
+                    .draw_series(DashedLineSeries::new(piece, 3, 4, style))
+                    .map_err(plot_err)?;
+            }
+        }
+    }
+    if s.markers {
+        let visible: Vec<(f64, f64)> = s
+            .finite_points()
+            .filter(|p| p.0 >= xr.0 && p.0 <= xr.1 && p.1 >= yr.0 && p.1 <= yr.1)
+            .collect();
+        any |= !visible.is_empty();
+        chart
+            .draw_series(
+                visible
+                    .into_iter()
+                    .map(|p| Circle::new(p, 3, s.color.filled())),
+            )
+            .map_err(plot_err)?;
+    }
+    Ok(any)
+}
+
+/// Expands the shorter data span so that one data unit is as many pixels
+/// on x as on y.
+fn equalise(xr: (f64, f64), yr: (f64, f64), plot_w: f64, plot_h: f64) -> ((f64, f64), (f64, f64)) {
+    let (sx, sy) = ((xr.1 - xr.0) / plot_w, (yr.1 - yr.0) / plot_h);
+    if sx > sy {
+        let c = 0.5 * (yr.0 + yr.1);
+        let h = 0.5 * sx * plot_h;
+        (xr, (c - h, c + h))
+    } else {
+        let c = 0.5 * (xr.0 + xr.1);
+        let h = 0.5 * sy * plot_w;
+        ((c - h, c + h), yr)
+    }
+}
+
+fn draw_panel(
+    root: &DrawingArea<SVGBackend<'_>, Shift>,
+    area: &DrawingArea<SVGBackend<'_>, Shift>,
+    panel: &Panel,
+) -> Result<usize, StudyError> {
+    let has_y2 = panel.series.iter().any(|s| s.secondary);
+    let mut xr = panel.x_range.unwrap_or_else(|| {
+        let (lo, hi) = extent(panel.series.iter().filter(|s| s.fit), false)
+            .or_else(|| extent(panel.series.iter(), false))
+            .unwrap_or((0.0, 1.0));
+        if lo < hi {
+            (lo, hi)
+        } else {
+            pad(lo, hi, 0.05)
+        }
+    });
+    let mut yr = panel.y_range.unwrap_or_else(|| y_range_of(panel, false));
+    if panel.equal_aspect {
+        let (w, h) = area.dim_in_pixel();
+        let plot_w = w as f64 - (MARGIN_LEFT + MARGIN_RIGHT + Y_LABEL_AREA) as f64;
+        let plot_h = h as f64 - (MARGIN_TOP + MARGIN_BOTTOM + X_LABEL_AREA) as f64;
+        (xr, yr) = equalise(xr, yr, plot_w.max(10.0), plot_h.max(10.0));
+    }
+    let y2r = y_range_of(panel, true);
+    let mut builder = ChartBuilder::on(area);
+    builder
+        .margin_top(MARGIN_TOP)
+        .margin_right(MARGIN_RIGHT)
+        .margin_left(MARGIN_LEFT)
+        .margin_bottom(MARGIN_BOTTOM)
+        .x_label_area_size(X_LABEL_AREA)
+        .y_label_area_size(Y_LABEL_AREA);
+    if has_y2 {
+        builder.right_y_label_area_size(Y2_LABEL_AREA);
+    }
+    let mut chart = builder
+        .build_cartesian_2d(xr.0..xr.1, yr.0..yr.1)
+        .map_err(plot_err)?;
+    let (dx, dy) = (decimals(xr.0, xr.1), decimals(yr.0, yr.1));
+    let fx = move |v: &f64| tick(*v, dx);
+    let fy = move |v: &f64| tick(*v, dy);
+    chart
+        .configure_mesh()
+        .x_desc(panel.x_label.clone())
+        .y_desc(panel.y_label.clone())
+        .label_style(text(TICK_PX))
+        .axis_desc_style(text(AXIS_PX))
+        .x_labels(7)
+        .y_labels(7)
+        .x_label_formatter(&fx)
+        .y_label_formatter(&fy)
+        .bold_line_style(RGBColor(225, 225, 225))
+        .light_line_style(RGBColor(245, 245, 245))
+        .draw()
+        .map_err(plot_err)?;
+    // Regime bands, then their labels in the strip above the axes.
+    let plot_area = chart.plotting_area().clone();
+    let (px_range, py_range) = plot_area.get_pixel_range();
+    for band in &panel.bands {
+        let (a, b) = (band.x0.max(xr.0), band.x1.min(xr.1));
+        if a >= b {
+            continue;
+        }
+        chart
+            .draw_series(std::iter::once(Rectangle::new(
+                [(a, yr.0), (b, yr.1)],
+                band_color(&band.label).filled(),
+            )))
+            .map_err(plot_err)?;
+        let (xa, _) = plot_area.map_coordinate(&(a, yr.1));
+        let (xb, _) = plot_area.map_coordinate(&(b, yr.1));
+        let label_w = root
+            .estimate_text_size(&band.label, &text(LEGEND_PX))
+            .map_err(plot_err)?
+            .0 as i32;
+        if xb - xa >= label_w + 4 {
+            root.draw(&Text::new(
+                band.label.clone(),
+                ((xa + xb) / 2, py_range.start - 5),
+                text(LEGEND_PX).pos(Pos::new(HPos::Center, VPos::Bottom)),
+            ))
+            .map_err(plot_err)?;
+        }
+    }
+    // Panel title, top left of the panel, above the regime labels.
+    let (ox, oy) = area.get_base_pixel();
+    root.draw(&Text::new(
+        panel.title.clone(),
+        (ox + MARGIN_LEFT as i32 + 6, oy + 8),
+        text(TITLE_PX).pos(Pos::new(HPos::Left, VPos::Top)),
+    ))
+    .map_err(plot_err)?;
+    let mut drawn = 0;
+    let mut legend: Vec<&Series> = Vec::new();
+    for s in panel.series.iter().filter(|s| !s.secondary) {
+        if draw_series_on(&mut chart, s, xr, yr)? {
+            drawn += 1;
+        }
+        if !s.label.is_empty() {
+            legend.push(s);
+        }
+    }
+    // Pixel positions of the data, to place the legend where it hides least.
+    let mut occupied: Vec<(i32, i32)> = Vec::new();
+    for s in panel.series.iter().filter(|s| !s.secondary) {
+        sample_pixels(
+            &s.points,
+            xr,
+            yr,
+            |p| plot_area.map_coordinate(&p),
+            &mut occupied,
+        );
+    }
+    if has_y2 {
+        let secondary: Vec<&Series> = panel.series.iter().filter(|s| s.secondary).collect();
+        let mut dual = chart.set_secondary_coord(xr.0..xr.1, y2r.0..y2r.1);
+        let d2 = decimals(y2r.0, y2r.1);
+        let f2 = move |v: &f64| tick(*v, d2);
+        dual.configure_secondary_axes()
+            .y_desc(panel.y2_label.clone())
+            .label_style(text(TICK_PX))
+            .axis_desc_style(text(AXIS_PX))
+            .y_labels(7)
+            .y_label_formatter(&f2)
+            .draw()
+            .map_err(plot_err)?;
+        let area2 = dual.secondary_plotting_area().clone();
+        for s in secondary {
+            let style = ShapeStyle::from(&s.color).stroke_width(s.width);
+            let mut any = false;
+            for piece in clip_polyline(&s.points, xr, y2r) {
+                any = true;
+                if piece.len() < 2 {
+                    continue;
+                }
+                match s.stroke {
+                    Stroke::Solid => dual
+                        .draw_secondary_series(LineSeries::new(piece, style))
+                        .map(|_| ()),
+                    Stroke::Dashed => dual
+                        .draw_secondary_series(DashedLineSeries::new(piece, 10, 6, style))
+                        .map(|_| ()),
+                    Stroke::Dotted => dual
+                        .draw_secondary_series(DashedLineSeries::new(piece, 3, 4, style))
+                        .map(|_| ()),
+                }
+                .map_err(plot_err)?;
+            }
+            if s.markers {
+                let pts: Vec<(f64, f64)> = s
+                    .finite_points()
+                    .filter(|p| p.0 >= xr.0 && p.0 <= xr.1 && p.1 >= y2r.0 && p.1 <= y2r.1)
+                    .collect();
+                any |= !pts.is_empty();
+                dual.draw_secondary_series(
+                    pts.into_iter()
+                        .map(|p| TriangleMarker::new(p, 4, s.color.filled())),
+                )
+                .map_err(plot_err)?;
+            }
+            if any {
+                drawn += 1;
+            }
+            sample_pixels(
+                &s.points,
+                xr,
+                y2r,
+                |p| area2.map_coordinate(&p),
+                &mut occupied,
+            );
+            if !s.label.is_empty() {
+                legend.push(s);
+            }
+        }
+    }
+    if !legend.is_empty() {
+        draw_legend(root, (px_range, py_range), &legend, &occupied)?;
+    }
+    Ok(drawn)
+}
+
+/// Pixel samples along a polyline (about every 6 px), for legend placement.
+fn sample_pixels(
+    points: &[(f64, f64)],
+    xr: (f64, f64),
+    yr: (f64, f64),
+    map: impl Fn((f64, f64)) -> (i32, i32),
+    out: &mut Vec<(i32, i32)>,
+) {
+    for piece in clip_polyline(points, xr, yr) {
+        for w in piece.windows(2) {
+            let (a, b) = (map(w[0]), map(w[1]));
+            let len = ((b.0 - a.0).abs().max((b.1 - a.1).abs()) / 6).max(1);
+            for k in 0..=len {
+                let t = k as f64 / len as f64;
+                out.push((
+                    a.0 + ((b.0 - a.0) as f64 * t) as i32,
+                    a.1 + ((b.1 - a.1) as f64 * t) as i32,
+                ));
+            }
+        }
+        if piece.len() == 1 {
+            out.push(map(piece[0]));
+        }
+    }
+}
+
+fn draw_legend(
+    root: &DrawingArea<SVGBackend<'_>, Shift>,
+    (px, py): (std::ops::Range<i32>, std::ops::Range<i32>),
+    entries: &[&Series],
+    occupied: &[(i32, i32)],
+) -> Result<(), StudyError> {
+    let style = text(LEGEND_PX);
+    let line_h = LEGEND_PX as i32 + 6;
+    let sample_w = 30;
+    let mut text_w = 0;
+    for s in entries {
+        text_w = text_w.max(
+            root.estimate_text_size(&s.label, &style)
+                .map_err(plot_err)?
+                .0 as i32,
+        );
+    }
+    let w = sample_w + 16 + text_w + 10;
+    let h = line_h * entries.len() as i32 + 8;
+    let inset = 8;
+    let xs = [
+        px.end - w - inset,
+        px.start + inset,
+        (px.start + px.end - w) / 2,
+    ];
+    let ys = [
+        py.start + inset,
+        py.end - h - inset,
+        (py.start + py.end - h) / 2,
+    ];
+    // Candidate corners in order of preference; pick the one hiding the fewest points.
+    let candidates = [
+        (xs[0], ys[0]),
+        (xs[1], ys[0]),
+        (xs[0], ys[1]),
+        (xs[1], ys[1]),
+        (xs[2], ys[0]),
+        (xs[2], ys[1]),
+        (xs[0], ys[2]),
+        (xs[1], ys[2]),
+    ];
+    let cost = |(x, y): (i32, i32)| {
+        occupied
+            .iter()
+            .filter(|p| p.0 >= x && p.0 <= x + w && p.1 >= y && p.1 <= y + h)
+            .count()
+    };
+    let (x, y) = candidates
+        .iter()
+        .copied()
+        .min_by_key(|&c| cost(c))
+        .unwrap_or(candidates[0]);
+    root.draw(&Rectangle::new(
+        [(x, y), (x + w, y + h)],
+        WHITE.mix(0.88).filled(),
+    ))
+    .map_err(plot_err)?;
+    root.draw(&Rectangle::new(
+        [(x, y), (x + w, y + h)],
+        ShapeStyle::from(&RGBColor(160, 160, 160)).stroke_width(1),
+    ))
+    .map_err(plot_err)?;
+    for (i, s) in entries.iter().enumerate() {
+        let cy = y + 4 + line_h * i as i32 + line_h / 2;
+        let (x0, x1) = (x + 8, x + 8 + sample_w);
+        let st = ShapeStyle::from(&s.color).stroke_width(s.width);
+        match s.stroke {
+            Stroke::Solid => root
+                .draw(&PathElement::new(vec![(x0, cy), (x1, cy)], st))
+                .map_err(plot_err)?,
+            Stroke::Dashed => {
+                for (a, b) in [(0, 11), (18, 30)] {
+                    root.draw(&PathElement::new(vec![(x0 + a, cy), (x0 + b, cy)], st))
+                        .map_err(plot_err)?;
+                }
+            }
+            Stroke::Dotted => {
+                for a in (0..sample_w).step_by(7) {
+                    root.draw(&PathElement::new(vec![(x0 + a, cy), (x0 + a + 3, cy)], st))
+                        .map_err(plot_err)?;
+                }
+            }
+        }
+        if s.markers {
+            if s.secondary {
+                root.draw(&TriangleMarker::new(
+                    ((x0 + x1) / 2, cy),
+                    4,
+                    s.color.filled(),
+                ))
+                .map_err(plot_err)?;
+            } else {
+                root.draw(&Circle::new(((x0 + x1) / 2, cy), 3, s.color.filled()))
+                    .map_err(plot_err)?;
+            }
+        }
+        root.draw(&Text::new(
+            s.label.clone(),
+            (x1 + 8, cy),
+            style.pos(Pos::new(HPos::Left, VPos::Center)),
+        ))
+        .map_err(plot_err)?;
+    }
+    Ok(())
+}
+
+/// Regime bands over x from `(x, regime)` pairs sorted by x: runs of equal
+/// regime, split halfway between neighbours, spanning `x_range` at the ends.
+pub fn regime_bands(points: &[(f64, String)], x_range: (f64, f64)) -> Vec<Band> {
+    let mut bands: Vec<Band> = Vec::new();
+    for (i, (x, label)) in points.iter().enumerate() {
+        let left = if i == 0 {
+            x_range.0
+        } else {
+            0.5 * (points[i - 1].0 + x)
+        };
+        match bands.last_mut() {
+            Some(b) if &b.label == label => {}
+            _ => {
+                if let Some(b) = bands.last_mut() {
+                    b.x1 = left;
+                }
+                bands.push(Band {
+                    x0: left,
+                    x1: x_range.1,
+                    label: label.clone(),
+                });
+            }
+        }
+    }
+    bands
+}

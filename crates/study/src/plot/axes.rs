@@ -21,16 +21,18 @@ use crate::error::StudyError;
 
 /// Font family used for all text (registered with the embedded DejaVu Sans).
 pub const FONT: &str = "sans-serif";
-/// Tick label size, px.
-pub const TICK_PX: u32 = 16;
-/// Axis description size, px.
-pub const AXIS_PX: u32 = 18;
-/// Panel title size, px.
-pub const TITLE_PX: u32 = 19;
-/// Figure title size, px.
-pub const FIGURE_TITLE_PX: u32 = 22;
-/// Legend text size, px.
-pub const LEGEND_PX: u32 = 15;
+// Sizes are plotters' nominal sizes: its SVG backend writes
+// `font-size = nominal / 1.24`, so 18 gives 14.5 px on the page.
+/// Tick label size (nominal; 14.5 px in the SVG).
+pub const TICK_PX: u32 = 18;
+/// Axis description size (nominal; 16.9 px).
+pub const AXIS_PX: u32 = 21;
+/// Panel title size (nominal; 18.5 px).
+pub const TITLE_PX: u32 = 23;
+/// Figure title size (nominal; 21 px).
+pub const FIGURE_TITLE_PX: u32 = 26;
+/// Legend and regime label size (nominal; 14.5 px).
+pub const LEGEND_PX: u32 = 18;
 
 /// Palette: blue, vermilion, bluish green, reddish purple, orange, sky blue,
 /// yellow-brown, black (Okabe-Ito, colour-blind safe), then greys.
@@ -208,13 +210,13 @@ fn text(px: u32) -> TextStyle<'static> {
 }
 
 // Panel layout, px.
-const MARGIN_TOP: u32 = 58;
+const MARGIN_TOP: u32 = 62;
 const MARGIN_RIGHT: u32 = 24;
 const MARGIN_LEFT: u32 = 8;
 const MARGIN_BOTTOM: u32 = 8;
-const X_LABEL_AREA: u32 = 62;
-const Y_LABEL_AREA: u32 = 96;
-const Y2_LABEL_AREA: u32 = 86;
+const X_LABEL_AREA: u32 = 66;
+const Y_LABEL_AREA: u32 = 100;
+const Y2_LABEL_AREA: u32 = 80;
 
 /// Renders `fig` to the SVG file `path`; returns the number of series drawn
 /// (a series counts once however many clipped pieces it has).

@@ -213,7 +213,7 @@ fn fig12(s: &Sweep<'_>, name: &str, note: &str) -> Figure {
     let has_q = has_data(&q);
     if has_q {
         f.push(
-            Series::line("q (right axis)", q, PALETTE[2])
+            Series::line("q = RCW / RCW generic (right)", q, PALETTE[2])
                 .with_markers()
                 .on_secondary(),
         );
@@ -236,7 +236,7 @@ fn fig12(s: &Sweep<'_>, name: &str, note: &str) -> Figure {
         Panel {
             y_from_zero: true,
             y2_label: if has_q {
-                "q = RCW / RCW generic (–)".into()
+                "q (–)".into()
             } else {
                 String::new()
             },

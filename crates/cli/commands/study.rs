@@ -64,7 +64,7 @@ pub fn schema(_: &SchemaArgs) -> Result<(), CliError> {
 pub struct RunArgs {
     /// The study file.
     study: PathBuf,
-    /// Output folder (default: out/<study file stem>).
+    /// Output folder (default: `out/<study file stem>`).
     #[arg(long)]
     out: Option<PathBuf>,
     /// Worker threads (default: all cores).

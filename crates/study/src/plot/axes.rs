@@ -351,12 +351,10 @@ fn clip_segment(
             }
         }
     }
-    (t0 <= t1).then(|| {
-        (
-            (p.0 + t0 * dx, p.1 + t0 * dy),
-            (p.0 + t1 * dx, p.1 + t1 * dy),
-        )
-    })
+    (t0 <= t1).then_some((
+        (p.0 + t0 * dx, p.1 + t0 * dy),
+        (p.0 + t1 * dx, p.1 + t1 * dy),
+    ))
 }
 
 /// The visible pieces of a polyline inside the box; non-finite points break it.
@@ -444,13 +442,23 @@ fn draw_series_on(
             .filter(|p| p.0 >= xr.0 && p.0 <= xr.1 && p.1 >= yr.0 && p.1 <= yr.1)
             .collect();
         any |= !visible.is_empty();
-        chart
-            .draw_series(
-                visible
-                    .into_iter()
-                    .map(|p| Circle::new(p, 3, s.color.filled())),
-            )
-            .map_err(plot_err)?;
+        if s.secondary {
+            chart
+                .draw_series(
+                    visible
+                        .into_iter()
+                        .map(|p| TriangleMarker::new(p, 4, s.color.filled())),
+                )
+                .map_err(plot_err)?;
+        } else {
+            chart
+                .draw_series(
+                    visible
+                        .into_iter()
+                        .map(|p| Circle::new(p, 3, s.color.filled())),
+                )
+                .map_err(plot_err)?;
+        }
     }
     Ok(any)
 }
@@ -470,6 +478,94 @@ fn equalise(xr: (f64, f64), yr: (f64, f64), plot_w: f64, plot_h: f64) -> ((f64, 
     }
 }
 
+/// Maps a secondary-axis value into primary y coordinates.
+fn to_primary(y: f64, yr: (f64, f64), y2r: (f64, f64)) -> f64 {
+    yr.0 + (y - y2r.0) / (y2r.1 - y2r.0) * (yr.1 - yr.0)
+}
+
+/// The series as drawn against the primary axes (secondary ones mapped).
+fn primary_points(s: &Series, yr: (f64, f64), y2r: (f64, f64)) -> Vec<(f64, f64)> {
+    if s.secondary {
+        s.points
+            .iter()
+            .map(|&(x, y)| (x, to_primary(y, yr, y2r)))
+            .collect()
+    } else {
+        s.points.clone()
+    }
+}
+
+/// Round tick positions in `lo..=hi` (about six).
+fn nice_ticks(lo: f64, hi: f64) -> Vec<f64> {
+    let raw = (hi - lo) / 6.0;
+    if !(raw.is_finite() && raw > 0.0) {
+        return vec![lo];
+    }
+    let mag = 10f64.powf(raw.log10().floor());
+    let step = [1.0, 2.0, 5.0, 10.0]
+        .iter()
+        .map(|m| m * mag)
+        .find(|st| *st >= raw)
+        .unwrap_or(10.0 * mag);
+    let first = (lo / step).ceil() as i64;
+    let last = (hi / step).floor() as i64;
+    (first..=last).map(|k| k as f64 * step).collect()
+}
+
+/// Legend box size, px.
+fn legend_size(
+    root: &DrawingArea<SVGBackend<'_>, Shift>,
+    entries: &[&Series],
+) -> Result<(i32, i32), StudyError> {
+    let mut text_w = 0;
+    for s in entries {
+        text_w = text_w.max(
+            root.estimate_text_size(&s.label, &text(LEGEND_PX))
+                .map_err(plot_err)?
+                .0 as i32,
+        );
+    }
+    Ok((
+        LEGEND_SAMPLE_W + 16 + text_w + 10,
+        legend_line_h() * entries.len() as i32 + 8,
+    ))
+}
+
+const LEGEND_SAMPLE_W: i32 = 30;
+const LEGEND_INSET: i32 = 8;
+
+fn legend_line_h() -> i32 {
+    (LEGEND_PX as f64 / 1.24) as i32 + 8
+}
+
+/// Candidate legend corners inside the plot rectangle, in order of preference.
+fn legend_candidates(
+    px: &std::ops::Range<i32>,
+    py: &std::ops::Range<i32>,
+    (w, h): (i32, i32),
+) -> [(i32, i32); 8] {
+    let i = LEGEND_INSET;
+    let xs = [px.end - w - i, px.start + i, (px.start + px.end - w) / 2];
+    let ys = [py.start + i, py.end - h - i, (py.start + py.end - h) / 2];
+    [
+        (xs[0], ys[0]),
+        (xs[1], ys[0]),
+        (xs[0], ys[1]),
+        (xs[1], ys[1]),
+        (xs[2], ys[0]),
+        (xs[2], ys[1]),
+        (xs[0], ys[2]),
+        (xs[1], ys[2]),
+    ]
+}
+
+fn legend_cost(occupied: &[(i32, i32)], (x, y): (i32, i32), (w, h): (i32, i32)) -> usize {
+    occupied
+        .iter()
+        .filter(|p| p.0 >= x && p.0 <= x + w && p.1 >= y && p.1 <= y + h)
+        .count()
+}
+
 fn draw_panel(
     root: &DrawingArea<SVGBackend<'_>, Shift>,
     area: &DrawingArea<SVGBackend<'_>, Shift>,
@@ -487,24 +583,56 @@ fn draw_panel(
         }
     });
     let mut yr = panel.y_range.unwrap_or_else(|| y_range_of(panel, false));
+    let mut y2r = y_range_of(panel, true);
+    // The plot rectangle, known before plotters lays it out.
+    let right = MARGIN_RIGHT + if has_y2 { Y2_LABEL_AREA } else { 0 };
+    let (aw, ah) = area.dim_in_pixel();
+    let (ax, ay) = area.get_base_pixel();
+    let plot_w = (aw as i32 - (MARGIN_LEFT + Y_LABEL_AREA + right) as i32).max(10);
+    let plot_h = (ah as i32 - (MARGIN_TOP + MARGIN_BOTTOM + X_LABEL_AREA) as i32).max(10);
     if panel.equal_aspect {
-        let (w, h) = area.dim_in_pixel();
-        let plot_w = w as f64 - (MARGIN_LEFT + MARGIN_RIGHT + Y_LABEL_AREA) as f64;
-        let plot_h = h as f64 - (MARGIN_TOP + MARGIN_BOTTOM + X_LABEL_AREA) as f64;
-        (xr, yr) = equalise(xr, yr, plot_w.max(10.0), plot_h.max(10.0));
+        (xr, yr) = equalise(xr, yr, plot_w as f64, plot_h as f64);
     }
-    let y2r = y_range_of(panel, true);
+    let legend: Vec<&Series> = panel
+        .series
+        .iter()
+        .filter(|s| !s.label.is_empty())
+        .collect();
+    let legend_wh = legend_size(root, &legend)?;
+    // Room for the legend: if every corner would hide data, raise the top
+    // of the y axes until the upper corners are clear.
+    if !legend.is_empty() && !panel.equal_aspect {
+        let px = (ax + (MARGIN_LEFT + Y_LABEL_AREA) as i32)
+            ..(ax + (MARGIN_LEFT + Y_LABEL_AREA) as i32 + plot_w);
+        let py = (ay + MARGIN_TOP as i32)..(ay + MARGIN_TOP as i32 + plot_h);
+        let map = |p: (f64, f64)| {
+            (
+                px.start + ((p.0 - xr.0) / (xr.1 - xr.0) * plot_w as f64) as i32,
+                py.end - ((p.1 - yr.0) / (yr.1 - yr.0) * plot_h as f64) as i32,
+            )
+        };
+        let mut occupied = Vec::new();
+        for s in &panel.series {
+            sample_pixels(&primary_points(s, yr, y2r), xr, yr, map, &mut occupied);
+        }
+        let free = legend_candidates(&px, &py, legend_wh)
+            .iter()
+            .any(|&c| legend_cost(&occupied, c, legend_wh) == 0);
+        let room = plot_h - legend_wh.1 - 2 * LEGEND_INSET - 6;
+        if !free && room > plot_h / 3 {
+            let k = plot_h as f64 / room as f64;
+            yr.1 = yr.0 + (yr.1 - yr.0) * k;
+            y2r.1 = y2r.0 + (y2r.1 - y2r.0) * k;
+        }
+    }
     let mut builder = ChartBuilder::on(area);
     builder
         .margin_top(MARGIN_TOP)
-        .margin_right(MARGIN_RIGHT)
+        .margin_right(right)
         .margin_left(MARGIN_LEFT)
         .margin_bottom(MARGIN_BOTTOM)
         .x_label_area_size(X_LABEL_AREA)
         .y_label_area_size(Y_LABEL_AREA);
-    if has_y2 {
-        builder.right_y_label_area_size(Y2_LABEL_AREA);
-    }
     let mut chart = builder
         .build_cartesian_2d(xr.0..xr.1, yr.0..yr.1)
         .map_err(plot_err)?;
@@ -555,100 +683,78 @@ fn draw_panel(
         }
     }
     // Panel title, top left of the panel, above the regime labels.
-    let (ox, oy) = area.get_base_pixel();
     root.draw(&Text::new(
         panel.title.clone(),
-        (ox + MARGIN_LEFT as i32 + 6, oy + 8),
+        (ax + MARGIN_LEFT as i32 + 6, ay + 8),
         text(TITLE_PX).pos(Pos::new(HPos::Left, VPos::Top)),
     ))
     .map_err(plot_err)?;
+    if has_y2 {
+        draw_secondary_axis(root, &px_range, &py_range, y2r, &panel.y2_label)?;
+    }
     let mut drawn = 0;
-    let mut legend: Vec<&Series> = Vec::new();
-    for s in panel.series.iter().filter(|s| !s.secondary) {
-        if draw_series_on(&mut chart, s, xr, yr)? {
+    let mut occupied: Vec<(i32, i32)> = Vec::new();
+    for s in &panel.series {
+        let mapped = Series {
+            points: primary_points(s, yr, y2r),
+            ..s.clone()
+        };
+        if draw_series_on(&mut chart, &mapped, xr, yr)? {
             drawn += 1;
         }
-        if !s.label.is_empty() {
-            legend.push(s);
-        }
-    }
-    // Pixel positions of the data, to place the legend where it hides least.
-    let mut occupied: Vec<(i32, i32)> = Vec::new();
-    for s in panel.series.iter().filter(|s| !s.secondary) {
         sample_pixels(
-            &s.points,
+            &mapped.points,
             xr,
             yr,
             |p| plot_area.map_coordinate(&p),
             &mut occupied,
         );
     }
-    if has_y2 {
-        let secondary: Vec<&Series> = panel.series.iter().filter(|s| s.secondary).collect();
-        let mut dual = chart.set_secondary_coord(xr.0..xr.1, y2r.0..y2r.1);
-        let d2 = decimals(y2r.0, y2r.1);
-        let f2 = move |v: &f64| tick(*v, d2);
-        dual.configure_secondary_axes()
-            .y_desc(panel.y2_label.clone())
-            .label_style(text(TICK_PX))
-            .axis_desc_style(text(AXIS_PX))
-            .y_labels(7)
-            .y_label_formatter(&f2)
-            .draw()
-            .map_err(plot_err)?;
-        let area2 = dual.secondary_plotting_area().clone();
-        for s in secondary {
-            let style = ShapeStyle::from(&s.color).stroke_width(s.width);
-            let mut any = false;
-            for piece in clip_polyline(&s.points, xr, y2r) {
-                any = true;
-                if piece.len() < 2 {
-                    continue;
-                }
-                match s.stroke {
-                    Stroke::Solid => dual
-                        .draw_secondary_series(LineSeries::new(piece, style))
-                        .map(|_| ()),
-                    Stroke::Dashed => dual
-                        .draw_secondary_series(DashedLineSeries::new(piece, 10, 6, style))
-                        .map(|_| ()),
-                    Stroke::Dotted => dual
-                        .draw_secondary_series(DashedLineSeries::new(piece, 3, 4, style))
-                        .map(|_| ()),
-                }
-                .map_err(plot_err)?;
-            }
-            if s.markers {
-                let pts: Vec<(f64, f64)> = s
-                    .finite_points()
-                    .filter(|p| p.0 >= xr.0 && p.0 <= xr.1 && p.1 >= y2r.0 && p.1 <= y2r.1)
-                    .collect();
-                any |= !pts.is_empty();
-                dual.draw_secondary_series(
-                    pts.into_iter()
-                        .map(|p| TriangleMarker::new(p, 4, s.color.filled())),
-                )
-                .map_err(plot_err)?;
-            }
-            if any {
-                drawn += 1;
-            }
-            sample_pixels(
-                &s.points,
-                xr,
-                y2r,
-                |p| area2.map_coordinate(&p),
-                &mut occupied,
-            );
-            if !s.label.is_empty() {
-                legend.push(s);
-            }
-        }
-    }
     if !legend.is_empty() {
-        draw_legend(root, (px_range, py_range), &legend, &occupied)?;
+        draw_legend(root, (px_range, py_range), &legend, legend_wh, &occupied)?;
     }
     Ok(drawn)
+}
+
+/// A right-hand axis for `y2r` along the plot rectangle.
+fn draw_secondary_axis(
+    root: &DrawingArea<SVGBackend<'_>, Shift>,
+    px: &std::ops::Range<i32>,
+    py: &std::ops::Range<i32>,
+    y2r: (f64, f64),
+    label: &str,
+) -> Result<(), StudyError> {
+    let x = px.end;
+    let axis = ShapeStyle::from(&BLACK).stroke_width(1);
+    root.draw(&PathElement::new(vec![(x, py.start), (x, py.end)], axis))
+        .map_err(plot_err)?;
+    let d = decimals(y2r.0, y2r.1);
+    let mut widest = 0;
+    for t in nice_ticks(y2r.0, y2r.1) {
+        let y = py.end - ((t - y2r.0) / (y2r.1 - y2r.0) * (py.end - py.start) as f64) as i32;
+        root.draw(&PathElement::new(vec![(x, y), (x + 5, y)], axis))
+            .map_err(plot_err)?;
+        let s = tick(t, d);
+        widest = widest.max(
+            root.estimate_text_size(&s, &text(TICK_PX))
+                .map_err(plot_err)?
+                .0 as i32,
+        );
+        root.draw(&Text::new(
+            s,
+            (x + 8, y),
+            text(TICK_PX).pos(Pos::new(HPos::Left, VPos::Center)),
+        ))
+        .map_err(plot_err)?;
+    }
+    root.draw(&Text::new(
+        label.to_string(),
+        (x + 8 + widest + 10, (py.start + py.end) / 2),
+        text(AXIS_PX)
+            .transform(FontTransform::Rotate90)
+            .pos(Pos::new(HPos::Center, VPos::Top)),
+    ))
+    .map_err(plot_err)
 }
 
 /// Pixel samples along a polyline (about every 6 px), for legend placement.
@@ -681,53 +787,17 @@ fn draw_legend(
     root: &DrawingArea<SVGBackend<'_>, Shift>,
     (px, py): (std::ops::Range<i32>, std::ops::Range<i32>),
     entries: &[&Series],
+    (w, h): (i32, i32),
     occupied: &[(i32, i32)],
 ) -> Result<(), StudyError> {
     let style = text(LEGEND_PX);
-    let line_h = LEGEND_PX as i32 + 6;
-    let sample_w = 30;
-    let mut text_w = 0;
-    for s in entries {
-        text_w = text_w.max(
-            root.estimate_text_size(&s.label, &style)
-                .map_err(plot_err)?
-                .0 as i32,
-        );
-    }
-    let w = sample_w + 16 + text_w + 10;
-    let h = line_h * entries.len() as i32 + 8;
-    let inset = 8;
-    let xs = [
-        px.end - w - inset,
-        px.start + inset,
-        (px.start + px.end - w) / 2,
-    ];
-    let ys = [
-        py.start + inset,
-        py.end - h - inset,
-        (py.start + py.end - h) / 2,
-    ];
-    // Candidate corners in order of preference; pick the one hiding the fewest points.
-    let candidates = [
-        (xs[0], ys[0]),
-        (xs[1], ys[0]),
-        (xs[0], ys[1]),
-        (xs[1], ys[1]),
-        (xs[2], ys[0]),
-        (xs[2], ys[1]),
-        (xs[0], ys[2]),
-        (xs[1], ys[2]),
-    ];
-    let cost = |(x, y): (i32, i32)| {
-        occupied
-            .iter()
-            .filter(|p| p.0 >= x && p.0 <= x + w && p.1 >= y && p.1 <= y + h)
-            .count()
-    };
+    let line_h = legend_line_h();
+    let sample_w = LEGEND_SAMPLE_W;
+    let candidates = legend_candidates(&px, &py, (w, h));
     let (x, y) = candidates
         .iter()
         .copied()
-        .min_by_key(|&c| cost(c))
+        .min_by_key(|&c| legend_cost(occupied, c, (w, h)))
         .unwrap_or(candidates[0]);
     root.draw(&Rectangle::new(
         [(x, y), (x + w, y + h)],
@@ -776,7 +846,7 @@ fn draw_legend(
         root.draw(&Text::new(
             s.label.clone(),
             (x1 + 8, cy),
-            style.pos(Pos::new(HPos::Left, VPos::Center)),
+            style.clone().pos(Pos::new(HPos::Left, VPos::Center)),
         ))
         .map_err(plot_err)?;
     }

@@ -593,10 +593,14 @@ fn draw_panel(
     if panel.equal_aspect {
         (xr, yr) = equalise(xr, yr, plot_w as f64, plot_h as f64);
     }
+    // Legend entries: labelled series that show inside the axes.
+    let visible = |s: &Series, yr: (f64, f64), y2r: (f64, f64)| {
+        !clip_polyline(&primary_points(s, yr, y2r), xr, yr).is_empty()
+    };
     let legend: Vec<&Series> = panel
         .series
         .iter()
-        .filter(|s| !s.label.is_empty())
+        .filter(|s| !s.label.is_empty() && visible(s, yr, y2r))
         .collect();
     let legend_wh = legend_size(root, &legend)?;
     // Room for the legend: if every corner would hide data, raise the top
@@ -625,6 +629,12 @@ fn draw_panel(
             y2r.1 = y2r.0 + (y2r.1 - y2r.0) * k;
         }
     }
+    let legend: Vec<&Series> = panel
+        .series
+        .iter()
+        .filter(|s| !s.label.is_empty() && visible(s, yr, y2r))
+        .collect();
+    let legend_wh = legend_size(root, &legend)?;
     let mut builder = ChartBuilder::on(area);
     builder
         .margin_top(MARGIN_TOP)
@@ -669,13 +679,22 @@ fn draw_panel(
             .map_err(plot_err)?;
         let (xa, _) = plot_area.map_coordinate(&(a, yr.1));
         let (xb, _) = plot_area.map_coordinate(&(b, yr.1));
-        let label_w = root
-            .estimate_text_size(&band.label, &text(LEGEND_PX))
-            .map_err(plot_err)?
-            .0 as i32;
-        if xb - xa >= label_w + 4 {
+        // "Regime II" where it fits, else "II", else nothing.
+        let long = format!("Regime {}", band.label);
+        let mut label = None;
+        for candidate in [long, band.label.clone()] {
+            let w = root
+                .estimate_text_size(&candidate, &text(LEGEND_PX))
+                .map_err(plot_err)?
+                .0 as i32;
+            if xb - xa >= w + 6 {
+                label = Some(candidate);
+                break;
+            }
+        }
+        if let Some(label) = label {
             root.draw(&Text::new(
-                band.label.clone(),
+                label,
                 ((xa + xb) / 2, py_range.start - 5),
                 text(LEGEND_PX).pos(Pos::new(HPos::Center, VPos::Bottom)),
             ))

@@ -164,7 +164,7 @@ fn frequency_and_trajectory_figures() {
     assert!((6 + 3 + 3 + 1 + 2 + 3..=6 + 3 + 3 + 1 + 2 + 5).contains(&f12.series));
     // Regime labels above the panels.
     let text = svg(f12);
-    assert!(["\nI\n", "\nII\n", "\nIII\n"]
+    assert!(["\nRegime I", "\nI\n", "\nII\n", "\nIII\n"]
         .iter()
         .any(|l| text.contains(l)));
     check(

@@ -47,10 +47,16 @@ fn panel(r: &Value, title: &str, half: f64) -> Panel {
     let start: Vec<(f64, f64)> = traj.first().copied().into_iter().collect();
     let mut series = vec![Series::line("centre path", traj, PALETTE[7]).widened(3)];
     for (i, c) in MODE_COLORS.iter().enumerate() {
+        let amp =
+            abs_pair(r.get("modal_amplitudes").and_then(|a| a.get(i))) / num(r, "omega_rad_s");
         series.push(
-            Series::line(format!("Mode {}", i + 1), mode_line(r, i), *c)
-                .stroked(Stroke::Dashed)
-                .widened(3),
+            Series::line(
+                format!("Mode {}, |X{}|/ω = {amp:.2}", i + 1, i + 1),
+                mode_line(r, i),
+                *c,
+            )
+            .stroked(Stroke::Dashed)
+            .widened(3),
         );
     }
     series.push(Series {

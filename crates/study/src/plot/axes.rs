@@ -594,45 +594,62 @@ fn draw_panel(
         (xr, yr) = equalise(xr, yr, plot_w as f64, plot_h as f64);
     }
     // Legend entries: labelled series that show inside the axes.
-    let visible = |s: &Series, yr: (f64, f64), y2r: (f64, f64)| {
+    let visible = |s: &Series, xr: (f64, f64), yr: (f64, f64), y2r: (f64, f64)| {
         !clip_polyline(&primary_points(s, yr, y2r), xr, yr).is_empty()
     };
     let legend: Vec<&Series> = panel
         .series
         .iter()
-        .filter(|s| !s.label.is_empty() && visible(s, yr, y2r))
+        .filter(|s| !s.label.is_empty() && visible(s, xr, yr, y2r))
         .collect();
     let legend_wh = legend_size(root, &legend)?;
     // Room for the legend: if every corner would hide data, raise the top
-    // of the y axes until the upper corners are clear.
-    if !legend.is_empty() && !panel.equal_aspect {
+    // of the y axes until the upper corners are clear (equal-aspect panels:
+    // zoom out about the centre instead, keeping the aspect).
+    if !legend.is_empty() {
         let px = (ax + (MARGIN_LEFT + Y_LABEL_AREA) as i32)
             ..(ax + (MARGIN_LEFT + Y_LABEL_AREA) as i32 + plot_w);
         let py = (ay + MARGIN_TOP as i32)..(ay + MARGIN_TOP as i32 + plot_h);
-        let map = |p: (f64, f64)| {
-            (
-                px.start + ((p.0 - xr.0) / (xr.1 - xr.0) * plot_w as f64) as i32,
-                py.end - ((p.1 - yr.0) / (yr.1 - yr.0) * plot_h as f64) as i32,
-            )
+        let is_free = |xr: (f64, f64), yr: (f64, f64), y2r: (f64, f64)| {
+            let map = |p: (f64, f64)| {
+                (
+                    px.start + ((p.0 - xr.0) / (xr.1 - xr.0) * plot_w as f64) as i32,
+                    py.end - ((p.1 - yr.0) / (yr.1 - yr.0) * plot_h as f64) as i32,
+                )
+            };
+            let mut occupied = Vec::new();
+            for s in &panel.series {
+                sample_pixels(&primary_points(s, yr, y2r), xr, yr, map, &mut occupied);
+            }
+            legend_candidates(&px, &py, legend_wh)
+                .iter()
+                .any(|&c| legend_cost(&occupied, c, legend_wh) == 0)
         };
-        let mut occupied = Vec::new();
-        for s in &panel.series {
-            sample_pixels(&primary_points(s, yr, y2r), xr, yr, map, &mut occupied);
-        }
-        let free = legend_candidates(&px, &py, legend_wh)
-            .iter()
-            .any(|&c| legend_cost(&occupied, c, legend_wh) == 0);
-        let room = plot_h - legend_wh.1 - 2 * LEGEND_INSET - 6;
-        if !free && room > plot_h / 3 {
-            let k = plot_h as f64 / room as f64;
-            yr.1 = yr.0 + (yr.1 - yr.0) * k;
-            y2r.1 = y2r.0 + (y2r.1 - y2r.0) * k;
+        if panel.equal_aspect {
+            let zoom = |r: (f64, f64), k: f64| {
+                let (c, h) = (0.5 * (r.0 + r.1), 0.5 * (r.1 - r.0) * k);
+                (c - h, c + h)
+            };
+            for k in [1.0, 1.15, 1.3, 1.5] {
+                let (zx, zy) = (zoom(xr, k), zoom(yr, k));
+                if is_free(zx, zy, y2r) || k == 1.5 {
+                    (xr, yr) = (zx, zy);
+                    break;
+                }
+            }
+        } else {
+            let room = plot_h - legend_wh.1 - 2 * LEGEND_INSET - 6;
+            if !is_free(xr, yr, y2r) && room > plot_h / 3 {
+                let k = plot_h as f64 / room as f64;
+                yr.1 = yr.0 + (yr.1 - yr.0) * k;
+                y2r.1 = y2r.0 + (y2r.1 - y2r.0) * k;
+            }
         }
     }
     let legend: Vec<&Series> = panel
         .series
         .iter()
-        .filter(|s| !s.label.is_empty() && visible(s, yr, y2r))
+        .filter(|s| !s.label.is_empty() && visible(s, xr, yr, y2r))
         .collect();
     let legend_wh = legend_size(root, &legend)?;
     let mut builder = ChartBuilder::on(area);

@@ -2,7 +2,8 @@
 //! whose record holds `trajectory_t_x_z_theta`, the x-z path of the buoy
 //! centre over one period and the x-z directions of Modes 1-3 as lines
 //! through the origin, each scaled by its modal displacement amplitude
-//! |X_i| / omega; generic buoy and SPAMD side by side on equal scales.
+//! |X_i| / omega (given in the legend); generic buoy and SPAMD side by
+//! side on equal scales.
 
 use std::path::Path;
 
@@ -50,13 +51,9 @@ fn panel(r: &Value, title: &str, half: f64) -> Panel {
         let amp =
             abs_pair(r.get("modal_amplitudes").and_then(|a| a.get(i))) / num(r, "omega_rad_s");
         series.push(
-            Series::line(
-                format!("Mode {}, |X{}|/ω = {amp:.2}", i + 1, i + 1),
-                mode_line(r, i),
-                *c,
-            )
-            .stroked(Stroke::Dashed)
-            .widened(3),
+            Series::line(format!("Mode {} ({amp:.2} m)", i + 1), mode_line(r, i), *c)
+                .stroked(Stroke::Dashed)
+                .widened(3),
         );
     }
     series.push(Series {
@@ -98,7 +95,7 @@ pub fn render(run: &Run, out: &Path, figures: &mut Vec<Rendered>) -> Result<(), 
             }
             let w = num(r, "omega_rad_s");
             let g = generic(r).filter(|g| g.get("trajectory_t_x_z_theta").is_some());
-            let half = 1.15 * g.map_or(0.0, reach).max(reach(r)).max(1e-6);
+            let half = 1.35 * g.map_or(0.0, reach).max(reach(r)).max(1e-6);
             let mut panels = Vec::new();
             if let Some(g) = g {
                 panels.push(panel(g, "(a) generic buoy", half));

@@ -787,7 +787,7 @@ fn draw_secondary_axis(
         label.to_string(),
         (x + 8 + widest + 10, (py.start + py.end) / 2),
         text(AXIS_PX)
-            .transform(FontTransform::Rotate90)
+            .transform(FontTransform::Rotate270)
             .pos(Pos::new(HPos::Center, VPos::Top)),
     ))
     .map_err(plot_err)

@@ -131,7 +131,7 @@ fn tether_figures() {
     let dir = run("tether", TETHER);
     let figs = render_detailed(&dir.0).expect("renders");
     assert_eq!(figs.len(), 2);
-    // (a) 2 modes + P15 + P16 + omega, (b) 6 components, (c) 3, (d) 2.
+    // (a) 2 modes + P15 + P16 + omega, (b) 6 components, (c) 3 + psi, (d) 2.
     let labels = [
         "tether length / radius L/r (–)",
         "natural frequency (rad/s)",
@@ -140,8 +140,8 @@ fn tether_figures() {
         "RCW (–)",
         "decoupled heave (P15)",
     ];
-    check(find(&figs, "fig10-tether-spamd.svg"), &labels, 16);
-    check(find(&figs, "fig08-tether-generic.svg"), &labels, 16);
+    check(find(&figs, "fig10-tether-spamd.svg"), &labels, 17);
+    check(find(&figs, "fig08-tether-generic.svg"), &labels, 17);
 }
 
 const SWEEP: &str = r#"{"schema_version": 1, "name": "t-sweep", "kind": "frequency_sweep",

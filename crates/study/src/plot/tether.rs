@@ -1,7 +1,8 @@
 //! Figs. 10 (SPAMD) and 8 (generic buoy): the tether sweep at one wave
 //! frequency vs L/r: (a) natural frequencies of Modes 1 and 2 with the
 //! decoupled estimates (P15, P16) dashed, (b) mode-shape components of
-//! Modes 1 and 2, (c) modal PTO velocities |dL_1|, |dL_2| and the total,
+//! Modes 1 and 2, (c) modal PTO velocities |dL_1|, |dL_2| and the total
+//! with the modal phase difference psi on a right-hand axis,
 //! (d) RCW of the SPAMD and the generic buoy.
 
 use std::path::Path;
@@ -160,6 +161,13 @@ fn figure(
             PALETTE[7],
         )
         .stroked(Stroke::Dashed),
+        Series::line(
+            "ψ = arg(X₂/X₁) (right)",
+            along(&|r| num(r, "psi_deg")),
+            PALETTE[3],
+        )
+        .stroked(Stroke::Dotted)
+        .on_secondary(),
     ];
     // (d) RCW of both buoys.
     let spamd_rcw = xy(
@@ -200,6 +208,7 @@ fn figure(
         },
         Panel {
             y_from_zero: true,
+            y2_label: "ψ (deg)".into(),
             ..panel(
                 "(c) PTO extension velocity by mode",
                 "velocity amplitude (m/s)",

@@ -6,6 +6,7 @@ pub mod evaluate;
 pub mod hydro;
 pub mod limits;
 pub mod optimise;
+pub mod plot;
 pub mod study;
 
 use std::fmt;

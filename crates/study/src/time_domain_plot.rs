@@ -2,42 +2,16 @@
 //! mean power and of the surge, heave, pitch and stroke amplitudes against
 //! wave amplitude, one SVG per (variant, frequency, design).
 //!
-//! Text needs a font: the renderer registers the first of a few common
-//! system TrueType fonts (DejaVu Sans, Liberation Sans) with plotters'
-//! `ab_glyph` backend. Without one it still draws the axes, grid and lines,
-//! with no labels; the numbers are in `summary.json`.
+//! Text uses the DejaVu Sans font embedded by [`crate::plot`] (no system
+//! fonts are read). Figures go to `DIR/figures/` like every other figure.
 
 use std::path::{Path, PathBuf};
-use std::sync::OnceLock;
 
 use plotters::prelude::*;
 use serde_json::Value;
 
 use crate::error::StudyError;
 use crate::output::load_records;
-
-const FONT_PATHS: &[&str] = &[
-    "/usr/share/fonts/truetype/dejavu/DejaVuSans.ttf",
-    "/usr/share/fonts/TTF/DejaVuSans.ttf",
-    "/usr/share/fonts/dejavu/DejaVuSans.ttf",
-    "/usr/share/fonts/truetype/liberation/LiberationSans-Regular.ttf",
-];
-
-/// Registers a system font for "sans-serif" once; true if one was found.
-fn font_available() -> bool {
-    static FOUND: OnceLock<bool> = OnceLock::new();
-    *FOUND.get_or_init(|| {
-        for p in FONT_PATHS {
-            if let Ok(bytes) = std::fs::read(p) {
-                let bytes: &'static [u8] = Box::leak(bytes.into_boxed_slice());
-                if plotters::style::register_font("sans-serif", FontStyle::Normal, bytes).is_ok() {
-                    return true;
-                }
-            }
-        }
-        false
-    })
-}
 
 fn num(r: &Value, key: &str) -> Option<f64> {
     r.get(key).and_then(Value::as_f64).filter(|x| x.is_finite())
@@ -86,7 +60,9 @@ pub fn render_time_domain_check(dir: &Path) -> Result<Vec<PathBuf>, StudyError> 
             None => groups.push((key, vec![r])),
         }
     }
-    let text = font_available();
+    let text = crate::plot::ensure_font().is_ok();
+    let figures = dir.join(crate::plot::FIGURES_DIR);
+    std::fs::create_dir_all(&figures).map_err(|e| StudyError::io(&figures, e))?;
     let mut written = Vec::new();
     for ((variant, w_bits, design), mut rs) in groups {
         rs.sort_by(|a, b| {
@@ -95,7 +71,7 @@ pub fn render_time_domain_check(dir: &Path) -> Result<Vec<PathBuf>, StudyError> 
                 .total_cmp(&num(b, "wave_amplitude_m").unwrap_or(0.0))
         });
         let omega = f64::from_bits(w_bits);
-        let path = dir.join(format!(
+        let path = figures.join(format!(
             "time-domain-check-v{variant}-w{omega:.4}-{design}.svg"
         ));
         let amps: Vec<f64> = rs

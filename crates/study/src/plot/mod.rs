@@ -19,6 +19,7 @@ mod data;
 mod design;
 mod frequency;
 mod hydro;
+mod sea;
 mod tether;
 mod trajectory;
 
@@ -44,7 +45,7 @@ pub struct Rendered {
 }
 
 /// Registers the embedded font with plotters once.
-fn ensure_font() -> Result<(), StudyError> {
+pub(crate) fn ensure_font() -> Result<(), StudyError> {
     static FONT: OnceLock<Result<(), String>> = OnceLock::new();
     FONT.get_or_init(|| {
         plotters::style::register_font(
@@ -84,6 +85,14 @@ pub fn render_detailed(dir: &Path) -> Result<Vec<Rendered>, StudyError> {
             frequency::render(&run, &out, &mut figures)?;
             trajectory::render(&run, &out, &mut figures)?;
         }
+        StudyKind::TimeDomainCheck => {
+            for path in crate::time_domain_plot::render_time_domain_check(dir)? {
+                // One figure per (variant, frequency, design): ratios of
+                // power and of four amplitudes.
+                figures.push(Rendered { path, series: 5 });
+            }
+        }
+        StudyKind::SeaStates => sea::render(&run, &out, &mut figures)?,
         StudyKind::Evaluate => {}
     }
     Ok(figures)

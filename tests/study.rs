@@ -393,3 +393,34 @@ fn committed_schema_is_current() {
         "studies/study.schema.json is stale: regenerate with `spamd schema > studies/study.schema.json`"
     );
 }
+
+#[test]
+fn default_tether_range_fits_the_generic_counterpart_too() {
+    // A larger SPAMD has more room under it (alpha > 0) than its generic
+    // counterpart: the default 9r bound must fit both, not fail at run time.
+    let study = tmp("r6.json");
+    fs::write(
+        &study,
+        r#"{"schema_version": 1, "name": "r6", "kind": "frequency_sweep",
+            "buoys": [{"preset": "spamd", "radius_m": 6}], "frequencies": {"list": [0.48]}}"#,
+    )
+    .unwrap();
+    let out = tmp("r6");
+    run_ok(&[
+        "run",
+        &study.display().to_string(),
+        "--out",
+        &out.display().to_string(),
+        "--quiet",
+    ]);
+    let record: serde_json::Value = serde_json::from_str(
+        fs::read_to_string(out.join("results.jsonl"))
+            .unwrap()
+            .lines()
+            .next()
+            .unwrap(),
+    )
+    .unwrap();
+    assert!(record.get("error").is_none(), "{record}");
+    assert!(record["q"].as_f64().unwrap() > 1.0);
+}

@@ -63,6 +63,18 @@ pub fn buoy_hydro(buoy: &Buoy, omega_rad_s: f64) -> Result<HydroCoefficients, Cl
         .map_err(|e| CliError::Input(format!("--omega: {e}")))
 }
 
+/// Checks `--omega` is finite, > 0 and at most 100 rad/s (the study limit).
+pub fn omega_flag(value: f64) -> Result<f64, CliError> {
+    positive_flag("--omega", value)?;
+    let max = spamd_study::validate::MAX_OMEGA_RAD_S;
+    if value > max {
+        return Err(CliError::Input(format!(
+            "--omega: must be <= {max} rad/s (far beyond ocean waves), got {value}"
+        )));
+    }
+    Ok(value)
+}
+
 /// Checks a flag value is finite and > 0.
 pub fn positive_flag(flag: &str, value: f64) -> Result<f64, CliError> {
     if value.is_finite() && value > 0.0 {

@@ -2,7 +2,7 @@
 
 use spamd_model::{evaluate, DragSettings, Evaluation, PtoSettings, WaveCase};
 
-use super::common::{buoy_hydro, positive_flag, BuoyPreset, DragArg};
+use super::common::{buoy_hydro, omega_flag, positive_flag, BuoyPreset, DragArg};
 use super::CliError;
 use spamd_study::record::evaluation_json;
 
@@ -38,7 +38,7 @@ pub struct Args {
 
 /// Runs `spamd evaluate`.
 pub fn run(args: &Args) -> Result<(), CliError> {
-    positive_flag("--omega", args.omega)?;
+    omega_flag(args.omega)?;
     positive_flag("--wave-amplitude", args.wave_amplitude)?;
     let buoy = args.buoy.buoy()?;
     let hydro = buoy_hydro(&buoy, args.omega)?;

@@ -81,6 +81,8 @@ struct JsonRow {
     excitation_surge_n_m: [f64; 2],
     excitation_heave_n_m: [f64; 2],
     truncation_order: usize,
+    /// True when the truncation hit `max_order` before reaching the tolerance.
+    truncation_capped: bool,
 }
 
 /// Parses a positive, finite frequency given to `flag`.
@@ -237,6 +239,7 @@ fn render_json(results: &[MultipoleResult]) -> Result<String, CliError> {
                 excitation_surge_n_m: complex_pair(c.excitation_surge_n_m),
                 excitation_heave_n_m: complex_pair(c.excitation_heave_n_m),
                 truncation_order: r.truncation_order,
+                truncation_capped: r.order_capped,
             }
         })
         .collect();
@@ -297,6 +300,19 @@ fn render_table(results: &[MultipoleResult]) -> String {
 /// Computes, writes the WAMIT files if asked, and returns the text to print.
 fn execute(args: &Args) -> Result<String, CliError> {
     let (results, env) = compute(args)?;
+    let capped: Vec<String> = results
+        .iter()
+        .filter(|r| r.order_capped)
+        .map(|r| format!("{}", r.coefficients.omega_rad_s))
+        .collect();
+    if !capped.is_empty() {
+        // Not an error: the coefficients are the best the cap allows.
+        eprintln!(
+            "warning: truncation capped at order {} before reaching --tol at omega = {} rad/s (sphere very close to the surface or bed)",
+            results[0].truncation_order.max(1),
+            capped.join(", ")
+        );
+    }
     if let Some(prefix) = &args.wamit {
         let rows: Vec<_> = results.iter().map(|r| r.coefficients).collect();
         let (dot1, dot3) = write_wamit(&rows, &env);

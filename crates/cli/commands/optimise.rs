@@ -9,7 +9,7 @@ use spamd_optimise::passive::{
     TetherChoice,
 };
 
-use super::common::{buoy_hydro, positive_flag, BuoyPreset, DragArg};
+use super::common::{buoy_hydro, omega_flag, positive_flag, BuoyPreset, DragArg};
 use spamd_optimise::constrained::{constrained_frequency, ConstrainedSettings, Tether};
 
 use super::CliError;
@@ -102,7 +102,7 @@ fn flag_error(err: OptimiseError, args: &Args) -> CliError {
 
 /// Runs `spamd optimise`.
 pub fn run(args: &Args) -> Result<(), CliError> {
-    positive_flag("--omega", args.omega)?;
+    omega_flag(args.omega)?;
     positive_flag("--wave-amplitude", args.wave_amplitude)?;
     let buoy: Buoy = args.buoy.buoy()?;
     let hydro = buoy_hydro(&buoy, args.omega)?;

@@ -121,8 +121,9 @@ pub fn run(args: &RunArgs) -> Result<(), CliError> {
     .map_err(study_error)?;
     if !args.quiet {
         eprintln!(
-            "{}: {} cases ({} computed, {} reused{})",
+            "{}: {} of {} cases done ({} computed now, {} reused{})",
             out.display(),
+            report.reused + report.computed,
             report.planned,
             report.computed,
             report.reused,

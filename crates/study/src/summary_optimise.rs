@@ -72,8 +72,11 @@ pub fn extend(study: &Study, _v: &Variant, records: &[&Value], s: &mut Value) {
             s["regime_boundaries"] = json!(regime_boundaries(&regimes));
             s["not_converged"] = json!(records
                 .iter()
-                .filter(|r| r["optimiser_status"] != "converged")
+                .filter(|r| r
+                    .get("optimiser_status")
+                    .is_some_and(|st| st != "converged"))
                 .count());
+            s["errors"] = json!(records.iter().filter(|r| r["status"] == "error").count());
         }
         StudyKind::TetherSweep => {
             let mut per_omega = Vec::new();

@@ -26,6 +26,10 @@ pub const SWEEPABLE: &[&str] = &[
     "optimiser.tether_max_m",
 ];
 
+/// Highest wave frequency a study may ask for, rad/s: ocean waves are below
+/// about 10 rad/s; far above, the impedance becomes numerically singular.
+pub const MAX_OMEGA_RAD_S: f64 = 100.0;
+
 /// Parses and validates a study file. `file` names it in errors.
 pub fn parse_study(text: &str, file: &str) -> Result<Study, StudyError> {
     let wire = parse_wire(text, file)?;
@@ -114,7 +118,18 @@ pub fn validate(w: &StudyFile, text: &str, file: &str) -> Result<Study, StudyErr
     };
     let frequencies_rad_s = values(&cx, &root().key("frequencies"), &w.frequencies)?;
     for (i, &f) in frequencies_rad_s.iter().enumerate() {
-        cx.positive(&root().key("frequencies").index(i), f)?;
+        let path = match &w.frequencies {
+            ValuesWire::List(_) => root().key("frequencies").key("list").index(i),
+            ValuesWire::Range(_) => root().key("frequencies").key("range"),
+        };
+        cx.positive(&path, f)?;
+        if f > MAX_OMEGA_RAD_S {
+            return Err(cx.err(
+                &path,
+                f,
+                format!("must be <= {MAX_OMEGA_RAD_S} rad/s (far beyond ocean waves)"),
+            ));
+        }
     }
     if w.buoys.is_empty() {
         return Err(cx.err(&root().key("buoys"), "[]", "must list at least one buoy"));
@@ -428,7 +443,11 @@ fn variant(
     };
     let opath = root().key("optimiser");
     let r = buoy.radius_m();
-    let room = buoy.max_tether_length_m();
+    // The generic counterpart (alpha = 0) has less room under it than the
+    // SPAMD: the shared tether range must fit both.
+    let room = generic.as_ref().map_or(buoy.max_tether_length_m(), |g| {
+        buoy.max_tether_length_m().min(g.max_tether_length_m())
+    });
     let lo = match tmin {
         Some(v) => cx.positive(&where_(&opath.key("tether_min_m")), v)?,
         None => r,

@@ -161,6 +161,18 @@ pub fn solve_response(
 /// Runs the drag fixed point on an assembled system with linearisation
 /// factor `c_lin`. Returns the velocity at the final dampers and the outcome;
 /// `None` if the impedance is singular.
+///
+/// The fixed point is the paper's, U = |u(b(U))| for surge and heave with
+/// b_i = c_lin 1/2 rho C_D S U_i, and so is the stopping test (relative
+/// residual <= `settings.rel_tol` at the returned point). Only the way to it
+/// differs: the paper's under-relaxed step U <- (U + |u|) / 2 needs ~30
+/// linear solves to 1e-8 because it converges linearly; a Newton step on
+/// F(U) = |u(b(U))| - U with the analytic Jacobian
+/// d|u_i|/dU_k = -c Re{conj(u_i) W_ik u_k} / |u_i| (W = Z^-1, c = c_lin
+/// 1/2 rho C_D S) converges quadratically, in ~5 solves from 1 m/s. The
+/// under-relaxed step stays as the fallback whenever Newton misbehaves: a
+/// candidate that is not finite and positive, or a Newton step that did not
+/// decrease the residual.
 pub fn drag_fixed_point(
     system: &LinearSystem,
     c_lin: f64,
@@ -180,13 +192,19 @@ pub fn drag_fixed_point(
             },
         ));
     }
-    // Paper's scheme (Fig. 7) on amplitudes: U <- (U + |u(b(U))|) / 2,
-    // stopping when U reproduces itself to the relative tolerance.
     let mut amp = [settings.initial_velocity_m_s; 2];
     let mut iterations = 0;
+    // Residual before the last step, and whether that step was Newton's.
+    let mut previous = f64::INFINITY;
+    let mut last_was_newton = false;
     loop {
         let (bx, bz) = (scale * amp[0], scale * amp[1]);
-        let u = system.velocity(bx, bz)?;
+        let mut z = system.impedance;
+        z[(0, 0)] += bx;
+        z[(1, 1)] += bz;
+        // The inverse (closed form for 3x3) gives both u and the Jacobian.
+        let w = z.try_inverse()?;
+        let u = w * system.force;
         iterations += 1;
         let got = [u[0].norm(), u[1].norm()];
         let residual = (0..2)
@@ -210,11 +228,54 @@ pub fn drag_fixed_point(
                 },
             ));
         }
+        // A Newton step that failed to reduce the residual (or a NaN one)
+        // hands this step to the paper's under-relaxation.
+        let newton_ok = residual.is_finite() && !(last_was_newton && residual >= previous);
+        previous = residual;
+        last_was_newton = false;
+        if newton_ok {
+            if let Some(next) = newton_step(scale, &amp, &got, &u, &w) {
+                amp = next;
+                last_was_newton = true;
+                continue;
+            }
+        }
         for i in 0..2 {
             // A zero amplitude would zero its damper; keep it tiny but positive.
             amp[i] = (0.5 * (amp[i] + got[i])).max(1e-300);
         }
     }
+}
+
+/// One Newton step on F(U) = |u(b(U))| - U from `amp` (see
+/// [`drag_fixed_point`]); `None` unless the new amplitudes are finite and
+/// positive.
+fn newton_step(
+    scale: f64,
+    amp: &[f64; 2],
+    got: &[f64; 2],
+    u: &Vector3<Complex>,
+    w: &Matrix3<Complex>,
+) -> Option<[f64; 2]> {
+    // A = I - dg/dU, with dg_i/dU_k = -c Re{conj(u_i) W_ik u_k} / |u_i|
+    // (a zero amplitude has no derivative: its row stays the identity's).
+    let mut a = [[1.0, 0.0], [0.0, 1.0]];
+    for (i, row) in a.iter_mut().enumerate() {
+        if got[i] > 0.0 {
+            for (k, entry) in row.iter_mut().enumerate() {
+                *entry += scale * (u[i].conj() * w[(i, k)] * u[k]).re / got[i];
+            }
+        }
+    }
+    let det = a[0][0] * a[1][1] - a[0][1] * a[1][0];
+    let r = [got[0] - amp[0], got[1] - amp[1]];
+    let next = [
+        amp[0] + (a[1][1] * r[0] - a[0][1] * r[1]) / det,
+        amp[1] + (a[0][0] * r[1] - a[1][0] * r[0]) / det,
+    ];
+    next.iter()
+        .all(|x| x.is_finite() && *x > 0.0)
+        .then_some(next)
 }
 
 /// Builds the [`Response`] from a solved velocity.

@@ -239,3 +239,51 @@ proptest! {
         crate::modal::tests::assert_generalised_eigen(&buoy, &h, &pto, &modal);
     }
 }
+
+/// The paper's plain under-relaxed iteration U <- (U + |u(b(U))|) / 2, run to
+/// `rel_tol`: the reference the accelerated fixed point must reproduce.
+fn paper_relaxation(system: &LinearSystem, c_lin: f64, rel_tol: f64) -> (Vector3<Complex>, usize) {
+    let scale = c_lin * system.drag_scale_kg_m;
+    let mut amp = [1.0f64; 2];
+    for n in 1..=100_000 {
+        let u = system.velocity(scale * amp[0], scale * amp[1]).unwrap();
+        let got = [u[0].norm(), u[1].norm()];
+        let converged = (0..2).all(|i| (got[i] - amp[i]).abs() <= rel_tol * amp[i].max(got[i]));
+        if converged {
+            return (u, n);
+        }
+        amp = [0.5 * (amp[0] + got[0]), 0.5 * (amp[1] + got[1])];
+    }
+    panic!("paper relaxation did not converge");
+}
+
+proptest! {
+    #![proptest_config(ProptestConfig::with_cases(300))]
+
+    /// Same fixed point as the paper's scheme (to its tolerance), in fewer
+    /// linear solves, with the residual reported at the returned point.
+    #[test]
+    fn prop_accelerated_drag_matches_paper_relaxation(buoy in random_buoy(), pto in random_pto(),
+                                                      omega in 0.3f64..1.9, lorentz in any::<bool>(),
+                                                      start in 1e-3f64..1e2) {
+        prop_assume!(pto.tether_length_m <= buoy.max_tether_length_m());
+        let model = if lorentz { DragModel::Lorentz } else { DragModel::Amplitude };
+        let settings = DragSettings { initial_velocity_m_s: start, ..DragSettings::with_model(model) };
+        let system = LinearSystem::new(&buoy, &hydro(omega), &pto, 0.1);
+        let (u, outcome) = drag_fixed_point(&system, model.factor(), &settings).unwrap();
+        prop_assert_eq!(outcome.status, DragStatus::Converged);
+        prop_assert!(outcome.residual <= settings.rel_tol);
+        let scale = model.factor() * system.drag_scale_kg_m;
+        let amps = [outcome.damping_surge_n_s_m / scale, outcome.damping_heave_n_s_m / scale];
+        for i in 0..2 {
+            let r = (u[i].norm() - amps[i]).abs() / amps[i].max(u[i].norm());
+            // Dampers / scale round the amplitudes by ~1e-16.
+            prop_assert!(r <= outcome.residual + 1e-14);
+        }
+        // The paper's iteration converged 100x tighter: both sit within
+        // ~1e-8 of the true fixed point, far inside 1e-6.
+        let (reference, paper_solves) = paper_relaxation(&system, model.factor(), 1e-10);
+        prop_assert!((u - reference).norm() <= 1e-6 * reference.norm());
+        prop_assert!(outcome.iterations <= paper_solves);
+    }
+}

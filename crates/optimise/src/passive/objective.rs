@@ -17,6 +17,10 @@ use spamd_model::{Buoy, Complex, HydroCoefficients, PtoSettings, WaveCase};
 const DRAG_TOL: f64 = 1e-14;
 /// Newton iteration cap of the drag fixed point.
 const DRAG_MAX_ITER: usize = 60;
+/// Threshold pivoting for eliminating pitch first: the pitch pivot |Z_pp|
+/// must be at least this fraction of the largest coupling |Z_ap| it
+/// eliminates (element growth <= 1 + 1/ratio), else the 3x3 path is used.
+const PITCH_PIVOT_RATIO: f64 = 0.1;
 
 /// Everything about one buoy, frequency and wave that does not depend on
 /// the design.
@@ -174,6 +178,14 @@ impl PowerModel {
 
     /// Newton drag fixed point on the impedance `z` (PTO included).
     /// Returns the velocity, the dampers and convergence; `None` if singular.
+    ///
+    /// Drag acts on surge and heave only, so pitch is eliminated once (a
+    /// Schur complement on the pitch pivot) and each Newton iteration solves
+    /// a 2x2 system instead of inverting a 3x3 one; the inverse of the
+    /// reduced matrix is exactly the (surge, heave) block of Z^-1 the
+    /// Jacobian needs. A pitch pivot too small for stable elimination
+    /// (threshold pivoting, see [`PITCH_PIVOT_RATIO`]) takes the full 3x3
+    /// path instead.
     pub fn drag_solve(
         &self,
         z: &Matrix3<Complex>,
@@ -188,6 +200,75 @@ impl PowerModel {
         if !(amp[0] > 0.0 && amp[0].is_finite() && amp[1] > 0.0 && amp[1].is_finite()) {
             *amp = [1.0, 1.0];
         }
+        let zpp = z[(2, 2)];
+        let coupling = z[(0, 2)].norm().max(z[(1, 2)].norm());
+        if !(zpp.norm() >= PITCH_PIVOT_RATIO * coupling && zpp.norm() > 0.0) {
+            return self.drag_solve_full(z, force, amp);
+        }
+        // Z_r = Z_aa - Z_ap Z_pp^-1 Z_pa, F_r = F_a - Z_ap Z_pp^-1 F_p.
+        let inv_pp = zpp.inv();
+        let (c0, c1) = (z[(0, 2)] * inv_pp, z[(1, 2)] * inv_pp);
+        let r00 = z[(0, 0)] - c0 * z[(2, 0)];
+        let r01 = z[(0, 1)] - c0 * z[(2, 1)];
+        let r10 = z[(1, 0)] - c1 * z[(2, 0)];
+        let r11 = z[(1, 1)] - c1 * z[(2, 1)];
+        let f0 = force[0] - c0 * force[2];
+        let f1 = force[1] - c1 * force[2];
+        // Velocity of the full system from the reduced (surge, heave) one.
+        let full = |u0: Complex, u1: Complex| {
+            let u2 = (force[2] - z[(2, 0)] * u0 - z[(2, 1)] * u1) * inv_pp;
+            Vector3::new(u0, u1, u2)
+        };
+        for _ in 0..DRAG_MAX_ITER {
+            let a = r00 + s * amp[0];
+            let d = r11 + s * amp[1];
+            let det = a * d - r01 * r10;
+            if det.norm_sqr() == 0.0 {
+                return None;
+            }
+            let inv_det = det.inv();
+            let w = [[d * inv_det, -r01 * inv_det], [-r10 * inv_det, a * inv_det]];
+            let u = [w[0][0] * f0 + w[0][1] * f1, w[1][0] * f0 + w[1][1] * f1];
+            // sqrt(|.|^2): no overflow risk at velocities, cheaper than hypot.
+            let g = [u[0].norm_sqr().sqrt(), u[1].norm_sqr().sqrt()];
+            let r = Vector2::new(g[0] - amp[0], g[1] - amp[1]);
+            let done = (0..2).all(|i| r[i].abs() <= DRAG_TOL * g[i].max(amp[i]));
+            if done || !(g[0].is_finite() && g[1].is_finite()) {
+                let dampers = [s * amp[0], s * amp[1]];
+                return Some((full(u[0], u[1]), dampers, done));
+            }
+            let mut jac = Matrix2::zeros();
+            for i in 0..2 {
+                if g[i] > 0.0 {
+                    for k in 0..2 {
+                        jac[(i, k)] = -s * (u[i].conj() * w[i][k] * u[k]).re / g[i];
+                    }
+                }
+            }
+            newton_or_relax(jac, r, g, amp);
+        }
+        // Cap reached: the velocity at the last amplitudes.
+        let a = r00 + s * amp[0];
+        let d = r11 + s * amp[1];
+        let det = a * d - r01 * r10;
+        if det.norm_sqr() == 0.0 {
+            return None;
+        }
+        let inv_det = det.inv();
+        let u0 = (d * f0 - r01 * f1) * inv_det;
+        let u1 = (a * f1 - r10 * f0) * inv_det;
+        Some((full(u0, u1), [s * amp[0], s * amp[1]], false))
+    }
+
+    /// [`PowerModel::drag_solve`] with a full 3x3 inverse per iteration, for
+    /// systems whose pitch pivot is too small to eliminate first.
+    fn drag_solve_full(
+        &self,
+        z: &Matrix3<Complex>,
+        force: &Vector3<Complex>,
+        amp: &mut [f64; 2],
+    ) -> Option<(Vector3<Complex>, [f64; 2], bool)> {
+        let s = self.drag_scale_kg_m;
         for _ in 0..DRAG_MAX_ITER {
             let mut zd = *z;
             zd[(0, 0)] += s * amp[0];
@@ -198,9 +279,8 @@ impl PowerModel {
             let r = Vector2::new(g[0] - amp[0], g[1] - amp[1]);
             let done = (0..2).all(|i| r[i].abs() <= DRAG_TOL * g[i].max(amp[i]));
             if done || !(g[0].is_finite() && g[1].is_finite()) {
-                let ok = done;
                 let dampers = [s * amp[0], s * amp[1]];
-                return Some((u, dampers, ok));
+                return Some((u, dampers, done));
             }
             let mut jac = Matrix2::zeros();
             for i in 0..2 {
@@ -210,21 +290,7 @@ impl PowerModel {
                     }
                 }
             }
-            let a = Matrix2::identity() - jac;
-            let next = a.try_inverse().map(|ai| ai * r);
-            let mut stepped = false;
-            if let Some(d) = next {
-                let cand = [amp[0] + d[0], amp[1] + d[1]];
-                if cand.iter().all(|c| c.is_finite() && *c > 0.0) {
-                    *amp = cand;
-                    stepped = true;
-                }
-            }
-            if !stepped {
-                for i in 0..2 {
-                    amp[i] = (0.5 * (amp[i] + g[i])).max(1e-300);
-                }
-            }
+            newton_or_relax(jac, r, g, amp);
         }
         // Cap reached: the velocity at the last amplitudes.
         let mut zd = *z;
@@ -232,5 +298,59 @@ impl PowerModel {
         zd[(1, 1)] += s * amp[1];
         let u = zd.try_inverse()? * force;
         Some((u, [s * amp[0], s * amp[1]], false))
+    }
+}
+
+/// The Newton step U += (I - J)^-1 r on F(U) = |u(b(U))| - U, or the
+/// paper's under-relaxed step if it would leave U > 0 (or is singular).
+fn newton_or_relax(jac: Matrix2<f64>, r: Vector2<f64>, g: [f64; 2], amp: &mut [f64; 2]) {
+    let a = Matrix2::identity() - jac;
+    if let Some(d) = a.try_inverse().map(|ai| ai * r) {
+        let cand = [amp[0] + d[0], amp[1] + d[1]];
+        if cand.iter().all(|c| c.is_finite() && *c > 0.0) {
+            *amp = cand;
+            return;
+        }
+    }
+    for i in 0..2 {
+        amp[i] = (0.5 * (amp[i] + g[i])).max(1e-300);
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use proptest::prelude::*;
+    use spamd_model::{Buoy, BuoySpec, Environment, HydroSource, HydroTable, WaveCase};
+
+    use super::PowerModel;
+
+    fn buoy(generic: bool) -> Buoy {
+        let spec = BuoySpec::paper_spamd();
+        let spec = if generic { spec.generic() } else { spec };
+        Buoy::new(spec, Environment::default()).unwrap()
+    }
+
+    proptest! {
+        #![proptest_config(ProptestConfig::with_cases(300))]
+
+        /// Eliminating pitch first (2x2 Newton) reaches the same drag fixed
+        /// point as the full 3x3 Newton, velocity and dampers alike.
+        #[test]
+        fn regress_pitch_elimination_matches_full_3x3(generic in any::<bool>(), omega in 0.3f64..1.9,
+                                                      k in 0.0f64..2e6, b in 1.0f64..2e6, l in 5.0f64..45.0) {
+            let buoy = buoy(generic);
+            let h = HydroTable::paper_panel().coefficients(omega).unwrap();
+            let model = PowerModel::new(&buoy, &h, &WaveCase::default());
+            let sys = model.at_length(l.min(buoy.max_tether_length_m()));
+            let z = model.with_pto(&sys, k, b);
+            let (mut a1, mut a2) = ([1.0, 1.0], [1.0, 1.0]);
+            let (u1, d1, ok1) = model.drag_solve(&z, &sys.force, &mut a1).unwrap();
+            let (u2, d2, ok2) = model.drag_solve_full(&z, &sys.force, &mut a2).unwrap();
+            prop_assert!(ok1 && ok2);
+            prop_assert!((u1 - u2).norm() <= 1e-12 * u2.norm());
+            for i in 0..2 {
+                prop_assert!((d1[i] - d2[i]).abs() <= 1e-12 * d2[i]);
+            }
+        }
     }
 }

@@ -184,7 +184,7 @@ impl PowerModel {
     /// a 2x2 system instead of inverting a 3x3 one; the inverse of the
     /// reduced matrix is exactly the (surge, heave) block of Z^-1 the
     /// Jacobian needs. A pitch pivot too small for stable elimination
-    /// (threshold pivoting, see [`PITCH_PIVOT_RATIO`]) takes the full 3x3
+    /// (threshold pivoting: |Z_pp| < 0.1 max |Z_ap|) takes the full 3x3
     /// path instead.
     pub fn drag_solve(
         &self,

@@ -5,33 +5,16 @@
 //! moves them beyond the stated tolerance must be explained there.
 
 use std::fs;
-use std::path::PathBuf;
 
 use serde_json::Value;
 
-use crate::support::spamd;
+use crate::support::run_and_load;
 
 fn run_paper(name: &str) -> (Vec<Value>, Value) {
-    let study =
-        PathBuf::from(env!("CARGO_MANIFEST_DIR")).join(format!("studies/paper/{name}.json"));
+    let study = crate::support::repo().join(format!("studies/paper/{name}.json"));
     let out = std::env::temp_dir().join(format!("spamd-paper-{}-{name}", std::process::id()));
     let _ = fs::remove_dir_all(&out);
-    let o = spamd(&[
-        "run",
-        &study.display().to_string(),
-        "--out",
-        &out.display().to_string(),
-        "--quiet",
-    ]);
-    assert!(o.status.success(), "{}", String::from_utf8_lossy(&o.stderr));
-    let records = fs::read_to_string(out.join("results.jsonl"))
-        .unwrap()
-        .lines()
-        .map(|l| serde_json::from_str(l).unwrap())
-        .collect();
-    let summary =
-        serde_json::from_str(&fs::read_to_string(out.join("summary.json")).unwrap()).unwrap();
-    (records, summary)
+    run_and_load(&study, &out)
 }
 
 fn f(v: &Value, key: &str) -> f64 {

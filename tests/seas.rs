@@ -6,13 +6,9 @@ use std::fs;
 use std::path::PathBuf;
 use std::time::Instant;
 
-use crate::support::{assert_input_error, spamd};
+use crate::support::{assert_input_error, repo, spamd, write_json};
 
 const EXAMPLE: &str = "studies/examples/site-annual-energy.json";
-
-fn repo() -> PathBuf {
-    PathBuf::from(env!("CARGO_MANIFEST_DIR"))
-}
 
 fn tmp(name: &str) -> PathBuf {
     let dir = std::env::temp_dir().join(format!("spamd-seas-{}-{name}", std::process::id()));
@@ -95,7 +91,7 @@ fn small_sea_state_study_without_drag_scales_with_hs_squared() {
     s["drag"] = "off".into();
     s["occurrence"] = serde_json::json!({"unit": "percent", "table": [[40.0], [60.0]]});
     let p = tmp("scaling.json");
-    fs::write(&p, serde_json::to_string_pretty(&v).unwrap()).unwrap();
+    write_json(&p, &v);
     let dir = tmp("scaling-out");
     assert!(spamd(&["check", &p.display().to_string()]).status.success());
     let out = spamd(&[
@@ -128,7 +124,7 @@ fn bad(name: &str, edit: impl Fn(&mut serde_json::Value)) -> PathBuf {
     let mut v = example();
     edit(&mut v);
     let p = tmp(&format!("{name}.json"));
-    fs::write(&p, serde_json::to_string_pretty(&v).unwrap()).unwrap();
+    write_json(&p, &v);
     p
 }
 

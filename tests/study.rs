@@ -5,11 +5,7 @@ use std::path::{Path, PathBuf};
 use std::process::{Command, Stdio};
 use std::time::{Duration, Instant};
 
-use crate::support::{assert_input_error, spamd};
-
-fn repo() -> PathBuf {
-    PathBuf::from(env!("CARGO_MANIFEST_DIR"))
-}
+use crate::support::{assert_input_error, repo, spamd, write_json};
 
 fn tmp(name: &str) -> PathBuf {
     let dir = std::env::temp_dir().join(format!("spamd-it-{}-{name}", std::process::id()));
@@ -326,7 +322,7 @@ fn bad_study(name: &str, edit: impl Fn(&mut serde_json::Value)) -> PathBuf {
         serde_json::from_str(&fs::read_to_string(repo().join(EVALUATE)).unwrap()).unwrap();
     edit(&mut v);
     let p = tmp(&format!("{name}.json"));
-    fs::write(&p, serde_json::to_string_pretty(&v).unwrap()).unwrap();
+    write_json(&p, &v);
     p
 }
 

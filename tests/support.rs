@@ -2,6 +2,11 @@
 
 use std::process::{Command, Output};
 
+/// The repository root (where `studies/` lives).
+pub fn repo() -> std::path::PathBuf {
+    std::path::PathBuf::from(env!("CARGO_MANIFEST_DIR"))
+}
+
 /// Runs `spamd` with `args`, returning its output.
 pub fn spamd(args: &[&str]) -> Output {
     Command::new(env!("CARGO_BIN_EXE_spamd"))
@@ -34,4 +39,33 @@ pub fn assert_input_error(args: &[&str], needles: &[&str]) {
             "stderr of {args:?} lacks {n:?}: {stderr}"
         );
     }
+}
+
+/// Runs `spamd run STUDY --out OUT --quiet`, asserts success, and returns
+/// the sorted records of `results.jsonl` and `summary.json`.
+pub fn run_and_load(
+    study: &std::path::Path,
+    out: &std::path::Path,
+) -> (Vec<serde_json::Value>, serde_json::Value) {
+    let o = spamd(&[
+        "run",
+        &study.display().to_string(),
+        "--out",
+        &out.display().to_string(),
+        "--quiet",
+    ]);
+    assert!(o.status.success(), "{}", String::from_utf8_lossy(&o.stderr));
+    let records = std::fs::read_to_string(out.join("results.jsonl"))
+        .unwrap()
+        .lines()
+        .map(|l| serde_json::from_str(l).unwrap())
+        .collect();
+    let summary =
+        serde_json::from_str(&std::fs::read_to_string(out.join("summary.json")).unwrap()).unwrap();
+    (records, summary)
+}
+
+/// Writes `value` as pretty JSON to `path` (a study file for a test).
+pub fn write_json(path: &std::path::Path, value: &serde_json::Value) {
+    std::fs::write(path, serde_json::to_string_pretty(value).unwrap()).unwrap();
 }

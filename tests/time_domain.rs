@@ -4,7 +4,7 @@
 use std::fs;
 use std::path::{Path, PathBuf};
 
-use crate::support::{assert_input_error, spamd};
+use crate::support::{assert_input_error, run_and_load, write_json};
 
 fn tmp(name: &str) -> PathBuf {
     let dir = std::env::temp_dir().join(format!("spamd-it-td-{}-{name}", std::process::id()));
@@ -17,27 +17,12 @@ fn tmp(name: &str) -> PathBuf {
 fn write_study(name: &str, study: &serde_json::Value) -> (PathBuf, PathBuf) {
     let dir = tmp(name);
     let path = dir.join("study.json");
-    fs::write(&path, serde_json::to_string_pretty(study).unwrap()).unwrap();
+    write_json(&path, study);
     (path, dir.join("out"))
 }
 
 fn run(study: &Path, out: &Path) -> (Vec<serde_json::Value>, serde_json::Value) {
-    let o = spamd(&[
-        "run",
-        &study.display().to_string(),
-        "--out",
-        &out.display().to_string(),
-        "--quiet",
-    ]);
-    assert!(o.status.success(), "{}", String::from_utf8_lossy(&o.stderr));
-    let records = fs::read_to_string(out.join("results.jsonl"))
-        .unwrap()
-        .lines()
-        .map(|l| serde_json::from_str(l).unwrap())
-        .collect();
-    let summary =
-        serde_json::from_str(&fs::read_to_string(out.join("summary.json")).unwrap()).unwrap();
-    (records, summary)
+    run_and_load(study, out)
 }
 
 fn f(v: &serde_json::Value, key: &str) -> f64 {

@@ -318,13 +318,9 @@ fn refine(
     let mut note = None;
     let mut scale = 1.0;
     for _ in 0..=restarts {
-        let mut simplex = vec![x.clone()];
-        for (i, s) in steps.iter().enumerate() {
-            let mut v = x.clone();
-            v[i] += s * scale;
-            simplex.push(v);
-        }
-        let solver = match NelderMead::new(simplex).with_sd_tolerance(0.1 * rel_tol) {
+        let solver = match NelderMead::new(crate::passive::initial_simplex(&x, &steps, scale))
+            .with_sd_tolerance(0.1 * rel_tol)
+        {
             Ok(s) => s,
             Err(e) => return (x, best_cost, Status::Failed, Some(e.to_string())),
         };

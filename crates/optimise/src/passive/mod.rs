@@ -37,6 +37,7 @@ mod transform;
 mod tests;
 
 pub use global::optimise_frequency;
+pub(crate) use nelder_mead::initial_simplex;
 pub use problem::{Bounds, Method, Problem, Settings, TetherChoice, Variable};
 pub use regime::{classify_regime, regime_boundaries, Regime, RegimeBoundary};
 pub use sweep::{

@@ -36,13 +36,9 @@ pub(crate) fn refine(
     let mut previous = f64::NEG_INFINITY;
     let mut scale = 1.0;
     for _ in 0..=MAX_RESTARTS {
-        let mut simplex = vec![x.clone()];
-        for (i, s) in steps.iter().enumerate() {
-            let mut v = x.clone();
-            v[i] += s * scale;
-            simplex.push(v);
-        }
-        let solver = match NelderMead::new(simplex).with_sd_tolerance(0.1 * rel_tol) {
+        let solver = match NelderMead::new(initial_simplex(&x, steps, scale))
+            .with_sd_tolerance(0.1 * rel_tol)
+        {
             Ok(s) => s,
             Err(e) => {
                 status = Status::Failed;
@@ -81,4 +77,16 @@ pub(crate) fn refine(
         note,
         evaluations: problem.evaluations.get(),
     }
+}
+
+/// The starting simplex: `x` and one vertex per coordinate, displaced by
+/// `steps[i] * scale` (steps are in the transformed variables).
+pub(crate) fn initial_simplex(x: &[f64], steps: &[f64], scale: f64) -> Vec<Vec<f64>> {
+    let mut simplex = vec![x.to_vec()];
+    for (i, s) in steps.iter().enumerate() {
+        let mut v = x.to_vec();
+        v[i] += s * scale;
+        simplex.push(v);
+    }
+    simplex
 }

@@ -290,18 +290,10 @@ impl Buoy {
 
     /// Mass matrix about the centre (P4) in (surge, heave, pitch).
     pub fn mass_matrix(&self) -> Matrix3<f64> {
-        let m = self.mass_kg;
-        let m2 = self.offset_mass_kg;
-        let (x2, z2) = (self.offset_x_m, self.offset_z_m);
-        Matrix3::new(
-            m,
-            0.0,
-            m2 * z2,
-            0.0,
-            m,
-            -m2 * x2,
-            m2 * z2,
-            -m2 * x2,
+        rigid_mass_matrix(
+            self.mass_kg,
+            self.offset_mass_kg,
+            (self.offset_x_m, self.offset_z_m),
             self.inertia_kg_m2,
         )
     }
@@ -333,6 +325,30 @@ impl Buoy {
         );
         static_part + j.transpose() * j * k_pto_n_m
     }
+}
+
+/// The mass matrix (P4) about the centre in (surge, heave, pitch) of a body
+/// of total mass `mass_kg` whose offset mass `offset_mass_kg` sits at body
+/// position `offset_xz_m` (m, z up), with pitch inertia `inertia_kg_m2`.
+pub fn rigid_mass_matrix(
+    mass_kg: f64,
+    offset_mass_kg: f64,
+    offset_xz_m: (f64, f64),
+    inertia_kg_m2: f64,
+) -> Matrix3<f64> {
+    let (m, m2) = (mass_kg, offset_mass_kg);
+    let (x2, z2) = offset_xz_m;
+    Matrix3::new(
+        m,
+        0.0,
+        m2 * z2,
+        0.0,
+        m,
+        -m2 * x2,
+        m2 * z2,
+        -m2 * x2,
+        inertia_kg_m2,
+    )
 }
 
 #[cfg(test)]

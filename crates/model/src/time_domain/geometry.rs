@@ -151,18 +151,10 @@ impl RigidBody {
 
     /// Mass matrix at pitch `theta_rad` (P4 at the rotated offset position).
     pub fn mass_matrix(&self, theta_rad: f64) -> nalgebra::Matrix3<f64> {
-        let (x2, z2) = self.offset_position_m(theta_rad);
-        let m = self.mass_kg;
-        let m2 = self.offset_mass_kg;
-        nalgebra::Matrix3::new(
-            m,
-            0.0,
-            m2 * z2,
-            0.0,
-            m,
-            -m2 * x2,
-            m2 * z2,
-            -m2 * x2,
+        crate::buoy::rigid_mass_matrix(
+            self.mass_kg,
+            self.offset_mass_kg,
+            self.offset_position_m(theta_rad),
             self.inertia_kg_m2,
         )
     }

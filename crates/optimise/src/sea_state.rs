@@ -643,16 +643,7 @@ pub fn per_frequency_optimal(
     problem: &Problem,
     settings: &Settings,
 ) -> Result<PerFrequencyReference, OptimiseError> {
-    if hydro.len() != sea.components.len() {
-        return Err(OptimiseError::InvalidInput {
-            field: "hydro",
-            value: hydro.len() as f64,
-            rule: format!(
-                "needs one coefficient set per component ({})",
-                sea.components.len()
-            ),
-        });
-    }
+    sea.check_hydro(hydro)?;
     let mut components = Vec::with_capacity(hydro.len());
     let mut not_converged = 0;
     for (h, c) in hydro.iter().zip(&sea.components) {

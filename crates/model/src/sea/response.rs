@@ -172,25 +172,7 @@ impl SeaSystem {
         pto: &PtoSettings,
     ) -> Result<Self, ModelError> {
         pto.validate(buoy)?;
-        if hydro.len() != sea.components.len() {
-            return Err(ModelError::InvalidInput {
-                field: "hydro",
-                value: hydro.len() as f64,
-                rule: format!(
-                    "needs one coefficient set per component ({})",
-                    sea.components.len()
-                ),
-            });
-        }
-        for (h, c) in hydro.iter().zip(&sea.components) {
-            if (h.omega_rad_s - c.omega_rad_s).abs() > 1e-12 * c.omega_rad_s {
-                return Err(ModelError::InvalidInput {
-                    field: "hydro.omega_rad_s",
-                    value: h.omega_rad_s,
-                    rule: format!("must equal the component frequency {}", c.omega_rad_s),
-                });
-            }
-        }
+        sea.check_hydro(hydro)?;
         Ok(Self::assemble(buoy, hydro, sea, pto))
     }
 

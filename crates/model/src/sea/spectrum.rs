@@ -584,6 +584,31 @@ pub struct DiscreteSea {
 }
 
 impl DiscreteSea {
+    /// Checks `hydro` holds one coefficient set per component, each at the
+    /// component's frequency (to 1e-12 relative).
+    pub fn check_hydro(&self, hydro: &[crate::HydroCoefficients]) -> Result<(), ModelError> {
+        if hydro.len() != self.components.len() {
+            return Err(ModelError::InvalidInput {
+                field: "hydro",
+                value: hydro.len() as f64,
+                rule: format!(
+                    "needs one coefficient set per component ({})",
+                    self.components.len()
+                ),
+            });
+        }
+        for (h, c) in hydro.iter().zip(&self.components) {
+            if (h.omega_rad_s - c.omega_rad_s).abs() > 1e-12 * c.omega_rad_s {
+                return Err(ModelError::InvalidInput {
+                    field: "hydro.omega_rad_s",
+                    value: h.omega_rad_s,
+                    rule: format!("must equal the component frequency {}", c.omega_rad_s),
+                });
+            }
+        }
+        Ok(())
+    }
+
     /// Significant height of the discrete sea 4 sqrt(sum a_i^2 / 2), m.
     pub fn hs_m(&self) -> f64 {
         4.0 * self.variance_m2.sqrt()

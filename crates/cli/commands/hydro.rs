@@ -7,12 +7,13 @@
 use std::io::Write as _;
 use std::path::PathBuf;
 
-use serde::Serialize;
 use spamd_model::hydro::multipole::{Multipole, MultipoleResult, MultipoleSettings};
 use spamd_model::hydro::wamit::write_wamit;
 use spamd_model::{Environment, ModelError, SphereGeometry, WaterDepth};
 
-use super::{complex_pair, CliError};
+use spamd_study::record::hydro_json;
+
+use super::CliError;
 
 /// Arguments of `spamd hydro`.
 #[derive(Debug, clap::Args)]
@@ -67,22 +68,6 @@ pub struct Args {
     /// Also write WAMIT files PREFIX.1 and PREFIX.3 (L = 1 m).
     #[arg(long, value_name = "PREFIX")]
     pub wamit: Option<PathBuf>,
-}
-
-/// One JSON output object.
-#[derive(Debug, Serialize)]
-struct JsonRow {
-    omega_rad_s: f64,
-    wavenumber_rad_m: f64,
-    added_mass_surge_kg: f64,
-    added_mass_heave_kg: f64,
-    damping_surge_n_s_m: f64,
-    damping_heave_n_s_m: f64,
-    excitation_surge_n_m: [f64; 2],
-    excitation_heave_n_m: [f64; 2],
-    truncation_order: usize,
-    /// True when the truncation hit `max_order` before reaching the tolerance.
-    truncation_capped: bool,
 }
 
 /// Parses a positive, finite frequency given to `flag`.
@@ -225,22 +210,14 @@ fn compute(args: &Args) -> Result<(Vec<MultipoleResult>, Environment), CliError>
 
 /// Renders the JSON array.
 fn render_json(results: &[MultipoleResult]) -> Result<String, CliError> {
-    let rows: Vec<JsonRow> = results
+    // The same object a hydro study records, plus the truncation used.
+    let rows: Vec<serde_json::Value> = results
         .iter()
         .map(|r| {
-            let c = &r.coefficients;
-            JsonRow {
-                omega_rad_s: c.omega_rad_s,
-                wavenumber_rad_m: c.wavenumber_rad_m,
-                added_mass_surge_kg: c.added_mass_surge_kg,
-                added_mass_heave_kg: c.added_mass_heave_kg,
-                damping_surge_n_s_m: c.damping_surge_n_s_m,
-                damping_heave_n_s_m: c.damping_heave_n_s_m,
-                excitation_surge_n_m: complex_pair(c.excitation_surge_n_m),
-                excitation_heave_n_m: complex_pair(c.excitation_heave_n_m),
-                truncation_order: r.truncation_order,
-                truncation_capped: r.order_capped,
-            }
+            let mut row = hydro_json(&r.coefficients);
+            row.insert("truncation_order".into(), r.truncation_order.into());
+            row.insert("truncation_capped".into(), r.order_capped.into());
+            serde_json::Value::Object(row)
         })
         .collect();
     serde_json::to_string_pretty(&rows).map_err(CliError::failure)

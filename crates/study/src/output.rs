@@ -186,8 +186,8 @@ pub fn jsonl(records: &[Value]) -> String {
         .collect()
 }
 
-/// Flattens scalars of a record into dotted columns; `[re, im]` pairs
-/// become `.re`/`.im`; arrays longer than 16 (trajectories) are left out.
+/// Flattens scalars of a record into dotted columns; two-number arrays
+/// are the `[re, im]` phasors of every record and become `.re`/`.im`; arrays longer than 16 (trajectories) are left out.
 fn flatten(prefix: &str, v: &Value, out: &mut Vec<(String, String)>) {
     match v {
         Value::Object(m) => {
@@ -200,9 +200,7 @@ fn flatten(prefix: &str, v: &Value, out: &mut Vec<(String, String)>) {
                 flatten(&key, x, out);
             }
         }
-        Value::Array(a)
-            if a.len() == 2 && a.iter().all(Value::is_number) && !prefix.ends_with("_rad_s") =>
-        {
+        Value::Array(a) if a.len() == 2 && a.iter().all(Value::is_number) => {
             out.push((format!("{prefix}.re"), a[0].to_string()));
             out.push((format!("{prefix}.im"), a[1].to_string()));
         }

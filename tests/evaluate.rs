@@ -39,7 +39,7 @@ fn analytic_evaluate_json_is_self_consistent() {
         .collect();
     assert!(f.len() == 3 && f[0] <= f[1] && f[1] <= f[2]);
     assert_eq!(v["mode_shapes"].as_array().unwrap().len(), 3);
-    assert_eq!(v["status"], "converged");
+    assert_eq!(v["drag_status"], "converged");
     assert!(v["drag_iterations"].as_u64().unwrap() > 1);
     for dof in ["surge", "heave", "pitch"] {
         assert_eq!(v["velocity"][dof].as_array().unwrap().len(), 2);
@@ -54,7 +54,7 @@ fn analytic_generic_buoy_drag_off_has_no_pitch_power() {
     let v = spamd_json(&with(&["--buoy", "generic", "--drag", "off", "--json"]));
     assert!(v["power_pitch_w"].as_f64().unwrap().abs() < 1e-9);
     assert!(v["power_cross_w"].as_f64().unwrap().abs() < 1e-9);
-    assert_eq!(v["status"], "off");
+    assert_eq!(v["drag_status"], "off");
 }
 
 #[test]

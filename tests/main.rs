@@ -6,6 +6,7 @@ mod support;
 mod evaluate;
 mod optimise;
 mod paper;
+mod regress;
 mod seas;
 mod study;
 mod time_domain;

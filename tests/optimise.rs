@@ -21,7 +21,7 @@ fn optimise_json_has_the_documented_fields() {
     ] {
         assert!(f(&v, key) > 0.0, "{key}");
     }
-    assert_eq!(v["status"], "converged");
+    assert_eq!(v["optimiser_status"], "converged");
     assert_eq!(v["regime"], "I");
     assert_eq!(v["drag_status"], "converged");
     // Paper: optimal 3 <= L/r <= 4 at 0.48 rad/s.

@@ -31,7 +31,7 @@ fn example_site_checks_and_runs_with_annual_energy() {
         String::from_utf8_lossy(&out.stderr)
     );
     assert!(
-        stdout.contains("SeaStates") && stdout.contains("30 cases"),
+        stdout.contains("sea states") && stdout.contains("30 cases"),
         "{stdout}"
     );
 
@@ -186,7 +186,10 @@ fn bad_sea_state_studies_are_located_input_errors() {
         ),
         (
             bad("wrong-kind", |v| v["kind"] = "frequency_sweep".into()),
-            vec!["sea_states", "only a sea_states study"],
+            vec![
+                "sea_states",
+                "only a design_sweep or sea_states study takes it",
+            ],
         ),
         (
             bad("one-frequency", |v| {

@@ -44,7 +44,7 @@ fn xval_optimum_at_the_paper_operating_point() {
     assert_eq!(records.len(), 2);
     let r = &records[0];
     assert_eq!(r["design"], "optimum");
-    assert_eq!(r["status"], "steady");
+    assert_eq!(r["simulation_status"], "steady");
     assert_eq!(r["slack"], false);
     // Measured 1.0516 (vs the paper's amplitude linearisation) and 0.9983
     // (vs the Lorentz linearisation) at 0.1 m.
@@ -64,9 +64,13 @@ fn xval_optimum_at_the_paper_operating_point() {
     assert!(digest["slack_onset_amplitude_m"].is_null());
     assert_eq!(summary["variants"][0]["steady"], 2);
 
-    let svgs = spamd_study::time_domain_plot::render_time_domain_check(&out).unwrap();
+    let svgs: Vec<_> = spamd_study::render(&out)
+        .unwrap()
+        .into_iter()
+        .filter(|f| f.path.to_string_lossy().contains("time-domain-check"))
+        .collect();
     assert_eq!(svgs.len(), 1);
-    let svg = fs::read_to_string(&svgs[0]).unwrap();
+    let svg = fs::read_to_string(&svgs[0].path).unwrap();
     assert!(svg.contains("<svg") && svg.contains("<polyline"), "{svg}");
     let _ = fs::remove_dir_all(out.parent().unwrap());
 }
@@ -90,7 +94,7 @@ fn xval_small_amplitude_design_without_drag_matches() {
     let r = &records[0];
     assert_eq!(r["design"], 0);
     assert_eq!(r["td_drag"], "off");
-    assert_eq!(r["status"], "steady", "{}", r["steady_change"]);
+    assert_eq!(r["simulation_status"], "steady", "{}", r["steady_change"]);
     assert!(
         (f(r, "power_ratio") - 1.0).abs() < 1e-3,
         "{}",
@@ -170,7 +174,7 @@ fn analytic_bad_time_domain_studies_are_located_input_errors() {
                 s.as_object_mut().unwrap().remove("time_domain");
                 s
             },
-            vec!["needs time_domain"],
+            vec!["needs a time_domain section"],
         ),
         (
             "other-kind",

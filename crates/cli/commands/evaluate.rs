@@ -4,7 +4,7 @@ use spamd_model::{evaluate, DragSettings, Evaluation, PtoSettings, WaveCase};
 
 use super::common::{buoy_hydro, omega_flag, positive_flag, BuoyPreset, DragArg};
 use super::CliError;
-use spamd_study::record::evaluation_json;
+use spamd_study::EvaluationFields;
 
 /// Arguments of `spamd evaluate`.
 #[derive(Debug, clap::Args)]
@@ -54,9 +54,10 @@ pub fn run(args: &Args) -> Result<(), CliError> {
     };
     let eval = evaluate(&buoy, &hydro, &pto, &wave).map_err(CliError::input)?;
     if args.json {
+        let fields = EvaluationFields::new(&eval, &buoy, 0);
         println!(
             "{}",
-            serde_json::Value::Object(evaluation_json(&eval, &buoy, 0))
+            serde_json::to_string(&fields).map_err(CliError::failure)?
         );
     } else {
         print_table(&eval);

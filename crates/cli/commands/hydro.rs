@@ -11,7 +11,7 @@ use spamd_model::hydro::multipole::{Multipole, MultipoleResult, MultipoleSetting
 use spamd_model::hydro::wamit::write_wamit;
 use spamd_model::{Environment, ModelError, SphereGeometry, WaterDepth};
 
-use spamd_study::record::hydro_json;
+use spamd_study::HydroFields;
 
 use super::CliError;
 
@@ -211,13 +211,20 @@ fn compute(args: &Args) -> Result<(Vec<MultipoleResult>, Environment), CliError>
 /// Renders the JSON array.
 fn render_json(results: &[MultipoleResult]) -> Result<String, CliError> {
     // The same object a hydro study records, plus the truncation used.
-    let rows: Vec<serde_json::Value> = results
+    /// One row: the fields a hydro study records, plus the truncation.
+    #[derive(serde::Serialize)]
+    struct Row {
+        #[serde(flatten)]
+        coefficients: HydroFields,
+        truncation_order: usize,
+        truncation_capped: bool,
+    }
+    let rows: Vec<Row> = results
         .iter()
-        .map(|r| {
-            let mut row = hydro_json(&r.coefficients);
-            row.insert("truncation_order".into(), r.truncation_order.into());
-            row.insert("truncation_capped".into(), r.order_capped.into());
-            serde_json::Value::Object(row)
+        .map(|r| Row {
+            coefficients: HydroFields::from(&r.coefficients),
+            truncation_order: r.truncation_order,
+            truncation_capped: r.order_capped,
         })
         .collect();
     serde_json::to_string_pretty(&rows).map_err(CliError::failure)

@@ -48,5 +48,3 @@ impl fmt::Display for CliError {
         }
     }
 }
-
-pub use spamd_study::record::complex_pair;

@@ -168,8 +168,8 @@ pub fn run(args: &Args) -> Result<(), CliError> {
             "power_w": opt.power_w,
             "rcw": opt.rcw,
             "evaluations": opt.evaluations,
-            "status": opt.status,
-            "status_note": opt.note,
+            "optimiser_status": opt.status,
+            "optimiser_note": opt.note,
             "drag_status": ev.response.drag.status,
             "drag_iterations": ev.response.drag.iterations,
             "regime": regime,
@@ -183,7 +183,11 @@ pub fn run(args: &Args) -> Result<(), CliError> {
             "wave_power_w_m": ev.flux.power_per_metre_w_m,
         });
         if let (Some(report), Some(obj)) = (&constrained, out.as_object_mut()) {
-            obj.extend(super::limits::limit_fields(report));
+            let fields = serde_json::to_value(spamd_study::ConstrainedFields::from(report))
+                .map_err(CliError::failure)?;
+            if let serde_json::Value::Object(m) = fields {
+                obj.extend(m);
+            }
         }
         let text = serde_json::to_string_pretty(&out).map_err(CliError::failure)?;
         println!("{text}");

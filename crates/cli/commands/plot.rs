@@ -1,5 +1,5 @@
 //! `spamd plot DIR`: the figures of a finished run as SVG files in
-//! `DIR/figures/` (see `spamd_study::plot`).
+//! `DIR/figures/` (see `spamd_study::render`).
 
 use std::path::{Path, PathBuf};
 
@@ -20,18 +20,18 @@ pub fn run(args: &Args) -> Result<(), CliError> {
 /// Renders the figures of the run folder `dir` and prints their paths. A
 /// missing, foreign or incomplete folder is an input error (exit code 2).
 pub fn render_and_print(dir: &Path) -> Result<(), CliError> {
-    let paths = spamd_study::plot::render(dir).map_err(|e| {
+    let figures = spamd_study::render(dir).map_err(|e| {
         if e.is_input() {
             CliError::Input(e.to_string())
         } else {
             CliError::Failure(e.to_string())
         }
     })?;
-    if paths.is_empty() {
+    if figures.is_empty() {
         eprintln!("{}: this kind of study has no figures", dir.display());
     }
-    for p in &paths {
-        println!("{}", p.display());
+    for f in &figures {
+        println!("{}", f.path.display());
     }
     Ok(())
 }

@@ -7,8 +7,7 @@ use std::sync::{Arc, Mutex};
 use std::time::{Duration, Instant};
 
 use indicatif::{ProgressBar, ProgressStyle};
-use spamd_study::plan::Shard;
-use spamd_study::{merge, parse_study, run_study, Progress, RunOptions, StudyError};
+use spamd_study::{merge, parse_study, run_study, Progress, RunOptions, Shard, StudyError};
 
 use super::CliError;
 
@@ -37,13 +36,12 @@ pub fn check(args: &CheckArgs) -> Result<(), CliError> {
     for path in &args.studies {
         let text = read_study(path)?;
         let study = parse_study(&text, &path.display().to_string()).map_err(study_error)?;
-        let cases = spamd_study::plan::plan(&study).len();
         println!(
-            "{}: ok ({:?}, {} variants, {} cases)",
+            "{}: ok ({}, {} variants, {} cases)",
             path.display(),
-            study.kind,
-            study.variants.len(),
-            cases
+            study.kind().title(),
+            study.variant_count(),
+            study.case_count()
         );
     }
     Ok(())
@@ -55,7 +53,7 @@ pub struct SchemaArgs {}
 
 /// Prints the JSON Schema of study files.
 pub fn schema(_: &SchemaArgs) -> Result<(), CliError> {
-    print!("{}", spamd_study::schema::study_schema_json());
+    print!("{}", spamd_study::study_schema_json());
     Ok(())
 }
 

@@ -1,42 +1,85 @@
 //! # spamd-study
 //!
-//! Declarative JSON studies for spamd. A study file ([`wire::StudyFile`]) is
-//! parsed with unknown fields rejected, validated into a [`Study`]
-//! ([`validate`]), planned into independent [`plan::Case`]s on one thread,
-//! and executed on a rayon pool ([`runner`]) into an output folder
-//! ([`output`]) that survives crashes and interrupts (resume) and can be split
-//! across machines (shards) and merged.
+//! Declarative JSON studies for spamd. A study file is parsed with unknown
+//! fields rejected and validated into a [`Study`] ([`parse_study`]): the
+//! common part every kind shares and the typed section of its kind. The
+//! generic engine plans independent cases on one thread, executes them on a
+//! rayon pool into an output folder that survives crashes and interrupts
+//! (resume) and can be split across machines (shards) and merged; each kind
+//! (one folder under `kinds/`) computes its cases, summarises its records
+//! and draws its figures.
 //!
-//! Conventions: units in field names, angles in files in degrees, complex
-//! numbers as `[re, im]` with time factor exp(+j omega t). Output content
-//! is sorted by case index and never depends on thread count or scheduling.
+//! Conventions (docs/SPEC.md section 1): units in field names, angles in
+//! files in degrees, complex numbers as `[re, im]` with time factor
+//! exp(+j omega t). Output content is sorted by case index and never
+//! depends on thread count or scheduling.
 
-pub mod domain;
-pub mod domain_sea;
-pub mod error;
-mod execute;
-mod execute_optimise;
-mod execute_sea;
-mod execute_time_domain;
-pub mod hydro_bank;
-mod locate;
-pub mod output;
-pub mod plan;
-pub mod plot;
-pub mod record;
-pub mod runner;
-pub mod schema;
-mod summary;
-mod summary_optimise;
-mod summary_sea;
-mod summary_time_domain;
-pub mod time_domain_plot;
-pub mod validate;
-pub mod wire;
-pub mod wire_sea;
-pub mod wire_time_domain;
+mod engine;
+mod error;
+mod figure;
+mod file;
+mod hydro;
+mod kinds;
+mod records;
+mod study;
 
-pub use domain::Study;
+use std::path::{Path, PathBuf};
+use std::sync::atomic::AtomicBool;
+
+pub use engine::{NoProgress, Progress, RunOptions, RunReport, Shard, MAX_THREADS, RECORD_VERSION};
 pub use error::StudyError;
-pub use runner::{merge, run_study, NoProgress, Progress, RunOptions, RunReport};
-pub use validate::parse_study;
+pub use figure::Rendered;
+pub use file::{MAX_STUDY_BYTES, SCHEMA_VERSION};
+pub use kinds::StudyKind;
+pub use records::{ConstrainedFields, EvaluationFields, HydroFields, OptimumFields};
+pub use study::{parse_study, Study, MAX_OMEGA_RAD_S};
+
+/// Validates `text` (named `file` in errors) and runs it into
+/// `options.out_dir`. Stops between cases once `cancel` is set; finished
+/// cases stay on disk.
+pub fn run_study(
+    text: &str,
+    file: &str,
+    options: &RunOptions,
+    progress: &dyn Progress,
+    cancel: &AtomicBool,
+) -> Result<RunReport, StudyError> {
+    let study = parse_study(text, file)?;
+    let job = engine::Job {
+        text,
+        options,
+        progress,
+        cancel,
+    };
+    study.section.run(&study.common, &job)
+}
+
+/// Merges complete shard folders of one study into `out`, writing exactly
+/// what a single unsharded run writes.
+pub fn merge(inputs: &[PathBuf], out: &Path) -> Result<RunReport, StudyError> {
+    let manifests = engine::shard_manifests(inputs)?;
+    let text_path = inputs[0].join(engine::output::STUDY_COPY);
+    let text = std::fs::read_to_string(&text_path).map_err(|e| StudyError::io(&text_path, e))?;
+    let study = parse_study(&text, &text_path.display().to_string())?;
+    let job = engine::MergeJob {
+        inputs,
+        manifests: &manifests,
+        text: &text,
+        out,
+    };
+    study.section.merge(&study.common, &job)
+}
+
+/// Renders the figures of the complete run in `dir` into `dir/figures/`.
+/// A missing, foreign or incomplete folder is a [`StudyError::Output`]; a
+/// figure that cannot be drawn is a [`StudyError::Plot`].
+pub fn render(dir: &Path) -> Result<Vec<Rendered>, StudyError> {
+    let study = figure::load_study(dir)?;
+    study.section.render(&study.common, dir)
+}
+
+/// The JSON Schema of study files, as pretty JSON text with a trailing
+/// newline (committed as `studies/study.schema.json`).
+pub fn study_schema_json() -> String {
+    file::schema::study_schema_json()
+}

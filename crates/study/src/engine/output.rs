@@ -8,12 +8,14 @@ use std::fs::{self, File, OpenOptions};
 use std::io::{BufWriter, Write};
 use std::path::{Path, PathBuf};
 
+use serde::de::DeserializeOwned;
 use serde::{Deserialize, Serialize};
 use serde_json::Value;
 use sha2::{Digest, Sha256};
 
+use super::plan::Shard;
+use super::record::RECORD_VERSION;
 use crate::error::StudyError;
-use crate::plan::Shard;
 
 /// File names inside an output folder.
 pub const MANIFEST: &str = "manifest.json";
@@ -38,6 +40,17 @@ pub enum RunState {
     Complete,
 }
 
+impl RunState {
+    /// The name as written in the manifest.
+    pub fn name(self) -> &'static str {
+        match self {
+            RunState::Running => "running",
+            RunState::Interrupted => "interrupted",
+            RunState::Complete => "complete",
+        }
+    }
+}
+
 /// `manifest.json`.
 #[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
 #[serde(deny_unknown_fields)]
@@ -60,10 +73,35 @@ pub struct Manifest {
     pub finished_at: Option<String>,
     /// Run state.
     pub state: RunState,
+    /// Record layout version of `results.jsonl` (absent before version 2).
+    #[serde(default = "first_record_version")]
+    pub record_version: u32,
+}
+
+fn first_record_version() -> u32 {
+    1
+}
+
+impl Manifest {
+    /// An error unless the folder's records have this build's layout.
+    pub fn check_record_version(&self, dir: &Path) -> Result<(), StudyError> {
+        if self.record_version == RECORD_VERSION {
+            return Ok(());
+        }
+        Err(StudyError::Output {
+            dir: dir.to_path_buf(),
+            message: format!(
+                "holds records of layout version {} (spamd {}); this spamd {} reads and writes version {RECORD_VERSION}: run the study again into a new --out",
+                self.record_version,
+                self.spamd_version,
+                env!("CARGO_PKG_VERSION")
+            ),
+        })
+    }
 }
 
 /// SHA-256 of `bytes` as hex.
-pub fn sha256_hex(bytes: &[u8]) -> String {
+pub(crate) fn sha256_hex(bytes: &[u8]) -> String {
     Sha256::digest(bytes)
         .iter()
         .map(|b| format!("{b:02x}"))
@@ -71,7 +109,7 @@ pub fn sha256_hex(bytes: &[u8]) -> String {
 }
 
 /// Now as RFC 3339 UTC, seconds precision.
-pub fn now_rfc3339() -> String {
+pub(crate) fn now_rfc3339() -> String {
     humantime::format_rfc3339_seconds(std::time::SystemTime::now()).to_string()
 }
 
@@ -80,7 +118,7 @@ fn io<T>(path: &Path, r: std::io::Result<T>) -> Result<T, StudyError> {
 }
 
 /// Reads `manifest.json` of `dir`, if present.
-pub fn read_manifest(dir: &Path) -> Result<Option<Manifest>, StudyError> {
+pub(crate) fn read_manifest(dir: &Path) -> Result<Option<Manifest>, StudyError> {
     let path = dir.join(MANIFEST);
     if !path.exists() {
         return Ok(None);
@@ -95,7 +133,7 @@ pub fn read_manifest(dir: &Path) -> Result<Option<Manifest>, StudyError> {
 }
 
 /// Writes a file atomically (temporary file, then rename).
-pub fn write_atomic(path: &Path, content: &[u8]) -> Result<(), StudyError> {
+pub(crate) fn write_atomic(path: &Path, content: &[u8]) -> Result<(), StudyError> {
     let tmp = path.with_extension("tmp");
     {
         let mut f = io(&tmp, File::create(&tmp))?;
@@ -106,7 +144,7 @@ pub fn write_atomic(path: &Path, content: &[u8]) -> Result<(), StudyError> {
 }
 
 /// Writes `manifest.json`.
-pub fn write_manifest(dir: &Path, m: &Manifest) -> Result<(), StudyError> {
+pub(crate) fn write_manifest(dir: &Path, m: &Manifest) -> Result<(), StudyError> {
     let text = serde_json::to_string_pretty(m).expect("manifest serialises") + "\n";
     write_atomic(&dir.join(MANIFEST), text.as_bytes())
 }
@@ -114,7 +152,7 @@ pub fn write_manifest(dir: &Path, m: &Manifest) -> Result<(), StudyError> {
 /// Loads `results.jsonl`, repairing a torn last line (from a kill mid-write)
 /// by truncating the file after the last complete record. A bad line
 /// anywhere else is corruption and an error.
-pub fn load_records(dir: &Path) -> Result<Vec<Value>, StudyError> {
+pub(crate) fn load_records<T: DeserializeOwned>(dir: &Path) -> Result<Vec<T>, StudyError> {
     let path = dir.join(RESULTS_JSONL);
     if !path.exists() {
         return Ok(Vec::new());
@@ -125,8 +163,8 @@ pub fn load_records(dir: &Path) -> Result<Vec<Value>, StudyError> {
     let lines: Vec<&str> = text.split_inclusive('\n').collect();
     for (i, line) in lines.iter().enumerate() {
         let complete = line.ends_with('\n');
-        match serde_json::from_str::<Value>(line.trim_end()) {
-            Ok(v) if complete && v.get("case").and_then(Value::as_u64).is_some() => {
+        match serde_json::from_str::<T>(line.trim_end()) {
+            Ok(v) if complete => {
                 records.push(v);
                 good_len += line.len();
             }
@@ -150,7 +188,7 @@ pub fn load_records(dir: &Path) -> Result<Vec<Value>, StudyError> {
 }
 
 /// Appends records to `results.jsonl`, one line each, flushed per record.
-pub struct RecordWriter {
+pub(crate) struct RecordWriter {
     path: PathBuf,
     out: BufWriter<File>,
 }
@@ -169,9 +207,9 @@ impl RecordWriter {
         })
     }
 
-    /// Appends one record and flushes it to the OS.
-    pub fn append(&mut self, record: &Value) -> Result<(), StudyError> {
-        let mut line = serde_json::to_string(record).expect("records serialise");
+    /// Appends one record line (without its newline) and flushes it to the OS.
+    pub fn append(&mut self, line: &str) -> Result<(), StudyError> {
+        let mut line = line.to_string();
         line.push('\n');
         io(&self.path, self.out.write_all(line.as_bytes()))?;
         io(&self.path, self.out.flush())
@@ -179,11 +217,19 @@ impl RecordWriter {
 }
 
 /// Sorted records as JSON lines.
-pub fn jsonl(records: &[Value]) -> String {
-    records
-        .iter()
-        .map(|r| serde_json::to_string(r).expect("records serialise") + "\n")
-        .collect()
+pub(crate) fn jsonl<T: Serialize>(records: &[T]) -> Result<String, StudyError> {
+    let mut out = String::new();
+    for r in records {
+        out.push_str(&to_line(r)?);
+        out.push('\n');
+    }
+    Ok(out)
+}
+
+/// One record as one line of JSON.
+pub(crate) fn to_line<T: Serialize>(record: &T) -> Result<String, StudyError> {
+    serde_json::to_string(record)
+        .map_err(|e| StudyError::Request(format!("internal: a record does not serialise: {e}")))
 }
 
 /// Flattens scalars of a record into dotted columns; two-number arrays
@@ -218,15 +264,16 @@ fn flatten(prefix: &str, v: &Value, out: &mut Vec<(String, String)>) {
 
 /// Sorted records as CSV: the union of flattened columns, `case` first,
 /// the rest sorted by name; missing cells empty.
-pub fn csv(records: &[Value]) -> Result<String, StudyError> {
-    let rows: Vec<Vec<(String, String)>> = records
-        .iter()
-        .map(|r| {
-            let mut cells = Vec::new();
-            flatten("", r, &mut cells);
-            cells
-        })
-        .collect();
+pub(crate) fn csv<T: Serialize>(records: &[T]) -> Result<String, StudyError> {
+    let mut rows: Vec<Vec<(String, String)>> = Vec::with_capacity(records.len());
+    for r in records {
+        let v = serde_json::to_value(r).map_err(|e| {
+            StudyError::Request(format!("internal: a record does not serialise: {e}"))
+        })?;
+        let mut cells = Vec::new();
+        flatten("", &v, &mut cells);
+        rows.push(cells);
+    }
     let mut columns: Vec<String> = rows.iter().flatten().map(|(k, _)| k.clone()).collect();
     columns.sort();
     columns.dedup();

@@ -1,7 +1,6 @@
 //! Executing a study: plan on one thread, run the missing cases of this
 //! shard on a rayon pool, append each record as it finishes, and finalise
-//! sorted output. Resumable after a crash, kill or interrupt; shards merge
-//! into exactly what a single run writes.
+//! sorted output. Resumable after a crash, kill or interrupt.
 
 use std::collections::BTreeMap;
 use std::fs;
@@ -10,16 +9,15 @@ use std::sync::atomic::{AtomicBool, Ordering};
 use std::sync::Mutex;
 
 use rayon::prelude::*;
-use serde_json::Value;
 
-use crate::domain::Study;
+use super::output::*;
+use super::plan::{plan, Case, Shard};
+use super::record::{first_null, Header, Outcome, Record, RECORD_VERSION};
+use super::summary::write_summary;
 use crate::error::StudyError;
-use crate::execute::run_case;
-use crate::hydro_bank::HydroBank;
-use crate::output::*;
-use crate::plan::{plan, Case, Shard};
-use crate::summary::summarise;
-use crate::validate::parse_study;
+use crate::hydro::HydroProvider;
+use crate::kinds::Kind;
+use crate::study::Common;
 
 /// Receives progress; the CLI draws it. Calls come from worker threads.
 pub trait Progress: Sync {
@@ -63,36 +61,52 @@ pub struct RunReport {
     pub reused: usize,
     /// Cases computed by this run.
     pub computed: usize,
-    /// Cases whose record has `"status": "error"`.
+    /// Cases whose record carries an `error`.
     pub failed: usize,
     /// True if stopped by the cancel flag before finishing.
     pub interrupted: bool,
 }
 
-/// Validates `text` (named `file` in errors) and runs it into `options.out_dir`.
-/// Stops between cases once `cancel` is set; finished cases stay on disk.
-pub fn run_study(
-    text: &str,
-    file: &str,
-    options: &RunOptions,
-    progress: &dyn Progress,
-    cancel: &AtomicBool,
+/// One run request: the study text and how to run it.
+pub(crate) struct Job<'a> {
+    /// The study file's text (copied into the folder, hashed).
+    pub text: &'a str,
+    /// Options.
+    pub options: &'a RunOptions,
+    /// Progress sink.
+    pub progress: &'a dyn Progress,
+    /// Set to stop between cases.
+    pub cancel: &'a AtomicBool,
+}
+
+/// What a case computation sees besides its variant and item.
+pub(crate) struct RunContext<'a> {
+    /// The study's common part.
+    pub common: &'a Common,
+    /// The run's hydrodynamics.
+    pub hydro: &'a HydroProvider,
+}
+
+/// Runs `kind` of `common` into `job.options.out_dir`.
+pub(crate) fn run<K: Kind>(
+    kind: &K,
+    common: &Common,
+    job: &Job<'_>,
 ) -> Result<RunReport, StudyError> {
-    let study = parse_study(text, file)?;
-    let all = plan(&study);
-    let mine: Vec<Case> = all
+    let options = job.options;
+    let all = plan(kind, common);
+    let mine: Vec<&Case<K::Item>> = all
         .iter()
-        .copied()
         .filter(|c| options.shard.is_none_or(|s| s.owns(c.index)))
         .collect();
     let pool = thread_pool(options.threads)?;
     let dir = &options.out_dir;
-    let manifest = prepare_dir(dir, text, &study, all.len(), mine.len(), options)?;
-    let existing = load_records(dir)?;
-    let mut done: BTreeMap<usize, Value> = BTreeMap::new();
+    let manifest = prepare_dir(dir, job.text, common, all.len(), mine.len(), options)?;
+    let existing: Vec<Record<K::Body>> = load_records(dir)?;
     let owned: std::collections::HashSet<usize> = mine.iter().map(|c| c.index).collect();
+    let mut done: BTreeMap<usize, Record<K::Body>> = BTreeMap::new();
     for r in existing {
-        let idx = r["case"].as_u64().unwrap_or(u64::MAX) as usize;
+        let idx = r.header.case;
         if !owned.contains(&idx) || done.insert(idx, r).is_some() {
             return Err(StudyError::Output {
                 dir: dir.clone(),
@@ -103,51 +117,60 @@ pub fn run_study(
         }
     }
     let reused = done.len();
-    let pending: Vec<Case> = mine
+    let pending: Vec<&Case<K::Item>> = mine
         .iter()
         .copied()
         .filter(|c| !done.contains_key(&c.index))
         .collect();
 
-    progress.start(mine.len(), pending.len());
+    job.progress.start(mine.len(), pending.len());
     let writer = Mutex::new(RecordWriter::open(dir)?);
     let write_error: Mutex<Option<StudyError>> = Mutex::new(None);
-    let fresh: Mutex<Vec<Value>> = Mutex::new(Vec::with_capacity(pending.len()));
+    let fresh: Mutex<Vec<Record<K::Body>>> = Mutex::new(Vec::with_capacity(pending.len()));
+    let cancel = job.cancel;
     let built = pool.install(|| -> Result<(), StudyError> {
-        let bank = HydroBank::build(&study)
-            .map_err(|e| StudyError::Request(format!("hydrodynamics: {e}")))?;
+        if pending.is_empty() {
+            return Ok(());
+        }
+        let hydro =
+            HydroProvider::build(common.hydro, &common.variants, &common.frequencies_rad_s)?;
+        let context = RunContext {
+            common,
+            hydro: &hydro,
+        };
+        let shared = kind.prepare(&context)?;
         pending.par_iter().for_each(|case| {
             if cancel.load(Ordering::SeqCst) {
                 return;
             }
-            let record = run_case(&study, case, &bank);
-            let mut w = writer.lock().expect("writer lock");
-            match w.append(&record) {
-                Ok(()) => {
-                    fresh.lock().expect("records lock").push(record);
-                    progress.advance();
+            let outcome = run_case(kind, &context, &shared, case);
+            let mut w = writer.lock().unwrap_or_else(|e| e.into_inner());
+            match outcome.and_then(|(record, line)| w.append(&line).map(|()| record)) {
+                Ok(record) => {
+                    fresh.lock().unwrap_or_else(|e| e.into_inner()).push(record);
+                    job.progress.advance();
                 }
                 Err(e) => {
-                    *write_error.lock().expect("error lock") = Some(e);
+                    *write_error.lock().unwrap_or_else(|e| e.into_inner()) = Some(e);
                     cancel.store(true, Ordering::SeqCst);
                 }
             }
         });
         Ok(())
     });
-    progress.finish();
+    job.progress.finish();
     built?;
-    if let Some(e) = write_error.into_inner().expect("error lock") {
+    if let Some(e) = write_error.into_inner().unwrap_or_else(|e| e.into_inner()) {
         return Err(e);
     }
-    let fresh = fresh.into_inner().expect("records lock");
+    let fresh = fresh.into_inner().unwrap_or_else(|e| e.into_inner());
     let computed = fresh.len();
     for r in fresh {
-        done.insert(r["case"].as_u64().expect("case index") as usize, r);
+        done.insert(r.header.case, r);
     }
     let interrupted = done.len() < mine.len();
-    let records: Vec<Value> = done.into_values().collect();
-    let failed = records.iter().filter(|r| r["status"] == "error").count();
+    let records: Vec<Record<K::Body>> = done.into_values().collect();
+    let failed = records.iter().filter(|r| r.failed()).count();
     if interrupted {
         write_manifest(
             dir,
@@ -157,7 +180,7 @@ pub fn run_study(
             },
         )?;
     } else {
-        finalise(dir, &study, &records, manifest)?;
+        finalise(dir, kind, common, &records, manifest)?;
     }
     Ok(RunReport {
         planned: mine.len(),
@@ -166,6 +189,35 @@ pub fn run_study(
         failed,
         interrupted,
     })
+}
+
+/// Computes one case into its record and its JSON line. A body with a
+/// non-finite number becomes a failed case naming the field.
+fn run_case<K: Kind>(
+    kind: &K,
+    context: &RunContext<'_>,
+    shared: &K::Shared,
+    case: &Case<K::Item>,
+) -> Result<(Record<K::Body>, String), StudyError> {
+    let variant = &context.common.variants[case.variant];
+    let header = Header::new(case.index, variant);
+    let outcome = match kind.run(context, shared, variant, &case.item) {
+        Err(error) => Outcome::Failed { error },
+        Ok(body) => {
+            let value = serde_json::to_value(&body).map_err(|e| {
+                StudyError::Request(format!("internal: a record does not serialise: {e}"))
+            })?;
+            match first_null(&value, "") {
+                Some(field) => Outcome::Failed {
+                    error: format!("the result is not finite: {field} (NaN or infinite)"),
+                },
+                None => Outcome::Done(body),
+            }
+        }
+    };
+    let record = Record { header, outcome };
+    let line = to_line(&record)?;
+    Ok((record, line))
 }
 
 /// Most worker threads a run may ask for: far above any machine's cores,
@@ -190,7 +242,7 @@ fn thread_pool(threads: Option<usize>) -> Result<rayon::ThreadPool, StudyError> 
 fn prepare_dir(
     dir: &Path,
     text: &str,
-    study: &Study,
+    common: &Common,
     case_count: usize,
     planned: usize,
     options: &RunOptions,
@@ -215,16 +267,25 @@ fn prepare_dir(
             (Some(_), _) if !options.resume => {
                 return Err(out_err("already holds a spamd run: pass --resume to continue it, or choose another --out".into()))
             }
-            (Some(m), _) if m.study_sha256 != hash => {
-                return Err(out_err(format!(
-                    "was started from a different study file (sha256 {} there, {} now): refusing to mix results; use a new --out",
-                    m.study_sha256, hash
-                )))
+            (Some(m), _) => {
+                m.check_record_version(dir)?;
+                if m.study_sha256 != hash {
+                    return Err(out_err(format!(
+                        "was started from a different study file (sha256 {} there, {} now): refusing to mix results; use a new --out",
+                        m.study_sha256, hash
+                    )));
+                }
+                if m.shard != options.shard {
+                    let show = |s: Option<Shard>| s.map_or("no shard".to_string(), |s| format!("shard {s}"));
+                    return Err(out_err(format!(
+                        "holds {}, this run asks for {}",
+                        show(m.shard),
+                        show(options.shard)
+                    )));
+                }
+                prev
             }
-            (Some(m), _) if m.shard != options.shard => {
-                return Err(out_err(format!("holds shard {:?}, this run asks for {:?}", m.shard, options.shard)))
-            }
-            _ => prev,
+            (None, false) => None,
         }
     } else {
         fs::create_dir_all(dir).map_err(|e| StudyError::io(dir, e))?;
@@ -233,7 +294,7 @@ fn prepare_dir(
     write_atomic(&dir.join(STUDY_COPY), text.as_bytes())?;
     let manifest = Manifest {
         spamd_version: env!("CARGO_PKG_VERSION").into(),
-        study_name: study.name.clone(),
+        study_name: common.name.clone(),
         study_sha256: hash,
         case_count,
         shard: options.shard,
@@ -241,24 +302,23 @@ fn prepare_dir(
         started_at: previous.map_or_else(now_rfc3339, |m| m.started_at),
         finished_at: None,
         state: RunState::Running,
+        record_version: RECORD_VERSION,
     };
     write_manifest(dir, &manifest)?;
     Ok(manifest)
 }
 
 /// Writes the sorted final files and the completed manifest.
-fn finalise(
+pub(crate) fn finalise<K: Kind>(
     dir: &Path,
-    study: &Study,
-    records: &[Value],
+    kind: &K,
+    common: &Common,
+    records: &[Record<K::Body>],
     manifest: Manifest,
 ) -> Result<(), StudyError> {
-    write_atomic(&dir.join(RESULTS_JSONL), jsonl(records).as_bytes())?;
+    write_atomic(&dir.join(RESULTS_JSONL), jsonl(records)?.as_bytes())?;
     write_atomic(&dir.join(RESULTS_CSV), csv(records)?.as_bytes())?;
-    let summary = serde_json::to_string_pretty(&summarise(study, records))
-        .expect("summary serialises")
-        + "\n";
-    write_atomic(&dir.join(SUMMARY), summary.as_bytes())?;
+    write_summary(dir, kind, common, records)?;
     write_manifest(
         dir,
         &Manifest {
@@ -267,94 +327,4 @@ fn finalise(
             ..manifest
         },
     )
-}
-
-/// Merges complete shard folders of one study into `out`, writing exactly
-/// what a single unsharded run writes.
-pub fn merge(inputs: &[PathBuf], out: &Path) -> Result<RunReport, StudyError> {
-    if inputs.is_empty() {
-        return Err(StudyError::Merge("name at least one shard folder".into()));
-    }
-    let mut manifests = Vec::new();
-    for d in inputs {
-        let m = read_manifest(d)?
-            .ok_or_else(|| StudyError::Merge(format!("{}: no {MANIFEST}", d.display())))?;
-        if m.state != RunState::Complete {
-            return Err(StudyError::Merge(format!(
-                "{}: run is {:?}, not complete: resume it first",
-                d.display(),
-                m.state
-            )));
-        }
-        manifests.push(m);
-    }
-    let first = &manifests[0];
-    for (d, m) in inputs.iter().zip(&manifests) {
-        if m.study_sha256 != first.study_sha256 {
-            return Err(StudyError::Merge(format!(
-                "{}: a different study (sha256 {})",
-                d.display(),
-                m.study_sha256
-            )));
-        }
-    }
-    let text_path = inputs[0].join(STUDY_COPY);
-    let text = fs::read_to_string(&text_path).map_err(|e| StudyError::io(&text_path, e))?;
-    let study = parse_study(&text, &text_path.display().to_string())?;
-    let total = plan(&study).len();
-    let mut all: BTreeMap<usize, Value> = BTreeMap::new();
-    for d in inputs {
-        for r in load_records(d)? {
-            let idx = r["case"].as_u64().expect("loaded records have a case") as usize;
-            if all.insert(idx, r).is_some() {
-                return Err(StudyError::Merge(format!(
-                    "case {idx} appears in more than one input"
-                )));
-            }
-        }
-    }
-    if let Some(missing) = (0..total).find(|i| !all.contains_key(i)) {
-        return Err(StudyError::Merge(format!(
-            "case {missing} of {total} is in none of the inputs: a shard is missing"
-        )));
-    }
-    if out.exists()
-        && fs::read_dir(out)
-            .map_err(|e| StudyError::io(out, e))?
-            .next()
-            .is_some()
-    {
-        return Err(StudyError::Output {
-            dir: out.to_path_buf(),
-            message: "must be empty or not exist".into(),
-        });
-    }
-    fs::create_dir_all(out).map_err(|e| StudyError::io(out, e))?;
-    write_atomic(&out.join(STUDY_COPY), text.as_bytes())?;
-    let started = manifests
-        .iter()
-        .map(|m| m.started_at.clone())
-        .min()
-        .expect("non-empty");
-    let manifest = Manifest {
-        spamd_version: env!("CARGO_PKG_VERSION").into(),
-        study_name: study.name.clone(),
-        study_sha256: first.study_sha256.clone(),
-        case_count: total,
-        shard: None,
-        planned_cases: total,
-        started_at: started,
-        finished_at: None,
-        state: RunState::Running,
-    };
-    let records: Vec<Value> = all.into_values().collect();
-    let failed = records.iter().filter(|r| r["status"] == "error").count();
-    finalise(out, &study, &records, manifest)?;
-    Ok(RunReport {
-        planned: total,
-        reused: total,
-        computed: 0,
-        failed,
-        interrupted: false,
-    })
 }

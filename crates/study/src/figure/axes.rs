@@ -1,7 +1,8 @@
 //! Shared figure machinery: a figure is a grid of [`Panel`]s, each a list of
-//! [`Series`] in data coordinates with optional regime [`Band`]s and a
-//! secondary y axis. [`save`] lays the grid out on one SVG and returns the
-//! number of series drawn.
+//! [`Series`] in data coordinates with optional regime [`Band`]s, [`Marks`]
+//! on special points and a secondary y axis, or a [`Heatmap`] (a labelled
+//! cell grid with a colour bar). [`save`] lays the grid out on one SVG and
+//! returns the number of series drawn.
 //!
 //! Layout rules, so that no text overlaps: every panel reserves a strip above
 //! its plotting area for its title (left) and the regime labels (over their
@@ -12,6 +13,7 @@
 
 use std::path::Path;
 
+use plotters::coord::ranged1d::{DefaultFormatting, KeyPointHint, Ranged};
 use plotters::coord::types::RangedCoordf64;
 use plotters::coord::Shift;
 use plotters::prelude::*;
@@ -56,6 +58,47 @@ pub const GENERIC: RGBColor = PALETTE[1];
 /// Colour of reference lines (limits, decoupled estimates).
 pub const REFERENCE: RGBColor = RGBColor(70, 70, 70);
 
+/// Fill of heatmap cells without a value.
+pub const NO_VALUE: RGBColor = RGBColor(222, 222, 222);
+
+/// Stops of the sequential colour scale of heatmaps (ColorBrewer Blues:
+/// near-white to deep blue, monotone in lightness, colour-blind safe).
+const SEQUENTIAL: [(u8, u8, u8); 9] = [
+    (247, 251, 255),
+    (222, 235, 247),
+    (198, 219, 239),
+    (158, 202, 225),
+    (107, 174, 214),
+    (66, 146, 198),
+    (33, 113, 181),
+    (8, 81, 156),
+    (8, 48, 107),
+];
+
+/// The heatmap colour of `t` in 0..=1 (clamped): near-white to deep blue.
+pub fn sequential(t: f64) -> RGBColor {
+    let t = if t.is_finite() {
+        t.clamp(0.0, 1.0)
+    } else {
+        0.0
+    };
+    let x = t * (SEQUENTIAL.len() - 1) as f64;
+    let k = (x.floor() as usize).min(SEQUENTIAL.len() - 2);
+    let f = x - k as f64;
+    let (a, b) = (SEQUENTIAL[k], SEQUENTIAL[k + 1]);
+    let mix = |p: u8, q: u8| (p as f64 + (q as f64 - p as f64) * f).round() as u8;
+    RGBColor(mix(a.0, b.0), mix(a.1, b.1), mix(a.2, b.2))
+}
+
+/// Text colour readable on [`sequential`]`(t)`.
+fn ink_on(t: f64) -> RGBColor {
+    if t > 0.58 {
+        WHITE
+    } else {
+        BLACK
+    }
+}
+
 /// How a series is stroked.
 #[derive(Debug, Clone, Copy, PartialEq, Eq)]
 pub enum Stroke {
@@ -89,6 +132,7 @@ pub struct Series {
     pub fit: bool,
 }
 
+/// Builders of series.
 impl Series {
     /// A solid 2 px line without markers, fitted into the axes.
     pub fn line(label: impl Into<String>, points: Vec<(f64, f64)>, color: RGBColor) -> Self {
@@ -134,6 +178,7 @@ impl Series {
         self
     }
 
+    /// The points with finite coordinates.
     fn finite_points(&self) -> impl Iterator<Item = (f64, f64)> + '_ {
         self.points
             .iter()
@@ -151,6 +196,134 @@ pub struct Band {
     pub x1: f64,
     /// Label, e.g. "I".
     pub label: String,
+}
+
+/// Shape of a point marker, [`Marks`].
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub enum MarkerShape {
+    /// Filled circle.
+    Circle,
+    /// Hollow circle (rings a point that already has a marker).
+    Ring,
+    /// Filled triangle.
+    Triangle,
+    /// Diagonal cross.
+    Cross,
+}
+
+/// Special points of a panel (slack cases, optima, limits) marked with a
+/// shape over the series, against the primary axes, listed in the legend
+/// by their marker. They take part in the automatic axis range.
+#[derive(Debug, Clone)]
+pub struct Marks {
+    /// Legend text (empty: not in the legend).
+    pub label: String,
+    /// Points in data coordinates (non-finite ones are skipped).
+    pub points: Vec<(f64, f64)>,
+    /// Colour.
+    pub color: RGBColor,
+    /// Marker shape.
+    pub shape: MarkerShape,
+    /// Marker half-size, px.
+    pub size: u32,
+}
+
+/// Builders of marks.
+impl Marks {
+    /// Points marked with `shape` in `color` at the default size (6 px).
+    pub fn new(
+        label: impl Into<String>,
+        points: Vec<(f64, f64)>,
+        shape: MarkerShape,
+        color: RGBColor,
+    ) -> Self {
+        Self {
+            label: label.into(),
+            points,
+            color,
+            shape,
+            size: 6,
+        }
+    }
+
+    /// These marks with another half-size, px.
+    pub fn sized(mut self, size: u32) -> Self {
+        self.size = size;
+        self
+    }
+
+    /// The points with finite coordinates.
+    fn finite_points(&self) -> impl Iterator<Item = (f64, f64)> + '_ {
+        self.points
+            .iter()
+            .copied()
+            .filter(|(x, y)| x.is_finite() && y.is_finite())
+    }
+}
+
+/// A grid of values drawn as coloured cells, each labelled with its value,
+/// with a colour bar beside the axes (a power matrix over (Hs, T)). Column
+/// `j` of row `i` is drawn at x = `x_ticks[j]`, y = `y_ticks[i]` (row 0 at
+/// the bottom); the panel's `x_label` and `y_label` describe the axes.
+#[derive(Debug, Clone, Default)]
+pub struct Heatmap {
+    /// Labels of the columns, left to right.
+    pub x_ticks: Vec<String>,
+    /// Labels of the rows, bottom to top.
+    pub y_ticks: Vec<String>,
+    /// Rows of cells; `None` (or non-finite) cells are drawn grey, unlabelled.
+    pub values: Vec<Vec<Option<f64>>>,
+    /// Colour scale (default: from min(0, least value) to the largest value);
+    /// give the same range to panels that are compared.
+    pub range: Option<(f64, f64)>,
+    /// Decimals of the cell labels.
+    pub decimals: usize,
+    /// Colour bar description, e.g. "mean power (kW)".
+    pub bar_label: String,
+}
+
+/// The grid and colour scale of a heatmap.
+impl Heatmap {
+    /// The finite cell values.
+    fn finite(&self) -> impl Iterator<Item = f64> + '_ {
+        self.values
+            .iter()
+            .flatten()
+            .filter_map(|c| c.filter(|v| v.is_finite()))
+    }
+
+    /// The colour scale: `range`, or min(0, least)..largest, never empty.
+    pub fn scale(&self) -> (f64, f64) {
+        let (lo, hi) = self.range.unwrap_or_else(|| {
+            let (lo, hi) = self
+                .finite()
+                .fold((0.0f64, f64::NEG_INFINITY), |(l, h), v| {
+                    (l.min(v), h.max(v))
+                });
+            (lo, if hi.is_finite() { hi } else { 1.0 })
+        });
+        if hi > lo {
+            (lo, hi)
+        } else {
+            pad(lo, hi, 0.05)
+        }
+    }
+
+    /// Columns of the grid (the longest row or the tick count).
+    fn cols(&self) -> usize {
+        self.values
+            .iter()
+            .map(Vec::len)
+            .max()
+            .unwrap_or(0)
+            .max(self.x_ticks.len())
+            .max(1)
+    }
+
+    /// Rows of the grid.
+    fn rows(&self) -> usize {
+        self.values.len().max(self.y_ticks.len()).max(1)
+    }
 }
 
 /// One chart of a figure.
@@ -176,6 +349,10 @@ pub struct Panel {
     pub y_from_zero: bool,
     /// Same data scale on both axes (trajectories).
     pub equal_aspect: bool,
+    /// Special points marked over the series.
+    pub marks: Vec<Marks>,
+    /// Draw this heatmap instead (series, bands and marks are then not drawn).
+    pub heatmap: Option<Heatmap>,
 }
 
 /// A grid of panels in one SVG.
@@ -201,25 +378,36 @@ fn band_color(label: &str) -> RGBAColor {
     }
 }
 
+/// A plotters failure as a study error.
 fn plot_err(e: impl std::fmt::Display) -> StudyError {
     StudyError::Plot(e.to_string())
 }
 
+/// Black text of nominal size `px` in the figure font.
 fn text(px: u32) -> TextStyle<'static> {
     TextStyle::from((FONT, px).into_font()).color(&BLACK)
 }
 
 // Panel layout, px.
+/// Strip above the axes for the panel title and regime labels, px.
 const MARGIN_TOP: u32 = 62;
+/// Margin right of the axes, px.
 const MARGIN_RIGHT: u32 = 24;
+/// Margin left of the y labels, px.
 const MARGIN_LEFT: u32 = 8;
+/// Margin under the x labels, px.
 const MARGIN_BOTTOM: u32 = 8;
+/// Height of the x tick labels and description, px.
 const X_LABEL_AREA: u32 = 66;
+/// Width of the y tick labels and description, px.
 const Y_LABEL_AREA: u32 = 100;
+/// Width of the secondary y axis, px.
 const Y2_LABEL_AREA: u32 = 80;
 
 /// Renders `fig` to the SVG file `path`; returns the number of series drawn
-/// (a series counts once however many clipped pieces it has).
+/// (a series counts once however many clipped pieces it has, a set of
+/// [`Marks`] once if any of its points shows, a [`Heatmap`] by its cells
+/// with a value).
 pub fn save(fig: &Figure, path: &Path) -> Result<usize, StudyError> {
     super::ensure_font()?;
     let cols = fig.cols.max(1);
@@ -243,11 +431,14 @@ pub fn save(fig: &Figure, path: &Path) -> Result<usize, StudyError> {
         .map_err(plot_err)?;
         let areas = body.split_evenly((rows, cols));
         for (panel, area) in fig.panels.iter().zip(areas.iter()) {
-            drawn += draw_panel(&root, area, panel)?;
+            drawn += match &panel.heatmap {
+                Some(heatmap) => draw_heatmap(&root, area, panel, heatmap)?,
+                None => draw_panel(&root, area, panel)?,
+            };
         }
         root.present().map_err(plot_err)?;
     }
-    crate::output::write_atomic(path, svg.as_bytes())?;
+    crate::engine::output::write_atomic(path, svg.as_bytes())?;
     Ok(drawn)
 }
 
@@ -264,6 +455,7 @@ fn pad(lo: f64, hi: f64, frac: f64) -> (f64, f64) {
     (lo - frac * span, hi + frac * span)
 }
 
+/// The extent of the series' finite points on x (or y).
 fn extent<'a>(series: impl Iterator<Item = &'a Series>, axis_y: bool) -> Option<(f64, f64)> {
     let mut lo = f64::INFINITY;
     let mut hi = f64::NEG_INFINITY;
@@ -277,13 +469,39 @@ fn extent<'a>(series: impl Iterator<Item = &'a Series>, axis_y: bool) -> Option<
     (lo <= hi).then_some((lo, hi))
 }
 
+/// The extent of the marks' points on x (or y).
+fn marks_extent(marks: &[Marks], axis_y: bool) -> Option<(f64, f64)> {
+    let (lo, hi) = marks
+        .iter()
+        .flat_map(Marks::finite_points)
+        .map(|(x, y)| if axis_y { y } else { x })
+        .fold((f64::INFINITY, f64::NEG_INFINITY), |(l, h), v| {
+            (l.min(v), h.max(v))
+        });
+    (lo <= hi).then_some((lo, hi))
+}
+
+/// The union of two optional extents.
+fn union(a: Option<(f64, f64)>, b: Option<(f64, f64)>) -> Option<(f64, f64)> {
+    match (a, b) {
+        (Some(a), Some(b)) => Some((a.0.min(b.0), a.1.max(b.1))),
+        (a, b) => a.or(b),
+    }
+}
+
+/// The automatic (padded) range of the primary or secondary y axis.
 fn y_range_of(panel: &Panel, secondary: bool) -> (f64, f64) {
     let fitted = panel
         .series
         .iter()
         .filter(|s| s.secondary == secondary && s.fit);
     let all = panel.series.iter().filter(|s| s.secondary == secondary);
-    let (mut lo, mut hi) = extent(fitted, true)
+    let marks = if secondary {
+        None
+    } else {
+        marks_extent(&panel.marks, true)
+    };
+    let (mut lo, mut hi) = union(extent(fitted, true), marks)
         .or_else(|| extent(all, true))
         .unwrap_or((0.0, 1.0));
     if panel.y_from_zero {
@@ -309,6 +527,7 @@ fn decimals(lo: f64, hi: f64) -> usize {
     d.clamp(0.0, 8.0) as usize
 }
 
+/// A tick label with `d` decimals (never "-0").
 fn tick(v: f64, d: usize) -> String {
     let s = format!("{v:.d$}");
     // "-0.00" reads as a glitch.
@@ -401,6 +620,7 @@ pub fn clip_polyline(
     pieces
 }
 
+/// The chart of a line panel.
 type Chart<'a, 'b> = ChartContext<'a, SVGBackend<'b>, Cartesian2d<RangedCoordf64, RangedCoordf64>>;
 
 /// Draws one series' clipped pieces and markers on `chart`; true if anything showed.
@@ -512,15 +732,133 @@ fn nice_ticks(lo: f64, hi: f64) -> Vec<f64> {
     (first..=last).map(|k| k as f64 * step).collect()
 }
 
+/// One line of a legend: a line sample and/or a marker, then the label.
+struct Entry<'a> {
+    /// Legend text.
+    label: &'a str,
+    /// Colour of the sample and marker.
+    color: RGBColor,
+    /// Line sample: stroke and width.
+    line: Option<(Stroke, u32)>,
+    /// Marker at the middle of the sample: shape and half-size.
+    marker: Option<(MarkerShape, u32)>,
+}
+
+impl<'a> Entry<'a> {
+    /// The legend line of a series.
+    fn of_series(s: &'a Series) -> Self {
+        let marker = match (s.markers, s.secondary) {
+            (false, _) => None,
+            (true, true) => Some((MarkerShape::Triangle, 4)),
+            (true, false) => Some((MarkerShape::Circle, 3)),
+        };
+        Self {
+            label: &s.label,
+            color: s.color,
+            line: Some((s.stroke, s.width)),
+            marker,
+        }
+    }
+
+    /// The legend line of a set of marks.
+    fn of_marks(m: &'a Marks) -> Self {
+        Self {
+            label: &m.label,
+            color: m.color,
+            line: None,
+            marker: Some((m.shape, m.size)),
+        }
+    }
+}
+
+/// The labelled series and marks that show inside the ranges, in order.
+fn legend_entries(
+    panel: &Panel,
+    xr: (f64, f64),
+    yr: (f64, f64),
+    y2r: (f64, f64),
+) -> Vec<Entry<'_>> {
+    let series = panel
+        .series
+        .iter()
+        .filter(|s| !s.label.is_empty())
+        .filter(move |s| !clip_polyline(&primary_points(s, yr, y2r), xr, yr).is_empty())
+        .map(Entry::of_series);
+    let marks = panel
+        .marks
+        .iter()
+        .filter(|m| !m.label.is_empty())
+        .filter(move |m| m.finite_points().any(|p| inside(p, xr, yr)))
+        .map(Entry::of_marks);
+    series.chain(marks).collect()
+}
+
+/// True if `p` lies in the box.
+fn inside(p: (f64, f64), xr: (f64, f64), yr: (f64, f64)) -> bool {
+    p.0 >= xr.0 && p.0 <= xr.1 && p.1 >= yr.0 && p.1 <= yr.1
+}
+
+/// Pixels covered by the marks inside the box (centres and box corners),
+/// for legend placement.
+fn mark_pixels(
+    marks: &[Marks],
+    xr: (f64, f64),
+    yr: (f64, f64),
+    map: impl Fn((f64, f64)) -> (i32, i32),
+    out: &mut Vec<(i32, i32)>,
+) {
+    for m in marks {
+        let r = m.size as i32;
+        for p in m.finite_points().filter(|&p| inside(p, xr, yr)) {
+            let (x, y) = map(p);
+            out.extend([
+                (x, y),
+                (x - r, y - r),
+                (x + r, y - r),
+                (x - r, y + r),
+                (x + r, y + r),
+            ]);
+        }
+    }
+}
+
+/// Draws one marker centred on the pixel `(x, y)` of `root`.
+fn draw_marker(
+    root: &DrawingArea<SVGBackend<'_>, Shift>,
+    shape: MarkerShape,
+    (x, y): (i32, i32),
+    size: u32,
+    color: RGBColor,
+) -> Result<(), StudyError> {
+    let r = size as i32;
+    let fill = color.filled();
+    match shape {
+        MarkerShape::Circle => root.draw(&Circle::new((x, y), size, fill)),
+        MarkerShape::Ring => root.draw(&Circle::new(
+            (x, y),
+            size,
+            ShapeStyle::from(&color).stroke_width(2),
+        )),
+        MarkerShape::Triangle => root.draw(&TriangleMarker::new((x, y), size, fill)),
+        MarkerShape::Cross => {
+            let st = ShapeStyle::from(&color).stroke_width(2);
+            root.draw(&PathElement::new(vec![(x - r, y - r), (x + r, y + r)], st))
+                .map_err(plot_err)?;
+            root.draw(&PathElement::new(vec![(x - r, y + r), (x + r, y - r)], st))
+        }
+    }
+    .map_err(plot_err)
+}
+
 /// Legend box size, px.
 fn legend_size(
     root: &DrawingArea<SVGBackend<'_>, Shift>,
-    entries: &[&Series],
+    entries: &[Entry<'_>],
 ) -> Result<(i32, i32), StudyError> {
     let mut text_w = 0;
     for s in entries {
         text_w = text_w.max(
-            root.estimate_text_size(&s.label, &text(LEGEND_PX))
+            root.estimate_text_size(s.label, &text(LEGEND_PX))
                 .map_err(plot_err)?
                 .0 as i32,
         );
@@ -531,9 +869,12 @@ fn legend_size(
     ))
 }
 
+/// Width of a legend line sample, px.
 const LEGEND_SAMPLE_W: i32 = 30;
+/// Distance of the legend from the axes, px.
 const LEGEND_INSET: i32 = 8;
 
+/// Height of one legend line, px.
 fn legend_line_h() -> i32 {
     (LEGEND_PX as f64 / 1.24) as i32 + 8
 }
@@ -559,6 +900,7 @@ fn legend_candidates(
     ]
 }
 
+/// Occupied pixels a legend box at `(x, y)` would cover.
 fn legend_cost(occupied: &[(i32, i32)], (x, y): (i32, i32), (w, h): (i32, i32)) -> usize {
     occupied
         .iter()
@@ -566,6 +908,8 @@ fn legend_cost(occupied: &[(i32, i32)], (x, y): (i32, i32), (w, h): (i32, i32)) 
         .count()
 }
 
+/// Draws a line panel (series, bands, marks, legend); returns the number
+/// of series and mark sets drawn.
 fn draw_panel(
     root: &DrawingArea<SVGBackend<'_>, Shift>,
     area: &DrawingArea<SVGBackend<'_>, Shift>,
@@ -573,7 +917,8 @@ fn draw_panel(
 ) -> Result<usize, StudyError> {
     let has_y2 = panel.series.iter().any(|s| s.secondary);
     let mut xr = panel.x_range.unwrap_or_else(|| {
-        let (lo, hi) = extent(panel.series.iter().filter(|s| s.fit), false)
+        let fitted = extent(panel.series.iter().filter(|s| s.fit), false);
+        let (lo, hi) = union(fitted, marks_extent(&panel.marks, false))
             .or_else(|| extent(panel.series.iter(), false))
             .unwrap_or((0.0, 1.0));
         if lo < hi {
@@ -593,15 +938,8 @@ fn draw_panel(
     if panel.equal_aspect {
         (xr, yr) = equalise(xr, yr, plot_w as f64, plot_h as f64);
     }
-    // Legend entries: labelled series that show inside the axes.
-    let visible = |s: &Series, xr: (f64, f64), yr: (f64, f64), y2r: (f64, f64)| {
-        !clip_polyline(&primary_points(s, yr, y2r), xr, yr).is_empty()
-    };
-    let legend: Vec<&Series> = panel
-        .series
-        .iter()
-        .filter(|s| !s.label.is_empty() && visible(s, xr, yr, y2r))
-        .collect();
+    // Legend entries: labelled series and marks that show inside the axes.
+    let legend = legend_entries(panel, xr, yr, y2r);
     let legend_wh = legend_size(root, &legend)?;
     // Room for the legend: if every corner would hide data, raise the top
     // of the y axes until the upper corners are clear (equal-aspect panels:
@@ -621,6 +959,7 @@ fn draw_panel(
             for s in &panel.series {
                 sample_pixels(&primary_points(s, yr, y2r), xr, yr, map, &mut occupied);
             }
+            mark_pixels(&panel.marks, xr, yr, map, &mut occupied);
             legend_candidates(&px, &py, legend_wh)
                 .iter()
                 .any(|&c| legend_cost(&occupied, c, legend_wh) == 0)
@@ -646,11 +985,7 @@ fn draw_panel(
             }
         }
     }
-    let legend: Vec<&Series> = panel
-        .series
-        .iter()
-        .filter(|s| !s.label.is_empty() && visible(s, xr, yr, y2r))
-        .collect();
+    let legend = legend_entries(panel, xr, yr, y2r);
     let legend_wh = legend_size(root, &legend)?;
     let mut builder = ChartBuilder::on(area);
     builder
@@ -746,6 +1081,21 @@ fn draw_panel(
             &mut occupied,
         );
     }
+    for m in &panel.marks {
+        let mut any = false;
+        for p in m.finite_points().filter(|&p| inside(p, xr, yr)) {
+            draw_marker(root, m.shape, plot_area.map_coordinate(&p), m.size, m.color)?;
+            any = true;
+        }
+        drawn += usize::from(any);
+    }
+    mark_pixels(
+        &panel.marks,
+        xr,
+        yr,
+        |p| plot_area.map_coordinate(&p),
+        &mut occupied,
+    );
     if !legend.is_empty() {
         draw_legend(root, (px_range, py_range), &legend, legend_wh, &occupied)?;
     }
@@ -793,6 +1143,256 @@ fn draw_secondary_axis(
     .map_err(plot_err)
 }
 
+/// Width right of a heatmap's axes for its colour bar, px.
+const BAR_AREA: u32 = 124;
+/// Gap between the axes and the colour bar, px.
+const BAR_GAP: i32 = 16;
+/// Width of the colour bar, px.
+const BAR_W: i32 = 18;
+/// Height of the "no value" swatch under the colour bar, px.
+const SWATCH_H: i32 = 18;
+
+/// A heatmap axis over `n` cells: the range -0.5..n-0.5 with a tick at
+/// each cell centre 0, 1, .., n-1.
+#[derive(Clone)]
+struct CellAxis {
+    /// The plain axis -0.5..n-0.5.
+    range: RangedCoordf64,
+    /// Number of cells.
+    n: usize,
+}
+
+/// Construction.
+impl CellAxis {
+    /// The axis of `n` cells.
+    fn new(n: usize) -> Self {
+        Self {
+            range: (-0.5..n as f64 - 0.5).into(),
+            n,
+        }
+    }
+}
+
+/// Cell-centre ticks over the plain f64 mapping.
+impl Ranged for CellAxis {
+    /// Labels come from the panel's formatter.
+    type FormatOption = DefaultFormatting;
+    /// Cell coordinates.
+    type ValueType = f64;
+
+    /// As the plain f64 axis.
+    fn map(&self, value: &f64, limit: (i32, i32)) -> i32 {
+        self.range.map(value, limit)
+    }
+
+    /// The cell centres, whatever the hint.
+    fn key_points<Hint: KeyPointHint>(&self, _hint: Hint) -> Vec<f64> {
+        (0..self.n).map(|k| k as f64).collect()
+    }
+
+    /// -0.5..n-0.5.
+    fn range(&self) -> std::ops::Range<f64> {
+        self.range.range()
+    }
+}
+
+/// The panel size that gives a `cols` x `rows` heatmap cells of `cell` px
+/// (with the title strip, axis labels and colour bar around them).
+pub fn heatmap_panel_px(cols: usize, rows: usize, cell: (u32, u32)) -> (u32, u32) {
+    (
+        cols as u32 * cell.0 + MARGIN_LEFT + Y_LABEL_AREA + MARGIN_RIGHT + BAR_AREA,
+        rows as u32 * cell.1 + MARGIN_TOP + MARGIN_BOTTOM + X_LABEL_AREA,
+    )
+}
+
+/// Draws a heatmap panel: cells coloured by value and labelled with it,
+/// grey where there is none, the column and row labels on the axes and a
+/// colour bar on the right; returns the number of cells with a value.
+fn draw_heatmap(
+    root: &DrawingArea<SVGBackend<'_>, Shift>,
+    area: &DrawingArea<SVGBackend<'_>, Shift>,
+    panel: &Panel,
+    hm: &Heatmap,
+) -> Result<usize, StudyError> {
+    let (nx, ny) = (hm.cols(), hm.rows());
+    let (lo, hi) = hm.scale();
+    let (ax, ay) = area.get_base_pixel();
+    let mut chart = ChartBuilder::on(area)
+        .margin_top(MARGIN_TOP)
+        .margin_right(MARGIN_RIGHT + BAR_AREA)
+        .margin_left(MARGIN_LEFT)
+        .margin_bottom(MARGIN_BOTTOM)
+        .x_label_area_size(X_LABEL_AREA)
+        .y_label_area_size(Y_LABEL_AREA)
+        .build_cartesian_2d(CellAxis::new(nx), CellAxis::new(ny))
+        .map_err(plot_err)?;
+    let label_of = |ticks: &[String], v: f64| {
+        let k = v.round();
+        (k >= 0.0)
+            .then(|| ticks.get(k as usize).cloned())
+            .flatten()
+            .unwrap_or_default()
+    };
+    let fx = |v: &f64| label_of(&hm.x_ticks, *v);
+    let fy = |v: &f64| label_of(&hm.y_ticks, *v);
+    chart
+        .configure_mesh()
+        .disable_mesh()
+        .x_desc(panel.x_label.clone())
+        .y_desc(panel.y_label.clone())
+        .label_style(text(TICK_PX))
+        .axis_desc_style(text(AXIS_PX))
+        .x_labels(nx)
+        .y_labels(ny)
+        .x_label_formatter(&fx)
+        .y_label_formatter(&fy)
+        .draw()
+        .map_err(plot_err)?;
+    let plot_area = chart.plotting_area().clone();
+    let (px_range, py_range) = plot_area.get_pixel_range();
+    let value_style = text(LEGEND_PX);
+    let mut cells = 0;
+    let mut any_empty = false;
+    for i in 0..ny {
+        for j in 0..nx {
+            let value = hm
+                .values
+                .get(i)
+                .and_then(|row| row.get(j))
+                .copied()
+                .flatten()
+                .filter(|v| v.is_finite());
+            let (x, y) = (j as f64, i as f64);
+            let corners = [(x - 0.5, y - 0.5), (x + 0.5, y + 0.5)];
+            let t = value.map(|v| (v - lo) / (hi - lo));
+            let fill = t.map_or(NO_VALUE, sequential);
+            any_empty |= value.is_none();
+            chart
+                .draw_series([
+                    Rectangle::new(corners, fill.filled()),
+                    Rectangle::new(corners, ShapeStyle::from(&WHITE).stroke_width(1)),
+                ])
+                .map_err(plot_err)?;
+            let (Some(v), Some(t)) = (value, t) else {
+                continue;
+            };
+            cells += 1;
+            let label = tick(v, hm.decimals);
+            let (a, b) = (
+                plot_area.map_coordinate(&corners[0]),
+                plot_area.map_coordinate(&corners[1]),
+            );
+            let w = root
+                .estimate_text_size(&label, &value_style)
+                .map_err(plot_err)?
+                .0 as i32;
+            // A label wider than its cell would run into the next one.
+            if w + 4 <= (b.0 - a.0).abs() {
+                root.draw(&Text::new(
+                    label,
+                    ((a.0 + b.0) / 2, (a.1 + b.1) / 2),
+                    value_style
+                        .clone()
+                        .color(&ink_on(t))
+                        .pos(Pos::new(HPos::Center, VPos::Center)),
+                ))
+                .map_err(plot_err)?;
+            }
+        }
+    }
+    root.draw(&Text::new(
+        panel.title.clone(),
+        (ax + MARGIN_LEFT as i32 + 6, ay + 8),
+        text(TITLE_PX).pos(Pos::new(HPos::Left, VPos::Top)),
+    ))
+    .map_err(plot_err)?;
+    draw_colour_bar(
+        root,
+        &px_range,
+        &py_range,
+        (lo, hi),
+        &hm.bar_label,
+        any_empty,
+    )?;
+    Ok(cells)
+}
+
+/// The colour bar of a heatmap right of the plot rectangle: the scale
+/// `lo..hi` with ticks, its description, and a "no value" swatch under it
+/// when some cells are empty.
+fn draw_colour_bar(
+    root: &DrawingArea<SVGBackend<'_>, Shift>,
+    px: &std::ops::Range<i32>,
+    py: &std::ops::Range<i32>,
+    (lo, hi): (f64, f64),
+    label: &str,
+    any_empty: bool,
+) -> Result<(), StudyError> {
+    let (x0, x1) = (px.end + BAR_GAP, px.end + BAR_GAP + BAR_W);
+    let top = py.start;
+    let bottom = if any_empty {
+        py.end - SWATCH_H - 14
+    } else {
+        py.end
+    };
+    let h = (bottom - top).max(2);
+    let steps = (h / 2).max(1);
+    for k in 0..steps {
+        let (ya, yb) = (bottom - h * (k + 1) / steps, bottom - h * k / steps);
+        let t = (k as f64 + 0.5) / steps as f64;
+        root.draw(&Rectangle::new(
+            [(x0, ya), (x1, yb)],
+            sequential(t).filled(),
+        ))
+        .map_err(plot_err)?;
+    }
+    let frame = ShapeStyle::from(&RGBColor(160, 160, 160)).stroke_width(1);
+    root.draw(&Rectangle::new([(x0, top), (x1, bottom)], frame))
+        .map_err(plot_err)?;
+    let axis = ShapeStyle::from(&BLACK).stroke_width(1);
+    let d = decimals(lo, hi);
+    let mut widest = 0;
+    for t in nice_ticks(lo, hi) {
+        let y = bottom - ((t - lo) / (hi - lo) * h as f64).round() as i32;
+        root.draw(&PathElement::new(vec![(x1, y), (x1 + 5, y)], axis))
+            .map_err(plot_err)?;
+        let s = tick(t, d);
+        widest = widest.max(
+            root.estimate_text_size(&s, &text(TICK_PX))
+                .map_err(plot_err)?
+                .0 as i32,
+        );
+        root.draw(&Text::new(
+            s,
+            (x1 + 8, y),
+            text(TICK_PX).pos(Pos::new(HPos::Left, VPos::Center)),
+        ))
+        .map_err(plot_err)?;
+    }
+    root.draw(&Text::new(
+        label.to_string(),
+        (x1 + 8 + widest + 10, (top + bottom) / 2),
+        text(AXIS_PX)
+            .transform(FontTransform::Rotate270)
+            .pos(Pos::new(HPos::Center, VPos::Top)),
+    ))
+    .map_err(plot_err)?;
+    if any_empty {
+        let corners = [(x0, py.end - SWATCH_H), (x1, py.end)];
+        root.draw(&Rectangle::new(corners, NO_VALUE.filled()))
+            .map_err(plot_err)?;
+        root.draw(&Rectangle::new(corners, frame))
+            .map_err(plot_err)?;
+        root.draw(&Text::new(
+            "no value",
+            (x1 + 8, py.end - SWATCH_H / 2),
+            text(LEGEND_PX).pos(Pos::new(HPos::Left, VPos::Center)),
+        ))
+        .map_err(plot_err)?;
+    }
+    Ok(())
+}
+
 /// Pixel samples along a polyline (about every 6 px), for legend placement.
 fn sample_pixels(
     points: &[(f64, f64)],
@@ -819,10 +1419,12 @@ fn sample_pixels(
     }
 }
 
+/// Draws the legend in the candidate corner that covers the fewest
+/// occupied pixels.
 fn draw_legend(
     root: &DrawingArea<SVGBackend<'_>, Shift>,
     (px, py): (std::ops::Range<i32>, std::ops::Range<i32>),
-    entries: &[&Series],
+    entries: &[Entry<'_>],
     (w, h): (i32, i32),
     occupied: &[(i32, i32)],
 ) -> Result<(), StudyError> {
@@ -848,39 +1450,31 @@ fn draw_legend(
     for (i, s) in entries.iter().enumerate() {
         let cy = y + 4 + line_h * i as i32 + line_h / 2;
         let (x0, x1) = (x + 8, x + 8 + sample_w);
-        let st = ShapeStyle::from(&s.color).stroke_width(s.width);
-        match s.stroke {
-            Stroke::Solid => root
-                .draw(&PathElement::new(vec![(x0, cy), (x1, cy)], st))
-                .map_err(plot_err)?,
-            Stroke::Dashed => {
-                for (a, b) in [(0, 11), (18, 30)] {
-                    root.draw(&PathElement::new(vec![(x0 + a, cy), (x0 + b, cy)], st))
-                        .map_err(plot_err)?;
+        if let Some((stroke, width)) = s.line {
+            let st = ShapeStyle::from(&s.color).stroke_width(width);
+            match stroke {
+                Stroke::Solid => root
+                    .draw(&PathElement::new(vec![(x0, cy), (x1, cy)], st))
+                    .map_err(plot_err)?,
+                Stroke::Dashed => {
+                    for (a, b) in [(0, 11), (18, 30)] {
+                        root.draw(&PathElement::new(vec![(x0 + a, cy), (x0 + b, cy)], st))
+                            .map_err(plot_err)?;
+                    }
                 }
-            }
-            Stroke::Dotted => {
-                for a in (0..sample_w).step_by(7) {
-                    root.draw(&PathElement::new(vec![(x0 + a, cy), (x0 + a + 3, cy)], st))
-                        .map_err(plot_err)?;
+                Stroke::Dotted => {
+                    for a in (0..sample_w).step_by(7) {
+                        root.draw(&PathElement::new(vec![(x0 + a, cy), (x0 + a + 3, cy)], st))
+                            .map_err(plot_err)?;
+                    }
                 }
             }
         }
-        if s.markers {
-            if s.secondary {
-                root.draw(&TriangleMarker::new(
-                    ((x0 + x1) / 2, cy),
-                    4,
-                    s.color.filled(),
-                ))
-                .map_err(plot_err)?;
-            } else {
-                root.draw(&Circle::new(((x0 + x1) / 2, cy), 3, s.color.filled()))
-                    .map_err(plot_err)?;
-            }
+        if let Some((shape, size)) = s.marker {
+            draw_marker(root, shape, ((x0 + x1) / 2, cy), size, s.color)?;
         }
         root.draw(&Text::new(
-            s.label.clone(),
+            s.label.to_string(),
             (x1 + 8, cy),
             style.clone().pos(Pos::new(HPos::Left, VPos::Center)),
         ))
@@ -914,4 +1508,107 @@ pub fn regime_bands(points: &[(f64, String)], x_range: (f64, f64)) -> Vec<Band> 
         }
     }
     bands
+}
+
+#[cfg(test)]
+mod tests {
+    //! A heatmap with empty cells and a line panel with marks, rendered.
+
+    use super::*;
+
+    /// A line panel with two sets of marks (one outside the y range) and a
+    /// heatmap with an empty cell: series counted, legend and colour-bar
+    /// text written.
+    #[test]
+    fn marks_and_heatmap_render() {
+        let dir = std::env::temp_dir().join(format!("spamd-axes-{}", std::process::id()));
+        std::fs::create_dir_all(&dir).unwrap();
+        let path = dir.join("marks-heatmap.svg");
+        let line = Series::line(
+            "power",
+            vec![(0.0, 1.0), (1.0, 1.2), (2.0, 0.9)],
+            PALETTE[0],
+        )
+        .with_markers();
+        let lines = Panel {
+            title: "(a) lines".into(),
+            x_label: "x (m)".into(),
+            y_label: "y (–)".into(),
+            series: vec![line],
+            marks: vec![
+                Marks::new("slack", vec![(1.0, 1.2)], MarkerShape::Cross, PALETTE[7]),
+                Marks::new("emerged", vec![(2.0, 0.9)], MarkerShape::Ring, PALETTE[7]).sized(8),
+                Marks::new(
+                    "hidden",
+                    vec![(1.0, 9.0)],
+                    MarkerShape::Triangle,
+                    PALETTE[1],
+                ),
+            ],
+            y_range: Some((0.8, 1.3)),
+            ..Panel::default()
+        };
+        let heat = Panel {
+            title: "(b) heatmap".into(),
+            x_label: "Tp (s)".into(),
+            y_label: "Hs (m)".into(),
+            heatmap: Some(Heatmap {
+                x_ticks: vec!["6".into(), "8".into(), "10".into()],
+                y_ticks: vec!["1".into(), "2".into()],
+                values: vec![
+                    vec![Some(1.0), Some(20.0), None],
+                    vec![Some(5.0), Some(80.0), Some(f64::NAN)],
+                ],
+                range: None,
+                decimals: 0,
+                bar_label: "mean power (kW)".into(),
+            }),
+            ..Panel::default()
+        };
+        let fig = Figure {
+            title: "marks and heatmap".into(),
+            panels: vec![lines, heat],
+            cols: 2,
+            panel_px: (640, 480),
+        };
+        let drawn = save(&fig, &path).unwrap();
+        let svg = std::fs::read_to_string(&path).unwrap();
+        // The line, two visible mark sets, four cells with a value.
+        assert_eq!(drawn, 1 + 2 + 4);
+        for text in [
+            "slack",
+            "emerged",
+            "no value",
+            "mean power (kW)",
+            "\n80\n",
+            "\n10\n",
+        ] {
+            assert!(svg.contains(text), "no {text:?} in the SVG");
+        }
+        assert!(
+            !svg.contains("hidden"),
+            "an off-range mark set is in the legend"
+        );
+        std::fs::remove_dir_all(&dir).unwrap();
+    }
+
+    /// The colour scale runs light to dark and clamps.
+    #[test]
+    fn sequential_scale_clamps() {
+        assert_eq!(sequential(-1.0), sequential(0.0));
+        assert_eq!(sequential(2.0), RGBColor(8, 48, 107));
+        let lum = |c: RGBColor| c.0 as u32 + c.1 as u32 + c.2 as u32;
+        assert!(lum(sequential(0.2)) > lum(sequential(0.7)));
+    }
+
+    /// The default heatmap scale starts at zero and ignores empty cells.
+    #[test]
+    fn heatmap_scale_defaults() {
+        let h = Heatmap {
+            values: vec![vec![Some(3.0), None, Some(f64::NAN)]],
+            ..Heatmap::default()
+        };
+        assert_eq!(h.scale(), (0.0, 3.0));
+        assert_eq!(Heatmap::default().scale(), (0.0, 1.0));
+    }
 }

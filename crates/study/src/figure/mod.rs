@@ -1,27 +1,15 @@
-//! Figures of a finished run, as SVG files in `DIR/figures/`, after the
-//! figures of Meng et al. (2018):
-//!
-//! | study kind | figures |
-//! | --- | --- |
-//! | `hydro` | Fig. 3: added mass, radiation damping, excitation vs omega |
-//! | `tether_sweep` | Figs. 10 (SPAMD) and 8 (generic): modes, mode shapes, modal PTO velocities, RCW vs L/r |
-//! | `frequency_sweep` | Figs. 12 (modal analysis), 16 (power split, velocities), 17 (optimal K, B), 18 (motion amplitudes), with the operating regimes shaded; trajectories (Figs. 9, 11, 13-15) when the records hold them |
-//! | `design_sweep` | the per-design summary (band-mean RCW and q vs the first parameter), RCW vs omega per design, and the frequency-sweep figures of each design |
-//! | `evaluate` | none |
+//! The figure code every kind draws with: panels, series, bands and the
+//! one style of every figure ([`axes`]), the font, and the output folder.
+//! Each kind's figures live in its folder (`kinds/<kind>/figures.rs`) and
+//! draw typed records through this module; [`render`] loads a complete
+//! run folder and hands its records to the kind.
 //!
 //! Text is laid out with DejaVu Sans, embedded in the binary from the
 //! `dejavu` crate (Bitstream Vera licence), so rendering needs no system
 //! fonts; the SVG names the generic family `sans-serif`, which any viewer
 //! has.
 
-mod axes;
-mod data;
-mod design;
-mod frequency;
-mod hydro;
-mod sea;
-mod tether;
-mod trajectory;
+pub(crate) mod axes;
 
 #[cfg(test)]
 mod tests;
@@ -29,8 +17,11 @@ mod tests;
 use std::path::{Path, PathBuf};
 use std::sync::OnceLock;
 
+use crate::engine::output::{load_records, read_manifest, RunState, RESULTS_JSONL, STUDY_COPY};
+use crate::engine::Record;
 use crate::error::StudyError;
-use crate::wire::StudyKind;
+use crate::kinds::Kind;
+use crate::study::{parse_study, Common, Study};
 
 /// Sub-folder of a run folder that receives the figures.
 pub const FIGURES_DIR: &str = "figures";
@@ -42,6 +33,23 @@ pub struct Rendered {
     pub path: PathBuf,
     /// Data series drawn (lines, marker sets), over all panels.
     pub series: usize,
+}
+
+/// The figures of one run being drawn: the output folder and what was
+/// written.
+pub(crate) struct Figures {
+    out: PathBuf,
+    rendered: Vec<Rendered>,
+}
+
+impl Figures {
+    /// Saves `fig` as `name` in the figures folder and records it.
+    pub fn emit(&mut self, fig: &axes::Figure, name: &str) -> Result<(), StudyError> {
+        let path = self.out.join(name);
+        let series = axes::save(fig, &path)?;
+        self.rendered.push(Rendered { path, series });
+        Ok(())
+    }
 }
 
 /// Registers the embedded font with plotters once.
@@ -59,71 +67,114 @@ pub(crate) fn ensure_font() -> Result<(), StudyError> {
     .map_err(StudyError::Plot)
 }
 
-/// Renders the figures of the complete run in `dir` into `dir/figures/`
-/// and returns their paths. A missing, foreign or incomplete folder is a
-/// [`StudyError::Output`]; a figure that cannot be drawn is a
-/// [`StudyError::Plot`].
-pub fn render(dir: &Path) -> Result<Vec<PathBuf>, StudyError> {
-    Ok(render_detailed(dir)?.into_iter().map(|r| r.path).collect())
+fn plot_input(dir: &Path, message: impl Into<String>) -> StudyError {
+    StudyError::Output {
+        dir: dir.to_path_buf(),
+        message: message.into(),
+    }
 }
 
-/// As [`render`], with the number of series drawn on each figure.
-pub fn render_detailed(dir: &Path) -> Result<Vec<Rendered>, StudyError> {
-    let run = data::Run::load(dir)?;
+/// The study of the complete run in `dir`.
+pub(crate) fn load_study(dir: &Path) -> Result<Study, StudyError> {
+    if !dir.is_dir() {
+        return Err(plot_input(dir, "no such run folder"));
+    }
+    let manifest = read_manifest(dir)?.ok_or_else(|| {
+        plot_input(
+            dir,
+            "not a spamd run folder (no manifest.json); run a study with `spamd run` first",
+        )
+    })?;
+    manifest.check_record_version(dir)?;
+    if manifest.state != RunState::Complete {
+        return Err(plot_input(
+            dir,
+            format!(
+                "the run is {}, not complete: finish it with `spamd run STUDY --out {} --resume` (or merge its shards) before plotting",
+                manifest.state.name(),
+                dir.display()
+            ),
+        ));
+    }
+    let study_path = dir.join(STUDY_COPY);
+    let text = std::fs::read_to_string(&study_path).map_err(|e| StudyError::io(&study_path, e))?;
+    parse_study(&text, &study_path.display().to_string())
+}
+
+/// Draws the figures of `kind` from the records of the complete run in
+/// `dir` into `dir/figures/`.
+pub(crate) fn render<K: Kind>(
+    kind: &K,
+    common: &Common,
+    dir: &Path,
+) -> Result<Vec<Rendered>, StudyError> {
+    if !dir.join(RESULTS_JSONL).exists() {
+        return Err(plot_input(dir, format!("{RESULTS_JSONL} is missing")));
+    }
+    let records: Vec<Record<K::Body>> = load_records(dir)?;
+    let summary = kind.summarise(common, &records);
     let out = dir.join(FIGURES_DIR);
     std::fs::create_dir_all(&out).map_err(|e| StudyError::io(&out, e))?;
-    let mut figures = Vec::new();
-    match run.kind() {
-        StudyKind::Hydro => hydro::render(&run, &out, &mut figures)?,
-        StudyKind::TetherSweep => tether::render(&run, &out, &mut figures)?,
-        StudyKind::FrequencySweep => {
-            frequency::render(&run, &out, &mut figures)?;
-            trajectory::render(&run, &out, &mut figures)?;
-        }
-        StudyKind::DesignSweep => {
-            design::render(&run, &out, &mut figures)?;
-            frequency::render(&run, &out, &mut figures)?;
-            trajectory::render(&run, &out, &mut figures)?;
-        }
-        StudyKind::TimeDomainCheck => {
-            for path in crate::time_domain_plot::render_time_domain_check(dir)? {
-                // One figure per (variant, frequency, design): ratios of
-                // power and of four amplitudes.
-                figures.push(Rendered { path, series: 5 });
-            }
-        }
-        StudyKind::SeaStates => sea::render(&run, &out, &mut figures)?,
-        StudyKind::Evaluate => {}
-    }
-    Ok(figures)
-}
-
-/// Saves `fig` as `out/name` and records it.
-fn emit(
-    fig: &axes::Figure,
-    out: &Path,
-    name: &str,
-    figures: &mut Vec<Rendered>,
-) -> Result<(), StudyError> {
-    let path = out.join(name);
-    let series = axes::save(fig, &path)?;
-    figures.push(Rendered { path, series });
-    Ok(())
+    let mut figures = Figures {
+        out,
+        rendered: Vec::new(),
+    };
+    kind.figures(common, &records, &summary, &mut figures)?;
+    Ok(figures.rendered)
 }
 
 /// A file-name suffix and a title note for variant `v` when a study has
 /// several (buoys or design points); empty for a single variant.
-fn variant_tag(run: &data::Run, v: usize) -> (String, String) {
-    if run.study.variants.len() <= 1 {
+pub(crate) fn variant_tag(common: &Common, v: usize) -> (String, String) {
+    if common.variants.len() <= 1 {
         return (String::new(), String::new());
     }
-    let var = &run.study.variants[v];
+    let var = &common.variants[v];
     let mut note = var.buoy_name.clone();
     for (n, x) in &var.parameters {
         note.push_str(&format!(", {n} = {x}"));
     }
     (
-        format!("-v{v}-{}", data::slug(&var.buoy_name)),
+        format!("-v{v}-{}", slug(&var.buoy_name)),
         format!(" [{note}]"),
     )
+}
+
+/// The successful bodies of variant `v`'s records, in record order.
+pub(crate) fn variant_bodies<B>(records: &[Record<B>], v: usize) -> Vec<&B> {
+    records
+        .iter()
+        .filter(|r| r.header.variant == v)
+        .filter_map(|r| r.body())
+        .collect()
+}
+
+/// `(x(item), y(item))` for each item.
+pub(crate) fn xy<T>(items: &[&T], x: impl Fn(&T) -> f64, y: impl Fn(&T) -> f64) -> Vec<(f64, f64)> {
+    items.iter().map(|r| (x(r), y(r))).collect()
+}
+
+/// True if any point is finite.
+pub(crate) fn has_data(points: &[(f64, f64)]) -> bool {
+    points.iter().any(|p| p.0.is_finite() && p.1.is_finite())
+}
+
+/// A file-name-safe rendering of a number, e.g. 0.48 -> "0.48".
+pub(crate) fn tag(x: f64) -> String {
+    let s = format!("{x:.3}");
+    let s = s.trim_end_matches('0').trim_end_matches('.');
+    s.replace('-', "m")
+}
+
+/// A file-name-safe rendering of a label.
+pub(crate) fn slug(s: &str) -> String {
+    s.chars()
+        .map(|c| {
+            if c.is_ascii_alphanumeric() {
+                c.to_ascii_lowercase()
+            } else {
+                '-'
+            }
+        })
+        .collect()
 }

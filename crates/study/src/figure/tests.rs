@@ -6,13 +6,15 @@ use std::path::{Path, PathBuf};
 use std::sync::atomic::{AtomicBool, AtomicUsize, Ordering};
 
 use super::axes::{clip_polyline, regime_bands};
-use super::{render, render_detailed, Rendered};
-use crate::{run_study, NoProgress, RunOptions, StudyError};
+use crate::{render, run_study, NoProgress, Rendered, RunOptions, StudyError};
 
 /// A fresh temporary folder, removed on drop.
 struct TempDir(PathBuf);
 
+/// Naming a temporary folder.
 impl TempDir {
+    /// A path unique to this process and call, under the system temporary
+    /// folder, emptied (the folder itself is not created).
     fn new(tag: &str) -> Self {
         static N: AtomicUsize = AtomicUsize::new(0);
         let p = std::env::temp_dir().join(format!(
@@ -25,12 +27,14 @@ impl TempDir {
     }
 }
 
+/// Removes the folder and its contents.
 impl Drop for TempDir {
     fn drop(&mut self) {
         let _ = std::fs::remove_dir_all(&self.0);
     }
 }
 
+/// Runs `study` into a fresh temporary folder; every case must succeed.
 fn run(tag: &str, study: &str) -> TempDir {
     let dir = TempDir::new(tag);
     let options = RunOptions {
@@ -51,10 +55,12 @@ fn run(tag: &str, study: &str) -> TempDir {
     dir
 }
 
+/// The SVG text of a written figure.
 fn svg(r: &Rendered) -> String {
     std::fs::read_to_string(&r.path).expect("figure written")
 }
 
+/// The figure named `name` among `figs`.
 fn find<'a>(figs: &'a [Rendered], name: &str) -> &'a Rendered {
     figs.iter()
         .find(|f| f.path.file_name().and_then(|n| n.to_str()) == Some(name))
@@ -91,14 +97,16 @@ fn check(r: &Rendered, labels: &[&str], series: usize) {
     );
 }
 
+/// A hydro study: five frequencies, multipole coefficients.
 const HYDRO: &str = r#"{"schema_version": 1, "name": "t-hydro", "kind": "hydro",
   "frequencies": {"range": {"from": 0.2, "to": 1.6, "count": 5}},
   "hydro": {"source": "multipole"}}"#;
 
+/// Fig. 3 of a hydro run: one figure, six lines, in `figures/`.
 #[test]
 fn hydro_figure() {
     let dir = run("hydro", HYDRO);
-    let figs = render_detailed(&dir.0).expect("renders");
+    let figs = render(&dir.0).expect("renders");
     assert_eq!(figs.len(), 1);
     let f = find(&figs, "fig03-hydro.svg");
     check(
@@ -113,23 +121,25 @@ fn hydro_figure() {
         6,
     );
     assert!(f.path.starts_with(dir.0.join("figures")));
-    // render() returns the same paths.
-    let paths = render(&dir.0).expect("renders again");
+    // Rendering again writes the same figures.
+    let again = render(&dir.0).expect("renders again");
     assert_eq!(
-        paths,
+        again.iter().map(|f| f.path.clone()).collect::<Vec<_>>(),
         figs.iter().map(|f| f.path.clone()).collect::<Vec<_>>()
     );
 }
 
+/// A tether sweep at one frequency over five lengths.
 const TETHER: &str = r#"{"schema_version": 1, "name": "t-tether", "kind": "tether_sweep",
   "frequencies": {"list": [0.48]},
   "tether_lengths_m": {"range": {"from": 8.0, "to": 40.0, "count": 5}},
   "hydro": {"source": "multipole"}}"#;
 
+/// Figs. 10 and 8 of a tether sweep, 17 series each.
 #[test]
 fn tether_figures() {
     let dir = run("tether", TETHER);
-    let figs = render_detailed(&dir.0).expect("renders");
+    let figs = render(&dir.0).expect("renders");
     assert_eq!(figs.len(), 2);
     // (a) 2 modes + P15 + P16 + omega, (b) 6 components, (c) 3 + psi, (d) 2.
     let labels = [
@@ -144,14 +154,16 @@ fn tether_figures() {
     check(find(&figs, "fig08-tether-generic.svg"), &labels, 17);
 }
 
+/// A frequency sweep at four frequencies with trajectories.
 const SWEEP: &str = r#"{"schema_version": 1, "name": "t-sweep", "kind": "frequency_sweep",
   "frequencies": {"list": [0.4, 0.6, 0.9, 1.2]},
   "hydro": {"source": "multipole"}, "trajectory_samples": 16}"#;
 
+/// Figs. 12, 16, 17, 18 and the trajectories of a frequency sweep.
 #[test]
 fn frequency_and_trajectory_figures() {
     let dir = run("sweep", SWEEP);
-    let figs = render_detailed(&dir.0).expect("renders");
+    let figs = render(&dir.0).expect("renders");
     assert_eq!(figs.len(), 4 + 4, "{figs:?}");
     let f12 = find(&figs, "fig12-modal.svg");
     // (a) 3 modes + P15 + P16 + diagonal, (b) 3, (c) 3, (d) 1, (e) 2,
@@ -208,6 +220,7 @@ fn frequency_and_trajectory_figures() {
     }
 }
 
+/// A design sweep over a 2 x 2 grid at two frequencies.
 const DESIGN: &str = r#"{"schema_version": 1, "name": "t-design", "kind": "design_sweep",
   "frequencies": {"list": [0.5, 1.0]},
   "hydro": {"source": "multipole"},
@@ -216,10 +229,11 @@ const DESIGN: &str = r#"{"schema_version": 1, "name": "t-design", "kind": "desig
     {"name": "buoy.offset_angle_deg", "values": {"list": [0.0, 30.0]}}
   ]}"#;
 
+/// The design summary, RCW per design and each design's figures.
 #[test]
 fn design_figures() {
     let dir = run("design", DESIGN);
-    let figs = render_detailed(&dir.0).expect("renders");
+    let figs = render(&dir.0).expect("renders");
     // Summary + RCW per design + 4 frequency figures for each of 4 designs.
     assert_eq!(figs.len(), 2 + 4 * 4, "{figs:?}");
     check(
@@ -241,6 +255,7 @@ fn design_figures() {
         .any(|f| f.path.ends_with("fig12-modal-v3-spamd.svg")));
 }
 
+/// A missing or empty folder is an input error.
 #[test]
 fn missing_folder_is_an_error() {
     let dir = TempDir::new("missing");
@@ -256,6 +271,7 @@ fn missing_folder_is_an_error() {
     assert!(e.to_string().contains("manifest.json"), "{e}");
 }
 
+/// An incomplete run is refused before any figure is written.
 #[test]
 fn incomplete_run_is_an_error() {
     let dir = run("incomplete", HYDRO);
@@ -268,6 +284,7 @@ fn incomplete_run_is_an_error() {
     assert!(!Path::new(&dir.0.join("figures")).exists());
 }
 
+/// Lines are cut at the axes and at NaN gaps.
 #[test]
 fn clipping_keeps_lines_inside_the_axes() {
     let pts = [
@@ -289,6 +306,7 @@ fn clipping_keeps_lines_inside_the_axes() {
     assert!(clip_polyline(&[(0.0, 5.0), (1.0, 6.0)], (0.0, 1.0), (0.0, 1.0)).is_empty());
 }
 
+/// Regime bands change halfway between frequencies.
 #[test]
 fn regime_bands_split_halfway() {
     let pts: Vec<(f64, String)> = [

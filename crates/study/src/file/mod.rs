@@ -1,19 +1,36 @@
-//! The study file as written on disk: a serde wire type. Unknown fields are
-//! rejected; every section but `kind`, `name` and `frequencies` has defaults.
-//! [`crate::validate`] turns it into the domain type [`crate::Study`].
+//! The study file as written on disk: serde wire types. The file is one flat
+//! JSON object: the common sections below ([`CommonFile`]) plus the fields of
+//! its `kind` (each kind's wire type lives in its folder under
+//! `crate::kinds`). Unknown fields are rejected for both parts, with the
+//! JSON path, line and column of the offender. The study module turns the
+//! wire types into domain types that hold no wire types.
 //!
 //! Units are in the field names; angles in files are degrees (`_deg`).
 
+mod locate;
+pub(crate) mod schema;
+
 use schemars::JsonSchema;
+use serde::de::DeserializeOwned;
 use serde::{Deserialize, Serialize};
+use serde_json::{Map, Value};
+
+use crate::error::{JsonPath, StudyError};
+use crate::kinds::StudyKind;
+pub(crate) use locate::locate;
 
 /// The schema version this build reads.
 pub const SCHEMA_VERSION: u32 = 1;
 
-/// A study file.
+/// Largest study file accepted, bytes: far above any real study (the
+/// largest shipped one is a few KB), low enough that a wrong path such as
+/// a device file cannot exhaust memory.
+pub const MAX_STUDY_BYTES: u64 = 16 * 1024 * 1024;
+
+/// The sections every study file has, whatever its kind.
 #[derive(Debug, Clone, Serialize, Deserialize, JsonSchema)]
 #[serde(deny_unknown_fields)]
-pub struct StudyFile {
+pub struct CommonFile {
     /// Must equal the version this build reads (1).
     pub schema_version: u32,
     /// Short name, used in output files.
@@ -29,7 +46,7 @@ pub struct StudyFile {
     /// Buoys, each a preset with optional overrides (default: the paper's SPAMD).
     #[serde(default = "default_buoys")]
     pub buoys: Vec<BuoyWire>,
-    /// Wave frequencies, rad/s.
+    /// Wave frequencies, rad/s (sea states: the spectral components).
     pub frequencies: ValuesWire,
     /// Wave amplitude, drag and depth-factor options.
     #[serde(default)]
@@ -37,78 +54,179 @@ pub struct StudyFile {
     /// Hydrodynamic coefficient source.
     #[serde(default)]
     pub hydro: HydroWire,
-    /// Optimiser options (sweep kinds).
+    /// Optimiser options and tether bounds.
     #[serde(default)]
     pub optimiser: OptimiserWire,
-    /// `evaluate`: the designs to evaluate at every frequency.
-    #[serde(default)]
-    pub designs: Vec<PtoWire>,
-    /// `tether_sweep`: tether lengths, m.
-    #[serde(default)]
-    pub tether_lengths_m: Option<ValuesWire>,
-    /// `frequency_sweep`, `design_sweep`: also optimise each buoy's generic
-    /// counterpart and report q = RCW / RCW_generic (default true).
-    #[serde(default = "default_true")]
-    pub compare_generic: bool,
-    /// `design_sweep`: parameters to vary; their Cartesian product is swept.
-    #[serde(default)]
-    pub parameters: Vec<ParameterWire>,
-    /// Samples of the trajectory per period to record at each case (0 = none).
-    #[serde(default)]
-    pub trajectory_samples: usize,
-    /// `sea_states`: the (Hs, T) grid, spectrum, site occurrence and rated
-    /// power; `frequencies` are then the spectral components.
-    #[serde(default)]
-    pub sea_states: Option<crate::wire_sea::SeaStatesWire>,
-    /// `design_sweep`: score grid points by `rcw` (default) or
-    /// `annual_energy` (needs `sea_states` with an occurrence table).
-    #[serde(default)]
-    pub objective: crate::wire_sea::ObjectiveWire,
-    /// `time_domain_check`: `"optimum"` checks the frequency-domain optimum
-    /// (K, B, L at each frequency, at `wave.amplitude_m`) instead of `designs`.
-    #[serde(default)]
-    pub design: Option<DesignChoiceWire>,
-    /// `time_domain_check`: wave amplitudes and simulator options.
-    #[serde(default)]
-    pub time_domain: Option<crate::wire_time_domain::TimeDomainWire>,
 }
 
-/// A named design choice.
-#[derive(Debug, Clone, Copy, PartialEq, Eq, Serialize, Deserialize, JsonSchema)]
-#[serde(rename_all = "snake_case")]
-pub enum DesignChoiceWire {
-    /// The frequency-domain optimum (K, B and L) at each frequency.
-    Optimum,
+/// Top-level keys of [`CommonFile`] (a test keeps this in step with the
+/// struct); every other key belongs to the kind.
+pub(crate) const COMMON_KEYS: &[&str] = &[
+    "schema_version",
+    "name",
+    "description",
+    "kind",
+    "environment",
+    "buoys",
+    "frequencies",
+    "wave",
+    "hydro",
+    "optimiser",
+];
+
+/// A study file split into its common part and the raw fields of its kind.
+#[derive(Debug, Clone)]
+pub(crate) struct SplitFile {
+    /// The common sections.
+    pub common: CommonFile,
+    /// The remaining top-level fields, for the kind to parse.
+    pub kind_fields: Map<String, Value>,
+}
+
+/// Parses the file's JSON and its common sections, with the JSON path,
+/// line and column of any error. Text after the JSON value is an error.
+pub(crate) fn parse_common(text: &str, file: &str) -> Result<SplitFile, StudyError> {
+    let text = text.strip_prefix('\u{feff}').unwrap_or(text);
+    let syntax = |path: String, inner: serde_json::Error| StudyError::Parse {
+        file: file.to_string(),
+        path: if path == "." { "$".into() } else { path },
+        line: inner.line(),
+        column: inner.column(),
+        message: serde_message(&inner),
+    };
+    let mut de = serde_json::Deserializer::from_str(text);
+    let mut map: Map<String, Value> = serde_path_to_error::deserialize(&mut de)
+        .map_err(|err| syntax(err.path().to_string(), err.into_inner()))?;
+    de.end().map_err(|e| syntax("$".into(), e))?;
+    let kind_fields: Map<String, Value> = map
+        .keys()
+        .filter(|k| !COMMON_KEYS.contains(&k.as_str()))
+        .cloned()
+        .collect::<Vec<_>>()
+        .into_iter()
+        .filter_map(|k| map.remove_entry(&k))
+        .collect();
+    let common = from_value::<CommonFile>(Value::Object(map), text, file)?;
+    Ok(SplitFile {
+        common,
+        kind_fields,
+    })
+}
+
+/// Deserialises a kind's wire type from its fields, located in `text`.
+pub(crate) fn parse_kind<W: DeserializeOwned>(
+    fields: &Map<String, Value>,
+    kind: StudyKind,
+    text: &str,
+    file: &str,
+) -> Result<W, StudyError> {
+    from_value::<W>(Value::Object(fields.clone()), text, file).map_err(|e| match e {
+        StudyError::Parse {
+            file,
+            path,
+            line,
+            column,
+            message,
+        } if message.starts_with("unknown field") => StudyError::Parse {
+            file,
+            path,
+            line,
+            column,
+            message: format!(
+                "{message} (fields of a {} study); the common fields are {}",
+                kind.wire_name(),
+                COMMON_KEYS.join(", ")
+            ),
+        },
+        StudyError::Parse {
+            file,
+            path,
+            line,
+            column,
+            message,
+        } if message.starts_with("missing field") && path == "$" => {
+            let field = message.split('`').nth(1).unwrap_or_default().to_string();
+            StudyError::Parse {
+                file,
+                path,
+                line,
+                column,
+                message: format!(
+                    "{message}: a {} study needs a {field} section",
+                    kind.wire_name()
+                ),
+            }
+        }
+        other => other,
+    })
+}
+
+/// Deserialises `value`, locating any error at its path in `text`.
+fn from_value<T: DeserializeOwned>(value: Value, text: &str, file: &str) -> Result<T, StudyError> {
+    serde_path_to_error::deserialize::<_, T>(value).map_err(|err| {
+        let mut path = JsonPath::default();
+        for segment in err.path().iter() {
+            use serde_path_to_error::Segment;
+            match segment {
+                Segment::Seq { index } => path = path.index(*index),
+                Segment::Map { key } => path = path.key(key),
+                Segment::Enum { variant } => path = path.key(variant),
+                Segment::Unknown => {}
+            }
+        }
+        // An unknown field is located at the key itself, one level down.
+        let message = serde_message(err.inner());
+        let unknown = message
+            .strip_prefix("unknown field `")
+            .and_then(|rest| rest.split('`').next());
+        let at = match unknown {
+            Some(k) if path.to_string().rsplit('.').next() != Some(k) => path.key(k),
+            _ => path.clone(),
+        };
+        let (line, column) = locate(text, &at).unwrap_or((0, 0));
+        StudyError::Parse {
+            file: file.to_string(),
+            path: path.to_string(),
+            line,
+            column,
+            message,
+        }
+    })
+}
+
+/// serde_json's message without its own " at line L column C" suffix.
+fn serde_message(e: &serde_json::Error) -> String {
+    e.to_string()
+        .split(" at line ")
+        .next()
+        .unwrap_or_default()
+        .to_string()
+}
+
+/// A kind without fields of its own.
+#[derive(Debug, Clone, Default, Serialize, Deserialize, JsonSchema)]
+#[serde(deny_unknown_fields)]
+pub struct NoFields {}
+
+/// One PTO design (K, B, L), as `evaluate` and `time_domain_check` take them.
+#[derive(Debug, Clone, Serialize, Deserialize, JsonSchema)]
+#[serde(deny_unknown_fields)]
+pub struct PtoWire {
+    /// PTO stiffness, N/m.
+    pub pto_stiffness_n_m: f64,
+    /// PTO damping, N s/m.
+    pub pto_damping_n_s_m: f64,
+    /// Tether length, m.
+    pub tether_length_m: f64,
 }
 
 fn default_buoys() -> Vec<BuoyWire> {
     vec![BuoyWire::default()]
 }
 
-fn default_true() -> bool {
+/// serde default of flags that are on unless turned off.
+pub(crate) fn default_true() -> bool {
     true
-}
-
-/// The kinds of study.
-#[derive(Debug, Clone, Copy, PartialEq, Eq, Serialize, Deserialize, JsonSchema)]
-#[serde(rename_all = "snake_case")]
-pub enum StudyKind {
-    /// Hydrodynamic coefficients of each buoy's sphere at each frequency.
-    Hydro,
-    /// Given designs evaluated at each frequency, for each buoy.
-    Evaluate,
-    /// K and B optimised at each tether length and frequency (paper 5.1).
-    TetherSweep,
-    /// K, B and L optimised at each frequency (paper 5.2).
-    FrequencySweep,
-    /// A frequency sweep for every point of a parameter grid.
-    DesignSweep,
-    /// K, B and L optimised per irregular sea state of an (Hs, T) grid;
-    /// power matrix and annual energy (see `sea_states`).
-    SeaStates,
-    /// Time-domain simulation (exact tether, quadratic drag) of designs at
-    /// several wave amplitudes, compared with the frequency-domain model.
-    TimeDomainCheck,
 }
 
 /// A list of values, or a range.
@@ -379,23 +497,12 @@ pub struct OptimiserWire {
     pub regime_tol: Option<f64>,
 }
 
-/// One design for `evaluate`.
-#[derive(Debug, Clone, Serialize, Deserialize, JsonSchema)]
-#[serde(deny_unknown_fields)]
-pub struct PtoWire {
-    /// PTO stiffness, N/m.
-    pub pto_stiffness_n_m: f64,
-    /// PTO damping, N s/m.
-    pub pto_damping_n_s_m: f64,
-    /// Tether length, m.
-    pub tether_length_m: f64,
-}
-
-/// One swept parameter of a design sweep.
+/// One swept design parameter: a name from the design parameters
+/// (`buoy.radius_m`, ...; see `spamd schema`) and its values.
 #[derive(Debug, Clone, Serialize, Deserialize, JsonSchema)]
 #[serde(deny_unknown_fields)]
 pub struct ParameterWire {
-    /// Which parameter: one of [`crate::validate::SWEEPABLE`].
+    /// Which parameter, e.g. `buoy.radius_m`.
     pub name: String,
     /// Its values.
     pub values: ValuesWire,

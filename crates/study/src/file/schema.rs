@@ -1,10 +1,88 @@
-//! The JSON Schema of study files, generated from the wire types. A copy is
-//! committed as `studies/study.schema.json`; a test fails when it is stale.
+//! The JSON Schema of study files, generated from the wire types: the
+//! common sections, every kind's own fields, and per kind (`if kind is K`)
+//! the fields it requires and those it does not take. A copy is committed
+//! as `studies/study.schema.json`; a test fails when it is stale.
 
-use crate::wire::StudyFile;
+use serde_json::{json, Map, Value};
+
+use super::CommonFile;
+use crate::kinds::{StudyKind, WireSchema};
+
+fn object(v: Value) -> Map<String, Value> {
+    match v {
+        Value::Object(m) => m,
+        _ => Map::new(),
+    }
+}
 
 /// The schema as pretty JSON text with a trailing newline.
-pub fn study_schema_json() -> String {
-    let schema = schemars::schema_for!(StudyFile);
-    serde_json::to_string_pretty(&schema).expect("schema serialises") + "\n"
+pub(crate) fn study_schema_json() -> String {
+    let mut root = object(schemars::schema_for!(CommonFile).to_value());
+    let mut defs = root.remove("$defs").map(object).unwrap_or_default();
+    let mut properties = root.remove("properties").map(object).unwrap_or_default();
+    let common_keys: Vec<String> = properties.keys().cloned().collect();
+    let kinds: Vec<(StudyKind, Map<String, Value>)> = StudyKind::all()
+        .into_iter()
+        .map(|k| (k, object(k.dispatch(WireSchema).to_value())))
+        .collect();
+    let mut owners: Vec<(String, Vec<StudyKind>)> = Vec::new();
+    for (kind, schema) in &kinds {
+        if let Some(Value::Object(d)) = schema.get("$defs") {
+            for (k, v) in d {
+                defs.entry(k.clone()).or_insert_with(|| v.clone());
+            }
+        }
+        if let Some(Value::Object(p)) = schema.get("properties") {
+            for (k, v) in p {
+                properties.entry(k.clone()).or_insert_with(|| v.clone());
+                match owners.iter_mut().find(|(name, _)| name == k) {
+                    Some((_, ks)) => ks.push(*kind),
+                    None => owners.push((k.clone(), vec![*kind])),
+                }
+            }
+        }
+    }
+    // Say in each kind-specific field which kinds take it.
+    for (name, ks) in &owners {
+        if let Some(Value::Object(p)) = properties.get_mut(name) {
+            let list: Vec<String> = ks.iter().map(|k| k.wire_name()).collect();
+            let note = format!(" (kinds: {})", list.join(", "));
+            let d = p
+                .get("description")
+                .and_then(Value::as_str)
+                .unwrap_or("")
+                .to_string();
+            p.insert("description".into(), json!(d + &note));
+        }
+    }
+    let rules: Vec<Value> = kinds
+        .iter()
+        .map(|(kind, schema)| {
+            let own: Vec<&String> = schema
+                .get("properties")
+                .and_then(Value::as_object)
+                .map(|p| p.keys().collect())
+                .unwrap_or_default();
+            let forbidden: Map<String, Value> = owners
+                .iter()
+                .filter(|(name, _)| !own.contains(&name) && !common_keys.contains(name))
+                .map(|(name, _)| (name.clone(), Value::Bool(false)))
+                .collect();
+            let mut then = Map::new();
+            if let Some(req) = schema.get("required") {
+                then.insert("required".into(), req.clone());
+            }
+            then.insert("properties".into(), Value::Object(forbidden));
+            json!({
+                "if": { "properties": { "kind": { "const": kind.wire_name() } }, "required": ["kind"] },
+                "then": Value::Object(then),
+            })
+        })
+        .collect();
+    root.insert("title".into(), json!("spamd study file"));
+    root.insert("properties".into(), Value::Object(properties));
+    root.insert("additionalProperties".into(), json!(false));
+    root.insert("allOf".into(), Value::Array(rules));
+    root.insert("$defs".into(), Value::Object(defs));
+    serde_json::to_string_pretty(&Value::Object(root)).unwrap_or_default() + "\n"
 }

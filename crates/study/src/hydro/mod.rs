@@ -1,22 +1,161 @@
-//! Hydrodynamic coefficients computed once per (geometry, fluid, frequency)
-//! and shared by every case that needs them.
+//! Hydrodynamic coefficients for every kind: the source a study chooses
+//! ([`HydroChoice`], validated from the wire type) and the provider built
+//! once per run ([`HydroProvider`]): a source per distinct sphere geometry
+//! and fluid, and the coefficients of every (geometry, fluid, frequency)
+//! the study's variants need, computed once in parallel and shared by every
+//! case. A new source is one variant of [`Source`] and one arm in
+//! [`HydroChoice::source_for`] (plus its wire name and coverage).
 
-use std::collections::HashMap;
+use std::collections::{HashMap, HashSet};
+use std::sync::Arc;
 
 use rayon::prelude::*;
 use spamd_model::hydro::multipole::{Multipole, MultipoleSettings};
-use spamd_model::{Buoy, HydroCoefficients, HydroSource, HydroTable, ModelError};
+use spamd_model::{Buoy, BuoySpec, HydroCoefficients, HydroSource, HydroTable, ModelError};
 
-use crate::domain::{HydroChoice, Study};
-use crate::wire::HydroSourceWire;
+use crate::error::StudyError;
+use crate::file::{HydroSourceWire, HydroWire};
+use crate::study::{root, Ctx, Variant};
 
-/// Key of a coefficient set: the bits of every input that changes it.
-type Key = [u64; 6];
+/// Where coefficients come from.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub(crate) enum Source {
+    /// The multipole solver of any sphere, to a relative tolerance.
+    Multipole {
+        /// Relative tolerance of the solver.
+        rel_tol: f64,
+    },
+    /// The bundled panel table of the paper's sphere (0.2-2 rad/s).
+    PaperPanel,
+}
 
-/// Coefficients and the multipole truncation order (`None` for a table).
-type Entry = (HydroCoefficients, Option<usize>);
+/// The validated hydrodynamics choice of a study.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub(crate) struct HydroChoice {
+    /// The source.
+    pub source: Source,
+}
 
-fn key(buoy: &Buoy, omega_rad_s: f64) -> Key {
+impl HydroChoice {
+    /// Validates the `hydro` section.
+    pub fn validate(cx: &Ctx, w: &HydroWire) -> Result<Self, StudyError> {
+        let tol = w.rel_tol;
+        if !(tol.is_finite() && tol > 0.0 && tol < 1e-2) {
+            return Err(cx.err(
+                &root().key("hydro").key("rel_tol"),
+                tol,
+                "must be in (0, 1e-2)",
+            ));
+        }
+        let source = match w.source {
+            HydroSourceWire::Multipole => Source::Multipole { rel_tol: tol },
+            HydroSourceWire::PaperPanel => Source::PaperPanel,
+        };
+        Ok(Self { source })
+    }
+
+    /// The frequency range the source covers, rad/s (`None`: any).
+    pub fn range_rad_s(&self) -> Option<(f64, f64)> {
+        match self.source {
+            Source::Multipole { .. } => None,
+            Source::PaperPanel => Some(HydroTable::paper_panel().range_rad_s()),
+        }
+    }
+
+    /// The wire name of the source, for messages.
+    pub fn name(&self) -> &'static str {
+        match self.source {
+            Source::Multipole { .. } => "multipole",
+            Source::PaperPanel => "paper_panel",
+        }
+    }
+
+    /// Checks the source covers every variant's sphere and every frequency.
+    pub fn check_covers(
+        &self,
+        cx: &Ctx,
+        variants: &[Variant],
+        frequencies_rad_s: &[f64],
+    ) -> Result<(), StudyError> {
+        if self.source != Source::PaperPanel {
+            return Ok(());
+        }
+        let paper = BuoySpec::paper_spamd().geometry();
+        for v in variants {
+            let g = v.buoy.spec.geometry();
+            let same = (g.radius_m - paper.radius_m).abs() < 1e-9
+                && (g.centre_depth_m - paper.centre_depth_m).abs() < 1e-9
+                && g.water_depth == paper.water_depth
+                && (v.buoy.env.g_m_s2 - 9.81).abs() < 1e-12
+                && (v.buoy.env.rho_kg_m3 - 1025.0).abs() < 1e-9;
+            if !same {
+                return Err(cx.err(
+                    &root().key("hydro").key("source"),
+                    "\"paper_panel\"",
+                    format!(
+                        "the panel table only covers the paper's sphere (r = 5 m, centre 8 m, h = 60 m, rho 1025, g 9.81); buoy '{}' differs: use \"multipole\"",
+                        v.buoy_name
+                    ),
+                ));
+            }
+        }
+        let (lo, hi) = self.range_rad_s().unwrap_or((0.0, f64::INFINITY));
+        for (i, &f) in frequencies_rad_s.iter().enumerate() {
+            if !(lo..=hi).contains(&f) {
+                return Err(cx.err(
+                    &root().key("frequencies").index(i),
+                    f,
+                    format!("must be in [{lo}, {hi}] rad/s for the paper_panel source"),
+                ));
+            }
+        }
+        Ok(())
+    }
+
+    /// The source of `buoy`'s sphere in its fluid.
+    pub fn source_for(&self, buoy: &Buoy) -> Result<Arc<dyn HydroSource>, ModelError> {
+        Ok(match self.source {
+            Source::PaperPanel => Arc::new(HydroTable::paper_panel().clone()),
+            Source::Multipole { rel_tol } => Arc::new(Multipole::new(
+                buoy.spec.geometry(),
+                buoy.env,
+                MultipoleSettings {
+                    rel_tol,
+                    ..MultipoleSettings::default()
+                },
+            )?),
+        })
+    }
+
+    /// Coefficients of `buoy` at `omega_rad_s`, with the multipole
+    /// truncation order (`None` for a table). For one-off use (the CLI);
+    /// a run uses a [`HydroProvider`].
+    pub fn coefficients(
+        &self,
+        buoy: &Buoy,
+        omega_rad_s: f64,
+    ) -> Result<(HydroCoefficients, Option<usize>), ModelError> {
+        match self.source {
+            Source::PaperPanel => Ok((HydroTable::paper_panel().coefficients(omega_rad_s)?, None)),
+            Source::Multipole { rel_tol } => {
+                let settings = MultipoleSettings {
+                    rel_tol,
+                    ..MultipoleSettings::default()
+                };
+                let solved =
+                    Multipole::new(buoy.spec.geometry(), buoy.env, settings)?.solve(omega_rad_s)?;
+                Ok((solved.coefficients, Some(solved.truncation_order)))
+            }
+        }
+    }
+}
+
+/// Key of a sphere in a fluid: the bits of every input that changes its
+/// coefficients.
+pub(crate) type GeometryKey = [u64; 5];
+
+/// The geometry key of `buoy`.
+pub(crate) fn geometry_key(buoy: &Buoy) -> GeometryKey {
     let g = buoy.spec.geometry();
     [
         g.radius_m.to_bits(),
@@ -24,66 +163,73 @@ fn key(buoy: &Buoy, omega_rad_s: f64) -> Key {
         g.water_depth.metres().to_bits(),
         buoy.env.rho_kg_m3.to_bits(),
         buoy.env.g_m_s2.to_bits(),
-        omega_rad_s.to_bits(),
     ]
 }
 
-/// All coefficient sets a study needs.
-#[derive(Debug, Default)]
-pub struct HydroBank {
-    map: HashMap<Key, Entry>,
+/// Coefficients and the multipole truncation order (`None` for a table).
+type Entry = (HydroCoefficients, Option<usize>);
+
+/// The hydrodynamics of one run: built once, shared by every case.
+pub(crate) struct HydroProvider {
+    choice: HydroChoice,
+    sources: HashMap<GeometryKey, Arc<dyn HydroSource>>,
+    bank: HashMap<(GeometryKey, u64), Entry>,
 }
 
-impl HydroBank {
+impl HydroProvider {
     /// Computes, in parallel on the current rayon pool, the coefficients of
-    /// every distinct (geometry, fluid, frequency) in `study`.
-    pub fn build(study: &Study) -> Result<Self, ModelError> {
-        let mut wanted: Vec<(Key, Buoy, f64)> = Vec::new();
-        let mut seen = std::collections::HashSet::new();
-        for v in &study.variants {
-            for &w in &study.frequencies_rad_s {
-                let k = key(&v.buoy, w);
-                if seen.insert(k) {
-                    wanted.push((k, v.buoy, w));
-                }
+    /// every distinct (geometry, fluid, frequency) of `variants` at
+    /// `frequencies_rad_s`.
+    pub fn build(
+        choice: HydroChoice,
+        variants: &[Variant],
+        frequencies_rad_s: &[f64],
+    ) -> Result<Self, StudyError> {
+        let fail = |e: ModelError| StudyError::Request(format!("hydrodynamics: {e}"));
+        let mut geometries: Vec<(GeometryKey, Buoy)> = Vec::new();
+        let mut seen = HashSet::new();
+        for v in variants {
+            let k = geometry_key(&v.buoy);
+            if seen.insert(k) {
+                geometries.push((k, v.buoy));
             }
         }
-        let computed: Result<Vec<(Key, Entry)>, ModelError> = wanted
+        let mut sources = HashMap::new();
+        for (k, buoy) in &geometries {
+            sources.insert(*k, choice.source_for(buoy).map_err(fail)?);
+        }
+        let wanted: Vec<(GeometryKey, Buoy, f64)> = geometries
+            .iter()
+            .flat_map(|(k, b)| frequencies_rad_s.iter().map(move |&w| (*k, *b, w)))
+            .collect();
+        type Keyed = ((GeometryKey, u64), Entry);
+        let computed: Result<Vec<Keyed>, ModelError> = wanted
             .par_iter()
-            .map(|(k, buoy, w)| Ok((*k, coefficients(&study.hydro, buoy, *w)?)))
+            .map(|(k, buoy, w)| Ok(((*k, w.to_bits()), choice.coefficients(buoy, *w)?)))
             .collect();
         Ok(Self {
-            map: computed?.into_iter().collect(),
+            choice,
+            sources,
+            bank: computed.map_err(fail)?.into_iter().collect(),
         })
     }
 
-    /// The coefficients of `buoy`'s sphere at `omega_rad_s` (must have been
-    /// built) and the multipole truncation order, if any.
-    pub fn get(&self, buoy: &Buoy, omega_rad_s: f64) -> (&HydroCoefficients, Option<usize>) {
-        let (h, order) = &self.map[&key(buoy, omega_rad_s)];
-        (h, *order)
-    }
-}
-
-/// Coefficients from the chosen source, with the multipole truncation order
-/// used (`None` for a table).
-pub fn coefficients(
-    choice: &HydroChoice,
-    buoy: &Buoy,
-    omega_rad_s: f64,
-) -> Result<Entry, ModelError> {
-    match choice.source {
-        HydroSourceWire::PaperPanel => {
-            Ok((HydroTable::paper_panel().coefficients(omega_rad_s)?, None))
+    /// The coefficients of `buoy`'s sphere at `omega_rad_s` and the
+    /// multipole truncation order, if any; computed now when the run did
+    /// not plan for them.
+    pub fn get(&self, buoy: &Buoy, omega_rad_s: f64) -> Result<Entry, ModelError> {
+        match self.bank.get(&(geometry_key(buoy), omega_rad_s.to_bits())) {
+            Some(e) => Ok(*e),
+            None => self.choice.coefficients(buoy, omega_rad_s),
         }
-        HydroSourceWire::Multipole => {
-            let settings = MultipoleSettings {
-                rel_tol: choice.rel_tol,
-                ..MultipoleSettings::default()
-            };
-            let solved =
-                Multipole::new(buoy.spec.geometry(), buoy.env, settings)?.solve(omega_rad_s)?;
-            Ok((solved.coefficients, Some(solved.truncation_order)))
+    }
+
+    /// The source of `buoy`'s sphere (for kinds that sample it, such as the
+    /// radiation kernel of the time-domain check).
+    pub fn source(&self, buoy: &Buoy) -> Result<Arc<dyn HydroSource>, ModelError> {
+        match self.sources.get(&geometry_key(buoy)) {
+            Some(s) => Ok(s.clone()),
+            None => self.choice.source_for(buoy),
         }
     }
 }

@@ -98,7 +98,9 @@ fn replace_leaf(v: &mut Value, mut pick: usize, leaf: &Value) {
 fn check(text: &str) {
     match parse_study(text, "t.json") {
         Ok(study) => {
-            assert!(!study.variants.is_empty() && !study.frequencies_rad_s.is_empty());
+            assert!(
+                !study.common.variants.is_empty() && !study.common.frequencies_rad_s.is_empty()
+            );
         }
         Err(StudyError::Parse { .. } | StudyError::Invalid { .. }) => {}
         Err(other) => panic!("unexpected error kind: {other}"),
@@ -108,8 +110,8 @@ fn check(text: &str) {
 #[test]
 fn the_valid_fixture_parses() {
     let s = parse_study(VALID, "t.json").unwrap();
-    assert_eq!(s.variants.len(), 2);
-    assert_eq!(s.frequencies_rad_s.len(), 3);
+    assert_eq!(s.common.variants.len(), 2);
+    assert_eq!(s.common.frequencies_rad_s.len(), 3);
 }
 
 proptest! {
@@ -144,5 +146,60 @@ fn extreme_numbers_are_rejected_not_panicking() {
         let mut v: Value = serde_json::from_str(VALID).unwrap();
         *v.pointer_mut(path).unwrap() = value;
         check(&v.to_string());
+    }
+}
+
+#[test]
+fn common_keys_match_the_common_file() {
+    // The keys the parser treats as common are exactly the fields of
+    // `CommonFile` (from its schema), so a kind can never shadow one.
+    let schema = serde_json::to_value(schemars::schema_for!(crate::file::CommonFile)).unwrap();
+    let mut fields: Vec<String> = schema["properties"]
+        .as_object()
+        .unwrap()
+        .keys()
+        .cloned()
+        .collect();
+    let mut keys: Vec<String> = crate::file::COMMON_KEYS
+        .iter()
+        .map(|k| k.to_string())
+        .collect();
+    fields.sort();
+    keys.sort();
+    assert_eq!(fields, keys);
+}
+
+#[test]
+fn every_kind_is_listed_and_named() {
+    let all = crate::kinds::StudyKind::all();
+    assert_eq!(all.len(), 7);
+    for k in all {
+        assert!(!k.wire_name().is_empty() && !k.title().is_empty());
+    }
+}
+
+#[test]
+fn text_after_the_study_is_refused() {
+    let text = format!("{VALID} xyz");
+    match parse_study(&text, "t.json") {
+        Err(StudyError::Parse { message, .. }) => {
+            assert!(message.contains("trailing"), "{message}")
+        }
+        other => panic!("expected a parse error, got {other:?}"),
+    }
+}
+
+#[test]
+fn an_unknown_field_of_a_kind_is_located_and_named() {
+    let text = VALID.replace("\"designs\"", "\"design_list\"");
+    match parse_study(&text, "t.json") {
+        Err(StudyError::Parse { message, line, .. }) => {
+            assert!(
+                message.contains("design_list") && message.contains("evaluate"),
+                "{message}"
+            );
+            assert!(line > 1, "line {line}");
+        }
+        other => panic!("expected a parse error, got {other:?}"),
     }
 }

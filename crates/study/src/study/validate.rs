@@ -1,69 +1,47 @@
-//! Wire type to domain type: every rule checked, every error naming the JSON
-//! path, its line and column, the value and the rule.
+//! The common sections of a study file into [`Common`]: every rule
+//! checked, every error naming the JSON path, its line and column, the
+//! value and the rule.
 
 use spamd_model::{
     Buoy, BuoySpec, DepthFactor, DragModel, DragSettings, Environment, MassDistribution,
     ModelError, OffsetPosition, PtoSettings, WaterDepth, WaveCase,
 };
+use spamd_optimise::passive::{Method, Settings};
 
-use crate::domain::{HydroChoice, Study, Variant};
+use super::grid::GridPoint;
+use super::{Common, Layout, Variant};
 use crate::error::{JsonPath, StudyError};
-use crate::locate::locate;
-use crate::wire::*;
-
-/// Parameters a design sweep may vary.
-pub const SWEEPABLE: &[&str] = &[
-    "buoy.radius_m",
-    "buoy.submergence_m",
-    "buoy.water_depth_m",
-    "buoy.weight_to_buoyancy",
-    "buoy.mass_ratio",
-    "buoy.offset_radius_m",
-    "buoy.offset_angle_deg",
-    "buoy.drag_coefficient",
-    "wave.amplitude_m",
-    "optimiser.tether_min_m",
-    "optimiser.tether_max_m",
-];
+use crate::file::{locate, *};
+use crate::hydro::HydroChoice;
 
 /// Highest wave frequency a study may ask for, rad/s: ocean waves are below
 /// about 10 rad/s; far above, the impedance becomes numerically singular.
 pub const MAX_OMEGA_RAD_S: f64 = 100.0;
 
-/// Parses and validates a study file. `file` names it in errors.
-pub fn parse_study(text: &str, file: &str) -> Result<Study, StudyError> {
-    let wire = parse_wire(text, file)?;
-    validate(&wire, text, file)
-}
-
-/// Parses the wire type, with the JSON path, line and column of any error.
-pub fn parse_wire(text: &str, file: &str) -> Result<StudyFile, StudyError> {
-    let de = &mut serde_json::Deserializer::from_str(text);
-    serde_path_to_error::deserialize::<_, StudyFile>(de).map_err(|err| {
-        let path = err.path().to_string();
-        let inner = err.into_inner();
-        StudyError::Parse {
-            file: file.to_string(),
-            path: if path == "." { "$".into() } else { path },
-            line: inner.line(),
-            column: inner.column(),
-            message: inner
-                .to_string()
-                .split(" at line ")
-                .next()
-                .unwrap_or_default()
-                .to_string(),
-        }
-    })
-}
-
-struct Ctx<'a> {
+/// The raw file, for locating errors.
+pub(crate) struct Ctx<'a> {
     text: &'a str,
     file: &'a str,
 }
 
-impl Ctx<'_> {
-    fn err(
+impl<'a> Ctx<'a> {
+    /// A context for `text`, named `file` in errors.
+    pub fn new(text: &'a str, file: &'a str) -> Self {
+        Self { text, file }
+    }
+
+    /// The raw text.
+    pub fn text(&self) -> &'a str {
+        self.text
+    }
+
+    /// The file name used in errors.
+    pub fn file(&self) -> &'a str {
+        self.file
+    }
+
+    /// The error for `value` at `path` breaking `rule`.
+    pub fn err(
         &self,
         path: &JsonPath,
         value: impl std::fmt::Display,
@@ -80,7 +58,8 @@ impl Ctx<'_> {
         }
     }
 
-    fn positive(&self, path: &JsonPath, v: f64) -> Result<f64, StudyError> {
+    /// `v` if finite and > 0, else the error at `path`.
+    pub fn positive(&self, path: &JsonPath, v: f64) -> Result<f64, StudyError> {
         if v.is_finite() && v > 0.0 {
             Ok(v)
         } else {
@@ -89,13 +68,13 @@ impl Ctx<'_> {
     }
 }
 
-fn root() -> JsonPath {
+/// The path of the file's root object.
+pub(crate) fn root() -> JsonPath {
     JsonPath::default()
 }
 
-/// Validates a parsed study file. `text` is the raw file (for positions).
-pub fn validate(w: &StudyFile, text: &str, file: &str) -> Result<Study, StudyError> {
-    let cx = Ctx { text, file };
+/// Validates the common sections of `w`, with the variants `layout` asks for.
+pub(crate) fn common(cx: &Ctx, w: &CommonFile, layout: &Layout) -> Result<Common, StudyError> {
     if w.schema_version != SCHEMA_VERSION {
         return Err(cx.err(
             &root().key("schema_version"),
@@ -116,7 +95,7 @@ pub fn validate(w: &StudyFile, text: &str, file: &str) -> Result<Study, StudyErr
             w.environment.g_m_s2,
         )?,
     };
-    let frequencies_rad_s = values(&cx, &root().key("frequencies"), &w.frequencies)?;
+    let frequencies_rad_s = values(cx, &root().key("frequencies"), &w.frequencies)?;
     for (i, &f) in frequencies_rad_s.iter().enumerate() {
         let path = match &w.frequencies {
             ValuesWire::List(_) => root().key("frequencies").key("list").index(i),
@@ -134,107 +113,36 @@ pub fn validate(w: &StudyFile, text: &str, file: &str) -> Result<Study, StudyErr
     if w.buoys.is_empty() {
         return Err(cx.err(&root().key("buoys"), "[]", "must list at least one buoy"));
     }
-    let hydro = HydroChoice {
-        source: w.hydro.source,
-        rel_tol: w.hydro.rel_tol,
-    };
-    let tol = w.hydro.rel_tol;
-    if !(tol.is_finite() && tol > 0.0 && tol < 1e-2) {
-        return Err(cx.err(
-            &root().key("hydro").key("rel_tol"),
-            tol,
-            "must be in (0, 1e-2)",
-        ));
-    }
+    let hydro = HydroChoice::validate(cx, &w.hydro)?;
     let regime_tol = w.optimiser.regime_tol.unwrap_or(0.1);
     cx.positive(&root().key("optimiser").key("regime_tol"), regime_tol)?;
 
-    let grid = parameter_grid(&cx, w)?;
     let mut variants = Vec::new();
     for (b, buoy_wire) in w.buoys.iter().enumerate() {
-        for point in &grid {
-            let v = variant(&cx, w, env, b, buoy_wire, point, variants.len())?;
+        for point in &layout.grid {
+            let v = variant(cx, w, layout, env, b, buoy_wire, point, variants.len())?;
             variants.push(v);
         }
     }
-    if hydro.source == HydroSourceWire::PaperPanel {
-        check_paper_panel(&cx, &variants, &frequencies_rad_s)?;
-    }
-
-    let designs = designs(&cx, w, &variants)?;
-    let tether_lengths_m = match (&w.tether_lengths_m, w.kind) {
-        (Some(v), _) => {
-            let path = root().key("tether_lengths_m");
-            let lengths = values(&cx, &path, v)?;
-            for (i, &l) in lengths.iter().enumerate() {
-                cx.positive(&path.index(i), l)?;
-                for var in &variants {
-                    if l > var.buoy.max_tether_length_m() {
-                        return Err(cx.err(
-                            &path.index(i),
-                            l,
-                            format!(
-                                "must fit under buoy '{}': <= {:.6} m (h - f - r cos alpha)",
-                                var.buoy_name,
-                                var.buoy.max_tether_length_m()
-                            ),
-                        ));
-                    }
-                }
-            }
-            lengths
-        }
-        (None, StudyKind::TetherSweep) => {
-            return Err(cx.err(
-                &root(),
-                "no tether_lengths_m",
-                "a tether_sweep needs tether_lengths_m",
-            ))
-        }
-        (None, _) => Vec::new(),
-    };
-    if w.kind == StudyKind::DesignSweep && w.parameters.is_empty() {
-        return Err(cx.err(
-            &root(),
-            "no parameters",
-            "a design_sweep needs at least one entry in parameters",
-        ));
-    }
-    if w.kind != StudyKind::DesignSweep && !w.parameters.is_empty() {
-        return Err(cx.err(
-            &root().key("parameters"),
-            "[...]",
-            "only a design_sweep takes parameters",
-        ));
-    }
-    if w.trajectory_samples > 10_000 {
-        return Err(cx.err(
-            &root().key("trajectory_samples"),
-            w.trajectory_samples,
-            "must be <= 10000",
-        ));
-    }
-    let sea_states = sea::sea_study(&cx, w, &frequencies_rad_s)?;
-    let time_domain = time_domain::check(&cx, w, &designs)?;
-    Ok(Study {
+    hydro.check_covers(cx, &variants, &frequencies_rad_s)?;
+    Ok(Common {
         name: w.name.clone(),
-        kind: w.kind,
         variants,
         frequencies_rad_s,
         hydro,
-        method: w.optimiser.method,
-        regime_tol,
-        designs,
-        tether_lengths_m,
-        compare_generic: w.compare_generic,
-        trajectory_samples: w.trajectory_samples,
-        sea_states,
-        time_domain,
+        optimiser: Settings {
+            method: match w.optimiser.method {
+                MethodWire::NelderMead => Method::NelderMead,
+                MethodWire::Lbfgs => Method::Lbfgs,
+            },
+            regime_tol,
+            ..Settings::default()
+        },
     })
 }
 
 /// Expands a list or range.
-fn values(cx: &Ctx, path: &JsonPath, v: &ValuesWire) -> Result<Vec<f64>, StudyError> {
+pub(crate) fn values(cx: &Ctx, path: &JsonPath, v: &ValuesWire) -> Result<Vec<f64>, StudyError> {
     match v {
         ValuesWire::List(list) => {
             if list.is_empty() {
@@ -281,53 +189,11 @@ fn values(cx: &Ctx, path: &JsonPath, v: &ValuesWire) -> Result<Vec<f64>, StudyEr
     }
 }
 
-type GridPoint = Vec<(usize, String, f64)>;
-
-/// The Cartesian product of the swept parameters, first parameter slowest.
-fn parameter_grid(cx: &Ctx, w: &StudyFile) -> Result<Vec<GridPoint>, StudyError> {
-    let mut grid: Vec<GridPoint> = vec![Vec::new()];
-    for (i, p) in w.parameters.iter().enumerate() {
-        let path = root().key("parameters").index(i);
-        if !SWEEPABLE.contains(&p.name.as_str()) {
-            return Err(cx.err(
-                &path.key("name"),
-                format!("\"{}\"", p.name),
-                format!("must be one of {}", SWEEPABLE.join(", ")),
-            ));
-        }
-        if w.parameters[..i].iter().any(|q| q.name == p.name) {
-            return Err(cx.err(
-                &path.key("name"),
-                format!("\"{}\"", p.name),
-                "is swept twice",
-            ));
-        }
-        let vals = values(cx, &path.key("values"), &p.values)?;
-        grid = grid
-            .into_iter()
-            .flat_map(|point| {
-                vals.iter().map(move |&v| {
-                    let mut next = point.clone();
-                    next.push((i, p.name.clone(), v));
-                    next
-                })
-            })
-            .collect();
-        if grid.len() > 10_000_000 {
-            return Err(cx.err(
-                &root().key("parameters"),
-                grid.len(),
-                "the grid must have <= 1e7 points",
-            ));
-        }
-    }
-    Ok(grid)
-}
-
 #[allow(clippy::too_many_arguments)]
 fn variant(
     cx: &Ctx,
-    w: &StudyFile,
+    w: &CommonFile,
+    layout: &Layout,
     env: Environment,
     b: usize,
     bw: &BuoyWire,
@@ -379,7 +245,15 @@ fn variant(
             "wave.amplitude_m" => amplitude = *v,
             "optimiser.tether_min_m" => tmin = Some(*v),
             "optimiser.tether_max_m" => tmax = Some(*v),
-            _ => unreachable!("checked against SWEEPABLE"),
+            other => {
+                return Err(cx.err(
+                    &ppath,
+                    v,
+                    format!(
+                        "{other} is not a design parameter (internal: checked against SWEEPABLE)"
+                    ),
+                ))
+            }
         }
     }
     let where_ = |path: &JsonPath| -> JsonPath {
@@ -410,15 +284,15 @@ fn variant(
             cx.err(&root().key("parameters"), format!("buoys[{b}]"), rule)
         }
     })?;
-    let generic = if w.compare_generic && matches!(buoy.spec.mass, MassDistribution::Offset { .. })
-    {
-        Some(
-            Buoy::new(buoy.spec.generic(), env)
-                .map_err(|e| cx.err(&bpath, "generic", e.to_string()))?,
-        )
-    } else {
-        None
-    };
+    let generic =
+        if layout.compare_generic && matches!(buoy.spec.mass, MassDistribution::Offset { .. }) {
+            Some(
+                Buoy::new(buoy.spec.generic(), env)
+                    .map_err(|e| cx.err(&bpath, "generic", e.to_string()))?,
+            )
+        } else {
+            None
+        };
     let wpath = root().key("wave");
     cx.positive(&where_(&wpath.key("amplitude_m")), amplitude)?;
     let drag_tol = w.wave.drag_tol;
@@ -562,62 +436,15 @@ fn buoy_spec(cx: &Ctx, path: &JsonPath, bw: &BuoyWire) -> Result<BuoySpec, Study
     })
 }
 
-fn check_paper_panel(cx: &Ctx, variants: &[Variant], freqs: &[f64]) -> Result<(), StudyError> {
-    let paper = BuoySpec::paper_spamd().geometry();
-    for v in variants {
-        let g = v.buoy.spec.geometry();
-        let same = (g.radius_m - paper.radius_m).abs() < 1e-9
-            && (g.centre_depth_m - paper.centre_depth_m).abs() < 1e-9
-            && g.water_depth == paper.water_depth
-            && (v.buoy.env.g_m_s2 - 9.81).abs() < 1e-12
-            && (v.buoy.env.rho_kg_m3 - 1025.0).abs() < 1e-9;
-        if !same {
-            return Err(cx.err(
-                &root().key("hydro").key("source"),
-                "\"paper_panel\"",
-                format!(
-                    "the panel table only covers the paper's sphere (r = 5 m, centre 8 m, h = 60 m, rho 1025, g 9.81); buoy '{}' differs: use \"multipole\"",
-                    v.buoy_name
-                ),
-            ));
-        }
-    }
-    for (i, &f) in freqs.iter().enumerate() {
-        if !(0.2..=2.0).contains(&f) {
-            return Err(cx.err(
-                &root().key("frequencies").index(i),
-                f,
-                "must be in [0.2, 2.0] rad/s for the paper_panel source",
-            ));
-        }
-    }
-    Ok(())
-}
-
-fn designs(cx: &Ctx, w: &StudyFile, variants: &[Variant]) -> Result<Vec<PtoSettings>, StudyError> {
-    if !matches!(w.kind, StudyKind::Evaluate | StudyKind::TimeDomainCheck) {
-        if !w.designs.is_empty() {
-            return Err(cx.err(
-                &root().key("designs"),
-                "[...]",
-                "only an evaluate or time_domain_check study takes designs",
-            ));
-        }
-        return Ok(Vec::new());
-    }
-    if w.designs.is_empty() {
-        if w.kind == StudyKind::TimeDomainCheck {
-            // `"design": "optimum"` instead (checked in `time_domain`).
-            return Ok(Vec::new());
-        }
-        return Err(cx.err(
-            &root(),
-            "no designs",
-            "an evaluate study needs at least one entry in designs",
-        ));
-    }
+/// Validates the `designs` list of a kind that takes designs (at least one)
+/// against every variant.
+pub(crate) fn designs(
+    cx: &Ctx,
+    list: &[PtoWire],
+    variants: &[Variant],
+) -> Result<Vec<PtoSettings>, StudyError> {
     let mut out = Vec::new();
-    for (i, d) in w.designs.iter().enumerate() {
+    for (i, d) in list.iter().enumerate() {
         let pto = PtoSettings {
             stiffness_n_m: d.pto_stiffness_n_m,
             damping_n_s_m: d.pto_damping_n_s_m,
@@ -638,9 +465,3 @@ fn designs(cx: &Ctx, w: &StudyFile, variants: &[Variant]) -> Result<Vec<PtoSetti
     }
     Ok(out)
 }
-
-mod sea;
-mod time_domain;
-
-#[cfg(test)]
-mod tests;

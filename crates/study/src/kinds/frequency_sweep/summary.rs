@@ -1,116 +1,74 @@
-//! Summaries of optimisation studies: band means, peaks, where L reaches its
-//! lower bound, and the regime boundaries (SPEC section 7).
+//! The digest of one variant's frequency sweep: band means, peaks, where L
+//! reaches its lower bound, and the regime boundaries (docs/SPEC.md
+//! section 7).
 
-use serde_json::{json, Value};
-use spamd_optimise::passive::{regime_boundaries, Regime};
+use serde::Serialize;
+use spamd_optimise::passive::{regime_boundaries, Regime, RegimeBoundary, Status};
 
-use crate::domain::{Study, Variant};
-use crate::wire::StudyKind;
+use super::OptimumBody;
+use crate::engine::summary::{mean, peak, Peak};
+use crate::engine::Record;
 
-fn num(r: &Value, key: &str) -> Option<f64> {
-    r.get(key).and_then(Value::as_f64)
+/// Per-variant digest of optimum records over frequency.
+#[derive(Debug, Clone, Serialize)]
+pub(crate) struct FrequencyDigest {
+    /// Mean RCW over the band.
+    pub band_mean_rcw: Option<f64>,
+    /// Largest RCW and its frequency.
+    pub peak_rcw: Option<Peak>,
+    /// Mean power over the band, W.
+    pub band_mean_power_w: Option<f64>,
+    /// Mean q over the band.
+    pub band_mean_q: Option<f64>,
+    /// Largest q and its frequency.
+    pub peak_q: Option<Peak>,
+    /// Mean RCW of the generic counterpart.
+    pub generic_band_mean_rcw: Option<f64>,
+    /// The lowest frequency from which L stays on its lower bound, rad/s.
+    pub tether_at_lower_bound_from_rad_s: Option<f64>,
+    /// Frequencies where the regime changes.
+    pub regime_boundaries: Vec<RegimeBoundary>,
+    /// Optima whose local refinement did not converge.
+    pub not_converged: usize,
+    /// Failed cases.
+    pub errors: usize,
 }
 
-/// (omega, value) of the largest `key`.
-fn peak(records: &[&Value], key: &str) -> Value {
-    records
+/// Digests the records of one variant (any order).
+pub(crate) fn frequency_digest(records: &[&Record<OptimumBody>]) -> FrequencyDigest {
+    let mut done: Vec<&OptimumBody> = records.iter().filter_map(|r| r.body()).collect();
+    done.sort_by(|a, b| {
+        a.optimum
+            .evaluation
+            .omega_rad_s
+            .total_cmp(&b.optimum.evaluation.omega_rad_s)
+    });
+    let w = |b: &OptimumBody| b.optimum.evaluation.omega_rad_s;
+    let rcw = |b: &OptimumBody| b.optimum.evaluation.rcw;
+    let regimes: Vec<(f64, Regime)> = done
         .iter()
-        .filter_map(|r| Some((num(r, "omega_rad_s")?, num(r, key)?)))
-        .max_by(|a, b| a.1.total_cmp(&b.1))
-        .map_or(
-            Value::Null,
-            |(w, v)| json!({ "omega_rad_s": w, "value": v }),
-        )
-}
-
-fn mean(records: &[&Value], key: &str) -> Value {
-    let vals: Vec<f64> = records.iter().filter_map(|r| num(r, key)).collect();
-    if vals.is_empty() {
-        Value::Null
-    } else {
-        json!(vals.iter().sum::<f64>() / vals.len() as f64)
-    }
-}
-
-/// Adds optimisation digests to a variant summary `s`.
-pub fn extend(study: &Study, _v: &Variant, records: &[&Value], s: &mut Value) {
-    let generic: Vec<&Value> = records.iter().filter_map(|r| r.get("generic")).collect();
-    match study.kind {
-        StudyKind::DesignSweep if study.sea_states.is_some() => {
-            crate::summary_sea::extend(study, records, s)
-        }
-        StudyKind::FrequencySweep | StudyKind::DesignSweep => {
-            let mut sorted: Vec<&Value> = records.to_vec();
-            sorted.sort_by(|a, b| {
-                num(a, "omega_rad_s")
-                    .unwrap_or(0.0)
-                    .total_cmp(&num(b, "omega_rad_s").unwrap_or(0.0))
-            });
-            let regimes: Vec<(f64, Regime)> = sorted
-                .iter()
-                .filter_map(|r| {
-                    Some((
-                        num(r, "omega_rad_s")?,
-                        serde_json::from_value(r.get("regime")?.clone()).ok()?,
-                    ))
-                })
-                .collect();
-            // The lowest frequency from which L stays on its lower bound.
-            let at_min: Vec<bool> = sorted
-                .iter()
-                .map(|r| r["at_lower_tether_bound"] == true)
-                .collect();
-            let from = at_min.iter().rposition(|&b| !b).map_or(0, |i| i + 1);
-            let l_min_from = sorted.get(from).and_then(|r| num(r, "omega_rad_s"));
-            s["band_mean_rcw"] = mean(records, "rcw");
-            s["peak_rcw"] = peak(records, "rcw");
-            s["band_mean_power_w"] = mean(records, "power_w");
-            s["band_mean_q"] = mean(records, "q");
-            s["peak_q"] = peak(records, "q");
-            s["generic_band_mean_rcw"] = mean(&generic, "rcw");
-            s["tether_at_lower_bound_from_rad_s"] = json!(l_min_from);
-            s["regime_boundaries"] = json!(regime_boundaries(&regimes));
-            s["not_converged"] = json!(records
-                .iter()
-                .filter(|r| r
-                    .get("optimiser_status")
-                    .is_some_and(|st| st != "converged"))
-                .count());
-            s["errors"] = json!(records.iter().filter(|r| r["status"] == "error").count());
-        }
-        StudyKind::TetherSweep => {
-            let mut per_omega = Vec::new();
-            for &w in &study.frequencies_rad_s {
-                let at: Vec<&Value> = records
-                    .iter()
-                    .copied()
-                    .filter(|r| num(r, "omega_rad_s") == Some(w))
-                    .collect();
-                let best = at.iter().max_by(|a, b| {
-                    num(a, "rcw")
-                        .unwrap_or(0.0)
-                        .total_cmp(&num(b, "rcw").unwrap_or(0.0))
-                });
-                let g: Vec<f64> = at
-                    .iter()
-                    .filter_map(|r| num(r.get("generic")?, "rcw"))
-                    .collect();
-                per_omega.push(json!({
-                    "omega_rad_s": w,
-                    "best_rcw": best.and_then(|r| num(r, "rcw")),
-                    "best_tether_length_m": best.and_then(|r| num(r, "tether_length_m")),
-                    "best_tether_length_over_radius": best.and_then(|r| num(r, "tether_length_over_radius")),
-                    "best_q": best.and_then(|r| num(r, "q")),
-                    "generic_rcw_min": g.iter().copied().reduce(f64::min),
-                    "generic_rcw_max": g.iter().copied().reduce(f64::max),
-                }));
-            }
-            s["per_frequency"] = json!(per_omega);
-        }
-        StudyKind::SeaStates => crate::summary_sea::extend(study, records, s),
-        StudyKind::TimeDomainCheck => {}
-        StudyKind::Hydro | StudyKind::Evaluate => {
-            s["peak_power_w"] = peak(records, "power_w");
-        }
+        .filter_map(|b| Some((w(b), b.regime?)))
+        .collect();
+    let from = done
+        .iter()
+        .rposition(|b| !b.optimum.at_lower_tether_bound)
+        .map_or(0, |i| i + 1);
+    FrequencyDigest {
+        band_mean_rcw: mean(done.iter().map(|b| rcw(b))),
+        peak_rcw: peak(done.iter().map(|b| (w(b), rcw(b)))),
+        band_mean_power_w: mean(done.iter().map(|b| b.optimum.evaluation.power_w)),
+        band_mean_q: mean(done.iter().filter_map(|b| b.q)),
+        peak_q: peak(done.iter().filter_map(|b| Some((w(b), b.q?)))),
+        generic_band_mean_rcw: mean(
+            done.iter()
+                .filter_map(|b| Some(b.generic.as_ref()?.evaluation.rcw)),
+        ),
+        tether_at_lower_bound_from_rad_s: done.get(from).map(|b| w(b)),
+        regime_boundaries: regime_boundaries(&regimes),
+        not_converged: done
+            .iter()
+            .filter(|b| b.optimum.optimiser_status != Status::Converged)
+            .count(),
+        errors: records.iter().filter(|r| r.failed()).count(),
     }
 }

@@ -1,116 +1,212 @@
-//! `sea_states` cases: planning (variant x sea state) and one optimised
-//! (K, B, L) per sea state, for the buoy and its generic counterpart.
+//! `sea_states`: K, B and L optimised per irregular sea state of an
+//! (Hs, T) grid of parametric spectra (docs/SPEC.md section 10), for each
+//! buoy and its generic counterpart; power matrix, annual energy at the
+//! site's occurrence table and capacity factor. The same per-sea-state
+//! optimum serves `design_sweep` with the annual-energy objective.
 
-use serde_json::{json, Map, Value};
+pub(crate) mod figures;
+mod section;
+mod summary;
+mod validate;
+pub(crate) mod wire;
+
+use serde::{Deserialize, Serialize};
+use spamd_model::DragStatus;
 use spamd_model::{Buoy, HydroCoefficients};
-use spamd_optimise::passive::{Bounds, Problem, TetherChoice, Variable};
+use spamd_optimise::passive::Status;
 use spamd_optimise::sea_state::{
     optimise_sea_state, per_frequency_optimal, SeaStateOptimum, SeaStateSettings,
 };
 
-use crate::domain::{Study, Variant};
-use crate::domain_sea::SeaStudy;
-use crate::hydro_bank::HydroBank;
-use crate::plan::{Case, Item};
+use crate::engine::{Record, RunContext};
+use crate::error::StudyError;
+use crate::figure::Figures;
+use crate::file::default_true;
+use crate::kinds::{Kind, StudyKind};
+use crate::study::{Common, Ctx, Layout, Variant};
 
-/// Cases of a `sea_states` study: variant-major, then sea state (row-major
-/// in (Hs, T)). `omega_index` is 0 and `omega_rad_s` the peak frequency
-/// 2 pi / Tp (the components are all of `Study::frequencies_rad_s`).
-pub fn plan(study: &Study) -> Vec<Case> {
-    let Some(sea) = &study.sea_states else {
-        return Vec::new();
-    };
-    let mut cases = Vec::new();
-    for v in 0..study.variants.len() {
-        for s in 0..sea.count() {
-            let tp = sea.spectrum(s).map_or(f64::NAN, |p| p.tp_s);
-            cases.push(Case {
-                index: cases.len(),
-                variant: v,
-                omega_index: 0,
-                omega_rad_s: 2.0 * std::f64::consts::PI / tp,
-                item: Item::SeaState(s),
-            });
-        }
-    }
-    cases
+pub(crate) use section::SeaStudy;
+pub(crate) use summary::{ranking, sea_digest, RankedDesign, SeaDigest};
+pub(crate) use validate::sea_study;
+use wire::SeaStatesWire;
+
+/// The sea-state study's fields of the study file.
+#[derive(Debug, Clone, Serialize, Deserialize, schemars::JsonSchema)]
+#[serde(deny_unknown_fields)]
+pub struct SeaStatesStudyWire {
+    /// The (Hs, T) grid, spectrum, site occurrence and rated power;
+    /// `frequencies` are the spectral components.
+    pub sea_states: SeaStatesWire,
+    /// Also optimise each buoy's generic counterpart (default true).
+    #[serde(default = "default_true")]
+    pub compare_generic: bool,
 }
 
-/// Record fields of a sea-state optimum.
-fn optimum_json(
-    o: &SeaStateOptimum,
-    buoy: &Buoy,
-    rated_power_w: Option<f64>,
-) -> Map<String, Value> {
-    let r = &o.response;
-    let mut m = Map::new();
-    let mut put = |k: &str, v: Value| {
-        m.insert(k.to_string(), v);
-    };
-    put("power_w", json!(r.mean_power_w));
-    if let Some(rated) = rated_power_w {
-        put("capped_power_w", json!(r.mean_power_w.min(rated)));
+/// A validated sea-state study.
+pub(crate) struct SeaStates {
+    /// The grid and site.
+    pub sea: SeaStudy,
+}
+
+/// The optimum of one buoy in one sea state.
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+pub(crate) struct SeaOptimumFields {
+    /// Mean absorbed power, W.
+    pub power_w: f64,
+    /// Mean power capped at the rated power, W.
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub capped_power_w: Option<f64>,
+    /// Heave part of the power, W.
+    pub power_heave_w: f64,
+    /// Pitch part, W.
+    pub power_pitch_w: f64,
+    /// Cross part, W.
+    pub power_cross_w: f64,
+    /// Incident power per metre of crest, W/m.
+    pub incident_power_w_m: f64,
+    /// Mean power / (incident power x diameter).
+    pub capture_width_ratio: f64,
+    /// PTO stiffness, N/m.
+    pub pto_stiffness_n_m: f64,
+    /// PTO damping, N s/m.
+    pub pto_damping_n_s_m: f64,
+    /// Tether length, m.
+    pub tether_length_m: f64,
+    /// L / r.
+    pub tether_length_over_radius: f64,
+    /// L on its lower bound.
+    pub at_lower_tether_bound: bool,
+    /// L on its upper bound.
+    pub at_upper_tether_bound: bool,
+    /// Significant surge (4 standard deviations), m.
+    pub surge_significant_m: f64,
+    /// Significant heave (4 standard deviations), m.
+    pub heave_significant_m: f64,
+    /// Significant pitch (4 standard deviations), degrees.
+    pub pitch_significant_deg: f64,
+    /// Significant stroke (4 standard deviations), m.
+    pub stroke_significant_m: f64,
+    /// Significant PTO force (4 standard deviations), N.
+    pub pto_force_significant_n: f64,
+    /// RMS surge velocity, m/s.
+    pub surge_rms_velocity_m_s: f64,
+    /// RMS heave velocity, m/s.
+    pub heave_rms_velocity_m_s: f64,
+    /// Stochastic surge drag damping, N s/m.
+    pub drag_damping_surge_n_s_m: f64,
+    /// Stochastic heave drag damping, N s/m.
+    pub drag_damping_heave_n_s_m: f64,
+    /// How the drag fixed point ended.
+    pub drag_status: DragStatus,
+    /// Drag fixed-point solves.
+    pub drag_iterations: usize,
+    /// Objective evaluations.
+    pub evaluations: usize,
+    /// How the optimiser ended.
+    pub optimiser_status: Status,
+    /// Why not converged, if known.
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub optimiser_note: Option<String>,
+    /// Mean power with every component at its own regular-wave optimum, W.
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub per_frequency_power_w: Option<f64>,
+    /// power_w / per_frequency_power_w.
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub power_over_per_frequency: Option<f64>,
+    /// Components whose per-frequency optimum did not converge.
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub per_frequency_not_converged: Option<usize>,
+}
+
+impl SeaOptimumFields {
+    fn new(o: &SeaStateOptimum, buoy: &Buoy, rated_power_w: Option<f64>) -> Self {
+        let r = &o.response;
+        Self {
+            power_w: r.mean_power_w,
+            capped_power_w: rated_power_w.map(|rated| r.mean_power_w.min(rated)),
+            power_heave_w: r.power.heave_w,
+            power_pitch_w: r.power.pitch_w,
+            power_cross_w: r.power.cross_w,
+            incident_power_w_m: r.incident_power_w_m,
+            capture_width_ratio: r.capture_width_ratio,
+            pto_stiffness_n_m: o.pto.stiffness_n_m,
+            pto_damping_n_s_m: o.pto.damping_n_s_m,
+            tether_length_m: o.pto.tether_length_m,
+            tether_length_over_radius: o.pto.tether_length_m / buoy.radius_m(),
+            at_lower_tether_bound: o.at_lower_tether_bound,
+            at_upper_tether_bound: o.at_upper_tether_bound,
+            surge_significant_m: r.surge_significant_m,
+            heave_significant_m: r.heave_significant_m,
+            pitch_significant_deg: r.pitch_significant_rad.to_degrees(),
+            stroke_significant_m: r.stroke_significant_m,
+            pto_force_significant_n: r.pto_force_significant_n,
+            surge_rms_velocity_m_s: r.surge_rms_velocity_m_s,
+            heave_rms_velocity_m_s: r.heave_rms_velocity_m_s,
+            drag_damping_surge_n_s_m: r.drag.damping_surge_n_s_m,
+            drag_damping_heave_n_s_m: r.drag.damping_heave_n_s_m,
+            drag_status: r.drag.status,
+            drag_iterations: r.drag.iterations,
+            evaluations: o.evaluations,
+            optimiser_status: o.status,
+            optimiser_note: o.note.clone(),
+            per_frequency_power_w: None,
+            power_over_per_frequency: None,
+            per_frequency_not_converged: None,
+        }
     }
-    put("power_heave_w", json!(r.power.heave_w));
-    put("power_pitch_w", json!(r.power.pitch_w));
-    put("power_cross_w", json!(r.power.cross_w));
-    put("incident_power_w_m", json!(r.incident_power_w_m));
-    put("capture_width_ratio", json!(r.capture_width_ratio));
-    put("pto_stiffness_n_m", json!(o.pto.stiffness_n_m));
-    put("pto_damping_n_s_m", json!(o.pto.damping_n_s_m));
-    put("tether_length_m", json!(o.pto.tether_length_m));
-    put(
-        "tether_length_over_radius",
-        json!(o.pto.tether_length_m / buoy.radius_m()),
-    );
-    put("at_lower_tether_bound", json!(o.at_lower_tether_bound));
-    put("at_upper_tether_bound", json!(o.at_upper_tether_bound));
-    put("surge_significant_m", json!(r.surge_significant_m));
-    put("heave_significant_m", json!(r.heave_significant_m));
-    put(
-        "pitch_significant_deg",
-        json!(r.pitch_significant_rad.to_degrees()),
-    );
-    put("stroke_significant_m", json!(r.stroke_significant_m));
-    put("pto_force_significant_n", json!(r.pto_force_significant_n));
-    put("surge_rms_velocity_m_s", json!(r.surge_rms_velocity_m_s));
-    put("heave_rms_velocity_m_s", json!(r.heave_rms_velocity_m_s));
-    put(
-        "drag_damping_surge_n_s_m",
-        json!(r.drag.damping_surge_n_s_m),
-    );
-    put(
-        "drag_damping_heave_n_s_m",
-        json!(r.drag.damping_heave_n_s_m),
-    );
-    put("drag_status", json!(r.drag.status));
-    put("drag_iterations", json!(r.drag.iterations));
-    put("evaluations", json!(o.evaluations));
-    put("optimiser_status", json!(o.status));
-    if let Some(note) = &o.note {
-        put("optimiser_note", json!(note));
-    }
-    m
+}
+
+/// One sea state's record body.
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+pub(crate) struct SeaBody {
+    /// Index of the sea state (row-major in (Hs, T)).
+    pub sea_state: usize,
+    /// Row (Hs index).
+    pub row: usize,
+    /// Column (period index).
+    pub column: usize,
+    /// Significant wave height, m.
+    pub hs_m: f64,
+    /// The grid's period (Tp or Te), s.
+    pub period_s: f64,
+    /// Peak frequency 2 pi / Tp, rad/s.
+    pub peak_omega_rad_s: f64,
+    /// Occurrence probability of the cell, if the study has a table.
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub occurrence_probability: Option<f64>,
+    /// Peak period, s.
+    pub tp_s: f64,
+    /// Energy period, s.
+    pub te_s: f64,
+    /// Spectral components.
+    pub components: usize,
+    /// Discrete over spectral variance.
+    pub variance_ratio: f64,
+    /// The buoy's optimum.
+    #[serde(flatten)]
+    pub optimum: SeaOptimumFields,
+    /// Power / generic power.
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub power_ratio_vs_generic: Option<f64>,
+    /// CWR / generic CWR.
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub q: Option<f64>,
+    /// The generic counterpart's optimum.
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub generic: Option<SeaOptimumFields>,
 }
 
 /// One buoy in sea state `s`: the optimum and, if asked, the reference.
 fn solve(
-    study: &Study,
+    run: &RunContext<'_>,
     sea: &SeaStudy,
     v: &Variant,
     buoy: &Buoy,
     s: usize,
     hydro: &[HydroCoefficients],
-) -> Result<Map<String, Value>, String> {
+) -> Result<SeaOptimumFields, String> {
     let (_, d) = sea.sea(s).map_err(|e| e.to_string())?;
-    let problem = Problem {
-        stiffness: Variable::Free,
-        damping: Variable::Free,
-        tether: TetherChoice::Range(Bounds {
-            min: v.tether_min_m,
-            max: v.tether_max_m,
-        }),
-    };
+    let problem = v.free_problem();
     let o = optimise_sea_state(
         buoy,
         hydro,
@@ -121,89 +217,141 @@ fn solve(
         &SeaStateSettings::default(),
     )
     .map_err(|e| e.to_string())?;
-    let mut m = optimum_json(&o, buoy, sea.rated_power_w);
+    let mut m = SeaOptimumFields::new(&o, buoy, sea.rated_power_w);
     if sea.per_frequency_reference {
-        let settings = crate::execute_optimise::settings(study);
-        let r = per_frequency_optimal(buoy, hydro, &d, &v.wave, &problem, &settings)
+        let r = per_frequency_optimal(buoy, hydro, &d, &v.wave, &problem, &run.common.optimiser)
             .map_err(|e| e.to_string())?;
-        m.insert("per_frequency_power_w".into(), json!(r.mean_power_w));
-        m.insert(
-            "power_over_per_frequency".into(),
-            json!(o.response.mean_power_w / r.mean_power_w),
-        );
-        m.insert("per_frequency_not_converged".into(), json!(r.not_converged));
+        m.per_frequency_power_w = Some(r.mean_power_w);
+        m.power_over_per_frequency = Some(o.response.mean_power_w / r.mean_power_w);
+        m.per_frequency_not_converged = Some(r.not_converged);
     }
     Ok(m)
 }
 
-/// Computes sea-state case `case` (sea state `s`) of `study`.
-pub fn run_case(study: &Study, case: &Case, s: usize, bank: &HydroBank) -> Value {
-    let v = &study.variants[case.variant];
-    let mut record = Map::new();
-    record.insert("case".into(), json!(case.index));
-    record.insert("variant".into(), json!(case.variant));
-    record.insert("buoy".into(), json!(v.buoy_name));
-    let params: Map<String, Value> = v
-        .parameters
-        .iter()
-        .map(|(n, x)| (n.clone(), json!(x)))
-        .collect();
-    record.insert("parameters".into(), Value::Object(params));
-    let Some(sea) = &study.sea_states else {
-        record.insert("status".into(), json!("error"));
-        record.insert("error".into(), json!("internal: no sea_states section"));
-        return Value::Object(record);
-    };
+/// The optimum of `v` (and its generic counterpart) in sea state `s`.
+pub(crate) fn sea_state_case(
+    run: &RunContext<'_>,
+    sea: &SeaStudy,
+    v: &Variant,
+    s: usize,
+) -> Result<SeaBody, String> {
     let (i, j) = sea.cell(s);
-    record.insert("sea_state".into(), json!(s));
-    record.insert("row".into(), json!(i));
-    record.insert("column".into(), json!(j));
-    record.insert("hs_m".into(), json!(sea.hs_m[i]));
-    record.insert("period_s".into(), json!(sea.periods_s[j]));
-    record.insert("peak_omega_rad_s".into(), json!(case.omega_rad_s));
-    if let Some(d) = &sea.diagram {
-        record.insert("occurrence_probability".into(), json!(d.probability[i][j]));
+    let (p, d) = sea.sea(s).map_err(|e| e.to_string())?;
+    let hydro: Vec<HydroCoefficients> = d
+        .components
+        .iter()
+        .map(|c| run.hydro.get(&v.buoy, c.omega_rad_s).map(|e| e.0))
+        .collect::<Result<_, _>>()
+        .map_err(|e| e.to_string())?;
+    let mine = solve(run, sea, v, &v.buoy, s, &hydro)?;
+    let generic = match &v.generic {
+        Some(g) => Some(solve(run, sea, v, g, s, &hydro).map_err(|e| format!("generic: {e}"))?),
+        None => None,
+    };
+    Ok(SeaBody {
+        sea_state: s,
+        row: i,
+        column: j,
+        hs_m: sea.hs_m[i],
+        period_s: sea.periods_s[j],
+        peak_omega_rad_s: 2.0 * std::f64::consts::PI / p.tp_s,
+        occurrence_probability: sea.diagram.as_ref().map(|d| d.probability[i][j]),
+        tp_s: p.tp_s,
+        te_s: p.tp_s * p.shape.te_over_tp(),
+        components: d.components.len(),
+        variance_ratio: d.variance_ratio(),
+        power_ratio_vs_generic: generic.as_ref().map(|g| mine.power_w / g.power_w),
+        q: generic
+            .as_ref()
+            .map(|g| mine.capture_width_ratio / g.capture_width_ratio),
+        optimum: mine,
+        generic,
+    })
+}
+
+/// The summary.
+#[derive(Debug, Serialize)]
+pub(crate) struct SeaSummary {
+    /// Per variant.
+    pub variants: Vec<crate::engine::summary::VariantSummary<SeaDigest>>,
+    /// Variants by annual energy, best first (with an occurrence table).
+    #[serde(skip_serializing_if = "Option::is_none")]
+    pub ranked_by_annual_energy: Option<Vec<RankedDesign>>,
+}
+
+/// Summarises sea-state records (shared with the design sweep).
+pub(crate) fn sea_summary(
+    sea: &SeaStudy,
+    common: &Common,
+    records: &[Record<SeaBody>],
+) -> SeaSummary {
+    let variants =
+        crate::engine::summary::per_variant(common, records, |_, rs| sea_digest(sea, rs));
+    let ranked_by_annual_energy = ranking(sea, &variants);
+    SeaSummary {
+        variants,
+        ranked_by_annual_energy,
     }
-    let result = (|| -> Result<Map<String, Value>, String> {
-        let (p, d) = sea.sea(s).map_err(|e| e.to_string())?;
-        let mut m = Map::new();
-        m.insert("tp_s".into(), json!(p.tp_s));
-        m.insert("te_s".into(), json!(p.tp_s * p.shape.te_over_tp()));
-        m.insert("components".into(), json!(d.components.len()));
-        m.insert("variance_ratio".into(), json!(d.variance_ratio()));
-        let hydro: Vec<HydroCoefficients> = d
-            .components
-            .iter()
-            .map(|c| *bank.get(&v.buoy, c.omega_rad_s).0)
-            .collect();
-        let mine = solve(study, sea, v, &v.buoy, s, &hydro)?;
-        let power = mine.get("power_w").and_then(Value::as_f64);
-        let cwr = mine.get("capture_width_ratio").and_then(Value::as_f64);
-        m.extend(mine);
-        if let Some(generic) = &v.generic {
-            let g =
-                solve(study, sea, v, generic, s, &hydro).map_err(|e| format!("generic: {e}"))?;
-            let ratio = |key: &str, mine: Option<f64>| {
-                json!(mine
-                    .zip(g.get(key).and_then(Value::as_f64))
-                    .map(|(a, b)| a / b))
-            };
-            m.insert("power_ratio_vs_generic".into(), ratio("power_w", power));
-            m.insert("q".into(), ratio("capture_width_ratio", cwr));
-            m.insert("generic".into(), Value::Object(g));
-        }
-        Ok(m)
-    })();
-    match result {
-        Ok(fields) => {
-            for (k, x) in fields {
-                record.entry(k).or_insert(x);
-            }
-        }
-        Err(message) => {
-            record.insert("status".into(), json!("error"));
-            record.insert("error".into(), json!(message));
-        }
+}
+
+impl Kind for SeaStates {
+    const KIND: StudyKind = StudyKind::SeaStates;
+    const TITLE: &'static str = "sea states";
+    type Wire = SeaStatesStudyWire;
+    type Item = usize;
+    type Body = SeaBody;
+    type Summary = SeaSummary;
+    type Shared = ();
+
+    fn layout(_cx: &Ctx, wire: &Self::Wire) -> Result<Layout, StudyError> {
+        Ok(Layout {
+            compare_generic: wire.compare_generic,
+            ..Layout::single()
+        })
     }
-    Value::Object(record)
+
+    fn validate(cx: &Ctx, wire: &Self::Wire, common: &Common) -> Result<Self, StudyError> {
+        let drag_tol = common.variants[0].wave.drag.rel_tol;
+        Ok(Self {
+            sea: sea_study(
+                cx,
+                &wire.sea_states,
+                false,
+                &common.frequencies_rad_s,
+                drag_tol,
+            )?,
+        })
+    }
+
+    fn items(&self, _common: &Common, _variant: &Variant) -> Vec<usize> {
+        (0..self.sea.count()).collect()
+    }
+
+    fn prepare(&self, _run: &RunContext<'_>) -> Result<(), StudyError> {
+        Ok(())
+    }
+
+    fn run(
+        &self,
+        run: &RunContext<'_>,
+        _shared: &(),
+        variant: &Variant,
+        s: &usize,
+    ) -> Result<SeaBody, String> {
+        sea_state_case(run, &self.sea, variant, *s)
+    }
+
+    fn summarise(&self, common: &Common, records: &[Record<SeaBody>]) -> SeaSummary {
+        sea_summary(&self.sea, common, records)
+    }
+
+    fn figures(
+        &self,
+        _common: &Common,
+        _records: &[Record<SeaBody>],
+        summary: &SeaSummary,
+        figures: &mut Figures,
+    ) -> Result<(), StudyError> {
+        figures::render(&self.sea, summary, figures)
+    }
 }

@@ -9,7 +9,7 @@ use spamd_optimise::sea_state::ScatterDiagram;
 
 /// An (Hs, T) grid of parametric sea states and the site.
 #[derive(Debug, Clone)]
-pub struct SeaStudy {
+pub(crate) struct SeaStudy {
     /// Spectrum shape (with gamma).
     pub shape: SpectrumShape,
     /// Whether `periods_s` are Tp or Te.

@@ -1,118 +1,188 @@
-//! Summaries of `sea_states` studies: the power and capture-width matrices
+//! Summaries of sea-state records: the power and capture-width matrices
 //! over (Hs, T), the annual energy at the site (MWh/yr) with each cell's
 //! mean power capped at the rated power, and the capacity factor, for the
-//! buoy and its generic counterpart.
+//! buoy and its generic counterpart; designs ranked by annual energy.
 
-use serde_json::{json, Value};
+use std::collections::BTreeMap;
+
+use serde::Serialize;
+use spamd_model::sea::PeriodKind;
+use spamd_model::DragStatus;
+use spamd_optimise::passive::Status;
 use spamd_optimise::sea_state::{annual_energy, AnnualEnergy};
 
-use crate::domain::Study;
-use crate::domain_sea::SeaStudy;
+use super::{SeaBody, SeaOptimumFields, SeaStudy};
+use crate::engine::summary::VariantSummary;
+use crate::engine::Record;
 
-type Matrix = Vec<Vec<Option<f64>>>;
+/// Rows Hs x columns T; `None` where a cell has no result.
+pub(crate) type Matrix = Vec<Vec<Option<f64>>>;
 
-/// Rows Hs x columns T of `get(record)`.
-fn matrix(sea: &SeaStudy, records: &[&Value], get: impl Fn(&Value) -> Option<f64>) -> Matrix {
-    let mut m = vec![vec![None; sea.periods_s.len()]; sea.hs_m.len()];
-    for r in records {
-        let (Some(i), Some(j)) = (r["row"].as_u64(), r["column"].as_u64()) else {
-            continue;
-        };
-        if let Some(cell) = m
-            .get_mut(i as usize)
-            .and_then(|row| row.get_mut(j as usize))
-        {
-            *cell = get(r);
+/// The annual energy of one buoy at the site.
+#[derive(Debug, Clone, Copy, Serialize)]
+pub(crate) struct EnergyFields {
+    /// Annual energy, MWh/yr.
+    pub annual_energy_mwh: f64,
+    /// Mean power over the year (capped cells), W.
+    pub mean_power_w: f64,
+    /// Mean power over the year without the cap, W.
+    pub uncapped_mean_power_w: f64,
+    /// Mean power / rated power, if rated.
+    pub capacity_factor: Option<f64>,
+    /// Occurrence probability of the cells with a result.
+    pub covered_probability: f64,
+}
+
+impl From<&AnnualEnergy> for EnergyFields {
+    fn from(e: &AnnualEnergy) -> Self {
+        Self {
+            annual_energy_mwh: e.annual_energy_mwh,
+            mean_power_w: e.mean_power_w,
+            uncapped_mean_power_w: e.uncapped_mean_power_w,
+            capacity_factor: e.capacity_factor,
+            covered_probability: e.covered_probability,
         }
     }
-    m
 }
 
-fn energy_json(e: &AnnualEnergy) -> Value {
-    json!({
-        "annual_energy_mwh": e.annual_energy_mwh,
-        "mean_power_w": e.mean_power_w,
-        "uncapped_mean_power_w": e.uncapped_mean_power_w,
-        "capacity_factor": e.capacity_factor,
-        "covered_probability": e.covered_probability,
-    })
+/// One buoy's matrices and annual energy.
+#[derive(Debug, Clone, Serialize)]
+pub(crate) struct Matrices {
+    /// Mean power per cell, W.
+    pub power_matrix_w: Matrix,
+    /// Capture-width ratio per cell.
+    pub capture_width_ratio_matrix: Matrix,
+    /// Optimal tether length per cell, m.
+    pub tether_length_matrix_m: Matrix,
+    /// Annual energy (with an occurrence table).
+    pub annual: Option<EnergyFields>,
 }
 
-/// Power matrix, CWR matrix and annual energy of one buoy's records.
-fn digest(sea: &SeaStudy, records: &[&Value]) -> (Value, Option<AnnualEnergy>) {
-    let num = |key: &'static str| move |r: &Value| r.get(key).and_then(Value::as_f64);
-    let power = matrix(sea, records, num("power_w"));
-    let energy = sea
+/// One variant's digest.
+#[derive(Debug, Clone, Serialize)]
+pub(crate) struct SeaDigest {
+    /// Rows: Hs, m.
+    pub hs_m: Vec<f64>,
+    /// Columns: periods, s.
+    pub periods_s: Vec<f64>,
+    /// Whether the periods are Tp or Te.
+    pub period: PeriodKind,
+    /// Rated power, W.
+    pub rated_power_w: Option<f64>,
+    /// The buoy's matrices.
+    #[serde(flatten)]
+    pub matrices: Matrices,
+    /// The generic counterpart's matrices.
+    #[serde(skip_serializing_if = "Option::is_none")]
+    pub generic: Option<Matrices>,
+    /// Annual energy / generic annual energy.
+    #[serde(skip_serializing_if = "Option::is_none")]
+    pub annual_energy_ratio_vs_generic: Option<f64>,
+    /// Sea states whose optimiser or drag fixed point did not converge.
+    pub not_converged: usize,
+}
+
+fn matrices<'a>(
+    sea: &SeaStudy,
+    cells: impl Iterator<Item = (usize, usize, &'a SeaOptimumFields)> + Clone,
+) -> Matrices {
+    let m = |get: fn(&SeaOptimumFields) -> f64| {
+        let mut out: Matrix = vec![vec![None; sea.periods_s.len()]; sea.hs_m.len()];
+        for (i, j, o) in cells.clone() {
+            if let Some(c) = out.get_mut(i).and_then(|row| row.get_mut(j)) {
+                *c = Some(get(o));
+            }
+        }
+        out
+    };
+    let power = m(|o| o.power_w);
+    let annual = sea
         .diagram
         .as_ref()
-        .map(|d| annual_energy(&power, d, sea.rated_power_w));
-    let v = json!({
-        "power_matrix_w": power,
-        "capture_width_ratio_matrix": matrix(sea, records, num("capture_width_ratio")),
-        "tether_length_matrix_m": matrix(sea, records, num("tether_length_m")),
-        "annual": energy.as_ref().map(energy_json),
+        .map(|d| EnergyFields::from(&annual_energy(&power, d, sea.rated_power_w)));
+    Matrices {
+        capture_width_ratio_matrix: m(|o| o.capture_width_ratio),
+        tether_length_matrix_m: m(|o| o.tether_length_m),
+        power_matrix_w: power,
+        annual,
+    }
+}
+
+/// The digest of one variant's sea-state records.
+pub(crate) fn sea_digest(sea: &SeaStudy, records: &[&Record<SeaBody>]) -> SeaDigest {
+    let done: Vec<&SeaBody> = records.iter().filter_map(|r| r.body()).collect();
+    let mine = matrices(sea, done.iter().map(|b| (b.row, b.column, &b.optimum)));
+    let has_generic = done.iter().any(|b| b.generic.is_some());
+    let generic = has_generic.then(|| {
+        matrices(
+            sea,
+            done.iter()
+                .filter_map(|b| Some((b.row, b.column, b.generic.as_ref()?))),
+        )
     });
-    (v, energy)
-}
-
-/// Adds the sea-state digests to a variant summary `s`.
-pub fn extend(study: &Study, records: &[&Value], s: &mut Value) {
-    let Some(sea) = &study.sea_states else {
-        return;
+    let ratio = match (&mine.annual, generic.as_ref().and_then(|g| g.annual)) {
+        (Some(a), Some(b)) if has_generic => Some(a.annual_energy_mwh / b.annual_energy_mwh),
+        _ => None,
     };
-    s["hs_m"] = json!(sea.hs_m);
-    s["periods_s"] = json!(sea.periods_s);
-    s["period"] = json!(sea.period);
-    s["rated_power_w"] = json!(sea.rated_power_w);
-    let (mine, e) = digest(sea, records);
-    if let Value::Object(m) = mine {
-        for (k, v) in m {
-            s[k.as_str()] = v;
-        }
-    }
-    let generic: Vec<&Value> = records.iter().filter_map(|r| r.get("generic")).collect();
-    if !generic.is_empty() {
-        // Generic records carry no row/column: pair them with their case.
-        let paired: Vec<Value> = records
+    SeaDigest {
+        hs_m: sea.hs_m.clone(),
+        periods_s: sea.periods_s.clone(),
+        period: sea.period,
+        rated_power_w: sea.rated_power_w,
+        matrices: mine,
+        generic,
+        annual_energy_ratio_vs_generic: ratio,
+        not_converged: done
             .iter()
-            .filter_map(|r| {
-                let mut g = r.get("generic")?.clone();
-                g["row"] = r["row"].clone();
-                g["column"] = r["column"].clone();
-                Some(g)
+            .filter(|b| {
+                b.optimum.optimiser_status != Status::Converged
+                    || b.optimum.drag_status == DragStatus::NotConverged
             })
-            .collect();
-        let refs: Vec<&Value> = paired.iter().collect();
-        let (g, ge) = digest(sea, &refs);
-        s["generic"] = g;
-        s["annual_energy_ratio_vs_generic"] = json!(e
-            .zip(ge)
-            .map(|(a, b)| a.annual_energy_mwh / b.annual_energy_mwh));
+            .count(),
     }
-    s["not_converged"] = json!(records
-        .iter()
-        .filter(|r| r["optimiser_status"] != "converged" || r["drag_status"] == "not_converged")
-        .count());
 }
 
-/// The variants of a study with a scatter diagram, best annual energy first
-/// (`None` without `sea_states` or occurrence table).
-pub fn ranking(study: &Study, variants: &[Value]) -> Option<Value> {
-    study.sea_states.as_ref()?.diagram.as_ref()?;
-    let mut rows: Vec<Value> = variants
+/// One row of the annual-energy ranking.
+#[derive(Debug, Clone, Serialize)]
+pub(crate) struct RankedDesign {
+    /// Variant index.
+    pub variant: usize,
+    /// Buoy label.
+    pub buoy: String,
+    /// Swept parameters.
+    pub parameters: BTreeMap<String, f64>,
+    /// Annual energy, MWh/yr.
+    pub annual_energy_mwh: Option<f64>,
+    /// Capacity factor.
+    pub capacity_factor: Option<f64>,
+    /// The generic counterpart's annual energy, MWh/yr.
+    pub generic_annual_energy_mwh: Option<f64>,
+}
+
+/// The variants best annual energy first (`None` without an occurrence
+/// table).
+pub(crate) fn ranking(
+    sea: &SeaStudy,
+    variants: &[VariantSummary<SeaDigest>],
+) -> Option<Vec<RankedDesign>> {
+    sea.diagram.as_ref()?;
+    let mut rows: Vec<RankedDesign> = variants
         .iter()
-        .map(|v| {
-            json!({
-                "variant": v["variant"],
-                "buoy": v["buoy"],
-                "parameters": v["parameters"],
-                "annual_energy_mwh": v["annual"]["annual_energy_mwh"],
-                "capacity_factor": v["annual"]["capacity_factor"],
-                "generic_annual_energy_mwh": v["generic"]["annual"]["annual_energy_mwh"],
-            })
+        .map(|v| RankedDesign {
+            variant: v.header.variant,
+            buoy: v.header.buoy.clone(),
+            parameters: v.header.parameters.clone(),
+            annual_energy_mwh: v.digest.matrices.annual.map(|a| a.annual_energy_mwh),
+            capacity_factor: v.digest.matrices.annual.and_then(|a| a.capacity_factor),
+            generic_annual_energy_mwh: v
+                .digest
+                .generic
+                .as_ref()
+                .and_then(|g| g.annual)
+                .map(|a| a.annual_energy_mwh),
         })
         .collect();
-    let key = |v: &Value| v["annual_energy_mwh"].as_f64().unwrap_or(f64::NEG_INFINITY);
+    let key = |r: &RankedDesign| r.annual_energy_mwh.unwrap_or(f64::NEG_INFINITY);
     rows.sort_by(|a, b| key(b).total_cmp(&key(a)));
-    Some(json!(rows))
+    Some(rows)
 }

@@ -5,11 +5,11 @@ use spamd_model::sea::{
 };
 use spamd_optimise::sea_state::ScatterDiagram;
 
-use super::{root, values, Ctx};
-use crate::domain_sea::SeaStudy;
+use super::section::SeaStudy;
+use super::wire::{PeriodWire, SeaDragWire, SeaStatesWire, SpectrumWire};
 use crate::error::{JsonPath, StudyError};
-use crate::wire::{StudyFile, StudyKind, ValuesWire};
-use crate::wire_sea::{ObjectiveWire, PeriodWire, SeaDragWire, SpectrumWire};
+use crate::file::ValuesWire;
+use crate::study::{root, values, Ctx};
 
 /// Least fraction of each sea state's variance the component grid must
 /// capture (before any normalisation).
@@ -23,46 +23,18 @@ fn element(path: &JsonPath, v: &ValuesWire, i: usize) -> JsonPath {
     }
 }
 
-/// Validates `sea_states` for a `sea_states` study (required there, refused
-/// elsewhere). `frequencies_rad_s` are the component centres.
-pub(super) fn sea_study(
+/// Validates a `sea_states` section; `require_occurrence` for objectives
+/// that need the annual energy. `frequencies_rad_s` are the component
+/// centres and `drag_tol` the drag fixed-point tolerance.
+pub(crate) fn sea_study(
     cx: &Ctx,
-    w: &StudyFile,
+    s: &SeaStatesWire,
+    require_occurrence: bool,
     frequencies_rad_s: &[f64],
-) -> Result<Option<SeaStudy>, StudyError> {
+    drag_tol: f64,
+) -> Result<SeaStudy, StudyError> {
     let path = root().key("sea_states");
-    let annual = w.objective == ObjectiveWire::AnnualEnergy;
-    if annual && w.kind != StudyKind::DesignSweep {
-        return Err(cx.err(
-            &root().key("objective"),
-            "\"annual_energy\"",
-            "only a design_sweep takes an objective (a sea_states study always reports annual energy)",
-        ));
-    }
-    let takes_seas = w.kind == StudyKind::SeaStates || annual;
-    let s = match &w.sea_states {
-        None if takes_seas => {
-            return Err(cx.err(
-                &root(),
-                "no sea_states",
-                if annual {
-                    "an annual_energy objective needs a sea_states section"
-                } else {
-                    "a sea_states study needs a sea_states section"
-                },
-            ))
-        }
-        None => return Ok(None),
-        Some(_) if !takes_seas => {
-            return Err(cx.err(
-                &path,
-                "{...}",
-                "only a sea_states study or a design_sweep with \"objective\": \"annual_energy\" takes sea_states",
-            ))
-        }
-        Some(s) => s,
-    };
-    if annual && s.occurrence.is_none() {
+    if require_occurrence && s.occurrence.is_none() {
         return Err(cx.err(
             &path,
             "no occurrence",
@@ -157,7 +129,7 @@ pub(super) fn sea_study(
                 SeaDragWire::Stochastic => SeaDragModel::Stochastic,
                 SeaDragWire::Off => SeaDragModel::Off,
             },
-            rel_tol: w.wave.drag_tol,
+            rel_tol: drag_tol,
             ..SeaDragSettings::default()
         },
         per_frequency_reference: s.per_frequency_reference,
@@ -192,5 +164,5 @@ pub(super) fn sea_study(
             }
         }
     }
-    Ok(Some(study))
+    Ok(study)
 }

@@ -7,7 +7,7 @@
 use schemars::JsonSchema;
 use serde::{Deserialize, Serialize};
 
-use crate::wire::ValuesWire;
+use crate::file::ValuesWire;
 
 /// The irregular-sea grid of a `sea_states` study.
 #[derive(Debug, Clone, Serialize, Deserialize, JsonSchema)]
@@ -107,18 +107,4 @@ pub enum OccurrenceUnitWire {
     Percent,
     /// Hours per year.
     HoursPerYear,
-}
-
-/// What a `design_sweep` scores each grid point by.
-#[derive(Debug, Clone, Copy, Default, PartialEq, Eq, Serialize, Deserialize, JsonSchema)]
-#[serde(rename_all = "snake_case")]
-pub enum ObjectiveWire {
-    /// A frequency sweep per grid point, K, B and L optimised per
-    /// frequency; RCW and q reported (default).
-    #[default]
-    Rcw,
-    /// One (K, B, L) optimised per sea state of `sea_states` for every grid
-    /// point; the annual energy at its occurrence table is reported and the
-    /// grid points ranked by it.
-    AnnualEnergy,
 }

@@ -1,88 +1,165 @@
 //! Summary of a `time_domain_check`: per (frequency, design) the ratios of
 //! time- to frequency-domain power and amplitudes against wave amplitude,
-//! the slack onset and the status counts.
+//! the slack and emergence onsets and the status counts.
 
-use serde_json::{json, Value};
+use serde::Serialize;
+use spamd_model::time_domain::SimulationStatus;
 
-use crate::domain::{Study, Variant};
-use crate::wire::StudyKind;
+use super::{DesignRef, TimeDomainBody};
+use crate::engine::summary::{per_variant, VariantSummary};
+use crate::engine::Record;
+use crate::study::Common;
 
-fn num(r: &Value, key: &str) -> f64 {
-    r.get(key).and_then(Value::as_f64).unwrap_or(f64::NAN)
+/// One amplitude's row.
+#[derive(Debug, Clone, Serialize)]
+pub(crate) struct AmplitudeRow {
+    /// Wave amplitude, m.
+    pub wave_amplitude_m: f64,
+    /// How the simulation ended.
+    pub simulation_status: SimulationStatus,
+    /// td / fd power.
+    pub power_ratio: f64,
+    /// td power / Lorentz fd power.
+    pub power_ratio_vs_lorentz: Option<f64>,
+    /// td / fd surge.
+    pub surge_ratio: f64,
+    /// td / fd heave.
+    pub heave_ratio: f64,
+    /// td / fd pitch.
+    pub pitch_ratio: f64,
+    /// td / fd stroke.
+    pub stroke_ratio: f64,
+    /// Time-domain power, W.
+    pub td_power_w: f64,
+    /// Frequency-domain power, W.
+    pub fd_power_w: f64,
+    /// Least tension, N.
+    pub tension_min_n: f64,
+    /// Slack in the last period.
+    pub slack: bool,
+    /// Emerged in the last period.
+    pub emerged: bool,
+    /// Energy balance residual.
+    pub energy_residual: f64,
 }
 
-/// Adds the time-domain digest to a variant summary `s`.
-pub fn extend(study: &Study, _v: &Variant, records: &[&Value], s: &mut Value) {
-    if study.kind != StudyKind::TimeDomainCheck {
-        return;
-    }
-    // Groups in record (plan) order: frequency, then design.
-    let mut groups: Vec<(f64, Value, Vec<&Value>)> = Vec::new();
-    for r in records {
-        let w = num(r, "omega_rad_s");
-        let d = r.get("design").cloned().unwrap_or(Value::Null);
-        match groups
-            .iter_mut()
-            .find(|(gw, gd, _)| gw.to_bits() == w.to_bits() && *gd == d)
-        {
-            Some(g) => g.2.push(r),
-            None => groups.push((w, d, vec![r])),
+/// One (frequency, design) group.
+#[derive(Debug, Clone, Serialize)]
+pub(crate) struct DesignGroup {
+    /// Frequency, rad/s.
+    pub omega_rad_s: f64,
+    /// The design.
+    pub design: DesignRef,
+    /// Its PTO stiffness, N/m.
+    pub pto_stiffness_n_m: f64,
+    /// Its PTO damping, N s/m.
+    pub pto_damping_n_s_m: f64,
+    /// Its tether length, m.
+    pub tether_length_m: f64,
+    /// Rows by increasing amplitude.
+    pub by_amplitude: Vec<AmplitudeRow>,
+    /// Least amplitude at which the tether went slack, m.
+    pub slack_onset_amplitude_m: Option<f64>,
+    /// Least amplitude at which the sphere emerged, m.
+    pub emergence_onset_amplitude_m: Option<f64>,
+    /// Largest |power ratio - 1|.
+    pub max_abs_power_deviation: Option<f64>,
+}
+
+/// Per-variant digest.
+#[derive(Debug, Clone, Serialize)]
+pub(crate) struct TimeDomainDigest {
+    /// Groups in plan order (frequency, then design).
+    pub time_domain: Vec<DesignGroup>,
+    /// Cases that reached a steady state.
+    pub steady: usize,
+    /// Cases that did not.
+    pub not_steady: usize,
+    /// Cases stopped by a slack tether.
+    pub slack: usize,
+    /// Cases that diverged.
+    pub diverged: usize,
+}
+
+/// The summary.
+#[derive(Debug, Serialize)]
+pub(crate) struct TimeDomainSummary {
+    /// Per variant.
+    pub variants: Vec<VariantSummary<TimeDomainDigest>>,
+}
+
+/// The groups of one variant's records: (frequency, design) in plan order.
+pub(crate) fn groups<'r>(records: &[&'r Record<TimeDomainBody>]) -> Vec<Vec<&'r TimeDomainBody>> {
+    let mut groups: Vec<Vec<&TimeDomainBody>> = Vec::new();
+    for b in records.iter().filter_map(|r| r.body()) {
+        match groups.iter_mut().find(|g| {
+            g[0].omega_rad_s.to_bits() == b.omega_rad_s.to_bits() && g[0].design == b.design
+        }) {
+            Some(g) => g.push(b),
+            None => groups.push(vec![b]),
         }
     }
-    let digest: Vec<Value> = groups
-        .into_iter()
-        .map(|(w, d, mut rs)| {
-            rs.sort_by(|a, b| num(a, "wave_amplitude_m").total_cmp(&num(b, "wave_amplitude_m")));
-            let rows: Vec<Value> = rs
-                .iter()
-                .map(|r| {
-                    json!({
-                        "wave_amplitude_m": r.get("wave_amplitude_m"),
-                        "status": r.get("status"),
-                        "power_ratio": r.get("power_ratio"),
-                        "power_ratio_vs_lorentz": r.get("power_ratio_vs_lorentz"),
-                        "surge_ratio": r.get("surge_ratio"),
-                        "heave_ratio": r.get("heave_ratio"),
-                        "pitch_ratio": r.get("pitch_ratio"),
-                        "stroke_ratio": r.get("stroke_ratio"),
-                        "td_power_w": r.get("td_power_w"),
-                        "fd_power_w": r.get("fd_power_w"),
-                        "tension_min_n": r.get("tension_min_n"),
-                        "slack": r.get("slack"),
-                        "emerged": r.get("emerged"),
-                        "energy_residual": r.get("energy_residual"),
-                    })
-                })
-                .collect();
-            let onset = |key: &str| {
-                rs.iter()
-                    .find(|r| r.get(key) == Some(&Value::Bool(true)))
-                    .map(|r| num(r, "wave_amplitude_m"))
-            };
-            let max_dev = rs
-                .iter()
-                .map(|r| (num(r, "power_ratio") - 1.0).abs())
-                .filter(|x| x.is_finite())
-                .fold(None, |acc: Option<f64>, x| {
-                    Some(acc.map_or(x, |a| a.max(x)))
-                });
-            json!({
-                "omega_rad_s": w,
-                "design": d,
-                "pto_stiffness_n_m": rs.first().map(|r| num(r, "pto_stiffness_n_m")),
-                "pto_damping_n_s_m": rs.first().map(|r| num(r, "pto_damping_n_s_m")),
-                "tether_length_m": rs.first().map(|r| num(r, "tether_length_m")),
-                "by_amplitude": rows,
-                "slack_onset_amplitude_m": onset("slack"),
-                "emergence_onset_amplitude_m": onset("emerged"),
-                "max_abs_power_deviation": max_dev,
+    for g in &mut groups {
+        g.sort_by(|a, b| a.wave_amplitude_m.total_cmp(&b.wave_amplitude_m));
+    }
+    groups
+}
+
+fn group(rs: &[&TimeDomainBody]) -> DesignGroup {
+    let onset =
+        |f: fn(&TimeDomainBody) -> bool| rs.iter().find(|b| f(b)).map(|b| b.wave_amplitude_m);
+    DesignGroup {
+        omega_rad_s: rs[0].omega_rad_s,
+        design: rs[0].design,
+        pto_stiffness_n_m: rs[0].pto_stiffness_n_m,
+        pto_damping_n_s_m: rs[0].pto_damping_n_s_m,
+        tether_length_m: rs[0].tether_length_m,
+        by_amplitude: rs
+            .iter()
+            .map(|b| AmplitudeRow {
+                wave_amplitude_m: b.wave_amplitude_m,
+                simulation_status: b.simulation_status,
+                power_ratio: b.power_ratio,
+                power_ratio_vs_lorentz: b.power_ratio_vs_lorentz,
+                surge_ratio: b.surge_ratio,
+                heave_ratio: b.heave_ratio,
+                pitch_ratio: b.pitch_ratio,
+                stroke_ratio: b.stroke_ratio,
+                td_power_w: b.td_power_w,
+                fd_power_w: b.fd_power_w,
+                tension_min_n: b.tension_min_n,
+                slack: b.slack,
+                emerged: b.emerged,
+                energy_residual: b.energy_residual,
             })
-        })
-        .collect();
-    let count = |status: &str| records.iter().filter(|r| r["status"] == status).count();
-    s["time_domain"] = json!(digest);
-    s["steady"] = json!(count("steady"));
-    s["not_steady"] = json!(count("not_steady"));
-    s["slack"] = json!(count("slack"));
-    s["diverged"] = json!(count("diverged"));
+            .collect(),
+        slack_onset_amplitude_m: onset(|b| b.slack),
+        emergence_onset_amplitude_m: onset(|b| b.emerged),
+        max_abs_power_deviation: rs
+            .iter()
+            .map(|b| (b.power_ratio - 1.0).abs())
+            .filter(|x| x.is_finite())
+            .reduce(f64::max),
+    }
+}
+
+/// Summarises the records of a time-domain check.
+pub(crate) fn summarise(common: &Common, records: &[Record<TimeDomainBody>]) -> TimeDomainSummary {
+    TimeDomainSummary {
+        variants: per_variant(common, records, |_, rs| {
+            let count = |s: SimulationStatus| {
+                rs.iter()
+                    .filter_map(|r| r.body())
+                    .filter(|b| b.simulation_status == s)
+                    .count()
+            };
+            TimeDomainDigest {
+                time_domain: groups(rs).iter().map(|g| group(g)).collect(),
+                steady: count(SimulationStatus::Steady),
+                not_steady: count(SimulationStatus::NotSteady),
+                slack: count(SimulationStatus::Slack),
+                diverged: count(SimulationStatus::Diverged),
+            }
+        }),
+    }
 }

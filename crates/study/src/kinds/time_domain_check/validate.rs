@@ -4,44 +4,22 @@
 use spamd_model::time_domain::{DragVelocity, KernelSettings, SimulationSettings, TetherModel};
 use spamd_model::PtoSettings;
 
-use super::{root, Ctx};
-use crate::domain::TimeDomainStudy;
+use super::wire::{DragVelocityWire, TetherModelWire, TimeDomainWire};
+use super::TimeDomainStudy;
 use crate::error::StudyError;
-use crate::wire::{HydroSourceWire, StudyFile, StudyKind};
-use crate::wire_time_domain::{DragVelocityWire, TetherModelWire};
+use crate::hydro::HydroChoice;
+use crate::study::{root, Ctx};
 
-/// The validated time-domain section, `None` for other kinds (which must not
-/// have one).
+/// Validates the `time_domain` section and the choice between `designs`
+/// and `"design": "optimum"`; the hydrodynamic source must cover the
+/// frequencies the radiation kernel samples.
 pub(super) fn check(
     cx: &Ctx,
-    w: &StudyFile,
+    td: &TimeDomainWire,
+    optimum: bool,
     designs: &[PtoSettings],
-) -> Result<Option<TimeDomainStudy>, StudyError> {
-    if w.kind != StudyKind::TimeDomainCheck {
-        if w.time_domain.is_some() {
-            return Err(cx.err(
-                &root().key("time_domain"),
-                "{...}",
-                "only a time_domain_check study takes time_domain",
-            ));
-        }
-        if w.design.is_some() {
-            return Err(cx.err(
-                &root().key("design"),
-                "\"optimum\"",
-                "only a time_domain_check study takes design",
-            ));
-        }
-        return Ok(None);
-    }
-    let Some(td) = &w.time_domain else {
-        return Err(cx.err(
-            &root(),
-            "no time_domain",
-            "a time_domain_check needs time_domain with amplitudes_m",
-        ));
-    };
-    let optimum = w.design.is_some();
+    hydro: &HydroChoice,
+) -> Result<TimeDomainStudy, StudyError> {
     if optimum && !designs.is_empty() {
         return Err(cx.err(
             &root().key("designs"),
@@ -54,13 +32,6 @@ pub(super) fn check(
             &root(),
             "no designs",
             "a time_domain_check needs designs or \"design\": \"optimum\"",
-        ));
-    }
-    if w.hydro.source != HydroSourceWire::Multipole {
-        return Err(cx.err(
-            &root().key("hydro").key("source"),
-            "paper_panel",
-            "a time_domain_check needs the multipole source (the radiation kernel needs B(omega) up to ~4 rad/s)",
         ));
     }
     let p = root().key("time_domain");
@@ -121,13 +92,27 @@ pub(super) fn check(
         },
         record_every: td.series_every,
     };
-    Ok(Some(TimeDomainStudy {
+    let kernel = KernelSettings {
+        t_max_s: td.kernel_t_max_s,
+        ..KernelSettings::default()
+    };
+    if let Some((lo, hi)) = hydro.range_rad_s() {
+        // The kernel integrates B(omega) from its first sample to its limit.
+        if lo > kernel.d_omega_rad_s || hi < kernel.omega_limit_rad_s {
+            return Err(cx.err(
+                &root().key("hydro").key("source"),
+                format!("\"{}\"", hydro.name()),
+                format!(
+                    "a time_domain_check samples B(omega) over [{}, {}] rad/s for its radiation kernel; this source covers only [{lo}, {hi}] rad/s: use \"multipole\"",
+                    kernel.d_omega_rad_s, kernel.omega_limit_rad_s
+                ),
+            ));
+        }
+    }
+    Ok(TimeDomainStudy {
         amplitudes_m: td.amplitudes_m.clone(),
         optimum,
         settings,
-        kernel: KernelSettings {
-            t_max_s: td.kernel_t_max_s,
-            ..KernelSettings::default()
-        },
-    }))
+        kernel,
+    })
 }

@@ -5,88 +5,113 @@
 //! with the modal phase difference psi on a right-hand axis,
 //! (d) RCW of the SPAMD and the generic buoy.
 
-use std::path::Path;
+use plotters::style::RGBColor;
 
-use serde_json::Value;
-
-use super::axes::{Figure, Panel, Series, Stroke, GENERIC, PALETTE, REFERENCE, SPAMD};
-use super::data::{abs_pair, generic, has_data, mode_component, num, tag, xy, Run};
-use super::{emit, variant_tag, Rendered};
+use crate::engine::Record;
 use crate::error::StudyError;
+use crate::figure::axes::{Figure, Panel, Series, Stroke, GENERIC, PALETTE, REFERENCE, SPAMD};
+use crate::figure::{has_data, tag, variant_bodies, variant_tag, xy, Figures};
+use crate::kinds::frequency_sweep::OptimumBody;
+use crate::records::OptimumFields;
+use crate::study::Common;
 
+/// The x-axis label of every panel.
 const L_OVER_R: &str = "tether length / radius L/r (–)";
 
-/// Components of a mode shape: name and colour.
-pub const COMPONENTS: [(&str, usize); 3] = [("surge x", 0), ("heave z", 1), ("pitch θ", 2)];
+/// Components of a mode shape: name and DOF index (also the index into
+/// [`COMPONENT_COLORS`]).
+pub(crate) const COMPONENTS: [(&str, usize); 3] = [("surge x", 0), ("heave z", 1), ("pitch θ", 2)];
 
 /// Colours of Modes 1, 2, 3.
-pub const MODE_COLORS: [plotters::style::RGBColor; 3] = [PALETTE[0], PALETTE[1], PALETTE[2]];
+pub(crate) const MODE_COLORS: [RGBColor; 3] = [PALETTE[0], PALETTE[1], PALETTE[2]];
 
 /// Colours of the x, z, theta components.
-pub const COMPONENT_COLORS: [plotters::style::RGBColor; 3] = [PALETTE[0], PALETTE[2], PALETTE[3]];
+pub(crate) const COMPONENT_COLORS: [RGBColor; 3] = [PALETTE[0], PALETTE[2], PALETTE[3]];
+
+/// |z| of an `[re, im]` pair.
+fn magnitude(z: [f64; 2]) -> f64 {
+    z[0].hypot(z[1])
+}
+
+/// What one figure shows, besides its data.
+struct Caption<'a> {
+    /// The wave frequency, rad/s.
+    omega: f64,
+    /// The buoy drawn in panels (a)-(c).
+    who: &'a str,
+    /// The paper's figure number.
+    fig_no: &'a str,
+    /// The variant note of the title.
+    note: &'a str,
+}
 
 /// Writes `fig10-tether-spamd*.svg` and, with a generic comparison,
 /// `fig08-tether-generic*.svg`, per variant and frequency.
-pub fn render(run: &Run, out: &Path, figures: &mut Vec<Rendered>) -> Result<(), StudyError> {
-    let freqs = &run.study.frequencies_rad_s;
-    for v in 0..run.study.variants.len() {
-        let all = run.variant_records(v);
+pub(crate) fn render(
+    common: &Common,
+    records: &[Record<OptimumBody>],
+    figures: &mut Figures,
+) -> Result<(), StudyError> {
+    let freqs = &common.frequencies_rad_s;
+    for v in 0..common.variants.len() {
+        let all = variant_bodies(records, v);
         for &w in freqs {
-            let mut recs: Vec<&Value> = all
+            let mut recs: Vec<&OptimumBody> = all
                 .iter()
                 .copied()
-                .filter(|r| num(r, "omega_rad_s") == w)
+                .filter(|b| b.optimum.evaluation.omega_rad_s == w)
                 .collect();
             if recs.is_empty() {
                 continue;
             }
             recs.sort_by(|a, b| {
-                num(a, "tether_length_over_radius").total_cmp(&num(b, "tether_length_over_radius"))
+                a.optimum
+                    .tether_length_over_radius
+                    .total_cmp(&b.optimum.tether_length_over_radius)
             });
-            let (mut suffix, note) = variant_tag(run, v);
+            let (mut suffix, note) = variant_tag(common, v);
             if freqs.len() > 1 {
                 suffix.push_str(&format!("-w{}", tag(w)));
             }
-            let own: Vec<&Value> = recs.clone();
-            let fig = figure(run, &recs, &own, w, "SPAMD", "Fig. 10", &note);
-            emit(
-                &fig,
-                out,
-                &format!("fig10-tether-spamd{suffix}.svg"),
-                figures,
-            )?;
-            let gen: Vec<&Value> = recs.iter().filter_map(|r| generic(r)).collect();
+            let own: Vec<&OptimumFields> = recs.iter().map(|b| &b.optimum).collect();
+            let caption = Caption {
+                omega: w,
+                who: "SPAMD",
+                fig_no: "Fig. 10",
+                note: &note,
+            };
+            let fig = figure(common, &recs, &own, &caption);
+            figures.emit(&fig, &format!("fig10-tether-spamd{suffix}.svg"))?;
+            let gen: Vec<&OptimumFields> = recs.iter().filter_map(|b| b.generic.as_ref()).collect();
             if gen.len() == recs.len() {
-                let fig = figure(run, &recs, &gen, w, "generic buoy", "Fig. 8", &note);
-                emit(
-                    &fig,
-                    out,
-                    &format!("fig08-tether-generic{suffix}.svg"),
-                    figures,
-                )?;
+                let caption = Caption {
+                    who: "generic buoy",
+                    fig_no: "Fig. 8",
+                    ..caption
+                };
+                let fig = figure(common, &recs, &gen, &caption);
+                figures.emit(&fig, &format!("fig08-tether-generic{suffix}.svg"))?;
             }
         }
     }
     Ok(())
 }
 
-/// The four panels for the buoy whose optimum records are `own` (aligned
-/// with the SPAMD records `recs`, which carry the x values and the RCW pair).
+/// The four panels for the buoy whose optima are `own` (aligned with the
+/// SPAMD records `recs`, which carry the x values and the RCW pair).
 fn figure(
-    run: &Run,
-    recs: &[&Value],
-    own: &[&Value],
-    omega: f64,
-    who: &str,
-    fig_no: &str,
-    note: &str,
+    common: &Common,
+    recs: &[&OptimumBody],
+    own: &[&OptimumFields],
+    caption: &Caption<'_>,
 ) -> Figure {
+    let omega = caption.omega;
     let xs: Vec<f64> = recs
         .iter()
-        .map(|r| num(r, "tether_length_over_radius"))
+        .map(|b| b.optimum.tether_length_over_radius)
         .collect();
-    let along = |f: &dyn Fn(&Value) -> f64| -> Vec<(f64, f64)> {
-        xs.iter().zip(own).map(|(x, r)| (*x, f(r))).collect()
+    let along = |f: &dyn Fn(&OptimumFields) -> f64| -> Vec<(f64, f64)> {
+        xs.iter().zip(own).map(|(x, o)| (*x, f(o))).collect()
     };
     let x_range = {
         let lo = xs
@@ -106,14 +131,14 @@ fn figure(
     for (i, c) in MODE_COLORS.iter().enumerate().take(2) {
         a.push(Series::line(
             format!("Mode {}", i + 1),
-            along(&|r| super::data::num_at(r, "natural_frequencies_rad_s", i)),
+            along(&|o| o.evaluation.natural_frequencies_rad_s[i]),
             *c,
         ));
     }
     a.push(
         Series::line(
             "decoupled heave (P15)",
-            along(&|r| num(r, "decoupled_heave_rad_s")),
+            along(&|o| o.evaluation.decoupled_heave_rad_s),
             PALETTE[4],
         )
         .stroked(Stroke::Dashed),
@@ -121,7 +146,7 @@ fn figure(
     a.push(
         Series::line(
             "decoupled surge (P16)",
-            along(&|r| num(r, "decoupled_surge_rad_s")),
+            along(&|o| o.evaluation.decoupled_surge_rad_s),
             PALETTE[5],
         )
         .stroked(Stroke::Dashed),
@@ -142,44 +167,38 @@ fn figure(
         for (name, c) in COMPONENTS {
             let s = Series::line(
                 format!("Mode {} {name}", m + 1),
-                along(&|r| mode_component(r, m, c)),
+                along(&|o| o.evaluation.mode_shapes[m][c]),
                 COMPONENT_COLORS[c],
             );
             b.push(if m == 1 { s.stroked(Stroke::Dashed) } else { s });
         }
     }
     // (c) modal PTO velocities.
-    let pto = |i: usize| {
-        move |r: &Value| abs_pair(r.get("modal_pto_velocities_m_s").and_then(|a| a.get(i)))
-    };
+    let pto =
+        |i: usize| move |o: &OptimumFields| magnitude(o.evaluation.modal_pto_velocities_m_s[i]);
     let c = vec![
         Series::line("|ΔL̇₁| Mode 1", along(&pto(0)), MODE_COLORS[0]),
         Series::line("|ΔL̇₂| Mode 2", along(&pto(1)), MODE_COLORS[1]),
         Series::line(
             "|ΔL̇| total",
-            along(&|r| abs_pair(r.get("tether_velocity_m_s"))),
+            along(&|o| magnitude(o.evaluation.tether_velocity_m_s)),
             PALETTE[7],
         )
         .stroked(Stroke::Dashed),
         Series::line(
             "ψ = arg(X₂/X₁) (right)",
-            along(&|r| num(r, "psi_deg")),
+            along(&|o| o.evaluation.psi_deg),
             PALETTE[3],
         )
         .stroked(Stroke::Dotted)
         .on_secondary(),
     ];
     // (d) RCW of both buoys.
-    let spamd_rcw = xy(
-        recs,
-        |r| num(r, "tether_length_over_radius"),
-        |r| num(r, "rcw"),
-    );
-    let generic_rcw = xy(
-        recs,
-        |r| num(r, "tether_length_over_radius"),
-        |r| generic(r).map_or(f64::NAN, |g| num(g, "rcw")),
-    );
+    let l_over_r = |b: &OptimumBody| b.optimum.tether_length_over_radius;
+    let spamd_rcw = xy(recs, l_over_r, |b| b.optimum.evaluation.rcw);
+    let generic_rcw = xy(recs, l_over_r, |b| {
+        b.generic.as_ref().map_or(f64::NAN, |g| g.evaluation.rcw)
+    });
     let mut d = vec![Series::line("SPAMD", spamd_rcw, SPAMD).widened(3)];
     if has_data(&generic_rcw) {
         d.push(
@@ -222,8 +241,8 @@ fn figure(
     ];
     Figure {
         title: format!(
-            "{fig_no} — {who} vs tether length at ω = {omega} rad/s ({}){note}",
-            run.study.name
+            "{} — {} vs tether length at ω = {omega} rad/s ({}){}",
+            caption.fig_no, caption.who, common.name, caption.note
         ),
         panels,
         cols: 2,

@@ -1,0 +1,102 @@
+//! The typed record of one case, as one line of `results.jsonl`: a header
+//! shared by every kind, then either the kind's body or the error message
+//! of a case that failed at run time.
+
+use std::collections::BTreeMap;
+
+use serde::{Deserialize, Serialize};
+
+use crate::study::Variant;
+
+/// Version of the record layout this build writes. Version 2 renamed the
+/// overloaded `status` to `drag_status` (regular-wave records),
+/// `simulation_status` (time-domain records) and `error` (failed cases).
+pub const RECORD_VERSION: u32 = 2;
+
+/// Fields every record starts with.
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+pub(crate) struct Header {
+    /// Position in the plan: the identity of the case.
+    pub case: usize,
+    /// Index of the variant (buoy and design-grid point).
+    pub variant: usize,
+    /// The buoy's label.
+    pub buoy: String,
+    /// The swept parameters of the variant, by name.
+    pub parameters: BTreeMap<String, f64>,
+}
+
+impl Header {
+    /// The header of case `case` of `variant`.
+    pub fn new(case: usize, variant: &Variant) -> Self {
+        Self {
+            case,
+            variant: variant.index,
+            buoy: variant.buoy_name.clone(),
+            parameters: variant.parameters.iter().cloned().collect(),
+        }
+    }
+}
+
+/// One case's record.
+#[derive(Debug, Clone, Serialize, Deserialize)]
+pub(crate) struct Record<B> {
+    /// The shared header.
+    #[serde(flatten)]
+    pub header: Header,
+    /// The result, or why there is none.
+    #[serde(flatten)]
+    pub outcome: Outcome<B>,
+}
+
+/// A case's result.
+#[derive(Debug, Clone, Serialize, Deserialize)]
+#[serde(untagged)]
+pub(crate) enum Outcome<B> {
+    /// The case failed at run time (validation should make this rare).
+    Failed {
+        /// What went wrong.
+        error: String,
+    },
+    /// The kind's result fields.
+    Done(B),
+}
+
+impl<B> Record<B> {
+    /// The body, unless the case failed.
+    pub fn body(&self) -> Option<&B> {
+        match &self.outcome {
+            Outcome::Done(b) => Some(b),
+            Outcome::Failed { .. } => None,
+        }
+    }
+
+    /// True if the case failed.
+    pub fn failed(&self) -> bool {
+        matches!(self.outcome, Outcome::Failed { .. })
+    }
+}
+
+/// The first non-finite number of a serialised body (serde_json writes NaN
+/// and infinities as `null`; optional fields are skipped when absent, so
+/// any `null` is a non-finite number), as its dotted path.
+pub(crate) fn first_null(v: &serde_json::Value, prefix: &str) -> Option<String> {
+    match v {
+        serde_json::Value::Null => Some(prefix.to_string()),
+        serde_json::Value::Object(m) => m.iter().find_map(|(k, x)| {
+            first_null(
+                x,
+                &if prefix.is_empty() {
+                    k.clone()
+                } else {
+                    format!("{prefix}.{k}")
+                },
+            )
+        }),
+        serde_json::Value::Array(a) => a
+            .iter()
+            .enumerate()
+            .find_map(|(i, x)| first_null(x, &format!("{prefix}[{i}]"))),
+        _ => None,
+    }
+}

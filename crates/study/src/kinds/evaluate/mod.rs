@@ -1,0 +1,157 @@
+//! `evaluate`: given designs (K, B, L) evaluated at each frequency, for
+//! each buoy: response, power, RCW, modes.
+
+use schemars::JsonSchema;
+use serde::{Deserialize, Serialize};
+use spamd_model::{evaluate, PtoSettings};
+
+use crate::engine::summary::{peak, per_variant, Peak, VariantSummary};
+use crate::engine::{Record, RunContext};
+use crate::error::StudyError;
+use crate::figure::Figures;
+use crate::file::PtoWire;
+use crate::kinds::frequency_sweep::trajectory_samples;
+use crate::kinds::{Kind, StudyKind};
+use crate::records::EvaluationFields;
+use crate::study::{designs, root, Common, Ctx, Variant};
+
+/// The evaluate study's fields of the study file.
+#[derive(Debug, Clone, Serialize, Deserialize, JsonSchema)]
+#[serde(deny_unknown_fields)]
+pub struct EvaluateWire {
+    /// The designs to evaluate at every frequency (at least one).
+    #[serde(default)]
+    pub designs: Vec<PtoWire>,
+    /// Samples of the trajectory per period to record at each case (0 = none).
+    #[serde(default)]
+    pub trajectory_samples: usize,
+}
+
+/// A validated evaluate study.
+pub(crate) struct Evaluate {
+    designs: Vec<PtoSettings>,
+    trajectory_samples: usize,
+}
+
+/// One case: a design at a frequency.
+#[derive(Debug, Clone, Copy)]
+pub(crate) struct EvaluateItem {
+    omega_rad_s: f64,
+    design: usize,
+}
+
+/// The evaluation of one design at one frequency.
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+pub(crate) struct EvaluateBody {
+    /// The evaluation.
+    #[serde(flatten)]
+    pub evaluation: EvaluationFields,
+    /// Index of the design in `designs`.
+    pub design: usize,
+    /// PTO stiffness, N/m.
+    pub pto_stiffness_n_m: f64,
+    /// PTO damping, N s/m.
+    pub pto_damping_n_s_m: f64,
+    /// Tether length, m.
+    pub tether_length_m: f64,
+}
+
+/// Per-variant digest.
+#[derive(Debug, Serialize)]
+pub(crate) struct EvaluateDigest {
+    /// The largest power and its frequency.
+    pub peak_power_w: Option<Peak>,
+}
+
+/// The summary.
+#[derive(Debug, Serialize)]
+pub(crate) struct EvaluateSummary {
+    /// Per variant.
+    pub variants: Vec<VariantSummary<EvaluateDigest>>,
+}
+
+impl Kind for Evaluate {
+    const KIND: StudyKind = StudyKind::Evaluate;
+    const TITLE: &'static str = "evaluation of given designs";
+    type Wire = EvaluateWire;
+    type Item = EvaluateItem;
+    type Body = EvaluateBody;
+    type Summary = EvaluateSummary;
+    type Shared = ();
+
+    fn validate(cx: &Ctx, wire: &EvaluateWire, common: &Common) -> Result<Self, StudyError> {
+        if wire.designs.is_empty() {
+            return Err(cx.err(
+                &root(),
+                "no designs",
+                "an evaluate study needs at least one entry in designs",
+            ));
+        }
+        Ok(Self {
+            designs: designs(cx, &wire.designs, &common.variants)?,
+            trajectory_samples: trajectory_samples(cx, wire.trajectory_samples)?,
+        })
+    }
+
+    fn items(&self, common: &Common, _variant: &Variant) -> Vec<EvaluateItem> {
+        common
+            .frequencies_rad_s
+            .iter()
+            .flat_map(|&omega_rad_s| {
+                (0..self.designs.len()).map(move |design| EvaluateItem {
+                    omega_rad_s,
+                    design,
+                })
+            })
+            .collect()
+    }
+
+    fn prepare(&self, _run: &RunContext<'_>) -> Result<(), StudyError> {
+        Ok(())
+    }
+
+    fn run(
+        &self,
+        run: &RunContext<'_>,
+        _shared: &(),
+        variant: &Variant,
+        item: &EvaluateItem,
+    ) -> Result<EvaluateBody, String> {
+        let (h, _) = run
+            .hydro
+            .get(&variant.buoy, item.omega_rad_s)
+            .map_err(|e| e.to_string())?;
+        let pto = &self.designs[item.design];
+        let e = evaluate(&variant.buoy, &h, pto, &variant.wave).map_err(|e| e.to_string())?;
+        Ok(EvaluateBody {
+            evaluation: EvaluationFields::new(&e, &variant.buoy, self.trajectory_samples),
+            design: item.design,
+            pto_stiffness_n_m: pto.stiffness_n_m,
+            pto_damping_n_s_m: pto.damping_n_s_m,
+            tether_length_m: pto.tether_length_m,
+        })
+    }
+
+    fn summarise(&self, common: &Common, records: &[Record<EvaluateBody>]) -> EvaluateSummary {
+        EvaluateSummary {
+            variants: per_variant(common, records, |_, rs| EvaluateDigest {
+                peak_power_w: peak(rs.iter().filter_map(|r| {
+                    let e = &r.body()?.evaluation;
+                    Some((e.omega_rad_s, e.power_w))
+                })),
+            }),
+        }
+    }
+
+    fn figures(
+        &self,
+        _common: &Common,
+        _records: &[Record<EvaluateBody>],
+        _summary: &EvaluateSummary,
+        _figures: &mut Figures,
+    ) -> Result<(), StudyError> {
+        // Given designs at given frequencies have no paper figure; the
+        // records and summary are the output.
+        Ok(())
+    }
+}

@@ -1,0 +1,392 @@
+//! Frequency-sweep figures, with the operating regimes I / II / III shaded:
+//! Fig. 12 (modal analysis of the optimal designs), Fig. 16 (power split
+//! and velocity amplitudes), Fig. 17 (optimal PTO stiffness and damping),
+//! Fig. 18 (motion amplitudes with the paper's 3 m heave and 10 deg pitch
+//! lines).
+
+use spamd_optimise::passive::Regime;
+
+use super::{FrequencySummary, OptimumBody};
+use crate::engine::Record;
+use crate::error::StudyError;
+use crate::figure::axes::{
+    regime_bands, Band, Figure, Panel, Series, Stroke, GENERIC, PALETTE, REFERENCE, SPAMD,
+};
+use crate::figure::{has_data, variant_bodies, variant_tag, xy, Figures};
+use crate::kinds::tether_sweep::figures::{COMPONENTS, COMPONENT_COLORS, MODE_COLORS};
+use crate::records::OptimumFields;
+use crate::study::Common;
+
+/// The x axis of every panel.
+const OMEGA: &str = "wave frequency ω (rad/s)";
+
+/// The wave frequency of an optimum body, rad/s.
+fn omega(b: &OptimumBody) -> f64 {
+    b.optimum.evaluation.omega_rad_s
+}
+
+/// The regime's name as it is written in records ("I", "II", "III").
+fn regime_name(r: &Regime) -> Option<String> {
+    serde_json::to_value(r)
+        .ok()
+        .and_then(|v| v.as_str().map(str::to_string))
+}
+
+/// Records of one variant sorted by omega, with the shared x range and bands.
+struct Sweep<'a> {
+    /// The successful bodies, by increasing frequency.
+    recs: Vec<&'a OptimumBody>,
+    /// The frequency range swept (none for a single frequency).
+    x_range: Option<(f64, f64)>,
+    /// The regime bands over the sweep.
+    bands: Vec<Band>,
+}
+
+impl<'a> Sweep<'a> {
+    /// The sweep of `recs` (any order).
+    fn new(mut recs: Vec<&'a OptimumBody>) -> Self {
+        recs.sort_by(|a, b| omega(a).total_cmp(&omega(b)));
+        let ws: Vec<f64> = recs
+            .iter()
+            .map(|r| omega(r))
+            .filter(|w| w.is_finite())
+            .collect();
+        let x_range = match (ws.first(), ws.last()) {
+            (Some(&a), Some(&b)) if a < b => Some((a, b)),
+            _ => None,
+        };
+        let regimes: Vec<(f64, String)> = recs
+            .iter()
+            .filter_map(|r| Some((omega(r), regime_name(r.regime.as_ref()?)?)))
+            .filter(|(w, _)| w.is_finite())
+            .collect();
+        let bands = x_range.map_or_else(Vec::new, |xr| regime_bands(&regimes, xr));
+        Self {
+            recs,
+            x_range,
+            bands,
+        }
+    }
+
+    /// `(omega, f(body))`.
+    fn of(&self, f: impl Fn(&OptimumBody) -> f64) -> Vec<(f64, f64)> {
+        xy(&self.recs, omega, f)
+    }
+
+    /// `(omega, f(generic optimum))`, NaN where there is none.
+    fn of_generic(&self, f: impl Fn(&OptimumFields) -> f64) -> Vec<(f64, f64)> {
+        xy(&self.recs, omega, |r| {
+            r.generic.as_ref().map_or(f64::NAN, &f)
+        })
+    }
+
+    /// A panel over the sweep with its regime bands.
+    fn panel(&self, title: &str, y: &str, series: Vec<Series>) -> Panel {
+        Panel {
+            title: title.into(),
+            x_label: OMEGA.into(),
+            y_label: y.into(),
+            series,
+            bands: self.bands.clone(),
+            x_range: self.x_range,
+            ..Panel::default()
+        }
+    }
+
+    /// SPAMD and (if present) generic series of one optimum field, scaled.
+    fn both(&self, f: impl Fn(&OptimumFields) -> f64) -> Vec<Series> {
+        let mut out = vec![Series::line("SPAMD", self.of(|r| f(&r.optimum)), SPAMD).with_markers()];
+        let g = self.of_generic(&f);
+        if has_data(&g) {
+            out.push(
+                Series::line("generic buoy", g, GENERIC)
+                    .stroked(Stroke::Dashed)
+                    .with_markers(),
+            );
+        }
+        out
+    }
+
+    /// A horizontal reference line across the sweep.
+    fn level(&self, label: &str, y: f64) -> Option<Series> {
+        self.x_range.map(|(a, b)| {
+            Series::line(label, vec![(a, y), (b, y)], REFERENCE).stroked(Stroke::Dotted)
+        })
+    }
+}
+
+/// Writes `fig12-modal.svg`, `fig16-power.svg`, `fig17-pto.svg` and
+/// `fig18-motion.svg` per variant.
+pub(crate) fn render(
+    common: &Common,
+    records: &[Record<OptimumBody>],
+    _summary: &FrequencySummary,
+    figures: &mut Figures,
+) -> Result<(), StudyError> {
+    for v in 0..common.variants.len() {
+        let recs = variant_bodies(records, v);
+        if recs.is_empty() {
+            continue;
+        }
+        let sweep = Sweep::new(recs);
+        let (suffix, note) = variant_tag(common, v);
+        let name = &common.name;
+        figures.emit(
+            &fig12(&sweep, name, &note),
+            &format!("fig12-modal{suffix}.svg"),
+        )?;
+        figures.emit(
+            &fig16(&sweep, name, &note),
+            &format!("fig16-power{suffix}.svg"),
+        )?;
+        figures.emit(
+            &fig17(&sweep, name, &note),
+            &format!("fig17-pto{suffix}.svg"),
+        )?;
+        figures.emit(
+            &fig18(&sweep, name, &note),
+            &format!("fig18-motion{suffix}.svg"),
+        )?;
+    }
+    Ok(())
+}
+
+/// Fig. 12: natural frequencies, the eigenvectors of Modes 1 and 2, their
+/// phase difference, the optimal tether length and the RCW with q.
+fn fig12(s: &Sweep<'_>, name: &str, note: &str) -> Figure {
+    let mut a: Vec<Series> = (0..3)
+        .map(|i| {
+            Series::line(
+                format!("Mode {}", i + 1),
+                s.of(|r| r.optimum.evaluation.natural_frequencies_rad_s[i]),
+                MODE_COLORS[i],
+            )
+            .with_markers()
+        })
+        .collect();
+    a.push(
+        Series::line(
+            "decoupled heave (P15)",
+            s.of(|r| r.optimum.evaluation.decoupled_heave_rad_s),
+            PALETTE[4],
+        )
+        .stroked(Stroke::Dashed),
+    );
+    a.push(
+        Series::line(
+            "decoupled surge (P16)",
+            s.of(|r| r.optimum.evaluation.decoupled_surge_rad_s),
+            PALETTE[5],
+        )
+        .stroked(Stroke::Dashed),
+    );
+    if let Some((lo, hi)) = s.x_range {
+        a.push(
+            Series::line("ω_n = ω", vec![(lo, lo), (hi, hi)], REFERENCE).stroked(Stroke::Dotted),
+        );
+    }
+    let shape = |m: usize| -> Vec<Series> {
+        COMPONENTS
+            .iter()
+            .map(|&(n, c)| {
+                Series::line(
+                    n,
+                    s.of(|r| r.optimum.evaluation.mode_shapes[m][c]),
+                    COMPONENT_COLORS[c],
+                )
+                .with_markers()
+            })
+            .collect()
+    };
+    let d = vec![Series::line(
+        "ψ = arg(X₂/X₁)",
+        s.of(|r| r.optimum.evaluation.psi_deg),
+        SPAMD,
+    )
+    .with_markers()];
+    let e = s.both(|o| o.tether_length_m);
+    let mut f = s.both(|o| o.evaluation.rcw);
+    f.push(
+        Series::line(
+            "limit 3/k",
+            s.of(|r| r.optimum.evaluation.rcw_limit_total),
+            REFERENCE,
+        )
+        .stroked(Stroke::Dashed)
+        .unfitted(),
+    );
+    f.push(
+        Series::line(
+            "heave limit 1/k",
+            s.of(|r| r.optimum.evaluation.rcw_limit_heave),
+            PALETTE[8],
+        )
+        .stroked(Stroke::Dotted)
+        .unfitted(),
+    );
+    let q = s.of(|r| r.q.unwrap_or(f64::NAN));
+    let has_q = has_data(&q);
+    if has_q {
+        f.push(
+            Series::line("q = RCW / RCW generic (right)", q, PALETTE[2])
+                .with_markers()
+                .on_secondary(),
+        );
+    }
+    let panels = vec![
+        s.panel("(a) Natural frequencies", "natural frequency (rad/s)", a),
+        Panel {
+            y_range: Some((-1.05, 1.05)),
+            ..s.panel("(b) Mode 1 eigenvector", "component (–)", shape(0))
+        },
+        Panel {
+            y_range: Some((-1.05, 1.05)),
+            ..s.panel("(c) Mode 2 eigenvector", "component (–)", shape(1))
+        },
+        s.panel("(d) Phase difference of Modes 1 and 2", "ψ (deg)", d),
+        Panel {
+            y_from_zero: true,
+            ..s.panel("(e) Optimal tether length", "tether length L (m)", e)
+        },
+        Panel {
+            y_from_zero: true,
+            y2_label: if has_q {
+                "q (–)".into()
+            } else {
+                String::new()
+            },
+            ..s.panel("(f) Relative capture width", "RCW (–)", f)
+        },
+    ];
+    Figure {
+        title: format!("Fig. 12 — SPAMD with optimal PTO and tether length ({name}){note}"),
+        panels,
+        cols: 3,
+        panel_px: (680, 500),
+    }
+}
+
+/// Fig. 16: the power split of the SPAMD and the velocity amplitudes.
+fn fig16(s: &Sweep<'_>, name: &str, note: &str) -> Figure {
+    let kw = 1e-3;
+    let a = vec![
+        Series::line(
+            "P heave",
+            s.of(|r| r.optimum.evaluation.power_heave_w * kw),
+            PALETTE[0],
+        )
+        .with_markers(),
+        Series::line(
+            "P pitch",
+            s.of(|r| r.optimum.evaluation.power_pitch_w * kw),
+            PALETTE[1],
+        )
+        .with_markers(),
+        Series::line(
+            "P cross",
+            s.of(|r| r.optimum.evaluation.power_cross_w * kw),
+            PALETTE[2],
+        )
+        .with_markers(),
+        Series::line(
+            "P total",
+            s.of(|r| r.optimum.evaluation.power_w * kw),
+            PALETTE[7],
+        )
+        .stroked(Stroke::Dashed)
+        .widened(3),
+    ];
+    let panels = vec![
+        s.panel("(a) Power split of the SPAMD (P27)", "mean power (kW)", a),
+        Panel {
+            y_from_zero: true,
+            ..s.panel(
+                "(b) Surge velocity",
+                "velocity amplitude (m/s)",
+                s.both(|o| o.evaluation.surge_velocity_amplitude_m_s),
+            )
+        },
+        Panel {
+            y_from_zero: true,
+            ..s.panel(
+                "(c) Heave velocity",
+                "velocity amplitude (m/s)",
+                s.both(|o| o.evaluation.heave_velocity_amplitude_m_s),
+            )
+        },
+        Panel {
+            y_from_zero: true,
+            ..s.panel(
+                "(d) Pitch velocity",
+                "angular velocity amplitude (rad/s)",
+                s.both(|o| o.evaluation.pitch_velocity_amplitude_rad_s),
+            )
+        },
+    ];
+    Figure {
+        title: format!("Fig. 16 — power analysis and velocity amplitudes ({name}){note}"),
+        panels,
+        cols: 2,
+        panel_px: (760, 500),
+    }
+}
+
+/// Fig. 17: the optimal PTO stiffness and damping.
+fn fig17(s: &Sweep<'_>, name: &str, note: &str) -> Figure {
+    let panels = vec![
+        Panel {
+            y_from_zero: true,
+            ..s.panel(
+                "(a) Optimal PTO stiffness",
+                "K_pto (kN/m)",
+                s.both(|o| o.pto_stiffness_n_m * 1e-3),
+            )
+        },
+        Panel {
+            y_from_zero: true,
+            ..s.panel(
+                "(b) Optimal PTO damping",
+                "B_pto (kN s/m)",
+                s.both(|o| o.pto_damping_n_s_m * 1e-3),
+            )
+        },
+    ];
+    Figure {
+        title: format!("Fig. 17 — optimal PTO of the SPAMD and the generic buoy ({name}){note}"),
+        panels,
+        cols: 2,
+        panel_px: (760, 520),
+    }
+}
+
+/// Fig. 18: the surge, heave and pitch amplitudes with the paper's limits.
+fn fig18(s: &Sweep<'_>, name: &str, note: &str) -> Figure {
+    let mut heave = s.both(|o| o.evaluation.heave_amplitude_m);
+    heave.extend(s.level("3 m (stays submerged)", 3.0));
+    let mut pitch = s.both(|o| o.evaluation.pitch_amplitude_deg);
+    pitch.extend(s.level("10 deg", 10.0));
+    let panels = vec![
+        Panel {
+            y_from_zero: true,
+            ..s.panel(
+                "(a) Surge",
+                "surge amplitude (m)",
+                s.both(|o| o.evaluation.surge_amplitude_m),
+            )
+        },
+        Panel {
+            y_from_zero: true,
+            ..s.panel("(b) Heave", "heave amplitude (m)", heave)
+        },
+        Panel {
+            y_from_zero: true,
+            ..s.panel("(c) Pitch", "pitch amplitude (deg)", pitch)
+        },
+    ];
+    Figure {
+        title: format!("Fig. 18 — motion amplitudes with optimal PTO ({name}){note}"),
+        panels,
+        cols: 3,
+        panel_px: (620, 500),
+    }
+}

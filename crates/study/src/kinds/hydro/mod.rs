@@ -1,0 +1,91 @@
+//! `hydro`: the hydrodynamic coefficients of each buoy's sphere at each
+//! frequency, from the study's source (Fig. 3).
+
+mod figures;
+
+use serde::{Deserialize, Serialize};
+
+use crate::engine::summary::{per_variant, VariantSummary};
+use crate::engine::{Record, RunContext};
+use crate::error::StudyError;
+use crate::figure::Figures;
+use crate::file::NoFields;
+use crate::kinds::{Kind, StudyKind};
+use crate::records::HydroFields;
+use crate::study::{Common, Ctx, Variant};
+
+/// A validated hydro study (no fields of its own).
+pub(crate) struct Hydro;
+
+/// Coefficients at one frequency.
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+pub(crate) struct HydroBody {
+    /// The coefficients.
+    #[serde(flatten)]
+    pub coefficients: HydroFields,
+    /// Multipole truncation order used (absent for a table).
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub truncation_order: Option<usize>,
+}
+
+/// The summary: the variants.
+#[derive(Debug, Serialize)]
+pub(crate) struct HydroSummary {
+    /// Per variant, the shared header only.
+    pub variants: Vec<VariantSummary<NoFields>>,
+}
+
+impl Kind for Hydro {
+    const KIND: StudyKind = StudyKind::Hydro;
+    const TITLE: &'static str = "hydrodynamic coefficients";
+    type Wire = NoFields;
+    type Item = f64;
+    type Body = HydroBody;
+    type Summary = HydroSummary;
+    type Shared = ();
+
+    fn validate(_cx: &Ctx, _wire: &NoFields, _common: &Common) -> Result<Self, StudyError> {
+        Ok(Self)
+    }
+
+    fn items(&self, common: &Common, _variant: &Variant) -> Vec<f64> {
+        common.frequencies_rad_s.clone()
+    }
+
+    fn prepare(&self, _run: &RunContext<'_>) -> Result<(), StudyError> {
+        Ok(())
+    }
+
+    fn run(
+        &self,
+        run: &RunContext<'_>,
+        _shared: &(),
+        variant: &Variant,
+        omega_rad_s: &f64,
+    ) -> Result<HydroBody, String> {
+        let (h, truncation_order) = run
+            .hydro
+            .get(&variant.buoy, *omega_rad_s)
+            .map_err(|e| e.to_string())?;
+        Ok(HydroBody {
+            coefficients: HydroFields::from(&h),
+            truncation_order,
+        })
+    }
+
+    fn summarise(&self, common: &Common, records: &[Record<HydroBody>]) -> HydroSummary {
+        HydroSummary {
+            variants: per_variant(common, records, |_, _| NoFields {}),
+        }
+    }
+
+    fn figures(
+        &self,
+        common: &Common,
+        records: &[Record<HydroBody>],
+        _summary: &HydroSummary,
+        figures: &mut Figures,
+    ) -> Result<(), StudyError> {
+        figures::render(common, records, figures)
+    }
+}

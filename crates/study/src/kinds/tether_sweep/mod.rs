@@ -1,0 +1,206 @@
+//! `tether_sweep`: K and B optimised at each tether length and frequency
+//! (paper 5.1, Figs. 8 and 10), each paired with the generic counterpart.
+
+pub(crate) mod figures;
+
+use schemars::JsonSchema;
+use serde::{Deserialize, Serialize};
+use spamd_optimise::passive::TetherChoice;
+
+use crate::engine::summary::{per_variant, VariantSummary};
+use crate::engine::{Record, RunContext};
+use crate::error::StudyError;
+use crate::figure::Figures;
+use crate::file::{default_true, ValuesWire};
+use crate::kinds::frequency_sweep::{optimum_at, trajectory_samples, OptimumBody};
+use crate::kinds::{Kind, StudyKind};
+use crate::study::{root, values, Common, Ctx, Layout, Variant};
+
+/// The tether sweep's fields of the study file.
+#[derive(Debug, Clone, Serialize, Deserialize, JsonSchema)]
+#[serde(deny_unknown_fields)]
+pub struct TetherSweepWire {
+    /// Tether lengths, m.
+    pub tether_lengths_m: ValuesWire,
+    /// Also optimise each buoy's generic counterpart and report
+    /// q = RCW / RCW_generic (default true).
+    #[serde(default = "default_true")]
+    pub compare_generic: bool,
+    /// Samples of the trajectory per period to record at each case (0 = none).
+    #[serde(default)]
+    pub trajectory_samples: usize,
+}
+
+/// A validated tether sweep.
+pub(crate) struct TetherSweep {
+    tether_lengths_m: Vec<f64>,
+    trajectory_samples: usize,
+}
+
+/// One case: a tether length at a frequency.
+#[derive(Debug, Clone, Copy)]
+pub(crate) struct TetherItem {
+    omega_rad_s: f64,
+    tether_length_m: f64,
+}
+
+/// The best tether length at one frequency.
+#[derive(Debug, Serialize)]
+pub(crate) struct BestTether {
+    /// Frequency, rad/s.
+    pub omega_rad_s: f64,
+    /// Best RCW over the lengths.
+    pub best_rcw: Option<f64>,
+    /// Its tether length, m.
+    pub best_tether_length_m: Option<f64>,
+    /// Its L / r.
+    pub best_tether_length_over_radius: Option<f64>,
+    /// Its q.
+    pub best_q: Option<f64>,
+    /// Least generic RCW over the lengths.
+    pub generic_rcw_min: Option<f64>,
+    /// Largest generic RCW over the lengths.
+    pub generic_rcw_max: Option<f64>,
+}
+
+/// Per-variant digest.
+#[derive(Debug, Serialize)]
+pub(crate) struct TetherDigest {
+    /// Per frequency, in file order.
+    pub per_frequency: Vec<BestTether>,
+}
+
+/// The summary.
+#[derive(Debug, Serialize)]
+pub(crate) struct TetherSummary {
+    /// Per variant.
+    pub variants: Vec<VariantSummary<TetherDigest>>,
+}
+
+impl Kind for TetherSweep {
+    const KIND: StudyKind = StudyKind::TetherSweep;
+    const TITLE: &'static str = "tether sweep";
+    type Wire = TetherSweepWire;
+    type Item = TetherItem;
+    type Body = OptimumBody;
+    type Summary = TetherSummary;
+    type Shared = ();
+
+    fn layout(_cx: &Ctx, wire: &Self::Wire) -> Result<Layout, StudyError> {
+        Ok(Layout {
+            compare_generic: wire.compare_generic,
+            ..Layout::single()
+        })
+    }
+
+    fn validate(cx: &Ctx, wire: &TetherSweepWire, common: &Common) -> Result<Self, StudyError> {
+        let path = root().key("tether_lengths_m");
+        let lengths = values(cx, &path, &wire.tether_lengths_m)?;
+        for (i, &l) in lengths.iter().enumerate() {
+            cx.positive(&path.index(i), l)?;
+            for var in &common.variants {
+                if l > var.buoy.max_tether_length_m() {
+                    return Err(cx.err(
+                        &path.index(i),
+                        l,
+                        format!(
+                            "must fit under buoy '{}': <= {:.6} m (h - f - r cos alpha)",
+                            var.buoy_name,
+                            var.buoy.max_tether_length_m()
+                        ),
+                    ));
+                }
+            }
+        }
+        Ok(Self {
+            tether_lengths_m: lengths,
+            trajectory_samples: trajectory_samples(cx, wire.trajectory_samples)?,
+        })
+    }
+
+    fn items(&self, common: &Common, _variant: &Variant) -> Vec<TetherItem> {
+        common
+            .frequencies_rad_s
+            .iter()
+            .flat_map(|&omega_rad_s| {
+                self.tether_lengths_m
+                    .iter()
+                    .map(move |&tether_length_m| TetherItem {
+                        omega_rad_s,
+                        tether_length_m,
+                    })
+            })
+            .collect()
+    }
+
+    fn prepare(&self, _run: &RunContext<'_>) -> Result<(), StudyError> {
+        Ok(())
+    }
+
+    fn run(
+        &self,
+        run: &RunContext<'_>,
+        _shared: &(),
+        variant: &Variant,
+        item: &TetherItem,
+    ) -> Result<OptimumBody, String> {
+        optimum_at(
+            run,
+            variant,
+            item.omega_rad_s,
+            Some(TetherChoice::Fixed(item.tether_length_m)),
+            false,
+            self.trajectory_samples,
+        )
+    }
+
+    fn summarise(&self, common: &Common, records: &[Record<OptimumBody>]) -> TetherSummary {
+        TetherSummary {
+            variants: per_variant(common, records, |_, rs| TetherDigest {
+                per_frequency: common
+                    .frequencies_rad_s
+                    .iter()
+                    .map(|&w| best_tether(w, rs))
+                    .collect(),
+            }),
+        }
+    }
+
+    fn figures(
+        &self,
+        common: &Common,
+        records: &[Record<OptimumBody>],
+        _summary: &TetherSummary,
+        figures: &mut Figures,
+    ) -> Result<(), StudyError> {
+        figures::render(common, records, figures)
+    }
+}
+
+/// The best length at `omega_rad_s` among `records`.
+fn best_tether(omega_rad_s: f64, records: &[&Record<OptimumBody>]) -> BestTether {
+    let at: Vec<&OptimumBody> = records
+        .iter()
+        .filter_map(|r| r.body())
+        .filter(|b| b.optimum.evaluation.omega_rad_s.to_bits() == omega_rad_s.to_bits())
+        .collect();
+    let best = at.iter().max_by(|a, b| {
+        a.optimum
+            .evaluation
+            .rcw
+            .total_cmp(&b.optimum.evaluation.rcw)
+    });
+    let g: Vec<f64> = at
+        .iter()
+        .filter_map(|b| Some(b.generic.as_ref()?.evaluation.rcw))
+        .collect();
+    BestTether {
+        omega_rad_s,
+        best_rcw: best.map(|b| b.optimum.evaluation.rcw),
+        best_tether_length_m: best.map(|b| b.optimum.tether_length_m),
+        best_tether_length_over_radius: best.map(|b| b.optimum.tether_length_over_radius),
+        best_q: best.and_then(|b| b.q),
+        generic_rcw_min: g.iter().copied().reduce(f64::min),
+        generic_rcw_max: g.iter().copied().reduce(f64::max),
+    }
+}

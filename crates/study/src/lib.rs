@@ -26,6 +26,8 @@ mod study;
 use std::path::{Path, PathBuf};
 use std::sync::atomic::AtomicBool;
 
+use engine::output::{read_manifest, RunState, STUDY_COPY};
+
 pub use engine::{NoProgress, Progress, RunOptions, RunReport, Shard, MAX_THREADS, RECORD_VERSION};
 pub use error::StudyError;
 pub use figure::Rendered;
@@ -74,7 +76,7 @@ pub fn merge(inputs: &[PathBuf], out: &Path) -> Result<RunReport, StudyError> {
 /// A missing, foreign or incomplete folder is a [`StudyError::Output`]; a
 /// figure that cannot be drawn is a [`StudyError::Plot`].
 pub fn render(dir: &Path) -> Result<Vec<Rendered>, StudyError> {
-    let study = figure::load_study(dir)?;
+    let study = load_study(dir)?;
     study.section.render(&study.common, dir)
 }
 
@@ -82,4 +84,38 @@ pub fn render(dir: &Path) -> Result<Vec<Rendered>, StudyError> {
 /// newline (committed as `studies/study.schema.json`).
 pub fn study_schema_json() -> String {
     file::schema::study_schema_json()
+}
+
+/// The study of the complete run in `dir`.
+fn load_study(dir: &Path) -> Result<Study, StudyError> {
+    if !dir.is_dir() {
+        return Err(output_error(dir, "no such run folder"));
+    }
+    let manifest = read_manifest(dir)?.ok_or_else(|| {
+        output_error(
+            dir,
+            "not a spamd run folder (no manifest.json); run a study with `spamd run` first",
+        )
+    })?;
+    manifest.check_record_version(dir)?;
+    if manifest.state != RunState::Complete {
+        return Err(output_error(
+            dir,
+            format!(
+                "the run is {}, not complete: finish it with `spamd run STUDY --out {} --resume` (or merge its shards) before plotting",
+                manifest.state.name(),
+                dir.display()
+            ),
+        ));
+    }
+    let study_path = dir.join(STUDY_COPY);
+    let text = std::fs::read_to_string(&study_path).map_err(|e| StudyError::io(&study_path, e))?;
+    parse_study(&text, &study_path.display().to_string())
+}
+
+fn output_error(dir: &Path, message: impl Into<String>) -> StudyError {
+    StudyError::Output {
+        dir: dir.to_path_buf(),
+        message: message.into(),
+    }
 }

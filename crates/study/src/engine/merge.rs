@@ -10,8 +10,8 @@ use super::plan::plan;
 use super::record::{Record, RECORD_VERSION};
 use super::run::{finalise, RunReport};
 use crate::error::StudyError;
-use crate::kinds::Kind;
-use crate::study::Common;
+use crate::kinds::kind::Kind;
+use crate::study::common::Common;
 
 /// A merge request: the shard folders, their manifests (checked complete
 /// and of one study), the study text of the first and the output folder.

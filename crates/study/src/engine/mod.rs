@@ -2,17 +2,20 @@
 //! resume, shards and merge, and `summary.json`'s shared header. It is
 //! generic over [`crate::kinds::Kind`] and names no kind.
 
+pub(crate) mod context;
 mod merge;
 pub(crate) mod output;
 mod plan;
-mod record;
+pub(crate) mod record;
 mod run;
+mod shard;
 pub(crate) mod summary;
 
+pub(crate) use context::RunContext;
 pub(crate) use merge::{merge, shard_manifests, MergeJob};
 pub(crate) use plan::plan;
-pub use plan::Shard;
 pub use record::RECORD_VERSION;
 pub(crate) use record::{Outcome, Record};
-pub(crate) use run::{run, Job, RunContext};
+pub(crate) use run::{run, Job};
 pub use run::{NoProgress, Progress, RunOptions, RunReport, MAX_THREADS};
+pub use shard::Shard;

@@ -13,8 +13,8 @@ use serde::{Deserialize, Serialize};
 use serde_json::Value;
 use sha2::{Digest, Sha256};
 
-use super::plan::Shard;
 use super::record::RECORD_VERSION;
+use super::shard::Shard;
 use crate::error::StudyError;
 
 /// File names inside an output folder.

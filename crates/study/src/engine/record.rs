@@ -6,7 +6,7 @@ use std::collections::BTreeMap;
 
 use serde::{Deserialize, Serialize};
 
-use crate::study::Variant;
+use crate::study::common::Variant;
 
 /// Version of the record layout this build writes. Version 2 renamed the
 /// overloaded `status` to `drag_status` (regular-wave records),

@@ -10,14 +10,16 @@ use std::sync::Mutex;
 
 use rayon::prelude::*;
 
+use super::context::RunContext;
 use super::output::*;
-use super::plan::{plan, Case, Shard};
+use super::plan::{plan, Case};
 use super::record::{first_null, Header, Outcome, Record, RECORD_VERSION};
+use super::shard::Shard;
 use super::summary::write_summary;
 use crate::error::StudyError;
 use crate::hydro::HydroProvider;
-use crate::kinds::Kind;
-use crate::study::Common;
+use crate::kinds::kind::Kind;
+use crate::study::common::Common;
 
 /// Receives progress; the CLI draws it. Calls come from worker threads.
 pub trait Progress: Sync {
@@ -79,14 +81,6 @@ pub(crate) struct Job<'a> {
     pub cancel: &'a AtomicBool,
 }
 
-/// What a case computation sees besides its variant and item.
-pub(crate) struct RunContext<'a> {
-    /// The study's common part.
-    pub common: &'a Common,
-    /// The run's hydrodynamics.
-    pub hydro: &'a HydroProvider,
-}
-
 /// Runs `kind` of `common` into `job.options.out_dir`.
 pub(crate) fn run<K: Kind>(
     kind: &K,
@@ -132,8 +126,11 @@ pub(crate) fn run<K: Kind>(
         if pending.is_empty() {
             return Ok(());
         }
-        let hydro =
-            HydroProvider::build(common.hydro, &common.variants, &common.frequencies_rad_s)?;
+        let hydro = HydroProvider::build(
+            common.hydro,
+            common.variants.iter().map(|v| &v.buoy),
+            &common.frequencies_rad_s,
+        )?;
         let context = RunContext {
             common,
             hydro: &hydro,

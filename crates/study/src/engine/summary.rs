@@ -9,8 +9,9 @@ use serde::Serialize;
 use super::output::{write_atomic, SUMMARY};
 use super::record::Record;
 use crate::error::StudyError;
-use crate::kinds::{Kind, StudyKind};
-use crate::study::{Common, Variant};
+use crate::file::StudyKind;
+use crate::kinds::kind::Kind;
+use crate::study::common::{Common, Variant};
 
 /// The whole `summary.json`.
 #[derive(Serialize)]

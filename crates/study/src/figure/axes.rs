@@ -12,6 +12,7 @@
 //! never draw outside the frame.
 
 use std::path::Path;
+use std::sync::OnceLock;
 
 use plotters::coord::ranged1d::{DefaultFormatting, KeyPointHint, Ranged};
 use plotters::coord::types::RangedCoordf64;
@@ -20,6 +21,22 @@ use plotters::prelude::*;
 use plotters::style::text_anchor::{HPos, Pos, VPos};
 
 use crate::error::StudyError;
+
+/// Registers the embedded font with plotters once.
+pub(crate) fn ensure_font() -> Result<(), StudyError> {
+    static REGISTERED: OnceLock<Result<(), String>> = OnceLock::new();
+    REGISTERED
+        .get_or_init(|| {
+            plotters::style::register_font(
+                FONT,
+                plotters::style::FontStyle::Normal,
+                dejavu::sans::regular(),
+            )
+            .map_err(|_| "the embedded DejaVu Sans font did not load".to_string())
+        })
+        .clone()
+        .map_err(StudyError::Plot)
+}
 
 /// Font family used for all text (registered with the embedded DejaVu Sans).
 pub const FONT: &str = "sans-serif";
@@ -409,7 +426,7 @@ const Y2_LABEL_AREA: u32 = 80;
 /// [`Marks`] once if any of its points shows, a [`Heatmap`] by its cells
 /// with a value).
 pub fn save(fig: &Figure, path: &Path) -> Result<usize, StudyError> {
-    super::ensure_font()?;
+    ensure_font()?;
     let cols = fig.cols.max(1);
     let rows = fig.panels.len().div_ceil(cols).max(1);
     let title_h = 44;

@@ -10,95 +10,30 @@
 //! has.
 
 pub(crate) mod axes;
+pub(crate) mod sink;
 
 #[cfg(test)]
 mod tests;
 
-use std::path::{Path, PathBuf};
-use std::sync::OnceLock;
+use std::path::Path;
 
-use crate::engine::output::{load_records, read_manifest, RunState, RESULTS_JSONL, STUDY_COPY};
+use crate::engine::output::{load_records, RESULTS_JSONL};
 use crate::engine::Record;
 use crate::error::StudyError;
-use crate::kinds::Kind;
-use crate::study::{parse_study, Common, Study};
+use crate::kinds::kind::Kind;
+use crate::study::common::Common;
+
+pub(crate) use sink::Figures;
+pub use sink::Rendered;
 
 /// Sub-folder of a run folder that receives the figures.
 pub const FIGURES_DIR: &str = "figures";
-
-/// One written figure and the number of data series drawn on it.
-#[derive(Debug, Clone, PartialEq, Eq)]
-pub struct Rendered {
-    /// The SVG file.
-    pub path: PathBuf,
-    /// Data series drawn (lines, marker sets), over all panels.
-    pub series: usize,
-}
-
-/// The figures of one run being drawn: the output folder and what was
-/// written.
-pub(crate) struct Figures {
-    out: PathBuf,
-    rendered: Vec<Rendered>,
-}
-
-impl Figures {
-    /// Saves `fig` as `name` in the figures folder and records it.
-    pub fn emit(&mut self, fig: &axes::Figure, name: &str) -> Result<(), StudyError> {
-        let path = self.out.join(name);
-        let series = axes::save(fig, &path)?;
-        self.rendered.push(Rendered { path, series });
-        Ok(())
-    }
-}
-
-/// Registers the embedded font with plotters once.
-pub(crate) fn ensure_font() -> Result<(), StudyError> {
-    static FONT: OnceLock<Result<(), String>> = OnceLock::new();
-    FONT.get_or_init(|| {
-        plotters::style::register_font(
-            axes::FONT,
-            plotters::style::FontStyle::Normal,
-            dejavu::sans::regular(),
-        )
-        .map_err(|_| "the embedded DejaVu Sans font did not load".to_string())
-    })
-    .clone()
-    .map_err(StudyError::Plot)
-}
 
 fn plot_input(dir: &Path, message: impl Into<String>) -> StudyError {
     StudyError::Output {
         dir: dir.to_path_buf(),
         message: message.into(),
     }
-}
-
-/// The study of the complete run in `dir`.
-pub(crate) fn load_study(dir: &Path) -> Result<Study, StudyError> {
-    if !dir.is_dir() {
-        return Err(plot_input(dir, "no such run folder"));
-    }
-    let manifest = read_manifest(dir)?.ok_or_else(|| {
-        plot_input(
-            dir,
-            "not a spamd run folder (no manifest.json); run a study with `spamd run` first",
-        )
-    })?;
-    manifest.check_record_version(dir)?;
-    if manifest.state != RunState::Complete {
-        return Err(plot_input(
-            dir,
-            format!(
-                "the run is {}, not complete: finish it with `spamd run STUDY --out {} --resume` (or merge its shards) before plotting",
-                manifest.state.name(),
-                dir.display()
-            ),
-        ));
-    }
-    let study_path = dir.join(STUDY_COPY);
-    let text = std::fs::read_to_string(&study_path).map_err(|e| StudyError::io(&study_path, e))?;
-    parse_study(&text, &study_path.display().to_string())
 }
 
 /// Draws the figures of `kind` from the records of the complete run in
@@ -115,12 +50,9 @@ pub(crate) fn render<K: Kind>(
     let summary = kind.summarise(common, &records);
     let out = dir.join(FIGURES_DIR);
     std::fs::create_dir_all(&out).map_err(|e| StudyError::io(&out, e))?;
-    let mut figures = Figures {
-        out,
-        rendered: Vec::new(),
-    };
+    let mut figures = Figures::new(out);
     kind.figures(common, &records, &summary, &mut figures)?;
-    Ok(figures.rendered)
+    Ok(figures.into_rendered())
 }
 
 /// A file-name suffix and a title note for variant `v` when a study has

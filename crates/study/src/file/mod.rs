@@ -16,8 +16,68 @@ use serde::{Deserialize, Serialize};
 use serde_json::{Map, Value};
 
 use crate::error::{JsonPath, StudyError};
-use crate::kinds::StudyKind;
 pub(crate) use locate::locate;
+
+/// The kinds of study (the `kind` field of a study file).
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Serialize, Deserialize, JsonSchema)]
+#[serde(rename_all = "snake_case")]
+pub enum StudyKind {
+    /// Hydrodynamic coefficients of each buoy's sphere at each frequency.
+    Hydro,
+    /// Given designs evaluated at each frequency, for each buoy.
+    Evaluate,
+    /// K and B optimised at each tether length and frequency (paper 5.1).
+    TetherSweep,
+    /// K, B and L optimised at each frequency (paper 5.2).
+    FrequencySweep,
+    /// A frequency sweep (or a site's sea states) for every point of a
+    /// parameter grid.
+    DesignSweep,
+    /// K, B and L optimised per irregular sea state of an (Hs, T) grid;
+    /// power matrix and annual energy (see `sea_states`).
+    SeaStates,
+    /// Time-domain simulation (exact tether, quadratic drag) of designs at
+    /// several wave amplitudes, compared with the frequency-domain model.
+    TimeDomainCheck,
+}
+
+impl StudyKind {
+    /// The name as written in study files, e.g. `frequency_sweep`.
+    pub fn wire_name(self) -> String {
+        serde_json::to_value(self)
+            .ok()
+            .and_then(|v| v.as_str().map(str::to_string))
+            .unwrap_or_default()
+    }
+
+    /// Every kind, in declaration order (from the schema of the enum, so
+    /// the list cannot fall out of step with it).
+    pub fn all() -> Vec<StudyKind> {
+        let schema = serde_json::to_value(schemars::schema_for!(StudyKind)).unwrap_or_default();
+        let names: Vec<serde_json::Value> = schema
+            .get("oneOf")
+            .and_then(|v| v.as_array())
+            .map(|variants| {
+                variants
+                    .iter()
+                    .filter_map(|v| v.get("const").or_else(|| v.get("enum")?.get(0)))
+                    .cloned()
+                    .collect()
+            })
+            .or_else(|| schema.get("enum").and_then(|v| v.as_array()).cloned())
+            .unwrap_or_default();
+        names
+            .into_iter()
+            .filter_map(|n| serde_json::from_value(n).ok())
+            .collect()
+    }
+}
+
+impl std::fmt::Display for StudyKind {
+    fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
+        f.write_str(&self.wire_name())
+    }
+}
 
 /// The schema version this build reads.
 pub const SCHEMA_VERSION: u32 = 1;

@@ -11,11 +11,9 @@ use std::sync::Arc;
 
 use rayon::prelude::*;
 use spamd_model::hydro::multipole::{Multipole, MultipoleSettings};
-use spamd_model::{Buoy, BuoySpec, HydroCoefficients, HydroSource, HydroTable, ModelError};
+use spamd_model::{Buoy, HydroCoefficients, HydroSource, HydroTable, ModelError};
 
 use crate::error::StudyError;
-use crate::file::{HydroSourceWire, HydroWire};
-use crate::study::{root, Ctx, Variant};
 
 /// Where coefficients come from.
 #[derive(Debug, Clone, Copy, PartialEq)]
@@ -37,23 +35,6 @@ pub(crate) struct HydroChoice {
 }
 
 impl HydroChoice {
-    /// Validates the `hydro` section.
-    pub fn validate(cx: &Ctx, w: &HydroWire) -> Result<Self, StudyError> {
-        let tol = w.rel_tol;
-        if !(tol.is_finite() && tol > 0.0 && tol < 1e-2) {
-            return Err(cx.err(
-                &root().key("hydro").key("rel_tol"),
-                tol,
-                "must be in (0, 1e-2)",
-            ));
-        }
-        let source = match w.source {
-            HydroSourceWire::Multipole => Source::Multipole { rel_tol: tol },
-            HydroSourceWire::PaperPanel => Source::PaperPanel,
-        };
-        Ok(Self { source })
-    }
-
     /// The frequency range the source covers, rad/s (`None`: any).
     pub fn range_rad_s(&self) -> Option<(f64, f64)> {
         match self.source {
@@ -68,48 +49,6 @@ impl HydroChoice {
             Source::Multipole { .. } => "multipole",
             Source::PaperPanel => "paper_panel",
         }
-    }
-
-    /// Checks the source covers every variant's sphere and every frequency.
-    pub fn check_covers(
-        &self,
-        cx: &Ctx,
-        variants: &[Variant],
-        frequencies_rad_s: &[f64],
-    ) -> Result<(), StudyError> {
-        if self.source != Source::PaperPanel {
-            return Ok(());
-        }
-        let paper = BuoySpec::paper_spamd().geometry();
-        for v in variants {
-            let g = v.buoy.spec.geometry();
-            let same = (g.radius_m - paper.radius_m).abs() < 1e-9
-                && (g.centre_depth_m - paper.centre_depth_m).abs() < 1e-9
-                && g.water_depth == paper.water_depth
-                && (v.buoy.env.g_m_s2 - 9.81).abs() < 1e-12
-                && (v.buoy.env.rho_kg_m3 - 1025.0).abs() < 1e-9;
-            if !same {
-                return Err(cx.err(
-                    &root().key("hydro").key("source"),
-                    "\"paper_panel\"",
-                    format!(
-                        "the panel table only covers the paper's sphere (r = 5 m, centre 8 m, h = 60 m, rho 1025, g 9.81); buoy '{}' differs: use \"multipole\"",
-                        v.buoy_name
-                    ),
-                ));
-            }
-        }
-        let (lo, hi) = self.range_rad_s().unwrap_or((0.0, f64::INFINITY));
-        for (i, &f) in frequencies_rad_s.iter().enumerate() {
-            if !(lo..=hi).contains(&f) {
-                return Err(cx.err(
-                    &root().key("frequencies").index(i),
-                    f,
-                    format!("must be in [{lo}, {hi}] rad/s for the paper_panel source"),
-                ));
-            }
-        }
-        Ok(())
     }
 
     /// The source of `buoy`'s sphere in its fluid.
@@ -178,20 +117,20 @@ pub(crate) struct HydroProvider {
 
 impl HydroProvider {
     /// Computes, in parallel on the current rayon pool, the coefficients of
-    /// every distinct (geometry, fluid, frequency) of `variants` at
+    /// every distinct (geometry, fluid, frequency) of `buoys` at
     /// `frequencies_rad_s`.
-    pub fn build(
+    pub fn build<'b>(
         choice: HydroChoice,
-        variants: &[Variant],
+        buoys: impl IntoIterator<Item = &'b Buoy>,
         frequencies_rad_s: &[f64],
     ) -> Result<Self, StudyError> {
         let fail = |e: ModelError| StudyError::Request(format!("hydrodynamics: {e}"));
         let mut geometries: Vec<(GeometryKey, Buoy)> = Vec::new();
         let mut seen = HashSet::new();
-        for v in variants {
-            let k = geometry_key(&v.buoy);
+        for b in buoys {
+            let k = geometry_key(b);
             if seen.insert(k) {
-                geometries.push((k, v.buoy));
+                geometries.push((k, *b));
             }
         }
         let mut sources = HashMap::new();

@@ -17,40 +17,17 @@ mod sea_states;
 mod tether_sweep;
 mod time_domain_check;
 
+pub(crate) mod kind;
+
 use std::path::Path;
 
-use schemars::JsonSchema;
-use serde::de::DeserializeOwned;
-use serde::{Deserialize, Serialize};
-
-use crate::engine::{Record, RunContext};
 use crate::error::StudyError;
-use crate::figure::Figures;
 use crate::file::SplitFile;
-use crate::study::{Common, Ctx, Layout, Variant};
+use crate::study::common::Common;
+use crate::study::validate::Ctx;
 
-/// The kinds of study (the `kind` field of a study file).
-#[derive(Debug, Clone, Copy, PartialEq, Eq, Serialize, Deserialize, JsonSchema)]
-#[serde(rename_all = "snake_case")]
-pub enum StudyKind {
-    /// Hydrodynamic coefficients of each buoy's sphere at each frequency.
-    Hydro,
-    /// Given designs evaluated at each frequency, for each buoy.
-    Evaluate,
-    /// K and B optimised at each tether length and frequency (paper 5.1).
-    TetherSweep,
-    /// K, B and L optimised at each frequency (paper 5.2).
-    FrequencySweep,
-    /// A frequency sweep (or a site's sea states) for every point of a
-    /// parameter grid.
-    DesignSweep,
-    /// K, B and L optimised per irregular sea state of an (Hs, T) grid;
-    /// power matrix and annual energy (see `sea_states`).
-    SeaStates,
-    /// Time-domain simulation (exact tether, quadratic drag) of designs at
-    /// several wave amplitudes, compared with the frequency-domain model.
-    TimeDomainCheck,
-}
+pub use crate::file::StudyKind;
+pub(crate) use kind::{Kind, Visitor};
 
 impl StudyKind {
     /// Calls `visitor` with the type of this kind: the one match over kinds.
@@ -66,107 +43,10 @@ impl StudyKind {
         }
     }
 
-    /// The name as written in study files, e.g. `frequency_sweep`.
-    pub fn wire_name(self) -> String {
-        serde_json::to_value(self)
-            .ok()
-            .and_then(|v| v.as_str().map(str::to_string))
-            .unwrap_or_default()
-    }
-
     /// A human name, e.g. "frequency sweep".
     pub fn title(self) -> &'static str {
         self.dispatch(TitleOf)
     }
-
-    /// Every kind, in declaration order (from the schema of the enum, so
-    /// the list cannot fall out of step with it).
-    pub fn all() -> Vec<StudyKind> {
-        let schema = serde_json::to_value(schemars::schema_for!(StudyKind)).unwrap_or_default();
-        let names: Vec<serde_json::Value> = schema
-            .get("oneOf")
-            .and_then(|v| v.as_array())
-            .map(|variants| {
-                variants
-                    .iter()
-                    .filter_map(|v| v.get("const").or_else(|| v.get("enum")?.get(0)))
-                    .cloned()
-                    .collect()
-            })
-            .or_else(|| schema.get("enum").and_then(|v| v.as_array()).cloned())
-            .unwrap_or_default();
-        names
-            .into_iter()
-            .filter_map(|n| serde_json::from_value(n).ok())
-            .collect()
-    }
-}
-
-impl std::fmt::Display for StudyKind {
-    fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
-        f.write_str(&self.wire_name())
-    }
-}
-
-/// An operation generic over the kind, run by [`StudyKind::dispatch`].
-pub(crate) trait Visitor {
-    /// What the operation returns.
-    type Output;
-    /// Runs the operation for kind `K`.
-    fn visit<K: Kind>(self) -> Self::Output;
-}
-
-/// What every study kind provides.
-pub(crate) trait Kind: Sized + Send + Sync + 'static {
-    /// Which kind this is.
-    const KIND: StudyKind;
-    /// A human name for terminal output.
-    const TITLE: &'static str;
-    /// The kind's own top-level fields of the study file.
-    type Wire: DeserializeOwned + JsonSchema;
-    /// What one case of a variant computes.
-    type Item: Copy + Send + Sync;
-    /// The result fields of one case (after the shared record header).
-    type Body: Serialize + DeserializeOwned + Send + Sync;
-    /// The kind's part of `summary.json`.
-    type Summary: Serialize;
-    /// Data built once per run and shared by every case.
-    type Shared: Sync;
-
-    /// The variants the kind asks for (design grid, generic counterparts).
-    fn layout(_cx: &Ctx, _wire: &Self::Wire) -> Result<Layout, StudyError> {
-        Ok(Layout::single())
-    }
-
-    /// Validates the kind's fields against the validated common part.
-    fn validate(cx: &Ctx, wire: &Self::Wire, common: &Common) -> Result<Self, StudyError>;
-
-    /// The items of one variant, in plan order.
-    fn items(&self, common: &Common, variant: &Variant) -> Vec<Self::Item>;
-
-    /// Builds the per-run shared data.
-    fn prepare(&self, run: &RunContext<'_>) -> Result<Self::Shared, StudyError>;
-
-    /// Computes one case. `Err` is a message recorded with the case.
-    fn run(
-        &self,
-        run: &RunContext<'_>,
-        shared: &Self::Shared,
-        variant: &Variant,
-        item: &Self::Item,
-    ) -> Result<Self::Body, String>;
-
-    /// Summarises the sorted records of a complete run.
-    fn summarise(&self, common: &Common, records: &[Record<Self::Body>]) -> Self::Summary;
-
-    /// Draws the kind's figures of a complete run.
-    fn figures(
-        &self,
-        common: &Common,
-        records: &[Record<Self::Body>],
-        summary: &Self::Summary,
-        figures: &mut Figures,
-    ) -> Result<(), StudyError>;
 }
 
 /// The kind-erased operations of a validated study, implemented once for

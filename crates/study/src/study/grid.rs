@@ -1,5 +1,6 @@
 //! The design grid: the Cartesian product of swept design parameters.
 
+use super::common::GridPoint;
 use super::validate::{root, values, Ctx};
 use crate::error::StudyError;
 use crate::file::ParameterWire;
@@ -18,9 +19,6 @@ pub(crate) const SWEEPABLE: &[&str] = &[
     "optimiser.tether_min_m",
     "optimiser.tether_max_m",
 ];
-
-/// One grid point: (position of the parameter in the list, name, value).
-pub(crate) type GridPoint = Vec<(usize, String, f64)>;
 
 /// The Cartesian product of the swept parameters, first parameter slowest.
 pub(crate) fn parameter_grid(

@@ -8,11 +8,10 @@ use spamd_model::{
 };
 use spamd_optimise::passive::{Method, Settings};
 
-use super::grid::GridPoint;
-use super::{Common, Layout, Variant};
+use super::common::{Common, GridPoint, Layout, Variant};
 use crate::error::{JsonPath, StudyError};
 use crate::file::{locate, *};
-use crate::hydro::HydroChoice;
+use crate::hydro::{HydroChoice, Source};
 
 /// Highest wave frequency a study may ask for, rad/s: ocean waves are below
 /// about 10 rad/s; far above, the impedance becomes numerically singular.
@@ -113,7 +112,7 @@ pub(crate) fn common(cx: &Ctx, w: &CommonFile, layout: &Layout) -> Result<Common
     if w.buoys.is_empty() {
         return Err(cx.err(&root().key("buoys"), "[]", "must list at least one buoy"));
     }
-    let hydro = HydroChoice::validate(cx, &w.hydro)?;
+    let hydro = hydro_choice(cx, &w.hydro)?;
     let regime_tol = w.optimiser.regime_tol.unwrap_or(0.1);
     cx.positive(&root().key("optimiser").key("regime_tol"), regime_tol)?;
 
@@ -124,7 +123,7 @@ pub(crate) fn common(cx: &Ctx, w: &CommonFile, layout: &Layout) -> Result<Common
             variants.push(v);
         }
     }
-    hydro.check_covers(cx, &variants, &frequencies_rad_s)?;
+    check_covers(&hydro, cx, &variants, &frequencies_rad_s)?;
     Ok(Common {
         name: w.name.clone(),
         variants,
@@ -464,4 +463,63 @@ pub(crate) fn designs(
         out.push(pto);
     }
     Ok(out)
+}
+
+/// Validates the `hydro` section.
+fn hydro_choice(cx: &Ctx, w: &HydroWire) -> Result<HydroChoice, StudyError> {
+    let tol = w.rel_tol;
+    if !(tol.is_finite() && tol > 0.0 && tol < 1e-2) {
+        return Err(cx.err(
+            &root().key("hydro").key("rel_tol"),
+            tol,
+            "must be in (0, 1e-2)",
+        ));
+    }
+    let source = match w.source {
+        HydroSourceWire::Multipole => Source::Multipole { rel_tol: tol },
+        HydroSourceWire::PaperPanel => Source::PaperPanel,
+    };
+    Ok(HydroChoice { source })
+}
+
+/// Checks the source covers every variant's sphere and every frequency.
+fn check_covers(
+    choice: &HydroChoice,
+    cx: &Ctx,
+    variants: &[Variant],
+    frequencies_rad_s: &[f64],
+) -> Result<(), StudyError> {
+    if choice.source != Source::PaperPanel {
+        return Ok(());
+    }
+    let paper = BuoySpec::paper_spamd().geometry();
+    for v in variants {
+        let g = v.buoy.spec.geometry();
+        let same = (g.radius_m - paper.radius_m).abs() < 1e-9
+            && (g.centre_depth_m - paper.centre_depth_m).abs() < 1e-9
+            && g.water_depth == paper.water_depth
+            && (v.buoy.env.g_m_s2 - 9.81).abs() < 1e-12
+            && (v.buoy.env.rho_kg_m3 - 1025.0).abs() < 1e-9;
+        if !same {
+            return Err(cx.err(
+                    &root().key("hydro").key("source"),
+                    "\"paper_panel\"",
+                    format!(
+                        "the panel table only covers the paper's sphere (r = 5 m, centre 8 m, h = 60 m, rho 1025, g 9.81); buoy '{}' differs: use \"multipole\"",
+                        v.buoy_name
+                    ),
+                ));
+        }
+    }
+    let (lo, hi) = choice.range_rad_s().unwrap_or((0.0, f64::INFINITY));
+    for (i, &f) in frequencies_rad_s.iter().enumerate() {
+        if !(lo..=hi).contains(&f) {
+            return Err(cx.err(
+                &root().key("frequencies").index(i),
+                f,
+                format!("must be in [{lo}, {hi}] rad/s for the paper_panel source"),
+            ));
+        }
+    }
+    Ok(())
 }

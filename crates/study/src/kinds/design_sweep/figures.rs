@@ -6,7 +6,7 @@
 //! (ranked, and vs the first swept parameter) and the sea-state power
 //! matrix of the best design.
 
-use super::{frequency_body, select, DesignBody, DesignSummary, DesignSweep, Objective};
+use super::record::{frequency_body, select, DesignBody, DesignSummary, DesignSweep, Objective};
 use crate::engine::summary::VariantSummary;
 use crate::engine::Record;
 use crate::error::StudyError;

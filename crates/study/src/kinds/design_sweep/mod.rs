@@ -4,109 +4,21 @@
 //! sea state, the annual energy at the occurrence table, designs ranked).
 
 mod figures;
+mod record;
+mod wire;
 
-use schemars::JsonSchema;
-use serde::{Deserialize, Serialize};
-
-use crate::engine::summary::{per_variant, VariantSummary};
+use crate::engine::summary::per_variant;
 use crate::engine::{Record, RunContext};
 use crate::error::StudyError;
 use crate::figure::Figures;
-use crate::file::{default_true, ParameterWire};
-use crate::kinds::frequency_sweep::{
-    frequency_digest, optimum_at, trajectory_samples, FrequencyDigest, OptimumBody,
-};
-use crate::kinds::sea_states::wire::SeaStatesWire;
-use crate::kinds::sea_states::{
-    sea_state_case, sea_study, sea_summary, SeaBody, SeaStudy, SeaSummary,
-};
+use crate::kinds::frequency_sweep::{frequency_digest, optimum_at, trajectory_samples};
+use crate::kinds::sea_states::{sea_state_case, sea_study, sea_summary};
 use crate::kinds::{Kind, StudyKind};
 use crate::study::{parameter_grid, root, Common, Ctx, Layout, Variant};
 
-/// What a design sweep scores each grid point by.
-#[derive(Debug, Clone, Copy, Default, PartialEq, Eq, Serialize, Deserialize, JsonSchema)]
-#[serde(rename_all = "snake_case")]
-pub enum ObjectiveWire {
-    /// A frequency sweep per grid point, K, B and L optimised per
-    /// frequency; RCW and q reported (default).
-    #[default]
-    Rcw,
-    /// One (K, B, L) optimised per sea state of `sea_states` for every grid
-    /// point; the annual energy at its occurrence table is reported and the
-    /// grid points ranked by it.
-    AnnualEnergy,
-}
-
-/// The design sweep's fields of the study file.
-#[derive(Debug, Clone, Serialize, Deserialize, JsonSchema)]
-#[serde(deny_unknown_fields)]
-pub struct DesignSweepWire {
-    /// Parameters to vary (at least one); their Cartesian product is swept.
-    pub parameters: Vec<ParameterWire>,
-    /// Also optimise each design's generic counterpart (default true).
-    #[serde(default = "default_true")]
-    pub compare_generic: bool,
-    /// Samples of the trajectory per period to record (objective rcw; 0 = none).
-    #[serde(default)]
-    pub trajectory_samples: usize,
-    /// Score grid points by `rcw` (default) or `annual_energy` (needs
-    /// `sea_states` with an occurrence table).
-    #[serde(default)]
-    pub objective: ObjectiveWire,
-    /// The site (objective annual_energy only); `frequencies` are then the
-    /// spectral components.
-    #[serde(default)]
-    pub sea_states: Option<SeaStatesWire>,
-}
-
-/// How a validated design sweep scores its designs.
-pub(crate) enum Objective {
-    /// A frequency sweep per design.
-    Rcw {
-        /// Trajectory samples per period.
-        trajectory_samples: usize,
-    },
-    /// Annual energy at a site.
-    AnnualEnergy(Box<SeaStudy>),
-}
-
-/// A validated design sweep.
-pub(crate) struct DesignSweep {
-    /// The objective.
-    pub objective: Objective,
-}
-
-/// One case: a frequency or a sea state of a design.
-#[derive(Debug, Clone, Copy)]
-pub(crate) enum DesignItem {
-    /// A regular wave, rad/s.
-    Frequency(f64),
-    /// A sea state of the site.
-    SeaState(usize),
-}
-
-/// One case's body.
-#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
-#[serde(untagged)]
-pub(crate) enum DesignBody {
-    /// A sea state (annual-energy objective).
-    Sea(Box<SeaBody>),
-    /// A frequency (RCW objective).
-    Frequency(Box<OptimumBody>),
-}
-
-/// The summary, by objective.
-#[derive(Debug, Serialize)]
-#[serde(untagged)]
-pub(crate) enum DesignSummary {
-    /// Frequency-sweep digests per design.
-    Rcw {
-        /// Per design.
-        variants: Vec<VariantSummary<FrequencyDigest>>,
-    },
-    /// Site digests per design and the energy ranking.
-    AnnualEnergy(SeaSummary),
-}
+pub(crate) use record::DesignSweep;
+use record::{frequency_body, sea_body, select, DesignBody, DesignItem, DesignSummary, Objective};
+use wire::{DesignSweepWire, ObjectiveWire};
 
 impl Kind for DesignSweep {
     const KIND: StudyKind = StudyKind::DesignSweep;
@@ -219,47 +131,5 @@ impl Kind for DesignSweep {
         figures: &mut Figures,
     ) -> Result<(), StudyError> {
         figures::render(self, common, records, summary, figures)
-    }
-}
-
-/// The records whose body `pick` selects, with that body (failed records
-/// kept): an RCW sweep's frequency records or an annual-energy sweep's
-/// sea-state records, for the digests and figures they share with
-/// `frequency_sweep` and `sea_states`.
-pub(crate) fn select<T: Clone>(
-    records: &[Record<DesignBody>],
-    pick: impl Fn(&DesignBody) -> Option<&T>,
-) -> Vec<Record<T>> {
-    use crate::engine::Outcome;
-    records
-        .iter()
-        .filter_map(|r| {
-            let outcome = match &r.outcome {
-                Outcome::Failed { error } => Outcome::Failed {
-                    error: error.clone(),
-                },
-                Outcome::Done(b) => Outcome::Done(pick(b)?.clone()),
-            };
-            Some(Record {
-                header: r.header.clone(),
-                outcome,
-            })
-        })
-        .collect()
-}
-
-/// The frequency body of a design-sweep body.
-pub(crate) fn frequency_body(b: &DesignBody) -> Option<&OptimumBody> {
-    match b {
-        DesignBody::Frequency(f) => Some(f),
-        DesignBody::Sea(_) => None,
-    }
-}
-
-/// The sea-state body of a design-sweep body.
-pub(crate) fn sea_body(b: &DesignBody) -> Option<&SeaBody> {
-    match b {
-        DesignBody::Sea(s) => Some(s),
-        DesignBody::Frequency(_) => None,
     }
 }

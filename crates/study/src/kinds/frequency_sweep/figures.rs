@@ -6,7 +6,8 @@
 
 use spamd_optimise::passive::Regime;
 
-use super::{FrequencySummary, OptimumBody};
+use super::record::OptimumBody;
+use super::summary::FrequencySummary;
 use crate::engine::Record;
 use crate::error::StudyError;
 use crate::figure::axes::{

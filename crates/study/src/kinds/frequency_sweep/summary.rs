@@ -5,8 +5,8 @@
 use serde::Serialize;
 use spamd_optimise::passive::{regime_boundaries, Regime, RegimeBoundary, Status};
 
-use super::OptimumBody;
-use crate::engine::summary::{mean, peak, Peak};
+use super::record::OptimumBody;
+use crate::engine::summary::{mean, peak, Peak, VariantSummary};
 use crate::engine::Record;
 
 /// Per-variant digest of optimum records over frequency.
@@ -71,4 +71,11 @@ pub(crate) fn frequency_digest(records: &[&Record<OptimumBody>]) -> FrequencyDig
             .count(),
         errors: records.iter().filter(|r| r.failed()).count(),
     }
+}
+
+/// The summary of a frequency sweep.
+#[derive(Debug, Serialize)]
+pub(crate) struct FrequencySummary {
+    /// Per variant.
+    pub variants: Vec<VariantSummary<FrequencyDigest>>,
 }

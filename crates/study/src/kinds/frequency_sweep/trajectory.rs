@@ -5,7 +5,7 @@
 //! |X_i| / omega (given in the legend); generic buoy and SPAMD side by
 //! side on equal scales.
 
-use super::OptimumBody;
+use super::record::OptimumBody;
 use crate::engine::Record;
 use crate::error::StudyError;
 use crate::figure::axes::{Figure, Panel, Series, Stroke, PALETTE};

@@ -1,7 +1,7 @@
 //! Fig. 3: hydrodynamic coefficients vs wave frequency, surge and heave:
 //! (a) added mass, (b) radiation damping, (c) excitation force magnitude.
 
-use super::HydroBody;
+use super::record::HydroBody;
 use crate::engine::Record;
 use crate::error::StudyError;
 use crate::figure::axes::{Figure, Panel, Series, Stroke, GENERIC, SPAMD};

@@ -2,38 +2,21 @@
 //! frequency, from the study's source (Fig. 3).
 
 mod figures;
+mod record;
 
-use serde::{Deserialize, Serialize};
-
-use crate::engine::summary::{per_variant, VariantSummary};
+use crate::engine::summary::per_variant;
 use crate::engine::{Record, RunContext};
 use crate::error::StudyError;
 use crate::figure::Figures;
 use crate::file::NoFields;
 use crate::kinds::{Kind, StudyKind};
 use crate::records::HydroFields;
+
 use crate::study::{Common, Ctx, Variant};
+use record::{HydroBody, HydroSummary};
 
 /// A validated hydro study (no fields of its own).
 pub(crate) struct Hydro;
-
-/// Coefficients at one frequency.
-#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
-pub(crate) struct HydroBody {
-    /// The coefficients.
-    #[serde(flatten)]
-    pub coefficients: HydroFields,
-    /// Multipole truncation order used (absent for a table).
-    #[serde(default, skip_serializing_if = "Option::is_none")]
-    pub truncation_order: Option<usize>,
-}
-
-/// The summary: the variants.
-#[derive(Debug, Serialize)]
-pub(crate) struct HydroSummary {
-    /// Per variant, the shared header only.
-    pub variants: Vec<VariantSummary<NoFields>>,
-}
 
 impl Kind for Hydro {
     const KIND: StudyKind = StudyKind::Hydro;

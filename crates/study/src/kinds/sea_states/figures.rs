@@ -6,8 +6,9 @@
 
 use spamd_model::sea::PeriodKind;
 
+use super::section::SeaStudy;
+use super::summary::SeaSummary;
 use super::summary::{Matrices, Matrix, SeaDigest};
-use super::{SeaStudy, SeaSummary};
 use crate::engine::summary::VariantSummary;
 use crate::error::StudyError;
 use crate::figure::axes::{heatmap_panel_px, Figure, Heatmap, Panel};

@@ -11,9 +11,11 @@ use spamd_model::DragStatus;
 use spamd_optimise::passive::Status;
 use spamd_optimise::sea_state::{annual_energy, AnnualEnergy};
 
-use super::{SeaBody, SeaOptimumFields, SeaStudy};
+use super::record::{SeaBody, SeaOptimumFields};
+use super::section::SeaStudy;
 use crate::engine::summary::VariantSummary;
 use crate::engine::Record;
+use crate::study::Common;
 
 /// Rows Hs x columns T; `None` where a cell has no result.
 pub(crate) type Matrix = Vec<Vec<Option<f64>>>;
@@ -185,4 +187,29 @@ pub(crate) fn ranking(
     let key = |r: &RankedDesign| r.annual_energy_mwh.unwrap_or(f64::NEG_INFINITY);
     rows.sort_by(|a, b| key(b).total_cmp(&key(a)));
     Some(rows)
+}
+
+/// The summary.
+#[derive(Debug, Serialize)]
+pub(crate) struct SeaSummary {
+    /// Per variant.
+    pub variants: Vec<VariantSummary<SeaDigest>>,
+    /// Variants by annual energy, best first (with an occurrence table).
+    #[serde(skip_serializing_if = "Option::is_none")]
+    pub ranked_by_annual_energy: Option<Vec<RankedDesign>>,
+}
+
+/// Summarises sea-state records (shared with the design sweep).
+pub(crate) fn sea_summary(
+    sea: &SeaStudy,
+    common: &Common,
+    records: &[Record<SeaBody>],
+) -> SeaSummary {
+    let variants =
+        crate::engine::summary::per_variant(common, records, |_, rs| sea_digest(sea, rs));
+    let ranked_by_annual_energy = ranking(sea, &variants);
+    SeaSummary {
+        variants,
+        ranked_by_annual_energy,
+    }
 }

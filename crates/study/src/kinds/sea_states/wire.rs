@@ -7,7 +7,7 @@
 use schemars::JsonSchema;
 use serde::{Deserialize, Serialize};
 
-use crate::file::ValuesWire;
+use crate::file::{default_true, ValuesWire};
 
 /// The irregular-sea grid of a `sea_states` study.
 #[derive(Debug, Clone, Serialize, Deserialize, JsonSchema)]
@@ -107,4 +107,16 @@ pub enum OccurrenceUnitWire {
     Percent,
     /// Hours per year.
     HoursPerYear,
+}
+
+/// The sea-state study's fields of the study file.
+#[derive(Debug, Clone, Serialize, Deserialize, schemars::JsonSchema)]
+#[serde(deny_unknown_fields)]
+pub struct SeaStatesStudyWire {
+    /// The (Hs, T) grid, spectrum, site occurrence and rated power;
+    /// `frequencies` are the spectral components.
+    pub sea_states: SeaStatesWire,
+    /// Also optimise each buoy's generic counterpart (default true).
+    #[serde(default = "default_true")]
+    pub compare_generic: bool,
 }

@@ -4,8 +4,9 @@
 //! design), with the slack-tether and emerged cases marked on the power
 //! curve. Drawn through [`crate::figure::axes`] like every other figure.
 
+use super::record::{DesignRef, TimeDomainBody};
 use super::summary::groups;
-use super::{DesignChoiceWire, DesignRef, TimeDomainBody};
+use super::wire::DesignChoiceWire;
 use crate::engine::summary::by_variant;
 use crate::engine::Record;
 use crate::error::StudyError;

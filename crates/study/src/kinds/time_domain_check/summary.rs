@@ -5,7 +5,7 @@
 use serde::Serialize;
 use spamd_model::time_domain::SimulationStatus;
 
-use super::{DesignRef, TimeDomainBody};
+use super::record::{DesignRef, TimeDomainBody};
 use crate::engine::summary::{per_variant, VariantSummary};
 use crate::engine::Record;
 use crate::study::Common;

@@ -4,8 +4,8 @@
 use spamd_model::time_domain::{DragVelocity, KernelSettings, SimulationSettings, TetherModel};
 use spamd_model::PtoSettings;
 
+use super::record::TimeDomainStudy;
 use super::wire::{DragVelocityWire, TetherModelWire, TimeDomainWire};
-use super::TimeDomainStudy;
 use crate::error::StudyError;
 use crate::hydro::HydroChoice;
 use crate::study::{root, Ctx};

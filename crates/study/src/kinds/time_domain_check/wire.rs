@@ -3,6 +3,8 @@
 use schemars::JsonSchema;
 use serde::{Deserialize, Serialize};
 
+use crate::file::PtoWire;
+
 /// Which velocity the quadratic drag acts on in the time domain.
 #[derive(Debug, Clone, Copy, Default, PartialEq, Eq, Serialize, Deserialize, JsonSchema)]
 #[serde(rename_all = "snake_case")]
@@ -74,4 +76,27 @@ fn default_steady_tol() -> f64 {
 }
 fn default_t_max() -> f64 {
     50.0
+}
+
+/// A named design choice.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Serialize, Deserialize, JsonSchema)]
+#[serde(rename_all = "snake_case")]
+pub enum DesignChoiceWire {
+    /// The frequency-domain optimum (K, B and L) at each frequency.
+    Optimum,
+}
+
+/// The time-domain check's fields of the study file.
+#[derive(Debug, Clone, Serialize, Deserialize, JsonSchema)]
+#[serde(deny_unknown_fields)]
+pub struct TimeDomainCheckWire {
+    /// The designs to simulate at every frequency (or `design`).
+    #[serde(default)]
+    pub designs: Vec<PtoWire>,
+    /// `"optimum"` checks the frequency-domain optimum (K, B, L at each
+    /// frequency, at `wave.amplitude_m`) instead of `designs`.
+    #[serde(default)]
+    pub design: Option<DesignChoiceWire>,
+    /// Wave amplitudes and simulator options.
+    pub time_domain: TimeDomainWire,
 }

@@ -1,0 +1,99 @@
+//! The validated design sweep, its items, record bodies and summary.
+
+use serde::{Deserialize, Serialize};
+
+use crate::engine::summary::VariantSummary;
+use crate::engine::Record;
+use crate::kinds::frequency_sweep::{FrequencyDigest, OptimumBody};
+use crate::kinds::sea_states::{SeaBody, SeaStudy, SeaSummary};
+
+/// How a validated design sweep scores its designs.
+pub(crate) enum Objective {
+    /// A frequency sweep per design.
+    Rcw {
+        /// Trajectory samples per period.
+        trajectory_samples: usize,
+    },
+    /// Annual energy at a site.
+    AnnualEnergy(Box<SeaStudy>),
+}
+
+/// A validated design sweep.
+pub(crate) struct DesignSweep {
+    /// The objective.
+    pub objective: Objective,
+}
+
+/// One case: a frequency or a sea state of a design.
+#[derive(Debug, Clone, Copy)]
+pub(crate) enum DesignItem {
+    /// A regular wave, rad/s.
+    Frequency(f64),
+    /// A sea state of the site.
+    SeaState(usize),
+}
+
+/// One case's body.
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+#[serde(untagged)]
+pub(crate) enum DesignBody {
+    /// A sea state (annual-energy objective).
+    Sea(Box<SeaBody>),
+    /// A frequency (RCW objective).
+    Frequency(Box<OptimumBody>),
+}
+
+/// The summary, by objective.
+#[derive(Debug, Serialize)]
+#[serde(untagged)]
+pub(crate) enum DesignSummary {
+    /// Frequency-sweep digests per design.
+    Rcw {
+        /// Per design.
+        variants: Vec<VariantSummary<FrequencyDigest>>,
+    },
+    /// Site digests per design and the energy ranking.
+    AnnualEnergy(SeaSummary),
+}
+
+/// The records whose body `pick` selects, with that body (failed records
+/// kept): an RCW sweep's frequency records or an annual-energy sweep's
+/// sea-state records, for the digests and figures they share with
+/// `frequency_sweep` and `sea_states`.
+pub(crate) fn select<T: Clone>(
+    records: &[Record<DesignBody>],
+    pick: impl Fn(&DesignBody) -> Option<&T>,
+) -> Vec<Record<T>> {
+    use crate::engine::Outcome;
+    records
+        .iter()
+        .filter_map(|r| {
+            let outcome = match &r.outcome {
+                Outcome::Failed { error } => Outcome::Failed {
+                    error: error.clone(),
+                },
+                Outcome::Done(b) => Outcome::Done(pick(b)?.clone()),
+            };
+            Some(Record {
+                header: r.header.clone(),
+                outcome,
+            })
+        })
+        .collect()
+}
+
+/// The frequency body of a design-sweep body.
+pub(crate) fn frequency_body(b: &DesignBody) -> Option<&OptimumBody> {
+    match b {
+        DesignBody::Frequency(f) => Some(f),
+        DesignBody::Sea(_) => None,
+    }
+}
+
+/// The sea-state body of a design-sweep body.
+pub(crate) fn sea_body(b: &DesignBody) -> Option<&SeaBody> {
+    match b {
+        DesignBody::Sea(s) => Some(s),
+        DesignBody::Frequency(_) => None,
+    }
+}

@@ -1,0 +1,75 @@
+//! The trait every study kind implements, and the visitor by which code
+//! generic over kinds is called for one.
+
+use schemars::JsonSchema;
+use serde::de::DeserializeOwned;
+use serde::Serialize;
+
+use crate::engine::context::RunContext;
+use crate::engine::record::Record;
+use crate::error::StudyError;
+use crate::figure::sink::Figures;
+use crate::file::StudyKind;
+use crate::study::common::{Common, Layout, Variant};
+use crate::study::validate::Ctx;
+
+/// An operation generic over the kind, run by [`StudyKind::dispatch`].
+pub(crate) trait Visitor {
+    /// What the operation returns.
+    type Output;
+    /// Runs the operation for kind `K`.
+    fn visit<K: Kind>(self) -> Self::Output;
+}
+
+/// What every study kind provides.
+pub(crate) trait Kind: Sized + Send + Sync + 'static {
+    /// Which kind this is.
+    const KIND: StudyKind;
+    /// A human name for terminal output.
+    const TITLE: &'static str;
+    /// The kind's own top-level fields of the study file.
+    type Wire: DeserializeOwned + JsonSchema;
+    /// What one case of a variant computes.
+    type Item: Copy + Send + Sync;
+    /// The result fields of one case (after the shared record header).
+    type Body: Serialize + DeserializeOwned + Send + Sync;
+    /// The kind's part of `summary.json`.
+    type Summary: Serialize;
+    /// Data built once per run and shared by every case.
+    type Shared: Sync;
+
+    /// The variants the kind asks for (design grid, generic counterparts).
+    fn layout(_cx: &Ctx, _wire: &Self::Wire) -> Result<Layout, StudyError> {
+        Ok(Layout::single())
+    }
+
+    /// Validates the kind's fields against the validated common part.
+    fn validate(cx: &Ctx, wire: &Self::Wire, common: &Common) -> Result<Self, StudyError>;
+
+    /// The items of one variant, in plan order.
+    fn items(&self, common: &Common, variant: &Variant) -> Vec<Self::Item>;
+
+    /// Builds the per-run shared data.
+    fn prepare(&self, run: &RunContext<'_>) -> Result<Self::Shared, StudyError>;
+
+    /// Computes one case. `Err` is a message recorded with the case.
+    fn run(
+        &self,
+        run: &RunContext<'_>,
+        shared: &Self::Shared,
+        variant: &Variant,
+        item: &Self::Item,
+    ) -> Result<Self::Body, String>;
+
+    /// Summarises the sorted records of a complete run.
+    fn summarise(&self, common: &Common, records: &[Record<Self::Body>]) -> Self::Summary;
+
+    /// Draws the kind's figures of a complete run.
+    fn figures(
+        &self,
+        common: &Common,
+        records: &[Record<Self::Body>],
+        summary: &Self::Summary,
+        figures: &mut Figures,
+    ) -> Result<(), StudyError>;
+}

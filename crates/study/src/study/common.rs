@@ -1,0 +1,82 @@
+//! What every kind shares: the validated common part of a study and its
+//! variants.
+
+use spamd_model::{Buoy, WaveCase};
+use spamd_optimise::passive::Settings;
+
+use crate::hydro::HydroChoice;
+
+/// One grid point: (position of the parameter in the list, name, value).
+pub(crate) type GridPoint = Vec<(usize, String, f64)>;
+
+/// What every kind shares.
+#[derive(Debug, Clone)]
+pub(crate) struct Common {
+    /// Study name.
+    pub name: String,
+    /// Buoy / wave / bound combinations, in file order (design sweeps: buoy
+    /// major, then the parameter grid in row-major order).
+    pub variants: Vec<Variant>,
+    /// Wave frequencies, rad/s, in file order.
+    pub frequencies_rad_s: Vec<f64>,
+    /// Coefficient source.
+    pub hydro: HydroChoice,
+    /// Optimiser settings (method, regime tolerance).
+    pub optimiser: Settings,
+}
+
+/// One buoy with its wave and tether bounds (one grid point of a design sweep).
+#[derive(Debug, Clone)]
+pub(crate) struct Variant {
+    /// Position in [`Common::variants`].
+    pub index: usize,
+    /// Label of the buoy in outputs.
+    pub buoy_name: String,
+    /// The validated buoy.
+    pub buoy: Buoy,
+    /// Its generic counterpart, when the study compares.
+    pub generic: Option<Buoy>,
+    /// Wave amplitude, drag and D(kh).
+    pub wave: WaveCase,
+    /// Lower tether bound, m.
+    pub tether_min_m: f64,
+    /// Upper tether bound, m.
+    pub tether_max_m: f64,
+    /// Swept parameter values of this grid point (name, value).
+    pub parameters: Vec<(String, f64)>,
+}
+
+impl Variant {
+    /// The passive problem with K and B free and L in this variant's bounds.
+    pub fn free_problem(&self) -> spamd_optimise::passive::Problem {
+        use spamd_optimise::passive::{Bounds, Problem, TetherChoice, Variable};
+        Problem {
+            stiffness: Variable::Free,
+            damping: Variable::Free,
+            tether: TetherChoice::Range(Bounds {
+                min: self.tether_min_m,
+                max: self.tether_max_m,
+            }),
+        }
+    }
+}
+
+/// How a kind lays out its variants: the design grid (one empty point for
+/// kinds without one) and whether each buoy gets its generic counterpart.
+#[derive(Debug, Clone)]
+pub(crate) struct Layout {
+    /// Grid points, each a list of (parameter position, name, value).
+    pub grid: Vec<GridPoint>,
+    /// Build the generic counterpart of every offset-mass buoy.
+    pub compare_generic: bool,
+}
+
+impl Layout {
+    /// No grid, no generic counterpart.
+    pub fn single() -> Self {
+        Self {
+            grid: vec![Vec::new()],
+            compare_generic: false,
+        }
+    }
+}

@@ -420,3 +420,25 @@ fn default_tether_range_fits_the_generic_counterpart_too() {
     assert!(record.get("error").is_none(), "{record}");
     assert!(record["q"].as_f64().unwrap() > 1.0);
 }
+
+#[test]
+fn folders_of_record_version_1_are_refused_by_resume_merge_and_plot() {
+    // A complete run, then its manifest made to look like one written
+    // before the record layout version 2 (no record_version field).
+    let dir = tmp("record-v1");
+    let study = study_path("studies/paper/frequency-sweep.json");
+    let d = dir.display().to_string();
+    run_ok(&["run", &study, "--out", &d, "--quiet"]);
+    let manifest = dir.join("manifest.json");
+    let mut m: serde_json::Value =
+        serde_json::from_str(&fs::read_to_string(&manifest).unwrap()).unwrap();
+    assert_eq!(m["record_version"], 2);
+    m.as_object_mut().unwrap().remove("record_version");
+    fs::write(&manifest, m.to_string()).unwrap();
+    let needles = ["layout version 1", "version 2"];
+    assert_input_error(&["run", &study, "--out", &d, "--resume"], &needles);
+    let merged = tmp("record-v1-merged").display().to_string();
+    assert_input_error(&["merge", &d, "--out", &merged], &needles);
+    assert_input_error(&["plot", &d], &needles);
+    let _ = fs::remove_dir_all(&dir);
+}

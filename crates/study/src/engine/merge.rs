@@ -1,14 +1,15 @@
 //! Merging complete shard folders of one study into exactly what a single
 //! unsharded run writes.
 
-use std::collections::BTreeMap;
 use std::fs;
 use std::path::{Path, PathBuf};
 
+use super::finalise::write_final;
 use super::output::*;
 use super::plan::plan;
-use super::record::{Record, RECORD_VERSION};
-use super::run::{finalise, RunReport};
+use super::record::RECORD_VERSION;
+use super::run::{complete, RunReport};
+use super::stream::{scan, sorted_entries};
 use crate::error::StudyError;
 use crate::kinds::kind::Kind;
 use crate::study::common::Common;
@@ -59,29 +60,61 @@ pub(crate) fn shard_manifests(inputs: &[PathBuf]) -> Result<Vec<Manifest>, Study
     Ok(manifests)
 }
 
-/// Merges the shards of `job` for `kind`.
+/// Merges the shards of `job` for `kind`: every shard's study matches its
+/// manifest's hash, every record belongs to its shard and to the plan, and
+/// together they hold every case exactly once.
 pub(crate) fn merge<K: Kind>(
     kind: &K,
     common: &Common,
     job: &MergeJob<'_>,
 ) -> Result<RunReport, StudyError> {
     let total = plan(kind, common).len();
-    let mut all: BTreeMap<usize, Record<K::Body>> = BTreeMap::new();
-    for d in job.inputs {
-        for r in load_records::<Record<K::Body>>(d)? {
-            let idx = r.header.case;
-            if all.insert(idx, r).is_some() {
+    let mut inputs = Vec::new();
+    for (d, m) in job.inputs.iter().zip(job.manifests) {
+        let copy = d.join(STUDY_COPY);
+        let text = fs::read(&copy).map_err(|e| StudyError::io(&copy, e))?;
+        if sha256_hex(&text) != m.study_sha256 {
+            return Err(StudyError::Merge(format!(
+                "{}: its {STUDY_COPY} was changed after the run (sha256 {} there, {} in its {MANIFEST})",
+                d.display(),
+                sha256_hex(&text),
+                m.study_sha256
+            )));
+        }
+        if m.case_count != total {
+            return Err(StudyError::Merge(format!(
+                "{}: its manifest plans {} cases, the study {total}",
+                d.display(),
+                m.case_count
+            )));
+        }
+        let results = d.join(RESULTS_JSONL);
+        for e in scan(&results, 0, false)? {
+            let owned = m.shard.is_none_or(|s| s.owns(e.case));
+            if e.case >= total || !owned {
                 return Err(StudyError::Merge(format!(
-                    "case {idx} appears in more than one input"
+                    "{}: holds case {}, which is not {} of this {total}-case study",
+                    d.display(),
+                    e.case,
+                    m.shard
+                        .map_or("a case".to_string(), |s| format!("a case of shard {s}"))
                 )));
             }
         }
+        inputs.push(results);
     }
-    if let Some(missing) = (0..total).find(|i| !all.contains_key(i)) {
+    let entries = sorted_entries(&inputs).map_err(|e| match e {
+        StudyError::Output { message, .. } => {
+            StudyError::Merge(format!("{message} across the inputs"))
+        }
+        other => other,
+    })?;
+    if let Some(missing) = (0..total).find(|&i| entries.get(i).is_none_or(|e| e.case != i)) {
         return Err(StudyError::Merge(format!(
             "case {missing} of {total} is in none of the inputs: a shard is missing"
         )));
     }
+    drop(entries);
     let out = job.out;
     if out.exists()
         && fs::read_dir(out)
@@ -114,9 +147,9 @@ pub(crate) fn merge<K: Kind>(
         state: RunState::Running,
         record_version: RECORD_VERSION,
     };
-    let records: Vec<Record<K::Body>> = all.into_values().collect();
-    let failed = records.iter().filter(|r| r.failed()).count();
-    finalise(out, kind, common, &records, manifest)?;
+    write_manifest(out, &manifest)?;
+    let failed = write_final(kind, common, &inputs, out)?;
+    complete(out, manifest)?;
     Ok(RunReport {
         planned: total,
         reused: total,

@@ -3,15 +3,18 @@
 //! generic over [`crate::kinds::Kind`] and names no kind.
 
 pub(crate) mod context;
+mod finalise;
 mod merge;
 pub(crate) mod output;
 mod plan;
 pub(crate) mod record;
 mod run;
 mod shard;
+mod stream;
 pub(crate) mod summary;
 
 pub(crate) use context::RunContext;
+pub(crate) use finalise::for_figures;
 pub(crate) use merge::{merge, shard_manifests, MergeJob};
 pub(crate) use plan::plan;
 pub use record::RECORD_VERSION;

@@ -8,7 +8,6 @@ use std::fs::{self, File, OpenOptions};
 use std::io::{BufWriter, Write};
 use std::path::{Path, PathBuf};
 
-use serde::de::DeserializeOwned;
 use serde::{Deserialize, Serialize};
 use serde_json::Value;
 use sha2::{Digest, Sha256};
@@ -149,44 +148,6 @@ pub(crate) fn write_manifest(dir: &Path, m: &Manifest) -> Result<(), StudyError>
     write_atomic(&dir.join(MANIFEST), text.as_bytes())
 }
 
-/// Loads `results.jsonl`, repairing a torn last line (from a kill mid-write)
-/// by truncating the file after the last complete record. A bad line
-/// anywhere else is corruption and an error.
-pub(crate) fn load_records<T: DeserializeOwned>(dir: &Path) -> Result<Vec<T>, StudyError> {
-    let path = dir.join(RESULTS_JSONL);
-    if !path.exists() {
-        return Ok(Vec::new());
-    }
-    let text = io(&path, fs::read_to_string(&path))?;
-    let mut records = Vec::new();
-    let mut good_len = 0;
-    let lines: Vec<&str> = text.split_inclusive('\n').collect();
-    for (i, line) in lines.iter().enumerate() {
-        let complete = line.ends_with('\n');
-        match serde_json::from_str::<T>(line.trim_end()) {
-            Ok(v) if complete => {
-                records.push(v);
-                good_len += line.len();
-            }
-            _ if i + 1 == lines.len() => break, // torn last line: dropped below
-            _ => {
-                return Err(StudyError::Output {
-                    dir: dir.to_path_buf(),
-                    message: format!(
-                        "{RESULTS_JSONL} line {} is not a result record: the folder is corrupt",
-                        i + 1
-                    ),
-                })
-            }
-        }
-    }
-    if good_len < text.len() {
-        let f = io(&path, OpenOptions::new().write(true).open(&path))?;
-        io(&path, f.set_len(good_len as u64))?;
-    }
-    Ok(records)
-}
-
 /// Appends records to `results.jsonl`, one line each, flushed per record.
 pub(crate) struct RecordWriter {
     path: PathBuf,
@@ -216,25 +177,25 @@ impl RecordWriter {
     }
 }
 
-/// Sorted records as JSON lines.
-pub(crate) fn jsonl<T: Serialize>(records: &[T]) -> Result<String, StudyError> {
-    let mut out = String::new();
-    for r in records {
-        out.push_str(&to_line(r)?);
-        out.push('\n');
-    }
-    Ok(out)
-}
-
 /// One record as one line of JSON.
 pub(crate) fn to_line<T: Serialize>(record: &T) -> Result<String, StudyError> {
     serde_json::to_string(record)
         .map_err(|e| StudyError::Request(format!("internal: a record does not serialise: {e}")))
 }
 
+/// The CSV cell of a string: cells a spreadsheet would run as a formula
+/// (starting with `=`, `+`, `-`, `@`, tab or carriage return) get a leading
+/// apostrophe. Numbers are not strings here and keep their sign.
+fn neutralise(s: &str) -> String {
+    match s.chars().next() {
+        Some('=' | '+' | '-' | '@' | '\t' | '\r') => format!("'{s}"),
+        _ => s.to_string(),
+    }
+}
+
 /// Flattens scalars of a record into dotted columns; two-number arrays
 /// are the `[re, im]` phasors of every record and become `.re`/`.im`; arrays longer than 16 (trajectories) are left out.
-fn flatten(prefix: &str, v: &Value, out: &mut Vec<(String, String)>) {
+pub(crate) fn flatten(prefix: &str, v: &Value, out: &mut Vec<(String, String)>) {
     match v {
         Value::Object(m) => {
             for (k, x) in m {
@@ -256,44 +217,8 @@ fn flatten(prefix: &str, v: &Value, out: &mut Vec<(String, String)>) {
             }
         }
         Value::Array(_) => {}
-        Value::String(s) => out.push((prefix.to_string(), s.clone())),
+        Value::String(s) => out.push((prefix.to_string(), neutralise(s))),
         Value::Null => out.push((prefix.to_string(), String::new())),
         other => out.push((prefix.to_string(), other.to_string())),
     }
-}
-
-/// Sorted records as CSV: the union of flattened columns, `case` first,
-/// the rest sorted by name; missing cells empty.
-pub(crate) fn csv<T: Serialize>(records: &[T]) -> Result<String, StudyError> {
-    let mut rows: Vec<Vec<(String, String)>> = Vec::with_capacity(records.len());
-    for r in records {
-        let v = serde_json::to_value(r).map_err(|e| {
-            StudyError::Request(format!("internal: a record does not serialise: {e}"))
-        })?;
-        let mut cells = Vec::new();
-        flatten("", &v, &mut cells);
-        rows.push(cells);
-    }
-    let mut columns: Vec<String> = rows.iter().flatten().map(|(k, _)| k.clone()).collect();
-    columns.sort();
-    columns.dedup();
-    columns.retain(|c| c != "case");
-    columns.insert(0, "case".into());
-    let mut w = ::csv::Writer::from_writer(Vec::new());
-    let fail = |e: ::csv::Error| StudyError::Request(format!("csv: {e}"));
-    w.write_record(&columns).map_err(fail)?;
-    for row in &rows {
-        let map: std::collections::HashMap<&str, &str> =
-            row.iter().map(|(k, v)| (k.as_str(), v.as_str())).collect();
-        w.write_record(
-            columns
-                .iter()
-                .map(|c| map.get(c.as_str()).copied().unwrap_or("")),
-        )
-        .map_err(fail)?;
-    }
-    let bytes = w
-        .into_inner()
-        .map_err(|e| StudyError::Request(format!("csv: {e}")))?;
-    Ok(String::from_utf8(bytes).expect("csv of UTF-8 cells is UTF-8"))
 }

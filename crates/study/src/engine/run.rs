@@ -2,20 +2,20 @@
 //! shard on a rayon pool, append each record as it finishes, and finalise
 //! sorted output. Resumable after a crash, kill or interrupt.
 
-use std::collections::BTreeMap;
 use std::fs;
 use std::path::{Path, PathBuf};
-use std::sync::atomic::{AtomicBool, Ordering};
+use std::sync::atomic::{AtomicBool, AtomicUsize, Ordering};
 use std::sync::Mutex;
 
 use rayon::prelude::*;
 
 use super::context::RunContext;
+use super::finalise::write_final;
 use super::output::*;
 use super::plan::{plan, Case};
 use super::record::{first_null, Header, Outcome, Record, RECORD_VERSION};
 use super::shard::Shard;
-use super::summary::write_summary;
+use super::stream::scan;
 use crate::error::StudyError;
 use crate::hydro::HydroProvider;
 use crate::kinds::kind::Kind;
@@ -96,16 +96,16 @@ pub(crate) fn run<K: Kind>(
     let pool = thread_pool(options.threads)?;
     let dir = &options.out_dir;
     let manifest = prepare_dir(dir, job.text, common, all.len(), mine.len(), options)?;
-    let existing: Vec<Record<K::Body>> = load_records(dir)?;
+    let results = dir.join(RESULTS_JSONL);
     let owned: std::collections::HashSet<usize> = mine.iter().map(|c| c.index).collect();
-    let mut done: BTreeMap<usize, Record<K::Body>> = BTreeMap::new();
-    for r in existing {
-        let idx = r.header.case;
-        if !owned.contains(&idx) || done.insert(idx, r).is_some() {
+    let mut done: std::collections::HashSet<usize> = std::collections::HashSet::new();
+    for e in scan(&results, 0, true)? {
+        if !owned.contains(&e.case) || !done.insert(e.case) {
             return Err(StudyError::Output {
                 dir: dir.clone(),
                 message: format!(
-                    "{RESULTS_JSONL} holds case {idx}, which this run does not own or holds twice"
+                    "{RESULTS_JSONL} holds case {}, which this run does not own or holds twice",
+                    e.case
                 ),
             });
         }
@@ -114,13 +114,14 @@ pub(crate) fn run<K: Kind>(
     let pending: Vec<&Case<K::Item>> = mine
         .iter()
         .copied()
-        .filter(|c| !done.contains_key(&c.index))
+        .filter(|c| !done.contains(&c.index))
         .collect();
 
     job.progress.start(mine.len(), pending.len());
     let writer = Mutex::new(RecordWriter::open(dir)?);
     let write_error: Mutex<Option<StudyError>> = Mutex::new(None);
-    let fresh: Mutex<Vec<Record<K::Body>>> = Mutex::new(Vec::with_capacity(pending.len()));
+    let computed = AtomicUsize::new(0);
+    let failed_now = AtomicUsize::new(0);
     let cancel = job.cancel;
     let built = pool.install(|| -> Result<(), StudyError> {
         if pending.is_empty() {
@@ -142,9 +143,10 @@ pub(crate) fn run<K: Kind>(
             }
             let outcome = run_case(kind, &context, &shared, case);
             let mut w = writer.lock().unwrap_or_else(|e| e.into_inner());
-            match outcome.and_then(|(record, line)| w.append(&line).map(|()| record)) {
-                Ok(record) => {
-                    fresh.lock().unwrap_or_else(|e| e.into_inner()).push(record);
+            match outcome.and_then(|(failed, line)| w.append(&line).map(|()| failed)) {
+                Ok(failed) => {
+                    computed.fetch_add(1, Ordering::SeqCst);
+                    failed_now.fetch_add(usize::from(failed), Ordering::SeqCst);
                     job.progress.advance();
                 }
                 Err(e) => {
@@ -160,15 +162,10 @@ pub(crate) fn run<K: Kind>(
     if let Some(e) = write_error.into_inner().unwrap_or_else(|e| e.into_inner()) {
         return Err(e);
     }
-    let fresh = fresh.into_inner().unwrap_or_else(|e| e.into_inner());
-    let computed = fresh.len();
-    for r in fresh {
-        done.insert(r.header.case, r);
-    }
-    let interrupted = done.len() < mine.len();
-    let records: Vec<Record<K::Body>> = done.into_values().collect();
-    let failed = records.iter().filter(|r| r.failed()).count();
-    if interrupted {
+    drop(writer);
+    let computed = computed.into_inner();
+    let interrupted = reused + computed < mine.len();
+    let failed = if interrupted {
         write_manifest(
             dir,
             &Manifest {
@@ -176,9 +173,12 @@ pub(crate) fn run<K: Kind>(
                 ..manifest
             },
         )?;
+        failed_now.into_inner()
     } else {
-        finalise(dir, kind, common, &records, manifest)?;
-    }
+        let failed = write_final(kind, common, &[results], dir)?;
+        complete(dir, manifest)?;
+        failed
+    };
     Ok(RunReport {
         planned: mine.len(),
         reused,
@@ -195,7 +195,7 @@ fn run_case<K: Kind>(
     context: &RunContext<'_>,
     shared: &K::Shared,
     case: &Case<K::Item>,
-) -> Result<(Record<K::Body>, String), StudyError> {
+) -> Result<(bool, String), StudyError> {
     let variant = &context.common.variants[case.variant];
     let header = Header::new(case.index, variant);
     let outcome = match kind.run(context, shared, variant, &case.item) {
@@ -213,8 +213,7 @@ fn run_case<K: Kind>(
         }
     };
     let record = Record { header, outcome };
-    let line = to_line(&record)?;
-    Ok((record, line))
+    Ok((record.failed(), to_line(&record)?))
 }
 
 /// Most worker threads a run may ask for: far above any machine's cores,
@@ -305,17 +304,8 @@ fn prepare_dir(
     Ok(manifest)
 }
 
-/// Writes the sorted final files and the completed manifest.
-pub(crate) fn finalise<K: Kind>(
-    dir: &Path,
-    kind: &K,
-    common: &Common,
-    records: &[Record<K::Body>],
-    manifest: Manifest,
-) -> Result<(), StudyError> {
-    write_atomic(&dir.join(RESULTS_JSONL), jsonl(records)?.as_bytes())?;
-    write_atomic(&dir.join(RESULTS_CSV), csv(records)?.as_bytes())?;
-    write_summary(dir, kind, common, records)?;
+/// Marks the folder complete.
+pub(crate) fn complete(dir: &Path, manifest: Manifest) -> Result<(), StudyError> {
     write_manifest(
         dir,
         &Manifest {

@@ -2,15 +2,11 @@
 //! summary; helpers to group records by variant and digest them.
 
 use std::collections::BTreeMap;
-use std::path::Path;
 
 use serde::Serialize;
 
-use super::output::{write_atomic, SUMMARY};
-use super::record::Record;
 use crate::error::StudyError;
 use crate::file::StudyKind;
-use crate::kinds::kind::Kind;
 use crate::study::common::{Common, Variant};
 
 /// The whole `summary.json`.
@@ -24,25 +20,24 @@ struct SummaryFile<'a, S> {
     body: &'a S,
 }
 
-/// Summarises `records` and writes `summary.json` into `dir`.
-pub(crate) fn write_summary<K: Kind>(
-    dir: &Path,
-    kind: &K,
+/// The text of `summary.json`: the shared header, then the kind's summary.
+pub(crate) fn summary_text<S: Serialize>(
+    kind: StudyKind,
     common: &Common,
-    records: &[Record<K::Body>],
-) -> Result<(), StudyError> {
-    let body = kind.summarise(common, records);
+    case_count: usize,
+    errors: usize,
+    summary: &S,
+) -> Result<String, StudyError> {
     let file = SummaryFile {
         study: &common.name,
-        kind: K::KIND,
-        case_count: records.len(),
-        errors: records.iter().filter(|r| r.failed()).count(),
-        body: &body,
+        kind,
+        case_count,
+        errors,
+        body: summary,
     };
-    let text = serde_json::to_string_pretty(&file).map_err(|e| {
+    Ok(serde_json::to_string_pretty(&file).map_err(|e| {
         StudyError::Request(format!("internal: the summary does not serialise: {e}"))
-    })? + "\n";
-    write_atomic(&dir.join(SUMMARY), text.as_bytes())
+    })? + "\n")
 }
 
 /// The header of one variant's summary.
@@ -58,6 +53,18 @@ pub(crate) struct VariantHeader {
     pub cases: usize,
 }
 
+impl VariantHeader {
+    /// The header of `v` with `cases` records.
+    pub fn of(v: &Variant, cases: usize) -> Self {
+        Self {
+            variant: v.index,
+            buoy: v.buoy_name.clone(),
+            parameters: v.parameters.iter().cloned().collect(),
+            cases,
+        }
+    }
+}
+
 /// A variant's summary: the header, then the kind's digest.
 #[derive(Debug, Clone, Serialize)]
 pub(crate) struct VariantSummary<D> {
@@ -67,42 +74,6 @@ pub(crate) struct VariantSummary<D> {
     /// The kind's digest.
     #[serde(flatten)]
     pub digest: D,
-}
-
-/// The records of each variant, in plan order (every variant listed, also
-/// those without records).
-pub(crate) fn by_variant<'r, B>(
-    common: &'r Common,
-    records: &'r [Record<B>],
-) -> Vec<(&'r Variant, Vec<&'r Record<B>>)> {
-    let mut groups: Vec<Vec<&Record<B>>> = vec![Vec::new(); common.variants.len()];
-    for r in records {
-        if let Some(g) = groups.get_mut(r.header.variant) {
-            g.push(r);
-        }
-    }
-    common.variants.iter().zip(groups).collect()
-}
-
-/// Summaries of every variant: `digest(variant, its records)` after the
-/// shared header.
-pub(crate) fn per_variant<B, D>(
-    common: &Common,
-    records: &[Record<B>],
-    mut digest: impl FnMut(&Variant, &[&Record<B>]) -> D,
-) -> Vec<VariantSummary<D>> {
-    by_variant(common, records)
-        .into_iter()
-        .map(|(v, rs)| VariantSummary {
-            header: VariantHeader {
-                variant: v.index,
-                buoy: v.buoy_name.clone(),
-                parameters: v.parameters.iter().cloned().collect(),
-                cases: rs.len(),
-            },
-            digest: digest(v, &rs),
-        })
-        .collect()
 }
 
 /// The mean of the finite values, `None` when there are none.

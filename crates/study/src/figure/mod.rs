@@ -17,7 +17,7 @@ mod tests;
 
 use std::path::Path;
 
-use crate::engine::output::{load_records, RESULTS_JSONL};
+use crate::engine::output::RESULTS_JSONL;
 use crate::engine::Record;
 use crate::error::StudyError;
 use crate::kinds::kind::Kind;
@@ -46,12 +46,11 @@ pub(crate) fn render<K: Kind>(
     if !dir.join(RESULTS_JSONL).exists() {
         return Err(plot_input(dir, format!("{RESULTS_JSONL} is missing")));
     }
-    let records: Vec<Record<K::Body>> = load_records(dir)?;
-    let summary = kind.summarise(common, &records);
+    let input = crate::engine::for_figures(kind, common, dir)?;
     let out = dir.join(FIGURES_DIR);
     std::fs::create_dir_all(&out).map_err(|e| StudyError::io(&out, e))?;
     let mut figures = Figures::new(out);
-    kind.figures(common, &records, &summary, &mut figures)?;
+    kind.figures(common, &input.records, &input.summary, &mut figures)?;
     Ok(figures.into_rendered())
 }
 
@@ -70,6 +69,21 @@ pub(crate) fn variant_tag(common: &Common, v: usize) -> (String, String) {
         format!("-v{v}-{}", slug(&var.buoy_name)),
         format!(" [{note}]"),
     )
+}
+
+/// The records of each variant, in plan order (every variant listed, also
+/// those without records).
+pub(crate) fn by_variant<'r, B>(
+    common: &'r Common,
+    records: &'r [Record<B>],
+) -> Vec<(&'r crate::study::common::Variant, Vec<&'r Record<B>>)> {
+    let mut groups: Vec<Vec<&Record<B>>> = vec![Vec::new(); common.variants.len()];
+    for r in records {
+        if let Some(g) = groups.get_mut(r.header.variant) {
+            g.push(r);
+        }
+    }
+    common.variants.iter().zip(groups).collect()
 }
 
 /// The successful bodies of variant `v`'s records, in record order.

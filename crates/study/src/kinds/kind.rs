@@ -7,11 +7,16 @@ use serde::Serialize;
 
 use crate::engine::context::RunContext;
 use crate::engine::record::Record;
+use crate::engine::summary::VariantSummary;
 use crate::error::StudyError;
 use crate::figure::sink::Figures;
 use crate::file::StudyKind;
 use crate::study::common::{Common, Layout, Variant};
 use crate::study::validate::Ctx;
+
+/// Most variants drawn one by one in a run's figures (the best by the
+/// kind's objective when a study has more).
+pub(crate) const MAX_FIGURE_VARIANTS: usize = 8;
 
 /// An operation generic over the kind, run by [`StudyKind::dispatch`].
 pub(crate) trait Visitor {
@@ -33,6 +38,8 @@ pub(crate) trait Kind: Sized + Send + Sync + 'static {
     type Item: Copy + Send + Sync;
     /// The result fields of one case (after the shared record header).
     type Body: Serialize + DeserializeOwned + Send + Sync;
+    /// The digest of one variant's records in `summary.json`.
+    type Digest: Serialize;
     /// The kind's part of `summary.json`.
     type Summary: Serialize;
     /// Data built once per run and shared by every case.
@@ -62,9 +69,33 @@ pub(crate) trait Kind: Sized + Send + Sync + 'static {
     ) -> Result<Self::Body, String>;
 
     /// Summarises the sorted records of a complete run.
-    fn summarise(&self, common: &Common, records: &[Record<Self::Body>]) -> Self::Summary;
+    /// Digests the records of one variant (all its cases, in plan order).
+    /// Called once per variant while the sorted records stream past, so a
+    /// run's summary never holds more than one variant's records.
+    fn digest(
+        &self,
+        common: &Common,
+        variant: &Variant,
+        records: &[Record<Self::Body>],
+    ) -> Self::Digest;
 
-    /// Draws the kind's figures of a complete run.
+    /// The kind's summary from every variant's digest, in variant order.
+    fn summary(
+        &self,
+        common: &Common,
+        variants: Vec<VariantSummary<Self::Digest>>,
+    ) -> Self::Summary;
+
+    /// The variants whose records the figures draw one by one (per-design
+    /// figures); every variant for a study of a few, the best few by the
+    /// kind's objective otherwise. Figures over all variants draw from the
+    /// summary.
+    fn figure_variants(&self, common: &Common, _summary: &Self::Summary) -> Vec<usize> {
+        (0..common.variants.len().min(MAX_FIGURE_VARIANTS)).collect()
+    }
+
+    /// Draws the kind's figures of a complete run: `records` are those of
+    /// [`Kind::figure_variants`], in plan order.
     fn figures(
         &self,
         common: &Common,

@@ -7,17 +7,20 @@ mod figures;
 mod record;
 mod wire;
 
-use crate::engine::summary::per_variant;
+use crate::engine::summary::VariantSummary;
 use crate::engine::{Record, RunContext};
 use crate::error::StudyError;
 use crate::figure::Figures;
 use crate::kinds::frequency_sweep::{frequency_digest, optimum_at, trajectory_samples};
-use crate::kinds::sea_states::{sea_state_case, sea_study, sea_summary};
+use crate::kinds::sea_states::{sea_digest, sea_state_case, sea_study, sea_summary};
 use crate::kinds::{Kind, StudyKind};
 use crate::study::{parameter_grid, root, Common, Ctx, Layout, Variant};
 
 pub(crate) use record::DesignSweep;
-use record::{frequency_body, sea_body, select, DesignBody, DesignItem, DesignSummary, Objective};
+use record::{
+    frequency_body, sea_body, select, DesignBody, DesignDigest, DesignItem, DesignSummary,
+    Objective,
+};
 use wire::{DesignSweepWire, ObjectiveWire};
 
 impl Kind for DesignSweep {
@@ -26,6 +29,7 @@ impl Kind for DesignSweep {
     type Wire = DesignSweepWire;
     type Item = DesignItem;
     type Body = DesignBody;
+    type Digest = DesignDigest;
     type Summary = DesignSummary;
     type Shared = ();
 
@@ -109,18 +113,87 @@ impl Kind for DesignSweep {
         }
     }
 
-    fn summarise(&self, common: &Common, records: &[Record<DesignBody>]) -> DesignSummary {
+    fn digest(
+        &self,
+        _common: &Common,
+        _variant: &Variant,
+        records: &[Record<DesignBody>],
+    ) -> DesignDigest {
         match &self.objective {
             Objective::Rcw { .. } => {
                 let recs = select(records, frequency_body);
-                DesignSummary::Rcw {
-                    variants: per_variant(common, &recs, |_, rs| frequency_digest(rs)),
-                }
+                DesignDigest::Rcw(frequency_digest(&recs.iter().collect::<Vec<_>>()))
             }
             Objective::AnnualEnergy(sea) => {
-                DesignSummary::AnnualEnergy(sea_summary(sea, common, &select(records, sea_body)))
+                let recs = select(records, sea_body);
+                DesignDigest::Sea(Box::new(sea_digest(sea, &recs.iter().collect::<Vec<_>>())))
             }
         }
+    }
+
+    fn summary(
+        &self,
+        _common: &Common,
+        variants: Vec<VariantSummary<DesignDigest>>,
+    ) -> DesignSummary {
+        match &self.objective {
+            Objective::Rcw { .. } => DesignSummary::Rcw {
+                variants: variants
+                    .into_iter()
+                    .filter_map(|v| match v.digest {
+                        DesignDigest::Rcw(d) => Some(VariantSummary {
+                            header: v.header,
+                            digest: d,
+                        }),
+                        DesignDigest::Sea(_) => None,
+                    })
+                    .collect(),
+            },
+            Objective::AnnualEnergy(sea) => DesignSummary::AnnualEnergy(sea_summary(
+                sea,
+                variants
+                    .into_iter()
+                    .filter_map(|v| match v.digest {
+                        DesignDigest::Sea(d) => Some(VariantSummary {
+                            header: v.header,
+                            digest: *d,
+                        }),
+                        DesignDigest::Rcw(_) => None,
+                    })
+                    .collect(),
+            )),
+        }
+    }
+
+    fn figure_variants(&self, _common: &Common, summary: &DesignSummary) -> Vec<usize> {
+        // The best designs by the objective: band-mean RCW, or annual energy.
+        let mut scored: Vec<(usize, f64)> = match summary {
+            DesignSummary::Rcw { variants } => variants
+                .iter()
+                .map(|v| {
+                    (
+                        v.header.variant,
+                        v.digest.band_mean_rcw.unwrap_or(f64::NEG_INFINITY),
+                    )
+                })
+                .collect(),
+            DesignSummary::AnnualEnergy(s) => s
+                .variants
+                .iter()
+                .map(|v| {
+                    let e = v.digest.matrices.annual.map(|a| a.annual_energy_mwh);
+                    (v.header.variant, e.unwrap_or(f64::NEG_INFINITY))
+                })
+                .collect(),
+        };
+        scored.sort_by(|a, b| b.1.total_cmp(&a.1).then(a.0.cmp(&b.0)));
+        let mut best: Vec<usize> = scored
+            .into_iter()
+            .take(crate::kinds::kind::MAX_FIGURE_VARIANTS)
+            .map(|(v, _)| v)
+            .collect();
+        best.sort_unstable();
+        best
     }
 
     fn figures(

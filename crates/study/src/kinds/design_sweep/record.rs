@@ -5,7 +5,7 @@ use serde::{Deserialize, Serialize};
 use crate::engine::summary::VariantSummary;
 use crate::engine::Record;
 use crate::kinds::frequency_sweep::{FrequencyDigest, OptimumBody};
-use crate::kinds::sea_states::{SeaBody, SeaStudy, SeaSummary};
+use crate::kinds::sea_states::{SeaBody, SeaDigest, SeaStudy, SeaSummary};
 
 /// How a validated design sweep scores its designs.
 pub(crate) enum Objective {
@@ -41,6 +41,16 @@ pub(crate) enum DesignBody {
     Sea(Box<SeaBody>),
     /// A frequency (RCW objective).
     Frequency(Box<OptimumBody>),
+}
+
+/// One design's digest, by objective.
+#[derive(Debug, Clone, Serialize)]
+#[serde(untagged)]
+pub(crate) enum DesignDigest {
+    /// A frequency sweep's digest.
+    Rcw(FrequencyDigest),
+    /// A site's digest.
+    Sea(Box<SeaDigest>),
 }
 
 /// The summary, by objective.

@@ -5,7 +5,7 @@ use schemars::JsonSchema;
 use serde::{Deserialize, Serialize};
 use spamd_model::{evaluate, PtoSettings};
 
-use crate::engine::summary::{peak, per_variant, Peak, VariantSummary};
+use crate::engine::summary::{peak, Peak, VariantSummary};
 use crate::engine::{Record, RunContext};
 use crate::error::StudyError;
 use crate::figure::Figures;
@@ -76,6 +76,7 @@ impl Kind for Evaluate {
     type Wire = EvaluateWire;
     type Item = EvaluateItem;
     type Body = EvaluateBody;
+    type Digest = EvaluateDigest;
     type Summary = EvaluateSummary;
     type Shared = ();
 
@@ -132,15 +133,26 @@ impl Kind for Evaluate {
         })
     }
 
-    fn summarise(&self, common: &Common, records: &[Record<EvaluateBody>]) -> EvaluateSummary {
-        EvaluateSummary {
-            variants: per_variant(common, records, |_, rs| EvaluateDigest {
-                peak_power_w: peak(rs.iter().filter_map(|r| {
-                    let e = &r.body()?.evaluation;
-                    Some((e.omega_rad_s, e.power_w))
-                })),
-            }),
+    fn digest(
+        &self,
+        _common: &Common,
+        _variant: &Variant,
+        records: &[Record<EvaluateBody>],
+    ) -> EvaluateDigest {
+        EvaluateDigest {
+            peak_power_w: peak(records.iter().filter_map(|r| {
+                let e = &r.body()?.evaluation;
+                Some((e.omega_rad_s, e.power_w))
+            })),
         }
+    }
+
+    fn summary(
+        &self,
+        _common: &Common,
+        variants: Vec<VariantSummary<EvaluateDigest>>,
+    ) -> EvaluateSummary {
+        EvaluateSummary { variants }
     }
 
     fn figures(

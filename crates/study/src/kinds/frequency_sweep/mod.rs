@@ -11,6 +11,7 @@ mod summary;
 pub(crate) mod trajectory;
 mod wire;
 
+use crate::engine::summary::VariantSummary;
 use crate::engine::{Record, RunContext};
 use crate::error::StudyError;
 use crate::figure::Figures;
@@ -34,6 +35,7 @@ impl Kind for FrequencySweep {
     type Wire = FrequencySweepWire;
     type Item = f64;
     type Body = OptimumBody;
+    type Digest = FrequencyDigest;
     type Summary = FrequencySummary;
     type Shared = ();
 
@@ -75,12 +77,21 @@ impl Kind for FrequencySweep {
         )
     }
 
-    fn summarise(&self, common: &Common, records: &[Record<OptimumBody>]) -> FrequencySummary {
-        FrequencySummary {
-            variants: crate::engine::summary::per_variant(common, records, |_, rs| {
-                frequency_digest(rs)
-            }),
-        }
+    fn digest(
+        &self,
+        _common: &Common,
+        _variant: &Variant,
+        records: &[Record<OptimumBody>],
+    ) -> FrequencyDigest {
+        frequency_digest(&records.iter().collect::<Vec<_>>())
+    }
+
+    fn summary(
+        &self,
+        _common: &Common,
+        variants: Vec<VariantSummary<FrequencyDigest>>,
+    ) -> FrequencySummary {
+        FrequencySummary { variants }
     }
 
     fn figures(

@@ -4,7 +4,7 @@
 mod figures;
 mod record;
 
-use crate::engine::summary::per_variant;
+use crate::engine::summary::VariantSummary;
 use crate::engine::{Record, RunContext};
 use crate::error::StudyError;
 use crate::figure::Figures;
@@ -24,6 +24,7 @@ impl Kind for Hydro {
     type Wire = NoFields;
     type Item = f64;
     type Body = HydroBody;
+    type Digest = NoFields;
     type Summary = HydroSummary;
     type Shared = ();
 
@@ -56,10 +57,17 @@ impl Kind for Hydro {
         })
     }
 
-    fn summarise(&self, common: &Common, records: &[Record<HydroBody>]) -> HydroSummary {
-        HydroSummary {
-            variants: per_variant(common, records, |_, _| NoFields {}),
-        }
+    fn digest(
+        &self,
+        _common: &Common,
+        _variant: &Variant,
+        _records: &[Record<HydroBody>],
+    ) -> NoFields {
+        NoFields {}
+    }
+
+    fn summary(&self, _common: &Common, variants: Vec<VariantSummary<NoFields>>) -> HydroSummary {
+        HydroSummary { variants }
     }
 
     fn figures(

@@ -12,6 +12,7 @@ mod summary;
 mod validate;
 pub(crate) mod wire;
 
+use crate::engine::summary::VariantSummary;
 use crate::engine::{Record, RunContext};
 use crate::error::StudyError;
 use crate::figure::Figures;
@@ -21,7 +22,7 @@ use crate::study::{Common, Ctx, Layout, Variant};
 pub(crate) use record::SeaBody;
 pub(crate) use section::SeaStudy;
 pub(crate) use solve::sea_state_case;
-pub(crate) use summary::{sea_summary, SeaSummary};
+pub(crate) use summary::{sea_digest, sea_summary, SeaDigest, SeaSummary};
 pub(crate) use validate::sea_study;
 use wire::SeaStatesStudyWire;
 
@@ -37,6 +38,7 @@ impl Kind for SeaStates {
     type Wire = SeaStatesStudyWire;
     type Item = usize;
     type Body = SeaBody;
+    type Digest = SeaDigest;
     type Summary = SeaSummary;
     type Shared = ();
 
@@ -78,8 +80,17 @@ impl Kind for SeaStates {
         sea_state_case(run, &self.sea, variant, *s)
     }
 
-    fn summarise(&self, common: &Common, records: &[Record<SeaBody>]) -> SeaSummary {
-        sea_summary(&self.sea, common, records)
+    fn digest(
+        &self,
+        _common: &Common,
+        _variant: &Variant,
+        records: &[Record<SeaBody>],
+    ) -> SeaDigest {
+        sea_digest(&self.sea, &records.iter().collect::<Vec<_>>())
+    }
+
+    fn summary(&self, _common: &Common, variants: Vec<VariantSummary<SeaDigest>>) -> SeaSummary {
+        sea_summary(&self.sea, variants)
     }
 
     fn figures(

@@ -15,7 +15,6 @@ use super::record::{SeaBody, SeaOptimumFields};
 use super::section::SeaStudy;
 use crate::engine::summary::VariantSummary;
 use crate::engine::Record;
-use crate::study::Common;
 
 /// Rows Hs x columns T; `None` where a cell has no result.
 pub(crate) type Matrix = Vec<Vec<Option<f64>>>;
@@ -200,13 +199,7 @@ pub(crate) struct SeaSummary {
 }
 
 /// Summarises sea-state records (shared with the design sweep).
-pub(crate) fn sea_summary(
-    sea: &SeaStudy,
-    common: &Common,
-    records: &[Record<SeaBody>],
-) -> SeaSummary {
-    let variants =
-        crate::engine::summary::per_variant(common, records, |_, rs| sea_digest(sea, rs));
+pub(crate) fn sea_summary(sea: &SeaStudy, variants: Vec<VariantSummary<SeaDigest>>) -> SeaSummary {
     let ranked_by_annual_energy = ranking(sea, &variants);
     SeaSummary {
         variants,

@@ -7,7 +7,7 @@ use schemars::JsonSchema;
 use serde::{Deserialize, Serialize};
 use spamd_optimise::passive::TetherChoice;
 
-use crate::engine::summary::{per_variant, VariantSummary};
+use crate::engine::summary::VariantSummary;
 use crate::engine::{Record, RunContext};
 use crate::error::StudyError;
 use crate::figure::Figures;
@@ -83,6 +83,7 @@ impl Kind for TetherSweep {
     type Wire = TetherSweepWire;
     type Item = TetherItem;
     type Body = OptimumBody;
+    type Digest = TetherDigest;
     type Summary = TetherSummary;
     type Shared = ();
 
@@ -154,16 +155,28 @@ impl Kind for TetherSweep {
         )
     }
 
-    fn summarise(&self, common: &Common, records: &[Record<OptimumBody>]) -> TetherSummary {
-        TetherSummary {
-            variants: per_variant(common, records, |_, rs| TetherDigest {
-                per_frequency: common
-                    .frequencies_rad_s
-                    .iter()
-                    .map(|&w| best_tether(w, rs))
-                    .collect(),
-            }),
+    fn digest(
+        &self,
+        common: &Common,
+        _variant: &Variant,
+        records: &[Record<OptimumBody>],
+    ) -> TetherDigest {
+        let rs: Vec<&Record<OptimumBody>> = records.iter().collect();
+        TetherDigest {
+            per_frequency: common
+                .frequencies_rad_s
+                .iter()
+                .map(|&w| best_tether(w, &rs))
+                .collect(),
         }
+    }
+
+    fn summary(
+        &self,
+        _common: &Common,
+        variants: Vec<VariantSummary<TetherDigest>>,
+    ) -> TetherSummary {
+        TetherSummary { variants }
     }
 
     fn figures(

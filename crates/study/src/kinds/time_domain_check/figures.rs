@@ -7,11 +7,10 @@
 use super::record::{DesignRef, TimeDomainBody};
 use super::summary::groups;
 use super::wire::DesignChoiceWire;
-use crate::engine::summary::by_variant;
 use crate::engine::Record;
 use crate::error::StudyError;
 use crate::figure::axes::{Figure, MarkerShape, Marks, Panel, Series, Stroke, PALETTE, REFERENCE};
-use crate::figure::{has_data, variant_tag, xy, Figures};
+use crate::figure::{by_variant, has_data, variant_tag, xy, Figures};
 use crate::study::Common;
 
 /// A ratio drawn: how to read it from a body, and its legend label.

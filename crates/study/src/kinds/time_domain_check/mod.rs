@@ -20,6 +20,7 @@ use spamd_model::time_domain::{DragVelocity, TimeDomainModel};
 use spamd_model::{solve_response, DragModel, DragSettings, PtoSettings};
 use spamd_optimise::passive::optimise_frequency;
 
+use crate::engine::summary::VariantSummary;
 use crate::engine::{Record, RunContext};
 use crate::error::StudyError;
 use crate::figure::Figures;
@@ -28,7 +29,7 @@ use crate::kinds::{Kind, StudyKind};
 use crate::study::{designs, Common, Ctx, Variant};
 
 use record::{DesignRef, Dof, KernelFields, TdMean, TimeDomainBody, TimeDomainStudy};
-use summary::TimeDomainSummary;
+use summary::{TimeDomainDigest, TimeDomainSummary};
 use wire::{DesignChoiceWire, TimeDomainCheckWire};
 
 /// A validated time-domain check.
@@ -52,6 +53,7 @@ impl Kind for TimeDomainCheck {
     type Wire = TimeDomainCheckWire;
     type Item = TimeDomainItem;
     type Body = TimeDomainBody;
+    type Digest = TimeDomainDigest;
     type Summary = TimeDomainSummary;
     /// Sampled radiation spectra, one per sphere geometry of the study
     /// (sampling costs about 1100 solves of the source).
@@ -123,8 +125,21 @@ impl Kind for TimeDomainCheck {
         simulate_case(self, run, shared, v, item)
     }
 
-    fn summarise(&self, common: &Common, records: &[Record<TimeDomainBody>]) -> TimeDomainSummary {
-        summary::summarise(common, records)
+    fn digest(
+        &self,
+        _common: &Common,
+        _variant: &Variant,
+        records: &[Record<TimeDomainBody>],
+    ) -> TimeDomainDigest {
+        summary::digest(&records.iter().collect::<Vec<_>>())
+    }
+
+    fn summary(
+        &self,
+        _common: &Common,
+        variants: Vec<VariantSummary<TimeDomainDigest>>,
+    ) -> TimeDomainSummary {
+        TimeDomainSummary { variants }
     }
 
     fn figures(

@@ -6,9 +6,8 @@ use serde::Serialize;
 use spamd_model::time_domain::SimulationStatus;
 
 use super::record::{DesignRef, TimeDomainBody};
-use crate::engine::summary::{per_variant, VariantSummary};
+use crate::engine::summary::VariantSummary;
 use crate::engine::Record;
-use crate::study::Common;
 
 /// One amplitude's row.
 #[derive(Debug, Clone, Serialize)]
@@ -143,23 +142,19 @@ fn group(rs: &[&TimeDomainBody]) -> DesignGroup {
     }
 }
 
-/// Summarises the records of a time-domain check.
-pub(crate) fn summarise(common: &Common, records: &[Record<TimeDomainBody>]) -> TimeDomainSummary {
-    TimeDomainSummary {
-        variants: per_variant(common, records, |_, rs| {
-            let count = |s: SimulationStatus| {
-                rs.iter()
-                    .filter_map(|r| r.body())
-                    .filter(|b| b.simulation_status == s)
-                    .count()
-            };
-            TimeDomainDigest {
-                time_domain: groups(rs).iter().map(|g| group(g)).collect(),
-                steady: count(SimulationStatus::Steady),
-                not_steady: count(SimulationStatus::NotSteady),
-                slack: count(SimulationStatus::Slack),
-                diverged: count(SimulationStatus::Diverged),
-            }
-        }),
+/// The digest of one variant's records.
+pub(crate) fn digest(rs: &[&Record<TimeDomainBody>]) -> TimeDomainDigest {
+    let count = |s: SimulationStatus| {
+        rs.iter()
+            .filter_map(|r| r.body())
+            .filter(|b| b.simulation_status == s)
+            .count()
+    };
+    TimeDomainDigest {
+        time_domain: groups(rs).iter().map(|g| group(g)).collect(),
+        steady: count(SimulationStatus::Steady),
+        not_steady: count(SimulationStatus::NotSteady),
+        slack: count(SimulationStatus::Slack),
+        diverged: count(SimulationStatus::Diverged),
     }
 }

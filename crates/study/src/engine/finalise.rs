@@ -1,0 +1,186 @@
+//! The final files of a complete run (or of merged shards), written by
+//! streaming the records in case order: sorted `results.jsonl`,
+//! `results.csv` and `summary.json`. Only one variant's records are held
+//! at a time (the kind digests them), so memory does not grow with the
+//! number of cases beyond the index of byte offsets.
+
+use std::collections::BTreeSet;
+use std::fs::File;
+use std::io::{BufWriter, Write};
+use std::path::{Path, PathBuf};
+
+use serde_json::Value;
+
+use super::output::{flatten, write_atomic, RESULTS_CSV, RESULTS_JSONL, SUMMARY};
+use super::record::Record;
+use super::stream::{sorted_entries, Entry, Lines};
+use super::summary::{summary_text, VariantHeader, VariantSummary};
+use crate::error::StudyError;
+use crate::kinds::kind::Kind;
+use crate::study::common::Common;
+
+fn bad_record(e: serde_json::Error) -> StudyError {
+    StudyError::Request(format!("internal: a record on disk does not parse: {e}"))
+}
+
+/// Feeds sorted records one variant at a time to the kind's digest; returns
+/// every variant's summary (variants without records included).
+pub(crate) struct Digester<'a, K: Kind> {
+    kind: &'a K,
+    common: &'a Common,
+    next_variant: usize,
+    group: Vec<Record<K::Body>>,
+    done: Vec<VariantSummary<K::Digest>>,
+}
+
+impl<'a, K: Kind> Digester<'a, K> {
+    /// An empty digester.
+    pub fn new(kind: &'a K, common: &'a Common) -> Self {
+        Self {
+            kind,
+            common,
+            next_variant: 0,
+            group: Vec::new(),
+            done: Vec::new(),
+        }
+    }
+
+    fn flush_through(&mut self, variant: usize) {
+        while self.next_variant <= variant && self.next_variant < self.common.variants.len() {
+            let v = &self.common.variants[self.next_variant];
+            let records = std::mem::take(&mut self.group);
+            self.done.push(VariantSummary {
+                header: VariantHeader::of(v, records.len()),
+                digest: self.kind.digest(self.common, v, &records),
+            });
+            self.next_variant += 1;
+        }
+    }
+
+    /// Adds the next record (records come in case order, so variants in
+    /// order).
+    pub fn push(&mut self, record: Record<K::Body>) {
+        let v = record.header.variant;
+        if v > self.next_variant {
+            self.flush_through(v - 1);
+        }
+        self.group.push(record);
+    }
+
+    /// Every variant's summary.
+    pub fn finish(mut self) -> Vec<VariantSummary<K::Digest>> {
+        self.flush_through(self.common.variants.len());
+        self.done
+    }
+}
+
+/// Writes the final files of `kind` into `out` from the records of the
+/// results files `inputs` (one for a run, one per shard for a merge).
+pub(crate) fn write_final<K: Kind>(
+    kind: &K,
+    common: &Common,
+    inputs: &[PathBuf],
+    out: &Path,
+) -> Result<usize, StudyError> {
+    let entries = sorted_entries(inputs)?;
+    let mut lines = Lines::open(inputs)?;
+    // Pass 1: the union of the flattened columns.
+    let mut columns: BTreeSet<String> = BTreeSet::new();
+    for e in &entries {
+        let v: Value = serde_json::from_slice(lines.get(e)?).map_err(bad_record)?;
+        let mut cells = Vec::new();
+        flatten("", &v, &mut cells);
+        columns.extend(cells.into_iter().map(|(k, _)| k));
+    }
+    columns.remove("case");
+    let columns: Vec<String> = std::iter::once("case".to_string()).chain(columns).collect();
+    // Pass 2: sorted lines, CSV rows and the digests.
+    let jsonl_tmp = out.join(format!("{RESULTS_JSONL}.sorting"));
+    let csv_tmp = out.join(format!("{RESULTS_CSV}.writing"));
+    let io = |p: &Path, e: std::io::Error| StudyError::io(p, e);
+    let mut jsonl = BufWriter::new(File::create(&jsonl_tmp).map_err(|e| io(&jsonl_tmp, e))?);
+    let csv_file = BufWriter::new(File::create(&csv_tmp).map_err(|e| io(&csv_tmp, e))?);
+    let mut csv = ::csv::Writer::from_writer(csv_file);
+    let csv_err = |e: ::csv::Error| StudyError::Request(format!("csv: {e}"));
+    csv.write_record(&columns).map_err(csv_err)?;
+    let mut digester = Digester::new(kind, common);
+    let mut failed = 0;
+    for e in &entries {
+        let line = lines.get(e)?;
+        jsonl.write_all(line).map_err(|err| io(&jsonl_tmp, err))?;
+        jsonl.write_all(b"\n").map_err(|err| io(&jsonl_tmp, err))?;
+        let v: Value = serde_json::from_slice(line).map_err(bad_record)?;
+        let mut cells = Vec::new();
+        flatten("", &v, &mut cells);
+        let row: std::collections::HashMap<&str, String> =
+            cells.iter().map(|(k, x)| (k.as_str(), x.clone())).collect();
+        csv.write_record(
+            columns
+                .iter()
+                .map(|c| row.get(c.as_str()).cloned().unwrap_or_default()),
+        )
+        .map_err(csv_err)?;
+        let record: Record<K::Body> = serde_json::from_value(v).map_err(bad_record)?;
+        failed += usize::from(record.failed());
+        digester.push(record);
+    }
+    finish_file(jsonl, &jsonl_tmp)?;
+    let csv_file = csv
+        .into_inner()
+        .map_err(|e| StudyError::Request(format!("csv: {e}")))?;
+    finish_file(csv_file, &csv_tmp)?;
+    let variants = digester.finish();
+    let summary = kind.summary(common, variants);
+    write_atomic(
+        &out.join(SUMMARY),
+        summary_text(K::KIND, common, entries.len(), failed, &summary)?.as_bytes(),
+    )?;
+    rename(&jsonl_tmp, &out.join(RESULTS_JSONL))?;
+    rename(&csv_tmp, &out.join(RESULTS_CSV))?;
+    Ok(failed)
+}
+
+fn finish_file(w: BufWriter<File>, path: &Path) -> Result<(), StudyError> {
+    let f = w
+        .into_inner()
+        .map_err(|e| StudyError::io(path, e.into_error()))?;
+    f.sync_all().map_err(|e| StudyError::io(path, e))
+}
+
+fn rename(from: &Path, to: &Path) -> Result<(), StudyError> {
+    std::fs::rename(from, to).map_err(|e| StudyError::io(to, e))
+}
+
+/// What a kind's figures draw from: the summary and the records of the
+/// variants drawn one by one.
+pub(crate) struct FigureInput<K: Kind> {
+    /// The run's summary.
+    pub summary: K::Summary,
+    /// Records of [`Kind::figure_variants`], in case order.
+    pub records: Vec<Record<K::Body>>,
+}
+
+/// The figure input of the complete, sorted run in `dir`.
+pub(crate) fn for_figures<K: Kind>(
+    kind: &K,
+    common: &Common,
+    dir: &Path,
+) -> Result<FigureInput<K>, StudyError> {
+    let path = dir.join(RESULTS_JSONL);
+    let entries: Vec<Entry> = super::stream::scan(&path, 0, false)?;
+    let mut lines = Lines::open(std::slice::from_ref(&path))?;
+    let mut digester = Digester::new(kind, common);
+    for e in &entries {
+        digester.push(serde_json::from_slice(lines.get(e)?).map_err(bad_record)?);
+    }
+    let summary = kind.summary(common, digester.finish());
+    let chosen: BTreeSet<usize> = kind.figure_variants(common, &summary).into_iter().collect();
+    let mut records = Vec::new();
+    for e in &entries {
+        let r: Record<K::Body> = serde_json::from_slice(lines.get(e)?).map_err(bad_record)?;
+        if chosen.contains(&r.header.variant) && !r.failed() {
+            records.push(r);
+        }
+    }
+    Ok(FigureInput { summary, records })
+}

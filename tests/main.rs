@@ -7,6 +7,7 @@ mod evaluate;
 mod optimise;
 mod paper;
 mod regress;
+mod robust;
 mod seas;
 mod study;
 mod time_domain;

@@ -117,8 +117,23 @@ fn scales(entries: &BTreeMap<u64, &Map<String, Value>>) -> BTreeMap<String, f64>
     s
 }
 
-fn close(old: f64, new: f64, scale: f64) -> bool {
-    old == new || (old - new).abs() <= (REL_TOL * old.abs().max(new.abs())).max(ABS_FLOOR * scale)
+fn close(field: &str, old: f64, new: f64, scale: f64) -> bool {
+    old == new
+        || (old - new).abs() <= (REL_TOL * old.abs().max(new.abs())).max(floor(field) * scale)
+}
+
+/// The absolute floor of a field, relative to its scale. A natural
+/// frequency is the square root of an eigenvalue: a zero eigenvalue (a DOF
+/// without a spring, K = 0) comes out as +-eps x scale^2 from rounding, so
+/// its root is noise of order sqrt(eps) x scale = 1e-7 x scale; the current
+/// version reports such a root as exactly 0 where the previous one printed
+/// the noise (about -3e-8 rad/s) and flagged the design unstable.
+fn floor(field: &str) -> f64 {
+    if field.contains("natural_frequencies_rad_s") {
+        1e-7
+    } else {
+        ABS_FLOOR
+    }
 }
 
 /// Compares one golden value with the new one, pushing `(field, old, new)`
@@ -136,7 +151,7 @@ fn compare(
     };
     match (old, new) {
         (Value::Number(a), Value::Number(b)) => {
-            if !close(a.as_f64().unwrap(), b.as_f64().unwrap(), scale) {
+            if !close(field, a.as_f64().unwrap(), b.as_f64().unwrap(), scale) {
                 out.push((field.into(), a.to_string(), b.to_string()));
             }
             1
@@ -323,12 +338,16 @@ fn regress_shipped_studies_match_previous_version() {
 #[test]
 fn regress_tolerance_rule() {
     // 1e-9 relative ...
-    assert!(close(1000.0, 1000.0 * (1.0 + 0.9e-9), 1000.0));
-    assert!(!close(1000.0, 1000.0 * (1.0 + 2e-9), 1000.0));
+    assert!(close("power_w", 1000.0, 1000.0 * (1.0 + 0.9e-9), 1000.0));
+    assert!(!close("power_w", 1000.0, 1000.0 * (1.0 + 2e-9), 1000.0));
     // ... with an absolute floor of 1e-12 x the field's scale near zero.
-    assert!(close(0.0, 0.5e-9, 1000.0));
-    assert!(!close(0.0, 2e-9, 1000.0));
-    assert!(close(-0.0, 0.0, 0.0));
+    assert!(close("power_w", 0.0, 0.5e-9, 1000.0));
+    assert!(!close("power_w", 0.0, 2e-9, 1000.0));
+    assert!(close("power_w", -0.0, 0.0, 0.0));
+    // A natural frequency within sqrt(eps) of zero is rounding of a zero
+    // eigenvalue; anything larger is not.
+    assert!(close("natural_frequencies_rad_s", -3e-8, 0.0, 2.0));
+    assert!(!close("natural_frequencies_rad_s", -3e-6, 0.0, 2.0));
     // A golden field absent from the new record is a mismatch, not skipped.
     let mut out = Vec::new();
     let rec = serde_json::json!({"generic": {"power_w": 1.0}});

@@ -47,7 +47,8 @@ fn snapshot(dir: &Path) -> Vec<(String, String)> {
     let mut files: Vec<(String, String)> = fs::read_dir(dir)
         .unwrap()
         .map(|e| e.unwrap().path())
-        .filter(|p| p.is_file())
+        // The lock file holds the PID of the last writer: not output.
+        .filter(|p| p.is_file() && !p.file_name().unwrap().to_string_lossy().starts_with('.'))
         .map(|p| {
             let name = p.file_name().unwrap().to_string_lossy().into_owned();
             let mut text = fs::read_to_string(&p).unwrap();

@@ -2,6 +2,7 @@
 //! library crates and prints; the work happens in `spamd-model`,
 //! `spamd-optimise` and `spamd-study`.
 
+#[macro_use]
 mod commands;
 
 use std::process::ExitCode;
@@ -38,14 +39,9 @@ enum Command {
 }
 
 fn main() -> ExitCode {
-    // Die quietly on a closed pipe (`spamd ... | head`) as Unix tools do,
-    // instead of panicking inside println!.
-    #[cfg(unix)]
-    // SAFETY: setting a signal's disposition to its default before any
-    // other thread exists.
-    unsafe {
-        libc::signal(libc::SIGPIPE, libc::SIG_DFL);
-    }
+    // SIGPIPE stays ignored (Rust's default): a closed pipe is a write error
+    // that each command reports, and a run whose progress output is gone
+    // keeps computing and writing its files.
     let cli = Cli::parse();
     let result = match &cli.command {
         Command::Evaluate(args) => commands::evaluate::run(args),
@@ -57,10 +53,13 @@ fn main() -> ExitCode {
         Command::Merge(args) => commands::study::merge_shards(args),
         Command::Plot(args) => commands::plot::run(args),
     };
-    match result {
+    let flushed = std::io::Write::flush(&mut std::io::stdout())
+        .map_err(|e| commands::CliError::Failure(format!("writing to stdout: {e}")));
+    match result.and(flushed) {
         Ok(()) => ExitCode::SUCCESS,
         Err(err) => {
-            eprintln!("error: {err}");
+            let _ =
+                std::io::Write::write_fmt(&mut std::io::stderr(), format_args!("error: {err}\n"));
             ExitCode::from(err.exit_code())
         }
     }

@@ -69,7 +69,8 @@ pub fn omega_flag(value: f64) -> Result<f64, CliError> {
     let max = spamd_study::MAX_OMEGA_RAD_S;
     if value > max {
         return Err(CliError::Input(format!(
-            "--omega: must be <= {max} rad/s (far beyond ocean waves), got {value}"
+            "--omega: must be <= {max} rad/s (far beyond ocean waves), got {}",
+            spamd_model::error::Shown(value)
         )));
     }
     Ok(value)
@@ -81,7 +82,8 @@ pub fn positive_flag(flag: &str, value: f64) -> Result<f64, CliError> {
         Ok(value)
     } else {
         Err(CliError::Input(format!(
-            "{flag}: must be finite and > 0, got {value}"
+            "{flag}: must be finite and > 0, got {}",
+            spamd_model::error::Shown(value)
         )))
     }
 }

@@ -55,31 +55,35 @@ pub fn run(args: &Args) -> Result<(), CliError> {
     let eval = evaluate(&buoy, &hydro, &pto, &wave).map_err(CliError::input)?;
     if args.json {
         let fields = EvaluationFields::new(&eval, &buoy, 0);
-        println!(
+        say!(
             "{}",
             serde_json::to_string(&fields).map_err(CliError::failure)?
         );
     } else {
-        print_table(&eval);
+        print_table(&eval)?;
     }
     Ok(())
 }
 
-fn print_table(e: &Evaluation) {
+fn print_table(e: &Evaluation) -> Result<(), CliError> {
     let r = &e.response;
-    println!("omega                {:>14.6} rad/s", r.omega_rad_s);
-    println!("wave amplitude       {:>14.6} m", r.wave_amplitude_m);
-    println!();
-    println!(
+    say!("omega                {:>14.6} rad/s", r.omega_rad_s);
+    say!("wave amplitude       {:>14.6} m", r.wave_amplitude_m);
+    say!();
+    say!(
         "{:<8}{:>14}{:>14}{:>14}{:>12}",
-        "dof", "|velocity|", "|amplitude|", "phase(deg)", "unit"
+        "dof",
+        "|velocity|",
+        "|amplitude|",
+        "phase(deg)",
+        "unit"
     );
     for (i, (name, unit)) in [("surge", "m"), ("heave", "m"), ("pitch", "rad")]
         .iter()
         .enumerate()
     {
         let v = r.velocity[i];
-        println!(
+        say!(
             "{:<8}{:>14.6}{:>14.6}{:>14.3}{:>12}",
             name,
             v.norm(),
@@ -88,27 +92,34 @@ fn print_table(e: &Evaluation) {
             unit
         );
     }
-    println!();
-    println!("power total          {:>14.3} W", r.power.total_w);
-    println!(
+    say!();
+    say!("power total          {:>14.3} W", r.power.total_w);
+    say!(
         "  heave / pitch / cross {:.3} / {:.3} / {:.3} W",
-        r.power.heave_w, r.power.pitch_w, r.power.cross_w
+        r.power.heave_w,
+        r.power.pitch_w,
+        r.power.cross_w
     );
-    println!(
+    say!(
         "RCW                  {:>14.6}   (3/k limit {:.6})",
-        e.rcw, e.limits.total_rcw
+        e.rcw,
+        e.limits.total_rcw
     );
     let f = e.modal.natural_frequencies_rad_s;
-    println!(
+    say!(
         "natural frequencies  {:.6}, {:.6}, {:.6} rad/s",
-        f[0], f[1], f[2]
+        f[0],
+        f[1],
+        f[2]
     );
-    println!(
+    say!(
         "psi (mode 2 vs 1)    {:>14.3} deg",
         e.modal_response.psi_deg
     );
-    println!(
+    say!(
         "drag                 {:?} after {} solves",
-        r.drag.status, r.drag.iterations
+        r.drag.status,
+        r.drag.iterations
     );
+    Ok(())
 }

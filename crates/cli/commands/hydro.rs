@@ -92,6 +92,10 @@ fn parse_omega_list(text: &str) -> Result<Vec<f64>, CliError> {
 }
 
 /// Parses `--omega-range FROM:TO:COUNT` into COUNT evenly spaced values.
+/// Most frequencies one `spamd hydro` computes: far more than any table
+/// needs, few enough to finish in minutes and fit in memory.
+pub const MAX_OMEGAS: usize = 100_000;
+
 fn parse_omega_range(text: &str) -> Result<Vec<f64>, CliError> {
     let parts: Vec<&str> = text.split(':').collect();
     if parts.len() != 3 {
@@ -107,6 +111,11 @@ fn parse_omega_range(text: &str) -> Result<Vec<f64>, CliError> {
             "--omega-range COUNT = {count_text}: must be an integer >= 1"
         ))
     })?;
+    if count > MAX_OMEGAS {
+        return Err(CliError::Input(format!(
+            "--omega-range COUNT = {count}: must be <= {MAX_OMEGAS} (one multipole solve each)"
+        )));
+    }
     if count < 1 {
         return Err(CliError::Input(format!(
             "--omega-range COUNT = {count}: must be >= 1"
@@ -169,9 +178,11 @@ fn flag_of(field: &str) -> &str {
 /// Turns a model error into bad-input CLI error naming the flag.
 fn input_error(err: ModelError) -> CliError {
     match err {
-        ModelError::InvalidInput { field, value, rule } => {
-            CliError::Input(format!("{} = {value}: {rule}", flag_of(field)))
-        }
+        ModelError::InvalidInput { field, value, rule } => CliError::Input(format!(
+            "{} = {}: {rule}",
+            flag_of(field),
+            spamd_model::error::Shown(value)
+        )),
         other => CliError::input(other),
     }
 }
@@ -187,6 +198,9 @@ fn compute(args: &Args) -> Result<(Vec<MultipoleResult>, Environment), CliError>
             ))
         }
     };
+    for &w in &omegas {
+        super::common::omega_flag(w)?;
+    }
     let geometry = SphereGeometry {
         radius_m: args.radius,
         centre_depth_m: args.centre_depth,
@@ -291,13 +305,19 @@ fn execute(args: &Args) -> Result<String, CliError> {
         .collect();
     if !capped.is_empty() {
         // Not an error: the coefficients are the best the cap allows.
-        eprintln!(
+        note!(
             "warning: truncation capped at order {} before reaching --tol at omega = {} rad/s (sphere very close to the surface or bed)",
             results[0].truncation_order.max(1),
             capped.join(", ")
         );
     }
     if let Some(prefix) = &args.wamit {
+        if prefix.file_name().is_none() || prefix.to_string_lossy().ends_with('/') {
+            return Err(CliError::Input(format!(
+                "--wamit {}: must be a file prefix such as out/sphere (writes out/sphere.1 and out/sphere.3), not a folder",
+                prefix.display()
+            )));
+        }
         let rows: Vec<_> = results.iter().map(|r| r.coefficients).collect();
         let (dot1, dot3) = write_wamit(&rows, &env);
         for (ext, text) in [("1", dot1), ("3", dot3)] {

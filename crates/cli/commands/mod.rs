@@ -1,6 +1,26 @@
 //! One module per subcommand. Each exposes a clap `Args` struct and
 //! `run(&Args) -> Result<(), CliError>`.
 
+/// Writes a line to stdout. A write that fails (a closed pipe, a full disk)
+/// ends the command with a failure (exit code 1) instead of a panic.
+macro_rules! say {
+    ($($arg:tt)*) => {{
+        use std::io::Write as _;
+        writeln!(std::io::stdout(), $($arg)*).map_err(|e| {
+            $crate::commands::CliError::Failure(format!("writing to stdout: {e}"))
+        })?;
+    }};
+}
+
+/// Writes a line to stderr, ignoring failure: diagnostics and progress
+/// must never stop a command (a closed pipe on `2>&1 | head` included).
+macro_rules! note {
+    ($($arg:tt)*) => {{
+        use std::io::Write as _;
+        let _ = writeln!(std::io::stderr(), $($arg)*);
+    }};
+}
+
 pub mod common;
 pub mod evaluate;
 pub mod hydro;

@@ -190,13 +190,16 @@ pub fn run(args: &Args) -> Result<(), CliError> {
             }
         }
         let text = serde_json::to_string_pretty(&out).map_err(CliError::failure)?;
-        println!("{text}");
+        say!("{text}");
     } else {
-        println!(
+        say!(
             "optimum at omega = {} rad/s ({:?} buoy, {:?}, drag {:?})",
-            args.omega, args.buoy, method, args.drag
+            args.omega,
+            args.buoy,
+            method,
+            args.drag
         );
-        println!(
+        say!(
             "  tether length L   {:.6} m{}",
             opt.pto.tether_length_m,
             if opt.at_lower_tether_bound {
@@ -205,28 +208,37 @@ pub fn run(args: &Args) -> Result<(), CliError> {
                 ""
             }
         );
-        println!("  PTO stiffness K   {:.6e} N/m", opt.pto.stiffness_n_m);
-        println!("  PTO damping B     {:.6e} N s/m", opt.pto.damping_n_s_m);
-        println!(
+        say!("  PTO stiffness K   {:.6e} N/m", opt.pto.stiffness_n_m);
+        say!("  PTO damping B     {:.6e} N s/m", opt.pto.damping_n_s_m);
+        say!(
             "  power             {:.6e} W (heave {:.4e}, pitch {:.4e}, cross {:.4e})",
-            opt.power_w, power.heave_w, power.pitch_w, power.cross_w
+            opt.power_w,
+            power.heave_w,
+            power.pitch_w,
+            power.cross_w
         );
-        println!(
+        say!(
             "  RCW               {:.6} (limit {:.4})",
-            opt.rcw, ev.limits.total_rcw
+            opt.rcw,
+            ev.limits.total_rcw
         );
-        println!(
+        say!(
             "  modes             {:.4}, {:.4}, {:.4} rad/s; psi {:.2} deg; regime {:?}",
-            freqs[0], freqs[1], freqs[2], ev.modal_response.psi_deg, regime
+            freqs[0],
+            freqs[1],
+            freqs[2],
+            ev.modal_response.psi_deg,
+            regime
         );
-        println!(
+        say!(
             "  status            {:?} after {} evaluations",
-            opt.status, opt.evaluations
+            opt.status,
+            opt.evaluations
         );
         if let Some(r) = &constrained {
             let names: Vec<&str> = r.active_constraints.iter().map(|n| n.as_str()).collect();
-            println!("constrained (limits on):");
-            println!(
+            say!("constrained (limits on):");
+            say!(
                 "  passive           {:.6e} W (K {:.4e} N/m, B {:.4e} N s/m, L {:.4} m, feasible {})",
                 r.passive.power_w,
                 r.passive.pto.stiffness_n_m,
@@ -234,9 +246,9 @@ pub fn run(args: &Args) -> Result<(), CliError> {
                 r.passive.pto.tether_length_m,
                 r.passive.feasible
             );
-            println!("  reactive bound    {:.6e} W", r.reactive_bound_w);
-            println!("  any-force bound   {:.6e} W", r.any_force_bound_w);
-            println!(
+            say!("  reactive bound    {:.6e} W", r.reactive_bound_w);
+            say!("  any-force bound   {:.6e} W", r.any_force_bound_w);
+            say!(
                 "  active            {}",
                 if names.is_empty() {
                     "none".to_string()

@@ -28,10 +28,10 @@ pub fn render_and_print(dir: &Path) -> Result<(), CliError> {
         }
     })?;
     if figures.is_empty() {
-        eprintln!("{}: this kind of study has no figures", dir.display());
+        note!("{}: this kind of study has no figures", dir.display());
     }
     for f in &figures {
-        println!("{}", f.path.display());
+        say!("{}", f.path.display());
     }
     Ok(())
 }

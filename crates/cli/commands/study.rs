@@ -19,8 +19,28 @@ fn study_error(e: StudyError) -> CliError {
     }
 }
 
+/// Reads a study file: a missing file or one over
+/// [`spamd_study::MAX_STUDY_BYTES`] is bad input (exit 2); any other read
+/// failure (permissions, a folder, I/O) is a failure (exit 1).
 fn read_study(path: &PathBuf) -> Result<String, CliError> {
-    std::fs::read_to_string(path).map_err(|e| CliError::Input(format!("{}: {e}", path.display())))
+    use std::io::Read as _;
+    let shown = path.display();
+    let fail = |e: std::io::Error| match e.kind() {
+        std::io::ErrorKind::NotFound | std::io::ErrorKind::InvalidData => {
+            CliError::Input(format!("{shown}: {e}"))
+        }
+        _ => CliError::Failure(format!("{shown}: {e}")),
+    };
+    let file = std::fs::File::open(path).map_err(fail)?;
+    let limit = spamd_study::MAX_STUDY_BYTES;
+    let mut bytes = Vec::new();
+    file.take(limit + 1).read_to_end(&mut bytes).map_err(fail)?;
+    if bytes.len() as u64 > limit {
+        return Err(CliError::Input(format!(
+            "{shown}: larger than {limit} bytes, the most a study file may be (is it a study file?)"
+        )));
+    }
+    String::from_utf8(bytes).map_err(|e| CliError::Input(format!("{shown}: not UTF-8 text ({e})")))
 }
 
 /// Arguments of `spamd check`.
@@ -36,7 +56,7 @@ pub fn check(args: &CheckArgs) -> Result<(), CliError> {
     for path in &args.studies {
         let text = read_study(path)?;
         let study = parse_study(&text, &path.display().to_string()).map_err(study_error)?;
-        println!(
+        say!(
             "{}: ok ({}, {} variants, {} cases)",
             path.display(),
             study.kind().title(),
@@ -53,7 +73,7 @@ pub struct SchemaArgs {}
 
 /// Prints the JSON Schema of study files.
 pub fn schema(_: &SchemaArgs) -> Result<(), CliError> {
-    print!("{}", spamd_study::study_schema_json());
+    say!("{}", spamd_study::study_schema_json().trim_end());
     Ok(())
 }
 
@@ -100,7 +120,7 @@ pub fn run(args: &RunArgs) -> Result<(), CliError> {
         if flag.swap(true, Ordering::SeqCst) {
             std::process::exit(130);
         }
-        eprintln!("\ninterrupt: finishing cases in flight; finished cases are kept (resume with --resume)");
+        note!("\ninterrupt: finishing cases in flight; finished cases are kept (resume with --resume)");
     });
     let options = RunOptions {
         out_dir: out.clone(),
@@ -117,8 +137,9 @@ pub fn run(args: &RunArgs) -> Result<(), CliError> {
         &cancel,
     )
     .map_err(study_error)?;
-    if !args.quiet {
-        eprintln!(
+    // Always, also with --quiet: the one line a batch job log needs.
+    {
+        note!(
             "{}: {} of {} cases done ({} computed now, {} reused{})",
             out.display(),
             report.reused + report.computed,
@@ -148,9 +169,7 @@ pub fn run(args: &RunArgs) -> Result<(), CliError> {
         )));
     }
     if args.plots && args.shard.is_some() {
-        eprintln!(
-            "--plots: a shard holds part of the study; merge the shards, then run spamd plot"
-        );
+        note!("--plots: a shard holds part of the study; merge the shards, then run spamd plot");
     } else if args.plots {
         super::plot::render_and_print(&out)?;
     }
@@ -171,7 +190,7 @@ pub struct MergeArgs {
 /// Merges shard folders.
 pub fn merge_shards(args: &MergeArgs) -> Result<(), CliError> {
     let report = merge(&args.inputs, &args.out).map_err(study_error)?;
-    eprintln!(
+    note!(
         "{}: merged {} cases from {} folders",
         args.out.display(),
         report.planned,
@@ -217,7 +236,7 @@ impl Progress for TerminalProgress {
         if self.quiet {
             return;
         }
-        eprintln!("running {pending} of {planned} cases");
+        note!("running {pending} of {planned} cases");
         if let Some(bar) = &self.bar {
             bar.set_length(pending as u64);
         }
@@ -239,7 +258,7 @@ impl Progress for TerminalProgress {
             let secs = self.started.elapsed().as_secs_f64();
             let rate = done as f64 / secs.max(1e-9);
             let eta = (total - done) as f64 / rate.max(1e-9);
-            eprintln!("{done}/{total} cases, {rate:.1} cases/s, eta {eta:.0} s");
+            note!("{done}/{total} cases, {rate:.1} cases/s, eta {eta:.0} s");
         }
     }
 

@@ -49,8 +49,11 @@ impl Default for Environment {
 impl Environment {
     /// Checks that both constants are finite and positive.
     pub fn validate(&self) -> Result<(), ModelError> {
-        crate::error::positive("rho_kg_m3", self.rho_kg_m3)?;
-        crate::error::positive("g_m_s2", self.g_m_s2)?;
+        use crate::error::{ranges, within};
+        let (lo, hi) = ranges::RHO_KG_M3;
+        within("rho_kg_m3", self.rho_kg_m3, lo, hi, "a physical fluid")?;
+        let (lo, hi) = ranges::G_M_S2;
+        within("g_m_s2", self.g_m_s2, lo, hi, "a physical gravity")?;
         Ok(())
     }
 }

@@ -3,12 +3,27 @@
 
 use thiserror::Error;
 
+/// A value as a message shows it: plain for everyday magnitudes, in
+/// exponent form for extreme ones (1e308 rather than 309 digits).
+pub struct Shown(pub f64);
+
+impl std::fmt::Display for Shown {
+    fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
+        let a = self.0.abs();
+        if a == 0.0 || !a.is_finite() || (1e-4..1e9).contains(&a) {
+            write!(f, "{}", self.0)
+        } else {
+            write!(f, "{:e}", self.0)
+        }
+    }
+}
+
 /// Everything the model rejects. Each variant names the field, the value and
 /// the rule it broke.
 #[derive(Debug, Clone, PartialEq, Error)]
 pub enum ModelError {
     /// A scalar input outside its allowed range (non-finite, non-positive, ...).
-    #[error("{field}: {rule}, got {value}")]
+    #[error("{field}: {rule}, got {}", Shown(*value))]
     InvalidInput {
         /// Name of the offending field, e.g. `radius_m`.
         field: &'static str,
@@ -46,6 +61,45 @@ pub(crate) fn positive(field: &'static str, value: f64) -> Result<f64, ModelErro
             rule: "must be finite and > 0".into(),
         })
     }
+}
+
+/// Checks `value` is finite and in `[lo, hi]`; the rule names the range
+/// and why it exists (`why`), so a result is finite or the input refused.
+pub(crate) fn within(
+    field: &'static str,
+    value: f64,
+    lo: f64,
+    hi: f64,
+    why: &str,
+) -> Result<f64, ModelError> {
+    if value.is_finite() && (lo..=hi).contains(&value) {
+        Ok(value)
+    } else {
+        Err(ModelError::InvalidInput {
+            field,
+            value,
+            rule: format!("must be finite and in [{lo:e}, {hi:e}] ({why})"),
+        })
+    }
+}
+
+/// Physical ranges of inputs, wide enough for any real device and sea,
+/// narrow enough that every result stays finite in f64.
+pub mod ranges {
+    /// Largest |PTO stiffness|, N/m.
+    pub const MAX_PTO_STIFFNESS_N_M: f64 = 1e10;
+    /// Largest PTO damping, N s/m.
+    pub const MAX_PTO_DAMPING_N_S_M: f64 = 1e10;
+    /// Shortest tether, m.
+    pub const MIN_TETHER_LENGTH_M: f64 = 1e-3;
+    /// Largest wave amplitude, m.
+    pub const MAX_WAVE_AMPLITUDE_M: f64 = 100.0;
+    /// Water density range, kg/m^3.
+    pub const RHO_KG_M3: (f64, f64) = (1.0, 1e5);
+    /// Gravity range, m/s^2.
+    pub const G_M_S2: (f64, f64) = (1e-2, 1e3);
+    /// Sphere radius range, m.
+    pub const RADIUS_M: (f64, f64) = (1e-2, 1e3);
 }
 
 /// Checks `value` is finite and non-negative.

@@ -73,6 +73,13 @@ pub fn evaluate(
     wave: &WaveCase,
 ) -> Result<Evaluation, ModelError> {
     positive("wave_amplitude_m", wave.amplitude_m)?;
+    crate::error::within(
+        "wave_amplitude_m",
+        wave.amplitude_m,
+        0.0,
+        crate::error::ranges::MAX_WAVE_AMPLITUDE_M,
+        "an ocean wave",
+    )?;
     let response = solve_response(buoy, hydro, pto, wave.amplitude_m, &wave.drag)?;
     let flux = wave.flux(buoy, hydro);
     let singular = || ModelError::InvalidDesign("singular mass or mode-shape matrix".into());

@@ -83,8 +83,12 @@ impl ModalAnalysis {
         let mut eigenvalues = [0.0; 3];
         let mut freqs = [0.0; 3];
         let mut shapes = Matrix3::zeros();
+        // An eigenvalue within rounding of zero (a DOF without a spring,
+        // K = 0) is neutral, not unstable: rounding must not flip its sign.
+        let scale = eig.eigenvalues.iter().fold(0.0f64, |m, l| m.max(l.abs()));
         for (col, &idx) in order.iter().enumerate() {
-            let lambda = eig.eigenvalues[idx];
+            let raw = eig.eigenvalues[idx];
+            let lambda = if raw.abs() <= 1e-12 * scale { 0.0 } else { raw };
             eigenvalues[col] = lambda;
             freqs[col] = lambda.signum() * lambda.abs().sqrt();
             let v: Vector3<f64> = back * eig.eigenvectors.column(idx);

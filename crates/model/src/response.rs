@@ -10,7 +10,7 @@ use serde::{Deserialize, Serialize};
 
 use crate::buoy::Buoy;
 use crate::drag::{DragOutcome, DragSettings, DragStatus};
-use crate::error::{finite, non_negative, positive, ModelError};
+use crate::error::{non_negative, positive, within, ModelError};
 use crate::hydro::HydroCoefficients;
 use crate::power::PowerSplit;
 use crate::Complex;
@@ -30,9 +30,31 @@ impl PtoSettings {
     /// Checks the settings are finite, B_pto >= 0, and 0 < L <= the room under
     /// the buoy ([`Buoy::max_tether_length_m`]).
     pub fn validate(&self, buoy: &Buoy) -> Result<(), ModelError> {
-        finite("pto_stiffness_n_m", self.stiffness_n_m)?;
+        use crate::error::ranges::*;
+        let k = MAX_PTO_STIFFNESS_N_M;
+        within(
+            "pto_stiffness_n_m",
+            self.stiffness_n_m,
+            -k,
+            k,
+            "a physical PTO spring",
+        )?;
         non_negative("pto_damping_n_s_m", self.damping_n_s_m)?;
+        within(
+            "pto_damping_n_s_m",
+            self.damping_n_s_m,
+            0.0,
+            MAX_PTO_DAMPING_N_S_M,
+            "a physical PTO damper",
+        )?;
         let l = positive("tether_length_m", self.tether_length_m)?;
+        within(
+            "tether_length_m",
+            l,
+            MIN_TETHER_LENGTH_M,
+            f64::MAX,
+            "a tether of at least a millimetre",
+        )?;
         let room = buoy.max_tether_length_m();
         if l > room {
             return Err(ModelError::InvalidInput {

@@ -39,7 +39,14 @@ impl SphereGeometry {
     /// Checks every length is finite and positive, the sphere is fully
     /// submerged (a < f) and clear of the bed (f + a < h).
     pub fn validate(&self) -> Result<(), ModelError> {
-        let a = positive("radius_m", self.radius_m)?;
+        let (lo, hi) = crate::error::ranges::RADIUS_M;
+        let a = crate::error::within(
+            "radius_m",
+            self.radius_m,
+            lo,
+            hi,
+            "a sphere of centimetres to a kilometre",
+        )?;
         let f = positive("centre_depth_m", self.centre_depth_m)?;
         if f <= a {
             return Err(ModelError::InvalidInput {

@@ -34,18 +34,30 @@ pub(crate) fn shard_manifests(inputs: &[PathBuf]) -> Result<Vec<Manifest>, Study
         return Err(StudyError::Merge("name at least one shard folder".into()));
     }
     let mut manifests = Vec::new();
+    let mut incomplete = Vec::new();
     for d in inputs {
         let m = read_manifest(d)?
             .ok_or_else(|| StudyError::Merge(format!("{}: no {MANIFEST}", d.display())))?;
         m.check_record_version(d)?;
         if m.state != RunState::Complete {
-            return Err(StudyError::Merge(format!(
-                "{}: run is {}, not complete: resume it first",
+            incomplete.push(format!(
+                "{} ({}{})",
                 d.display(),
-                m.state.name()
-            )));
+                m.state.name(),
+                if m.state == RunState::Running {
+                    ": still running, or its process died"
+                } else {
+                    ""
+                }
+            ));
         }
         manifests.push(m);
+    }
+    if !incomplete.is_empty() {
+        return Err(StudyError::Merge(format!(
+            "not complete: {}; resume each with `spamd run STUDY --out DIR --shard K/N --resume`",
+            incomplete.join(", ")
+        )));
     }
     let first = &manifests[0];
     for (d, m) in inputs.iter().zip(&manifests) {
@@ -72,12 +84,12 @@ pub(crate) fn merge<K: Kind>(
     let mut inputs = Vec::new();
     for (d, m) in job.inputs.iter().zip(job.manifests) {
         let copy = d.join(STUDY_COPY);
-        let text = fs::read(&copy).map_err(|e| StudyError::io(&copy, e))?;
-        if sha256_hex(&text) != m.study_sha256 {
+        let text = fs::read_to_string(&copy).map_err(|e| StudyError::io(&copy, e))?;
+        if study_hash(&text) != m.study_sha256 {
             return Err(StudyError::Merge(format!(
                 "{}: its {STUDY_COPY} was changed after the run (sha256 {} there, {} in its {MANIFEST})",
                 d.display(),
-                sha256_hex(&text),
+                study_hash(&text),
                 m.study_sha256
             )));
         }
@@ -116,18 +128,17 @@ pub(crate) fn merge<K: Kind>(
     }
     drop(entries);
     let out = job.out;
-    if out.exists()
-        && fs::read_dir(out)
-            .map_err(|e| StudyError::io(out, e))?
-            .next()
-            .is_some()
+    let _lock = super::lock::acquire(out)?;
+    if fs::read_dir(out)
+        .map_err(|e| StudyError::io(out, e))?
+        .filter_map(Result::ok)
+        .any(|e| e.file_name() != super::lock::LOCK)
     {
         return Err(StudyError::Output {
             dir: out.to_path_buf(),
             message: "must be empty or not exist".into(),
         });
     }
-    fs::create_dir_all(out).map_err(|e| StudyError::io(out, e))?;
     write_atomic(&out.join(STUDY_COPY), job.text.as_bytes())?;
     let started = job
         .manifests

@@ -4,6 +4,7 @@
 
 pub(crate) mod context;
 mod finalise;
+mod lock;
 mod merge;
 pub(crate) mod output;
 mod plan;

@@ -58,7 +58,7 @@ pub struct Manifest {
     pub spamd_version: String,
     /// Study name.
     pub study_name: String,
-    /// SHA-256 of the study file bytes.
+    /// SHA-256 of the study's parsed content ([`study_hash`]).
     pub study_sha256: String,
     /// Cases in the whole study.
     pub case_count: usize,
@@ -97,6 +97,34 @@ impl Manifest {
             ),
         })
     }
+}
+
+/// The hash a study is compared by: SHA-256 of its parsed content
+/// (keys sorted, no whitespace), so reindenting or reordering keys is the
+/// same study; text that does not parse is hashed as bytes.
+pub(crate) fn study_hash(text: &str) -> String {
+    let text = text.strip_prefix('\u{feff}').unwrap_or(text);
+    match serde_json::from_str::<Value>(text) {
+        Ok(v) => sha256_hex(v.to_string().as_bytes()),
+        Err(_) => sha256_hex(text.as_bytes()),
+    }
+}
+
+/// True for the names a run writes into its folder (finished or not).
+pub(crate) fn is_run_file(name: &str) -> bool {
+    [
+        MANIFEST,
+        STUDY_COPY,
+        RESULTS_JSONL,
+        RESULTS_CSV,
+        SUMMARY,
+        super::lock::LOCK,
+        "figures",
+    ]
+    .contains(&name)
+        || [".tmp", ".sorting", ".writing"]
+            .iter()
+            .any(|s| name.ends_with(s))
 }
 
 /// SHA-256 of `bytes` as hex.

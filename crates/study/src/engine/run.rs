@@ -11,6 +11,7 @@ use rayon::prelude::*;
 
 use super::context::RunContext;
 use super::finalise::write_final;
+use super::lock::acquire;
 use super::output::*;
 use super::plan::{plan, Case};
 use super::record::{first_null, Header, Outcome, Record, RECORD_VERSION};
@@ -95,6 +96,8 @@ pub(crate) fn run<K: Kind>(
         .collect();
     let pool = thread_pool(options.threads)?;
     let dir = &options.out_dir;
+    refuse_foreign(dir)?;
+    let _lock = acquire(dir)?;
     let manifest = prepare_dir(dir, job.text, common, all.len(), mine.len(), options)?;
     let results = dir.join(RESULTS_JSONL);
     let owned: std::collections::HashSet<usize> = mine.iter().map(|c| c.index).collect();
@@ -234,7 +237,31 @@ fn thread_pool(threads: Option<usize>) -> Result<rayon::ThreadPool, StudyError> 
         .map_err(|e| StudyError::Request(format!("thread pool: {e}")))
 }
 
+/// Refuses, before anything is written into it, a folder that holds a file
+/// no run writes (checked again under the lock by [`prepare_dir`]).
+fn refuse_foreign(dir: &Path) -> Result<(), StudyError> {
+    let Ok(entries) = fs::read_dir(dir) else {
+        return Ok(());
+    };
+    for entry in entries.flatten() {
+        let name = entry.file_name().to_string_lossy().into_owned();
+        if !is_run_file(&name) && read_manifest(dir)?.is_none() {
+            return Err(StudyError::Output {
+                dir: dir.to_path_buf(),
+                message: format!(
+                    "is not empty and has no {MANIFEST}: not a spamd output folder ({name} is not a spamd file), refusing to write into it"
+                ),
+            });
+        }
+    }
+    Ok(())
+}
+
 /// Checks the folder can take this run and writes the starting manifest.
+/// The caller holds the folder's lock. A folder that holds only what a run
+/// writes (a study copy, records, temporary files) but no manifest, as a
+/// death in the first milliseconds or a deleted manifest leaves it, is
+/// taken up again with `--resume` when its study is the same.
 fn prepare_dir(
     dir: &Path,
     text: &str,
@@ -243,49 +270,70 @@ fn prepare_dir(
     planned: usize,
     options: &RunOptions,
 ) -> Result<Manifest, StudyError> {
-    let hash = sha256_hex(text.as_bytes());
+    let hash = study_hash(text);
     let out_err = |message: String| StudyError::Output {
         dir: dir.to_path_buf(),
         message,
     };
-    let previous = if dir.exists() {
-        let prev = read_manifest(dir)?;
-        let non_empty = fs::read_dir(dir)
-            .map_err(|e| StudyError::io(dir, e))?
-            .next()
-            .is_some();
-        match (&prev, non_empty) {
-            (None, true) => {
-                return Err(out_err(format!(
-                    "is not empty and has no {MANIFEST}: not a spamd output folder, refusing to write into it"
-                )))
-            }
-            (Some(_), _) if !options.resume => {
-                return Err(out_err("already holds a spamd run: pass --resume to continue it, or choose another --out".into()))
-            }
-            (Some(m), _) => {
-                m.check_record_version(dir)?;
-                if m.study_sha256 != hash {
+    let previous = match read_manifest(dir)? {
+        None => {
+            let mut records = false;
+            for entry in fs::read_dir(dir).map_err(|e| StudyError::io(dir, e))? {
+                let name = entry
+                    .map_err(|e| StudyError::io(dir, e))?
+                    .file_name()
+                    .to_string_lossy()
+                    .into_owned();
+                if !is_run_file(&name) {
                     return Err(out_err(format!(
-                        "was started from a different study file (sha256 {} there, {} now): refusing to mix results; use a new --out",
-                        m.study_sha256, hash
+                        "is not empty and has no {MANIFEST}: not a spamd output folder ({name} is not a spamd file), refusing to write into it"
                     )));
                 }
-                if m.shard != options.shard {
-                    let show = |s: Option<Shard>| s.map_or("no shard".to_string(), |s| format!("shard {s}"));
+                if name == RESULTS_JSONL {
+                    records = fs::metadata(dir.join(&name)).is_ok_and(|m| m.len() > 0);
+                }
+            }
+            if records {
+                if !options.resume {
                     return Err(out_err(format!(
-                        "holds {}, this run asks for {}",
-                        show(m.shard),
-                        show(options.shard)
+                        "holds records but no {MANIFEST} (a run died or the manifest was deleted): pass --resume to rebuild it and continue"
                     )));
                 }
-                prev
+                let copy = dir.join(STUDY_COPY);
+                let theirs = fs::read_to_string(&copy).map(|t| study_hash(&t));
+                if theirs.as_ref().is_ok_and(|h| *h != hash) || theirs.is_err() {
+                    return Err(out_err(format!(
+                        "holds records but no {MANIFEST}, and its {STUDY_COPY} is missing or of another study: refusing to mix results; use a new --out"
+                    )));
+                }
             }
-            (None, false) => None,
+            None
         }
-    } else {
-        fs::create_dir_all(dir).map_err(|e| StudyError::io(dir, e))?;
-        None
+        Some(_) if !options.resume => {
+            return Err(out_err(
+                "already holds a spamd run: pass --resume to continue it, or choose another --out"
+                    .into(),
+            ))
+        }
+        Some(m) => {
+            m.check_record_version(dir)?;
+            if m.study_sha256 != hash {
+                return Err(out_err(format!(
+                    "was started from a different study file (sha256 {} there, {} now; compared by content, not layout): refusing to mix results; use a new --out",
+                    m.study_sha256, hash
+                )));
+            }
+            if m.shard != options.shard {
+                let show =
+                    |s: Option<Shard>| s.map_or("no shard".to_string(), |s| format!("shard {s}"));
+                return Err(out_err(format!(
+                    "holds {}, this run asks for {}",
+                    show(m.shard),
+                    show(options.shard)
+                )));
+            }
+            Some(m)
+        }
     };
     write_atomic(&dir.join(STUDY_COPY), text.as_bytes())?;
     let manifest = Manifest {

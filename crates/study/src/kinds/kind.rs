@@ -53,6 +53,10 @@ pub(crate) trait Kind: Sized + Send + Sync + 'static {
     /// Validates the kind's fields against the validated common part.
     fn validate(cx: &Ctx, wire: &Self::Wire, common: &Common) -> Result<Self, StudyError>;
 
+    /// How many items every variant has, counted without building them
+    /// (the case cap is checked against it before anything is planned).
+    fn items_per_variant(&self, common: &Common) -> usize;
+
     /// The items of one variant, in plan order.
     fn items(&self, common: &Common, variant: &Variant) -> Vec<Self::Item>;
 

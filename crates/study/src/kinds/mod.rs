@@ -130,6 +130,22 @@ impl Visitor for Validate<'_> {
         let layout = K::layout(self.cx, &wire)?;
         let common = crate::study::common(self.cx, c, &layout)?;
         let section = K::validate(self.cx, &wire, &common)?;
+        let cases = common
+            .variants
+            .len()
+            .saturating_mul(section.items_per_variant(&common));
+        if cases > crate::study::validate::MAX_CASES {
+            return Err(self.cx.err(
+                &crate::study::validate::root(),
+                format!("{cases} cases"),
+                format!(
+                    "a study may plan <= {} cases ({} variants x {} per variant here): split it into several studies or shards of the grid",
+                    crate::study::validate::MAX_CASES,
+                    common.variants.len(),
+                    section.items_per_variant(&common)
+                ),
+            ));
+        }
         Ok((common, Box::new(Typed(section))))
     }
 }

@@ -20,11 +20,28 @@ pub(crate) const SWEEPABLE: &[&str] = &[
     "optimiser.tether_max_m",
 ];
 
+/// Most points a design grid may have.
+pub(crate) const MAX_GRID_POINTS: usize = 1_000_000;
+
 /// The Cartesian product of the swept parameters, first parameter slowest.
 pub(crate) fn parameter_grid(
     cx: &Ctx,
     parameters: &[ParameterWire],
 ) -> Result<Vec<GridPoint>, StudyError> {
+    // The size of the grid, counted before it is built.
+    let size = parameters.iter().fold(1usize, |n, p| {
+        n.saturating_mul(match &p.values {
+            crate::file::ValuesWire::List(l) => l.len(),
+            crate::file::ValuesWire::Range(r) => r.count,
+        })
+    });
+    if size > MAX_GRID_POINTS {
+        return Err(cx.err(
+            &root().key("parameters"),
+            format!("{size} points"),
+            format!("the grid must have <= {MAX_GRID_POINTS} points"),
+        ));
+    }
     let mut grid: Vec<GridPoint> = vec![Vec::new()];
     for (i, p) in parameters.iter().enumerate() {
         let path = root().key("parameters").index(i);
@@ -53,13 +70,6 @@ pub(crate) fn parameter_grid(
                 })
             })
             .collect();
-        if grid.len() > 10_000_000 {
-            return Err(cx.err(
-                &root().key("parameters"),
-                grid.len(),
-                "the grid must have <= 1e7 points",
-            ));
-        }
     }
     Ok(grid)
 }

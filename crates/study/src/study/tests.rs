@@ -80,7 +80,7 @@ fn replace_leaf(v: &mut Value, mut pick: usize, leaf: &Value) {
             let n = m.len();
             let key = m.keys().nth(pick % n).unwrap().clone();
             pick /= n;
-            if pick % 3 == 0 {
+            if pick.is_multiple_of(3) {
                 m[&key] = leaf.clone();
             } else {
                 replace_leaf(&mut m[&key], pick, leaf);

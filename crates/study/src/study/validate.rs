@@ -13,6 +13,16 @@ use crate::error::{JsonPath, StudyError};
 use crate::file::{locate, *};
 use crate::hydro::{HydroChoice, Source};
 
+/// Most values a list or range may hold (frequencies, tether lengths, a
+/// swept parameter).
+pub const MAX_VALUES: usize = 1_000_000;
+
+/// Most variants (buoys times design-grid points) a study may have.
+pub const MAX_VARIANTS: usize = 1_000_000;
+
+/// Most cases a study may plan (its records are indexed at 24 bytes each).
+pub const MAX_CASES: usize = 10_000_000;
+
 /// Highest wave frequency a study may ask for, rad/s: ocean waves are below
 /// about 10 rad/s; far above, the impedance becomes numerically singular.
 pub const MAX_OMEGA_RAD_S: f64 = 100.0;
@@ -94,6 +104,12 @@ pub(crate) fn common(cx: &Ctx, w: &CommonFile, layout: &Layout) -> Result<Common
             w.environment.g_m_s2,
         )?,
     };
+    env.validate().map_err(|e| match e {
+        ModelError::InvalidInput { field, value, rule } => {
+            cx.err(&root().key("environment").key(field), value, rule)
+        }
+        other => cx.err(&root().key("environment"), "{...}", other.to_string()),
+    })?;
     let frequencies_rad_s = values(cx, &root().key("frequencies"), &w.frequencies)?;
     for (i, &f) in frequencies_rad_s.iter().enumerate() {
         let path = match &w.frequencies {
@@ -116,6 +132,18 @@ pub(crate) fn common(cx: &Ctx, w: &CommonFile, layout: &Layout) -> Result<Common
     let regime_tol = w.optimiser.regime_tol.unwrap_or(0.1);
     cx.positive(&root().key("optimiser").key("regime_tol"), regime_tol)?;
 
+    let count = w.buoys.len().saturating_mul(layout.grid.len());
+    if count > MAX_VARIANTS {
+        return Err(cx.err(
+            &root().key("buoys"),
+            format!(
+                "{} buoys x {} grid points",
+                w.buoys.len(),
+                layout.grid.len()
+            ),
+            format!("a study may have <= {MAX_VARIANTS} variants"),
+        ));
+    }
     let mut variants = Vec::new();
     for (b, buoy_wire) in w.buoys.iter().enumerate() {
         for point in &layout.grid {
@@ -147,6 +175,13 @@ pub(crate) fn values(cx: &Ctx, path: &JsonPath, v: &ValuesWire) -> Result<Vec<f6
             if list.is_empty() {
                 return Err(cx.err(&path.key("list"), "[]", "must not be empty"));
             }
+            if list.len() > MAX_VALUES {
+                return Err(cx.err(
+                    &path.key("list"),
+                    format!("{} values", list.len()),
+                    format!("must have <= {MAX_VALUES} values"),
+                ));
+            }
             Ok(list.clone())
         }
         ValuesWire::Range(r) => {
@@ -154,8 +189,8 @@ pub(crate) fn values(cx: &Ctx, path: &JsonPath, v: &ValuesWire) -> Result<Vec<f6
             if r.count == 0 {
                 return Err(cx.err(&p.key("count"), 0, "must be >= 1 (an empty range)"));
             }
-            if r.count > 1_000_000 {
-                return Err(cx.err(&p.key("count"), r.count, "must be <= 1000000"));
+            if r.count > MAX_VALUES {
+                return Err(cx.err(&p.key("count"), r.count, format!("must be <= {MAX_VALUES}")));
             }
             if !r.from.is_finite() {
                 return Err(cx.err(&p.key("from"), r.from, "must be finite"));
@@ -294,6 +329,14 @@ fn variant(
         };
     let wpath = root().key("wave");
     cx.positive(&where_(&wpath.key("amplitude_m")), amplitude)?;
+    let max_amplitude = spamd_model::error::ranges::MAX_WAVE_AMPLITUDE_M;
+    if amplitude > max_amplitude {
+        return Err(cx.err(
+            &where_(&wpath.key("amplitude_m")),
+            amplitude,
+            format!("must be <= {max_amplitude} m (an ocean wave)"),
+        ));
+    }
     let drag_tol = w.wave.drag_tol;
     if !(drag_tol.is_finite() && drag_tol > 0.0 && drag_tol < 0.1) {
         return Err(cx.err(&wpath.key("drag_tol"), drag_tol, "must be in (0, 0.1)"));

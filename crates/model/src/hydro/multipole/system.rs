@@ -60,7 +60,7 @@ pub(crate) fn incident(p: &Scaled, m: usize, n_order: usize, ln_fact: &[f64]) ->
     let ln_k0 = p.k0.ln();
     (1..=n_order)
         .map(|s| {
-            let sigma = if (s + m) % 2 == 0 { 1.0 } else { -1.0 };
+            let sigma = if (s + m).is_multiple_of(2) { 1.0 } else { -1.0 };
             let mag = (s as f64 * ln_k0 - p.k0 * p.f - ln_fact[s + m]).exp() * (1.0 + sigma * q0)
                 / (1.0 + e0);
             i_m * (eps * mag)
@@ -84,9 +84,9 @@ pub(crate) fn solve_order(
     let binomial = pascal(2 * n_order);
     let mut mat = DMatrix::<Complex64>::zeros(n_order, n_order);
     for s in 1..=n_order {
-        let s_even = (s + m) % 2 == 0;
+        let s_even = (s + m).is_multiple_of(2);
         for n in 1..=n_order {
-            let n_even = (n + m) % 2 == 0;
+            let n_even = (n + m).is_multiple_of(2);
             let l = n + s;
             // C(n+s, n-m) (n+s)! / ((n-m)! (s+m)!) = C(l, n - m); n >= m holds for m <= 1.
             let a_tilde =

@@ -79,6 +79,13 @@ impl Kind for DesignSweep {
         Ok(Self { objective })
     }
 
+    fn items_per_variant(&self, common: &Common) -> usize {
+        match &self.objective {
+            Objective::Rcw { .. } => common.frequencies_rad_s.len(),
+            Objective::AnnualEnergy(sea) => sea.count(),
+        }
+    }
+
     fn items(&self, common: &Common, _variant: &Variant) -> Vec<DesignItem> {
         match &self.objective {
             Objective::Rcw { .. } => common

@@ -94,6 +94,13 @@ impl Kind for Evaluate {
         })
     }
 
+    fn items_per_variant(&self, common: &Common) -> usize {
+        common
+            .frequencies_rad_s
+            .len()
+            .saturating_mul(self.designs.len())
+    }
+
     fn items(&self, common: &Common, _variant: &Variant) -> Vec<EvaluateItem> {
         common
             .frequencies_rad_s

@@ -52,6 +52,10 @@ impl Kind for FrequencySweep {
         })
     }
 
+    fn items_per_variant(&self, common: &Common) -> usize {
+        common.frequencies_rad_s.len()
+    }
+
     fn items(&self, common: &Common, _variant: &Variant) -> Vec<f64> {
         common.frequencies_rad_s.clone()
     }

@@ -32,6 +32,10 @@ impl Kind for Hydro {
         Ok(Self)
     }
 
+    fn items_per_variant(&self, common: &Common) -> usize {
+        common.frequencies_rad_s.len()
+    }
+
     fn items(&self, common: &Common, _variant: &Variant) -> Vec<f64> {
         common.frequencies_rad_s.clone()
     }

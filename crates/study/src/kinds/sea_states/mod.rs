@@ -62,6 +62,10 @@ impl Kind for SeaStates {
         })
     }
 
+    fn items_per_variant(&self, _common: &Common) -> usize {
+        self.sea.count()
+    }
+
     fn items(&self, _common: &Common, _variant: &Variant) -> Vec<usize> {
         (0..self.sea.count()).collect()
     }

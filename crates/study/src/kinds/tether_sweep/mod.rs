@@ -119,6 +119,13 @@ impl Kind for TetherSweep {
         })
     }
 
+    fn items_per_variant(&self, common: &Common) -> usize {
+        common
+            .frequencies_rad_s
+            .len()
+            .saturating_mul(self.tether_lengths_m.len())
+    }
+
     fn items(&self, common: &Common, _variant: &Variant) -> Vec<TetherItem> {
         common
             .frequencies_rad_s

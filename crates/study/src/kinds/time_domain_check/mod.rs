@@ -71,6 +71,18 @@ impl Kind for TimeDomainCheck {
         Ok(Self { designs, td })
     }
 
+    fn items_per_variant(&self, common: &Common) -> usize {
+        common
+            .frequencies_rad_s
+            .len()
+            .saturating_mul(if self.td.optimum {
+                1
+            } else {
+                self.designs.len()
+            })
+            .saturating_mul(self.td.amplitudes_m.len())
+    }
+
     fn items(&self, common: &Common, _variant: &Variant) -> Vec<TimeDomainItem> {
         let designs: Vec<Option<usize>> = if self.td.optimum {
             vec![None]

@@ -42,6 +42,11 @@ USE_GROUP = re.compile(r"\buse\s+((?:crate|super|self)(?:::[A-Za-z_][A-Za-z0-9_]
 def strip_comments(text):
     # Inline test modules (`#[cfg(test)] mod tests { ... }`) sit at the end.
     text = re.split(r"#\[cfg\(test\)\]\s*mod\s+\w+\s*\{", text)[0]
+    # Character and string literals (a `use` or `crate::` inside a message
+    # is not a path); char literals first so '"' does not open a string.
+    text = re.sub(r"'(?:\\.|[^'\\\n])'", "' '", text)
+    text = re.sub(r'r(#+)"(?:.|\n)*?"\1', '""', text)
+    text = re.sub(r'"(?:\\.|[^"\\])*"', '""', text)
     text = re.sub(r"//[^\n]*", "", text)
     return re.sub(r"/\*.*?\*/", "", text, flags=re.S)
 
@@ -69,7 +74,7 @@ def resolve(mod, path, mods):
 def use_paths(text):
     """(path, is_reexport) for every `use` item, groups expanded."""
     out = []
-    for m in re.finditer(r"\b(pub(?:\([a-z]+\))?\s+)?use\s+([^;]+);", text):
+    for m in re.finditer(r"(?m)^\s*(pub(?:\([a-z]+\))?\s+)?use\s+([^;]+);", text):
         public = m.group(1) is not None
         out += [(p, public) for p in expand(m.group(2).strip())]
     return out
@@ -133,7 +138,7 @@ def deps(mod, text, mods, exports):
     text = strip_comments(text)
     out = set()
     uses = use_paths(text)
-    code = re.sub(r"\b(pub(?:\([a-z]+\))?\s+)?use\s+[^;]+;", "", text)
+    code = re.sub(r"(?m)^\s*(pub(?:\([a-z]+\))?\s+)?use\s+[^;]+;", "", text)
     code = re.sub(r"\b(pub(?:\([a-z]+\))?\s+)?mod\s+\w+\s*;", "", code)
     paths = []
     for p, public in uses:
@@ -188,7 +193,37 @@ def sccs(graph):
     return out
 
 
+def self_test():
+    """The check can fail: a made-up crate whose two modules import each
+    other (one through a parent's re-export) must be reported, and the same
+    crate without the back edge must pass."""
+    import tempfile
+    with tempfile.TemporaryDirectory() as d:
+        os.makedirs(os.path.join(d, "p"))
+        files = {
+            "lib.rs": "mod a;\nmod p;\n",
+            "a.rs": "use crate::p::Thing;\npub fn f() -> Thing { Thing }\n",
+            "p/mod.rs": "mod b;\npub use b::Thing;\n",
+            "p/b.rs": 'pub struct Thing;\nfn g() { let _ = "use crate::a::f;"; crate::a::f(); }\n',
+        }
+        for name, text in files.items():
+            with open(os.path.join(d, name), "w") as f:
+                f.write(text)
+        mods = modules(d)
+        texts = {m: open(p).read() for m, p in mods.items()}
+        exports = {m: reexports(m, t, mods) for m, t in texts.items()}
+        graph = {m: deps(m, texts[m], mods, exports) for m in mods}
+        cyclic = [c for c in sccs(graph) if len(c) > 1]
+        assert cyclic and sorted(cyclic[0]) == [("a",), ("p", "b")], cyclic
+        with open(os.path.join(d, "p/b.rs"), "w") as f:
+            f.write('pub struct Thing;\nfn g() { let _ = "crate::a::f()"; }\n')
+        texts[("p", "b")] = open(os.path.join(d, "p/b.rs")).read()
+        graph = {m: deps(m, texts[m], mods, exports) for m in mods}
+        assert not [c for c in sccs(graph) if len(c) > 1], graph
+
+
 def main():
+    self_test()
     bad = 0
     total = 0
     for src in sys.argv[1:]:

@@ -234,8 +234,18 @@ const DESIGN: &str = r#"{"schema_version": 1, "name": "t-design", "kind": "desig
 fn design_figures() {
     let dir = run("design", DESIGN);
     let figs = render(&dir.0).expect("renders");
-    // Summary + RCW per design + 4 frequency figures for each of 4 designs.
-    assert_eq!(figs.len(), 2 + 4 * 4, "{figs:?}");
+    // Summary + the one parameter-pair map + RCW per design + 4 frequency
+    // figures for each of 4 designs.
+    assert_eq!(figs.len(), 3 + 4 * 4, "{figs:?}");
+    check(
+        find(&figs, "design-map-0-1.svg"),
+        &[
+            "buoy.weight_to_buoyancy",
+            "buoy.offset_angle_deg",
+            "band-mean RCW",
+        ],
+        4,
+    );
     check(
         find(&figs, "design-summary.svg"),
         &[

@@ -1,16 +1,20 @@
 //! Design sweeps. Objective `rcw`: the per-design summary (band-mean RCW
 //! and band-mean q vs the first swept parameter, one line per value of the
-//! other parameters and buoy), RCW vs omega for every design, and the
-//! frequency-sweep figures (Figs. 12, 16-18 and trajectories) of each
-//! design. Objective `annual_energy`: the annual energy of every design
-//! (ranked, and vs the first swept parameter) and the sea-state power
-//! matrix of the best design.
+//! other parameters and buoy, or their best / median / worst when there
+//! are more than a legend can name), maps of band-mean RCW over pairs of
+//! swept parameters, RCW vs omega and the frequency-sweep figures
+//! (Figs. 12, 16-18 and trajectories) of every design of a small sweep or
+//! of the 8 best of a large one. Objective `annual_energy`: the annual energy of every design
+//! (ranked, and vs the first swept parameter), maps over pairs of swept
+//! parameters and the sea-state power matrix of the best design.
 
 use super::record::{frequency_body, select, DesignBody, DesignSummary, DesignSweep, Objective};
 use crate::engine::summary::VariantSummary;
 use crate::engine::Record;
 use crate::error::StudyError;
-use crate::figure::axes::{Figure, MarkerShape, Marks, Panel, Series, PALETTE, SPAMD};
+use crate::figure::axes::{
+    heatmap_panel_px, Figure, Heatmap, MarkerShape, Marks, Panel, Series, PALETTE, SPAMD,
+};
 use crate::figure::{variant_bodies, Figures};
 use crate::kinds::frequency_sweep::{FrequencyDigest, FrequencySummary, OptimumBody};
 use crate::kinds::sea_states::{SeaStudy, SeaSummary};
@@ -45,6 +49,18 @@ pub(crate) fn render(
     }
 }
 
+/// A parameter value as a label shows it: four decimals at most, trailing
+/// zeros dropped (33.333333333333336 -> 33.3333).
+fn short(x: f64) -> String {
+    let t = format!("{x:.4}");
+    let t = t.trim_end_matches('0').trim_end_matches('.');
+    if t == "-0" {
+        "0".into()
+    } else {
+        t.to_string()
+    }
+}
+
 /// True if the study's designs use more than one buoy.
 fn several_buoys(variants: &[Variant]) -> bool {
     variants
@@ -58,7 +74,7 @@ fn design_label(v: &Variant, several_buoys: bool) -> String {
     let label = v
         .parameters
         .iter()
-        .map(|(n, x)| format!("{} = {x}", n.rsplit('.').next().unwrap_or(n)))
+        .map(|(n, x)| format!("{} = {}", n.rsplit('.').next().unwrap_or(n), short(*x)))
         .collect::<Vec<_>>()
         .join(", ");
     if several_buoys {
@@ -114,6 +130,9 @@ fn rcw_figures(
         q[i].push((x, get(|d| d.band_mean_q)));
     }
     let lines = |data: &[Vec<(f64, f64)>]| -> Vec<Series> {
+        if data.len() > MAX_LEGEND {
+            return envelope(data);
+        }
         data.iter()
             .zip(&keys)
             .enumerate()
@@ -154,16 +173,25 @@ fn rcw_figures(
         panel_px: (780, 540),
     };
     figures.emit(&fig, "design-summary.svg")?;
+    let score = |v: usize| {
+        digests
+            .iter()
+            .find(|s| s.header.variant == v)
+            .and_then(|s| s.digest.band_mean_rcw)
+    };
+    pair_maps(common, &score, "band-mean RCW", figures)?;
     // RCW vs omega, one line per design.
-    let series: Vec<Series> = variants
+    // The designs whose records the figures have: all of a small sweep,
+    // the best by band-mean RCW of a large one.
+    let drawn: Vec<&Variant> = variants
+        .iter()
+        .filter(|v| !variant_bodies(records, v.index).is_empty())
+        .collect();
+    let series: Vec<Series> = drawn
         .iter()
         .enumerate()
         .map(|(i, v)| {
-            let label = if variants.len() > MAX_LEGEND {
-                String::new()
-            } else {
-                design_label(v, several_buoys)
-            };
+            let label = design_label(v, several_buoys);
             let mut pts: Vec<(f64, f64)> = variant_bodies(records, v.index)
                 .iter()
                 .map(|b| (b.optimum.evaluation.omega_rad_s, b.optimum.evaluation.rcw))
@@ -173,7 +201,16 @@ fn rcw_figures(
         })
         .collect();
     let fig = Figure {
-        title: format!("Design sweep — RCW of each design ({})", common.name),
+        title: if drawn.len() < variants.len() {
+            format!(
+                "Design sweep — RCW of the {} best of {} designs by band-mean RCW ({})",
+                drawn.len(),
+                variants.len(),
+                common.name
+            )
+        } else {
+            format!("Design sweep — RCW of each design ({})", common.name)
+        },
         panels: vec![Panel {
             title: "RCW vs wave frequency".into(),
             x_label: "wave frequency ω (rad/s)".into(),
@@ -186,6 +223,135 @@ fn rcw_figures(
         panel_px: (1100, 640),
     };
     figures.emit(&fig, "design-rcw.svg")
+}
+
+/// For more lines than a legend can name: per value of the first swept
+/// parameter, the best, the median and the worst over the other parameters.
+fn envelope(data: &[Vec<(f64, f64)>]) -> Vec<Series> {
+    let mut by_x: Vec<(f64, Vec<f64>)> = Vec::new();
+    for &(x, y) in data.iter().flatten() {
+        if !(x.is_finite() && y.is_finite()) {
+            continue;
+        }
+        match by_x.iter_mut().find(|(bx, _)| bx.to_bits() == x.to_bits()) {
+            Some((_, ys)) => ys.push(y),
+            None => by_x.push((x, vec![y])),
+        }
+    }
+    by_x.sort_by(|a, b| a.0.total_cmp(&b.0));
+    for (_, ys) in &mut by_x {
+        ys.sort_by(f64::total_cmp);
+    }
+    let pick = |f: fn(&[f64]) -> f64| -> Vec<(f64, f64)> {
+        by_x.iter().map(|(x, ys)| (*x, f(ys))).collect()
+    };
+    vec![
+        Series::line(
+            "best over the other parameters",
+            pick(|ys| ys[ys.len() - 1]),
+            PALETTE[0],
+        )
+        .with_markers(),
+        Series::line("median", pick(|ys| ys[ys.len() / 2]), PALETTE[1]).with_markers(),
+        Series::line("worst", pick(|ys| ys[0]), PALETTE[2]).with_markers(),
+    ]
+}
+
+/// Most parameter-pair maps drawn (pairs of the first swept parameters).
+const MAX_MAPS: usize = 6;
+
+/// Writes `design-map-<i>-<j>.svg` for pairs of swept parameters: the
+/// objective of `score` on the grid of parameters i and j, each cell the
+/// best over the other parameters (and buoys).
+fn pair_maps(
+    common: &Common,
+    score: &dyn Fn(usize) -> Option<f64>,
+    what: &str,
+    figures: &mut Figures,
+) -> Result<(), StudyError> {
+    let variants = &common.variants;
+    let Some(first) = variants.first() else {
+        return Ok(());
+    };
+    let names: Vec<String> = first.parameters.iter().map(|(n, _)| n.clone()).collect();
+    let pairs: Vec<(usize, usize)> = (0..names.len())
+        .flat_map(|i| (i + 1..names.len()).map(move |j| (i, j)))
+        .take(MAX_MAPS)
+        .collect();
+    for (i, j) in pairs {
+        let axis = |k: usize| -> Vec<f64> {
+            let mut vals: Vec<f64> = variants.iter().map(|v| v.parameters[k].1).collect();
+            vals.sort_by(f64::total_cmp);
+            vals.dedup_by(|a, b| a.to_bits() == b.to_bits());
+            vals
+        };
+        let (xs, ys) = (axis(i), axis(j));
+        if xs.len() > 60 || ys.len() > 60 {
+            continue; // too fine a grid to read as cells
+        }
+        let mut cells: Vec<Vec<Option<f64>>> = vec![vec![None; xs.len()]; ys.len()];
+        for v in variants {
+            let (Some(c), Some(r)) = (
+                xs.iter()
+                    .position(|x| x.to_bits() == v.parameters[i].1.to_bits()),
+                ys.iter()
+                    .position(|y| y.to_bits() == v.parameters[j].1.to_bits()),
+            ) else {
+                continue;
+            };
+            if let Some(val) = score(v.index).filter(|x| x.is_finite()) {
+                let cell = &mut cells[r][c];
+                *cell = Some(cell.map_or(val, |o: f64| o.max(val)));
+            }
+        }
+        let top = cells
+            .iter()
+            .flatten()
+            .flatten()
+            .fold(0.0f64, |m, &x| m.max(x.abs()));
+        // The colours span the values (designs often differ by per cents).
+        let (lo, hi) = cells
+            .iter()
+            .flatten()
+            .flatten()
+            .fold((f64::INFINITY, f64::NEG_INFINITY), |(l, h), &x| {
+                (l.min(x), h.max(x))
+            });
+        let decimals = if top >= 100.0 {
+            0
+        } else if top >= 10.0 {
+            1
+        } else {
+            2
+        };
+        let panel = Panel {
+            title: format!(
+                "best over the other parameters, by {} and {}",
+                names[i].rsplit('.').next().unwrap_or(&names[i]),
+                names[j].rsplit('.').next().unwrap_or(&names[j])
+            ),
+            x_label: names[i].clone(),
+            y_label: names[j].clone(),
+            heatmap: Some(Heatmap {
+                x_ticks: xs.iter().map(|&x| short(x)).collect(),
+                y_ticks: ys.iter().map(|&y| short(y)).collect(),
+                values: cells,
+                range: (lo < hi).then_some((lo, hi)),
+                decimals,
+                bar_label: what.to_string(),
+            }),
+            ..Panel::default()
+        };
+        let (w, h) = heatmap_panel_px(xs.len(), ys.len(), (70, 40));
+        let fig = Figure {
+            title: format!("Design sweep {} — {what}", common.name),
+            panels: vec![panel],
+            cols: 1,
+            panel_px: (w.max(900), h.max(420)),
+        };
+        figures.emit(&fig, &format!("design-map-{i}-{j}.svg"))?;
+    }
+    Ok(())
 }
 
 /// Writes `design-annual-energy.svg` (annual energy of the designs ranked,
@@ -274,6 +440,14 @@ fn energy_figures(
         panel_px: (780, 540),
     };
     figures.emit(&fig, "design-annual-energy.svg")?;
+    let score = |v: usize| {
+        summary
+            .variants
+            .iter()
+            .find(|s| s.header.variant == v)
+            .and_then(|s| s.digest.matrices.annual.map(|a| a.annual_energy_mwh))
+    };
+    pair_maps(common, &score, "annual energy (MWh/yr)", figures)?;
     // The best design's power matrix.
     let best_summary = SeaSummary {
         variants: summary

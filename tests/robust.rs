@@ -377,3 +377,40 @@ fn csv_cells_are_neutralised() {
     let _ = fs::remove_dir_all(&dir);
     let _ = repo();
 }
+
+#[test]
+fn smaller_defects_bom_huge_occurrence_long_names() {
+    let dir = tmp("small");
+    fs::create_dir_all(&dir).unwrap();
+    // A UTF-8 byte-order mark is not an error.
+    let study = fs::read_to_string(repo().join("studies/paper/hydro-coefficients.json")).unwrap();
+    let bom = dir.join("bom.json");
+    fs::write(&bom, format!("\u{feff}{study}")).unwrap();
+    run_ok(&["check", &s(&bom)]);
+    // An occurrence table with 1e308 entries is refused, not 0 MWh.
+    let mut site: serde_json::Value = serde_json::from_str(
+        &fs::read_to_string(repo().join("studies/examples/site-annual-energy.json")).unwrap(),
+    )
+    .unwrap();
+    site["sea_states"]["occurrence"]["table"][0][0] = serde_json::json!(1e308);
+    let p = dir.join("site.json");
+    write_json(&p, &site);
+    assert_input_error(&["check", &s(&p)], &["occurrence.table[0][0]", "<= 1e12"]);
+    // A 300-character buoy name still gives figures.
+    let long = dir.join("long.json");
+    write_json(
+        &long,
+        &serde_json::json!({"schema_version": 1, "name": "long", "kind": "hydro",
+            "buoys": [{"name": "b".repeat(300)}, {"name": "c".repeat(300)}],
+            "frequencies": {"list": [0.4, 0.5, 0.6, 0.7]}}),
+    );
+    run_ok(&[
+        "run",
+        &s(&long),
+        "--out",
+        &s(&dir.join("out")),
+        "--plots",
+        "--quiet",
+    ]);
+    let _ = fs::remove_dir_all(&dir);
+}

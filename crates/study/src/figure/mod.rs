@@ -112,9 +112,11 @@ pub(crate) fn tag(x: f64) -> String {
     s.replace('-', "m")
 }
 
-/// A file-name-safe rendering of a label.
+/// A file-name-safe rendering of a label, at most 48 characters (file
+/// systems allow 255 bytes a name; the figure's prefix and suffix need room).
 pub(crate) fn slug(s: &str) -> String {
     s.chars()
+        .take(48)
         .map(|c| {
             if c.is_ascii_alphanumeric() {
                 c.to_ascii_lowercase()

@@ -11,6 +11,10 @@ use crate::error::{JsonPath, StudyError};
 use crate::file::ValuesWire;
 use crate::study::{root, values, Ctx};
 
+/// Largest occurrence entry accepted: far above any unit's real values,
+/// low enough that the table's sum stays finite.
+pub(crate) const MAX_OCCURRENCE: f64 = 1e12;
+
 /// Least fraction of each sea state's variance the component grid must
 /// capture (before any normalisation).
 pub(crate) const MIN_VARIANCE_RATIO: f64 = 0.5;
@@ -88,6 +92,13 @@ pub(crate) fn sea_study(
                 for (j, &v) in row.iter().enumerate() {
                     if !(v.is_finite() && v >= 0.0) {
                         return Err(cx.err(&opath.index(i).index(j), v, "must be finite and >= 0"));
+                    }
+                    if v > MAX_OCCURRENCE {
+                        return Err(cx.err(
+                            &opath.index(i).index(j),
+                            v,
+                            format!("must be <= {MAX_OCCURRENCE:e} (hours in a year are 8766; probabilities and percents are smaller)"),
+                        ));
                     }
                 }
             }

@@ -51,7 +51,7 @@ pub(crate) fn render<K: Kind>(
     std::fs::create_dir_all(&out).map_err(|e| StudyError::io(&out, e))?;
     let mut figures = Figures::new(out);
     kind.figures(common, &input.records, &input.summary, &mut figures)?;
-    Ok(figures.into_rendered())
+    figures.finish()
 }
 
 /// A file-name suffix and a title note for variant `v` when a study has

@@ -14,11 +14,11 @@ pub struct Rendered {
     pub series: usize,
 }
 
-/// The figures of one run being drawn: the output folder and what was
-/// written.
+/// The figures of one run being drawn: the output folder and the figures
+/// laid out so far, drawn to SVG together at the end.
 pub(crate) struct Figures {
     out: PathBuf,
-    rendered: Vec<Rendered>,
+    pending: Vec<(axes::Figure, PathBuf)>,
 }
 
 impl Figures {
@@ -26,20 +26,27 @@ impl Figures {
     pub fn new(out: PathBuf) -> Self {
         Self {
             out,
-            rendered: Vec::new(),
+            pending: Vec::new(),
         }
     }
 
-    /// The figures written, in order.
-    pub fn into_rendered(self) -> Vec<Rendered> {
-        self.rendered
+    /// Draws every figure laid out, in parallel on the current rayon pool
+    /// (each is its own file), and returns them in the order they were
+    /// laid out.
+    pub fn finish(self) -> Result<Vec<Rendered>, StudyError> {
+        use rayon::prelude::*;
+        self.pending
+            .into_par_iter()
+            .map(|(fig, path)| {
+                let series = axes::save(&fig, &path)?;
+                Ok(Rendered { path, series })
+            })
+            .collect()
     }
 
-    /// Saves `fig` as `name` in the figures folder and records it.
+    /// Lays out `fig` to be saved as `name` in the figures folder.
     pub fn emit(&mut self, fig: &axes::Figure, name: &str) -> Result<(), StudyError> {
-        let path = self.out.join(name);
-        let series = axes::save(fig, &path)?;
-        self.rendered.push(Rendered { path, series });
+        self.pending.push((fig.clone(), self.out.join(name)));
         Ok(())
     }
 }

@@ -32,7 +32,7 @@ pub(crate) fn render(
     figures: &mut Figures,
 ) -> Result<(), StudyError> {
     match (&kind.objective, summary) {
-        (Objective::Rcw { .. }, DesignSummary::Rcw { variants }) => {
+        (Objective::Rcw { .. }, DesignSummary::Rcw { variants, .. }) => {
             let recs = select(records, frequency_body);
             rcw_figures(common, &recs, variants, figures)?;
             let summary = FrequencySummary {

@@ -11,15 +11,17 @@ use crate::engine::summary::VariantSummary;
 use crate::engine::{Record, RunContext};
 use crate::error::StudyError;
 use crate::figure::Figures;
-use crate::kinds::frequency_sweep::{frequency_digest, optimum_at, trajectory_samples};
+use crate::kinds::frequency_sweep::{
+    frequency_digest, optimum_at, trajectory_samples, FrequencyDigest,
+};
 use crate::kinds::sea_states::{sea_digest, sea_state_case, sea_study, sea_summary};
 use crate::kinds::{Kind, StudyKind};
 use crate::study::{parameter_grid, root, Common, Ctx, Layout, Variant};
 
 pub(crate) use record::DesignSweep;
 use record::{
-    frequency_body, sea_body, select, DesignBody, DesignDigest, DesignItem, DesignSummary,
-    Objective,
+    frequency_body, rank_by_rcw, sea_body, select, DesignBody, DesignDigest, DesignItem,
+    DesignSummary, Objective,
 };
 use wire::{DesignSweepWire, ObjectiveWire};
 
@@ -144,8 +146,8 @@ impl Kind for DesignSweep {
         variants: Vec<VariantSummary<DesignDigest>>,
     ) -> DesignSummary {
         match &self.objective {
-            Objective::Rcw { .. } => DesignSummary::Rcw {
-                variants: variants
+            Objective::Rcw { .. } => {
+                let variants: Vec<VariantSummary<FrequencyDigest>> = variants
                     .into_iter()
                     .filter_map(|v| match v.digest {
                         DesignDigest::Rcw(d) => Some(VariantSummary {
@@ -154,8 +156,12 @@ impl Kind for DesignSweep {
                         }),
                         DesignDigest::Sea(_) => None,
                     })
-                    .collect(),
-            },
+                    .collect();
+                DesignSummary::Rcw {
+                    ranked_by_band_mean_rcw: rank_by_rcw(&variants),
+                    variants,
+                }
+            }
             Objective::AnnualEnergy(sea) => DesignSummary::AnnualEnergy(sea_summary(
                 sea,
                 variants
@@ -175,7 +181,7 @@ impl Kind for DesignSweep {
     fn figure_variants(&self, _common: &Common, summary: &DesignSummary) -> Vec<usize> {
         // The best designs by the objective: band-mean RCW, or annual energy.
         let mut scored: Vec<(usize, f64)> = match summary {
-            DesignSummary::Rcw { variants } => variants
+            DesignSummary::Rcw { variants, .. } => variants
                 .iter()
                 .map(|v| {
                     (

@@ -61,9 +61,51 @@ pub(crate) enum DesignSummary {
     Rcw {
         /// Per design.
         variants: Vec<VariantSummary<FrequencyDigest>>,
+        /// The best designs by band-mean RCW, best first (at most
+        /// [`MAX_RANKED`]).
+        ranked_by_band_mean_rcw: Vec<RankedByRcw>,
     },
     /// Site digests per design and the energy ranking.
     AnnualEnergy(SeaSummary),
+}
+
+/// Most designs listed in a ranking of `summary.json`.
+pub(crate) const MAX_RANKED: usize = 1000;
+
+/// One row of the band-mean RCW ranking.
+#[derive(Debug, Clone, Serialize)]
+pub(crate) struct RankedByRcw {
+    /// Variant index.
+    pub variant: usize,
+    /// Buoy label.
+    pub buoy: String,
+    /// Swept parameters.
+    pub parameters: std::collections::BTreeMap<String, f64>,
+    /// Band-mean RCW.
+    pub band_mean_rcw: Option<f64>,
+    /// Band-mean q.
+    pub band_mean_q: Option<f64>,
+    /// Band-mean power, W.
+    pub band_mean_power_w: Option<f64>,
+}
+
+/// The designs of `variants` best band-mean RCW first, at most [`MAX_RANKED`].
+pub(crate) fn rank_by_rcw(variants: &[VariantSummary<FrequencyDigest>]) -> Vec<RankedByRcw> {
+    let mut rows: Vec<RankedByRcw> = variants
+        .iter()
+        .map(|v| RankedByRcw {
+            variant: v.header.variant,
+            buoy: v.header.buoy.clone(),
+            parameters: v.header.parameters.clone(),
+            band_mean_rcw: v.digest.band_mean_rcw,
+            band_mean_q: v.digest.band_mean_q,
+            band_mean_power_w: v.digest.band_mean_power_w,
+        })
+        .collect();
+    let key = |r: &RankedByRcw| r.band_mean_rcw.unwrap_or(f64::NEG_INFINITY);
+    rows.sort_by(|a, b| key(b).total_cmp(&key(a)).then(a.variant.cmp(&b.variant)));
+    rows.truncate(MAX_RANKED);
+    rows
 }
 
 /// The records whose body `pick` selects, with that body (failed records

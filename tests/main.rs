@@ -4,6 +4,7 @@
 mod support;
 
 mod evaluate;
+mod hydro_sources;
 mod optimise;
 mod paper;
 mod regress;

@@ -62,7 +62,7 @@ pub fn merge(inputs: &[PathBuf], out: &Path) -> Result<RunReport, StudyError> {
     let manifests = engine::shard_manifests(inputs)?;
     let text_path = inputs[0].join(engine::output::STUDY_COPY);
     let text = std::fs::read_to_string(&text_path).map_err(|e| StudyError::io(&text_path, e))?;
-    let study = parse_study(&text, &text_path.display().to_string())?;
+    let study = study::parse_in_run_folder(&text, &text_path.display().to_string(), &inputs[0])?;
     let job = engine::MergeJob {
         inputs,
         manifests: &manifests,
@@ -110,7 +110,7 @@ fn load_study(dir: &Path) -> Result<Study, StudyError> {
     }
     let study_path = dir.join(STUDY_COPY);
     let text = std::fs::read_to_string(&study_path).map_err(|e| StudyError::io(&study_path, e))?;
-    parse_study(&text, &study_path.display().to_string())
+    study::parse_in_run_folder(&text, &study_path.display().to_string(), dir)
 }
 
 fn output_error(dir: &Path, message: impl Into<String>) -> StudyError {

@@ -85,11 +85,17 @@ pub(crate) fn merge<K: Kind>(
     for (d, m) in job.inputs.iter().zip(job.manifests) {
         let copy = d.join(STUDY_COPY);
         let text = fs::read_to_string(&copy).map_err(|e| StudyError::io(&copy, e))?;
-        if study_hash(&text) != m.study_sha256 {
+        let mut input_hashes = Vec::new();
+        for input in &common.inputs {
+            let p = d.join(INPUTS_DIR).join(&input.name);
+            let bytes = fs::read(&p).map_err(|e| StudyError::io(&p, e))?;
+            input_hashes.push(sha256_hex(&bytes));
+        }
+        let hash = content_hash(&text, &input_hashes);
+        if hash != m.study_sha256 {
             return Err(StudyError::Merge(format!(
-                "{}: its {STUDY_COPY} was changed after the run (sha256 {} there, {} in its {MANIFEST})",
+                "{}: its {STUDY_COPY} or inputs were changed after the run (sha256 {hash} there, {} in its {MANIFEST})",
                 d.display(),
-                study_hash(&text),
                 m.study_sha256
             )));
         }
@@ -138,6 +144,14 @@ pub(crate) fn merge<K: Kind>(
             dir: out.to_path_buf(),
             message: "must be empty or not exist".into(),
         });
+    }
+    if !common.inputs.is_empty() {
+        let folder = out.join(INPUTS_DIR);
+        fs::create_dir_all(&folder).map_err(|e| StudyError::io(&folder, e))?;
+        for input in &common.inputs {
+            let bytes = fs::read(&input.path).map_err(|e| StudyError::io(&input.path, e))?;
+            write_atomic(&folder.join(&input.name), &bytes)?;
+        }
     }
     write_atomic(&out.join(STUDY_COPY), job.text.as_bytes())?;
     let started = job

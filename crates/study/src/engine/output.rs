@@ -24,6 +24,8 @@ pub const STUDY_COPY: &str = "study.json";
 pub const RESULTS_JSONL: &str = "results.jsonl";
 /// Flattened scalar columns.
 pub const RESULTS_CSV: &str = "results.csv";
+/// Copies of the input files a study reads (WAMIT files).
+pub const INPUTS_DIR: &str = "inputs";
 /// Per-study summary.
 pub const SUMMARY: &str = "summary.json";
 
@@ -110,6 +112,17 @@ pub(crate) fn study_hash(text: &str) -> String {
     }
 }
 
+/// The hash a run is compared by: the study's [`study_hash`], and with
+/// input files (a `wamit` source's) their SHA-256 too, so a changed input
+/// file is a changed study.
+pub(crate) fn content_hash(text: &str, input_sha256: &[String]) -> String {
+    let study = study_hash(text);
+    if input_sha256.is_empty() {
+        return study;
+    }
+    sha256_hex(format!("{study} {}", input_sha256.join(" ")).as_bytes())
+}
+
 /// True for the names a run writes into its folder (finished or not).
 pub(crate) fn is_run_file(name: &str) -> bool {
     [
@@ -120,6 +133,7 @@ pub(crate) fn is_run_file(name: &str) -> bool {
         SUMMARY,
         super::lock::LOCK,
         "figures",
+        INPUTS_DIR,
     ]
     .contains(&name)
         || [".tmp", ".sorting", ".writing"]

@@ -131,7 +131,7 @@ pub(crate) fn run<K: Kind>(
             return Ok(());
         }
         let hydro = HydroProvider::build(
-            common.hydro,
+            common.hydro.clone(),
             common.variants.iter().map(|v| &v.buoy),
             &common.frequencies_rad_s,
         )?;
@@ -270,7 +270,8 @@ fn prepare_dir(
     planned: usize,
     options: &RunOptions,
 ) -> Result<Manifest, StudyError> {
-    let hash = study_hash(text);
+    let input_hashes: Vec<String> = common.inputs.iter().map(|i| i.sha256.clone()).collect();
+    let hash = content_hash(text, &input_hashes);
     let out_err = |message: String| StudyError::Output {
         dir: dir.to_path_buf(),
         message,
@@ -300,7 +301,7 @@ fn prepare_dir(
                     )));
                 }
                 let copy = dir.join(STUDY_COPY);
-                let theirs = fs::read_to_string(&copy).map(|t| study_hash(&t));
+                let theirs = fs::read_to_string(&copy).map(|t| content_hash(&t, &input_hashes));
                 if theirs.as_ref().is_ok_and(|h| *h != hash) || theirs.is_err() {
                     return Err(out_err(format!(
                         "holds records but no {MANIFEST}, and its {STUDY_COPY} is missing or of another study: refusing to mix results; use a new --out"
@@ -335,6 +336,14 @@ fn prepare_dir(
             Some(m)
         }
     };
+    if !common.inputs.is_empty() {
+        let folder = dir.join(INPUTS_DIR);
+        fs::create_dir_all(&folder).map_err(|e| StudyError::io(&folder, e))?;
+        for input in &common.inputs {
+            let bytes = fs::read(&input.path).map_err(|e| StudyError::io(&input.path, e))?;
+            write_atomic(&folder.join(&input.name), &bytes)?;
+        }
+    }
     write_atomic(&dir.join(STUDY_COPY), text.as_bytes())?;
     let manifest = Manifest {
         spamd_version: env!("CARGO_PKG_VERSION").into(),

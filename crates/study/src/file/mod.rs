@@ -501,6 +501,22 @@ pub enum HydroSourceWire {
     Multipole,
     /// The bundled panel table of the paper's geometry (0.2-2 rad/s only).
     PaperPanel,
+    /// WAMIT `.1` and `.3` files of the buoys' sphere (see `wamit`),
+    /// interpolated over their frequency range.
+    Wamit,
+}
+
+/// WAMIT output files (as `spamd hydro --wamit`, WAMIT or a panel code
+/// write them: length scale 1 m, exp(-i omega t) phases converted),
+/// relative to the study file's folder. A run copies them into its
+/// folder's `inputs/`.
+#[derive(Debug, Clone, Serialize, Deserialize, JsonSchema)]
+#[serde(deny_unknown_fields)]
+pub struct WamitFilesWire {
+    /// The `.1` file (added mass and damping).
+    pub dot1: String,
+    /// The `.3` file (excitation).
+    pub dot3: String,
 }
 
 /// Hydrodynamics options.
@@ -513,6 +529,9 @@ pub struct HydroWire {
     /// Multipole relative tolerance (default 1e-8).
     #[serde(default = "default_hydro_tol")]
     pub rel_tol: f64,
+    /// The files of the `wamit` source.
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub wamit: Option<WamitFilesWire>,
 }
 
 fn default_hydro_tol() -> f64 {
@@ -524,6 +543,7 @@ impl Default for HydroWire {
         Self {
             source: HydroSourceWire::default(),
             rel_tol: default_hydro_tol(),
+            wamit: None,
         }
     }
 }

@@ -16,7 +16,7 @@ use spamd_model::{Buoy, HydroCoefficients, HydroSource, HydroTable, ModelError};
 use crate::error::StudyError;
 
 /// Where coefficients come from.
-#[derive(Debug, Clone, Copy, PartialEq)]
+#[derive(Debug, Clone, PartialEq)]
 pub(crate) enum Source {
     /// The multipole solver of any sphere, to a relative tolerance.
     Multipole {
@@ -25,10 +25,12 @@ pub(crate) enum Source {
     },
     /// The bundled panel table of the paper's sphere (0.2-2 rad/s).
     PaperPanel,
+    /// A table read from files (WAMIT), for one sphere.
+    Table(Arc<HydroTable>),
 }
 
 /// The validated hydrodynamics choice of a study.
-#[derive(Debug, Clone, Copy, PartialEq)]
+#[derive(Debug, Clone, PartialEq)]
 pub(crate) struct HydroChoice {
     /// The source.
     pub source: Source,
@@ -37,29 +39,32 @@ pub(crate) struct HydroChoice {
 impl HydroChoice {
     /// The frequency range the source covers, rad/s (`None`: any).
     pub fn range_rad_s(&self) -> Option<(f64, f64)> {
-        match self.source {
+        match &self.source {
             Source::Multipole { .. } => None,
             Source::PaperPanel => Some(HydroTable::paper_panel().range_rad_s()),
+            Source::Table(t) => Some(t.range_rad_s()),
         }
     }
 
     /// The wire name of the source, for messages.
     pub fn name(&self) -> &'static str {
-        match self.source {
+        match &self.source {
             Source::Multipole { .. } => "multipole",
             Source::PaperPanel => "paper_panel",
+            Source::Table(_) => "wamit",
         }
     }
 
     /// The source of `buoy`'s sphere in its fluid.
     pub fn source_for(&self, buoy: &Buoy) -> Result<Arc<dyn HydroSource>, ModelError> {
-        Ok(match self.source {
+        Ok(match &self.source {
             Source::PaperPanel => Arc::new(HydroTable::paper_panel().clone()),
+            Source::Table(t) => t.clone(),
             Source::Multipole { rel_tol } => Arc::new(Multipole::new(
                 buoy.spec.geometry(),
                 buoy.env,
                 MultipoleSettings {
-                    rel_tol,
+                    rel_tol: *rel_tol,
                     ..MultipoleSettings::default()
                 },
             )?),
@@ -74,11 +79,12 @@ impl HydroChoice {
         buoy: &Buoy,
         omega_rad_s: f64,
     ) -> Result<(HydroCoefficients, Option<usize>), ModelError> {
-        match self.source {
+        match &self.source {
             Source::PaperPanel => Ok((HydroTable::paper_panel().coefficients(omega_rad_s)?, None)),
+            Source::Table(t) => Ok((t.coefficients(omega_rad_s)?, None)),
             Source::Multipole { rel_tol } => {
                 let settings = MultipoleSettings {
-                    rel_tol,
+                    rel_tol: *rel_tol,
                     ..MultipoleSettings::default()
                 };
                 let solved =

@@ -9,11 +9,24 @@ use crate::hydro::HydroChoice;
 /// One grid point: (position of the parameter in the list, name, value).
 pub(crate) type GridPoint = Vec<(usize, String, f64)>;
 
+/// An input file a study reads.
+#[derive(Debug, Clone)]
+pub(crate) struct InputFile {
+    /// Its file name, under which a run keeps a copy in `inputs/`.
+    pub name: String,
+    /// Where it was read from.
+    pub path: std::path::PathBuf,
+    /// SHA-256 of its content.
+    pub sha256: String,
+}
+
 /// What every kind shares.
 #[derive(Debug, Clone)]
 pub(crate) struct Common {
     /// Study name.
     pub name: String,
+    /// Files the study reads (a `wamit` source's), in the order read.
+    pub inputs: Vec<InputFile>,
     /// Buoy / wave / bound combinations, in file order (design sweeps: buoy
     /// major, then the parameter grid in row-major order).
     pub variants: Vec<Variant>,

@@ -57,10 +57,25 @@ impl Study {
     }
 }
 
-/// Parses and validates a study file; `file` names it in errors.
+/// Parses and validates a study file; `file` names it in errors, and the
+/// input files it names (WAMIT files) are read relative to its folder.
 pub fn parse_study(text: &str, file: &str) -> Result<Study, StudyError> {
+    parse_with(Ctx::new(text, file))
+}
+
+/// Parses the study copy `file` of the run folder `dir`, its inputs read
+/// from the folder's copies.
+pub(crate) fn parse_in_run_folder(
+    text: &str,
+    file: &str,
+    dir: &std::path::Path,
+) -> Result<Study, StudyError> {
+    parse_with(Ctx::in_run_folder(text, file, dir))
+}
+
+fn parse_with(cx: Ctx<'_>) -> Result<Study, StudyError> {
+    let (text, file) = (cx.text(), cx.file());
     let split = crate::file::parse_common(text, file)?;
-    let cx = Ctx::new(text, file);
     let kind = split.common.kind;
     let section = kind.dispatch(crate::kinds::Validate {
         cx: &cx,

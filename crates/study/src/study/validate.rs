@@ -8,9 +8,16 @@ use spamd_model::{
 };
 use spamd_optimise::passive::{Method, Settings};
 
-use super::common::{Common, GridPoint, Layout, Variant};
+use std::path::{Path, PathBuf};
+
+use spamd_model::hydro::wamit::read_wamit;
+use spamd_model::HydroTable;
+
+use super::common::{Common, GridPoint, InputFile, Layout, Variant};
+use crate::engine::output::INPUTS_DIR;
 use crate::error::{JsonPath, StudyError};
 use crate::file::{locate, *};
+use crate::hydro::geometry_key;
 use crate::hydro::{HydroChoice, Source};
 
 /// Most values a list or range may hold (frequencies, tether lengths, a
@@ -31,12 +38,53 @@ pub const MAX_OMEGA_RAD_S: f64 = 100.0;
 pub(crate) struct Ctx<'a> {
     text: &'a str,
     file: &'a str,
+    inputs: InputBase,
+}
+
+/// Where the input files a study names (WAMIT files) are read from.
+#[derive(Debug, Clone)]
+pub(crate) enum InputBase {
+    /// Paths relative to the study file's folder.
+    StudyFolder(PathBuf),
+    /// A run folder's copies: `inputs/<file name>` of the folder.
+    RunFolder(PathBuf),
+}
+
+impl InputBase {
+    /// The file a study names as `written`.
+    pub fn resolve(&self, written: &str) -> PathBuf {
+        match self {
+            InputBase::StudyFolder(dir) => dir.join(written),
+            InputBase::RunFolder(dir) => dir
+                .join(INPUTS_DIR)
+                .join(Path::new(written).file_name().unwrap_or_default()),
+        }
+    }
 }
 
 impl<'a> Ctx<'a> {
-    /// A context for `text`, named `file` in errors.
+    /// A context for `text`, named `file` in errors, its inputs relative to
+    /// the file's folder.
     pub fn new(text: &'a str, file: &'a str) -> Self {
-        Self { text, file }
+        let folder = Path::new(file)
+            .parent()
+            .map(Path::to_path_buf)
+            .unwrap_or_default();
+        Self {
+            text,
+            file,
+            inputs: InputBase::StudyFolder(folder),
+        }
+    }
+
+    /// A context for the study copy of the run folder `dir`: its inputs are
+    /// the folder's copies.
+    pub fn in_run_folder(text: &'a str, file: &'a str, dir: &Path) -> Self {
+        Self {
+            text,
+            file,
+            inputs: InputBase::RunFolder(dir.to_path_buf()),
+        }
     }
 
     /// The raw text.
@@ -128,7 +176,6 @@ pub(crate) fn common(cx: &Ctx, w: &CommonFile, layout: &Layout) -> Result<Common
     if w.buoys.is_empty() {
         return Err(cx.err(&root().key("buoys"), "[]", "must list at least one buoy"));
     }
-    let hydro = hydro_choice(cx, &w.hydro)?;
     let regime_tol = w.optimiser.regime_tol.unwrap_or(0.1);
     cx.positive(&root().key("optimiser").key("regime_tol"), regime_tol)?;
 
@@ -151,9 +198,11 @@ pub(crate) fn common(cx: &Ctx, w: &CommonFile, layout: &Layout) -> Result<Common
             variants.push(v);
         }
     }
+    let (hydro, inputs) = hydro_choice(cx, &w.hydro, &variants)?;
     check_covers(&hydro, cx, &variants, &frequencies_rad_s)?;
     Ok(Common {
         name: w.name.clone(),
+        inputs,
         variants,
         frequencies_rad_s,
         hydro,
@@ -508,8 +557,14 @@ pub(crate) fn designs(
     Ok(out)
 }
 
-/// Validates the `hydro` section.
-fn hydro_choice(cx: &Ctx, w: &HydroWire) -> Result<HydroChoice, StudyError> {
+/// Validates the `hydro` section (reading the files of a `wamit` source,
+/// which must describe the one sphere every variant has) and lists the
+/// input files it read.
+fn hydro_choice(
+    cx: &Ctx,
+    w: &HydroWire,
+    variants: &[Variant],
+) -> Result<(HydroChoice, Vec<InputFile>), StudyError> {
     let tol = w.rel_tol;
     if !(tol.is_finite() && tol > 0.0 && tol < 1e-2) {
         return Err(cx.err(
@@ -518,11 +573,76 @@ fn hydro_choice(cx: &Ctx, w: &HydroWire) -> Result<HydroChoice, StudyError> {
             "must be in (0, 1e-2)",
         ));
     }
+    let path = root().key("hydro");
+    if w.wamit.is_some() && w.source != HydroSourceWire::Wamit {
+        return Err(cx.err(
+            &path.key("wamit"),
+            "{...}",
+            "only the \"wamit\" source takes wamit files",
+        ));
+    }
+    let mut inputs = Vec::new();
     let source = match w.source {
         HydroSourceWire::Multipole => Source::Multipole { rel_tol: tol },
         HydroSourceWire::PaperPanel => Source::PaperPanel,
+        HydroSourceWire::Wamit => {
+            let Some(files) = &w.wamit else {
+                return Err(cx.err(
+                    &path,
+                    "no wamit",
+                    "the \"wamit\" source needs \"wamit\": {\"dot1\": ..., \"dot3\": ...}",
+                ));
+            };
+            let first = &variants[0].buoy;
+            if let Some(v) = variants
+                .iter()
+                .find(|v| geometry_key(&v.buoy) != geometry_key(first))
+            {
+                return Err(cx.err(
+                    &path.key("source"),
+                    "\"wamit\"",
+                    format!(
+                        "WAMIT files describe one sphere in one fluid: buoy '{}' differs from '{}' in radius, submergence, water depth or fluid",
+                        v.buoy_name, variants[0].buoy_name
+                    ),
+                ));
+            }
+            if Path::new(&files.dot1).file_name() == Path::new(&files.dot3).file_name() {
+                return Err(cx.err(
+                    &path.key("wamit").key("dot3"),
+                    format!("\"{}\"", files.dot3),
+                    "must have a file name of its own (the run keeps both in its inputs/ folder)",
+                ));
+            }
+            let mut read = |key: &str, written: &str| -> Result<String, StudyError> {
+                let file = cx.inputs.resolve(written);
+                let text = std::fs::read_to_string(&file).map_err(|e| {
+                    cx.err(
+                        &path.key("wamit").key(key),
+                        format!("\"{written}\""),
+                        format!("cannot be read as {} ({e})", file.display()),
+                    )
+                })?;
+                inputs.push(InputFile {
+                    name: Path::new(written)
+                        .file_name()
+                        .map(|n| n.to_string_lossy().into_owned())
+                        .unwrap_or_default(),
+                    path: file,
+                    sha256: crate::engine::output::sha256_hex(text.as_bytes()),
+                });
+                Ok(text)
+            };
+            let dot1 = read("dot1", &files.dot1)?;
+            let dot3 = read("dot3", &files.dot3)?;
+            let depth = first.spec.water_depth;
+            let table = read_wamit(&dot1, &dot3, &first.env, depth)
+                .and_then(|rows| HydroTable::new(rows, first.env.g_m_s2, depth))
+                .map_err(|e| cx.err(&path.key("wamit"), "{...}", e.to_string()))?;
+            Source::Table(std::sync::Arc::new(table))
+        }
     };
-    Ok(HydroChoice { source })
+    Ok((HydroChoice { source }, inputs))
 }
 
 /// Checks the source covers every variant's sphere and every frequency.

@@ -175,10 +175,20 @@ pub(crate) fn for_figures<K: Kind>(
     }
     let summary = kind.summary(common, digester.finish());
     let chosen: BTreeSet<usize> = kind.figure_variants(common, &summary).into_iter().collect();
+    // Only the chosen variants' records are parsed in full.
+    #[derive(serde::Deserialize)]
+    struct VariantOnly {
+        variant: usize,
+    }
     let mut records = Vec::new();
     for e in &entries {
-        let r: Record<K::Body> = serde_json::from_slice(lines.get(e)?).map_err(bad_record)?;
-        if chosen.contains(&r.header.variant) && !r.failed() {
+        let line = lines.get(e)?;
+        let v: VariantOnly = serde_json::from_slice(line).map_err(bad_record)?;
+        if !chosen.contains(&v.variant) {
+            continue;
+        }
+        let r: Record<K::Body> = serde_json::from_slice(line).map_err(bad_record)?;
+        if !r.failed() {
             records.push(r);
         }
     }

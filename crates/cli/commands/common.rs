@@ -66,6 +66,13 @@ pub fn buoy_hydro(buoy: &Buoy, omega_rad_s: f64) -> Result<HydroCoefficients, Cl
 /// Checks `--omega` is finite, > 0 and at most 100 rad/s (the study limit).
 pub fn omega_flag(value: f64) -> Result<f64, CliError> {
     positive_flag("--omega", value)?;
+    let min = spamd_model::error::ranges::MIN_OMEGA_RAD_S;
+    if value < min {
+        return Err(CliError::Input(format!(
+            "--omega: must be >= {min} rad/s (periods of hours are not waves), got {}",
+            spamd_model::error::Shown(value)
+        )));
+    }
     let max = spamd_study::MAX_OMEGA_RAD_S;
     if value > max {
         return Err(CliError::Input(format!(

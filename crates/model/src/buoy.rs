@@ -193,6 +193,13 @@ impl Buoy {
             });
         }
         non_negative("drag_coefficient", spec.drag_coefficient)?;
+        crate::error::within(
+            "drag_coefficient",
+            spec.drag_coefficient,
+            0.0,
+            crate::error::ranges::MAX_DRAG_COEFFICIENT,
+            "a Morison drag coefficient",
+        )?;
 
         let volume_m3 = 4.0 / 3.0 * std::f64::consts::PI * r.powi(3);
         let displaced_mass_kg = env.rho_kg_m3 * volume_m3;

@@ -98,6 +98,10 @@ pub mod ranges {
     pub const RHO_KG_M3: (f64, f64) = (1.0, 1e5);
     /// Gravity range, m/s^2.
     pub const G_M_S2: (f64, f64) = (1e-2, 1e3);
+    /// Largest Morison drag coefficient.
+    pub const MAX_DRAG_COEFFICIENT: f64 = 100.0;
+    /// Lowest wave frequency, rad/s (a period of about 6000 s).
+    pub const MIN_OMEGA_RAD_S: f64 = 1e-3;
     /// Sphere radius range, m.
     pub const RADIUS_M: (f64, f64) = (1e-2, 1e3);
 }

@@ -8,7 +8,7 @@
 //! exactly, and the pitch excitation is zero, so only surge and heave appear.
 //!
 //! Sources:
-//! - [`multipole`]: Linton's (1991) multipole method (HYDRO.md), the default.
+//! - [`multipole`]: Linton's (1991) multipole method (docs/HYDRO.md), the default.
 //! - [`table`]: a table interpolated in omega (imported or reference data).
 
 pub mod multipole;

@@ -155,9 +155,18 @@ pub(crate) fn parse_common(text: &str, file: &str) -> Result<SplitFile, StudyErr
         message: serde_message(&inner),
     };
     let mut de = serde_json::Deserializer::from_str(text);
-    let mut map: Map<String, Value> = serde_path_to_error::deserialize(&mut de)
+    let strict: Strict = serde_path_to_error::deserialize(&mut de)
         .map_err(|err| syntax(err.path().to_string(), err.into_inner()))?;
     de.end().map_err(|e| syntax("$".into(), e))?;
+    let Value::Object(mut map) = strict.0 else {
+        return Err(StudyError::Parse {
+            file: file.to_string(),
+            path: "$".into(),
+            line: 1,
+            column: 1,
+            message: "a study file is one JSON object".into(),
+        });
+    };
     let kind_fields: Map<String, Value> = map
         .keys()
         .filter(|k| !COMMON_KEYS.contains(&k.as_str()))
@@ -171,6 +180,80 @@ pub(crate) fn parse_common(text: &str, file: &str) -> Result<SplitFile, StudyErr
         common,
         kind_fields,
     })
+}
+
+/// A JSON value read with duplicate keys refused at any depth (serde_json's
+/// own map keeps the last silently, so `"name"` given twice would pass).
+struct Strict(Value);
+
+impl<'de> Deserialize<'de> for Strict {
+    fn deserialize<D: serde::Deserializer<'de>>(d: D) -> Result<Self, D::Error> {
+        d.deserialize_any(StrictVisitor).map(Strict)
+    }
+}
+
+struct StrictVisitor;
+
+impl<'de> serde::de::Visitor<'de> for StrictVisitor {
+    type Value = Value;
+
+    fn expecting(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
+        f.write_str("a JSON value")
+    }
+
+    fn visit_bool<E>(self, v: bool) -> Result<Value, E> {
+        Ok(Value::Bool(v))
+    }
+
+    fn visit_i64<E>(self, v: i64) -> Result<Value, E> {
+        Ok(Value::from(v))
+    }
+
+    fn visit_u64<E>(self, v: u64) -> Result<Value, E> {
+        Ok(Value::from(v))
+    }
+
+    fn visit_f64<E>(self, v: f64) -> Result<Value, E> {
+        Ok(serde_json::Number::from_f64(v).map_or(Value::Null, Value::Number))
+    }
+
+    fn visit_str<E>(self, v: &str) -> Result<Value, E> {
+        Ok(Value::String(v.to_string()))
+    }
+
+    fn visit_string<E>(self, v: String) -> Result<Value, E> {
+        Ok(Value::String(v))
+    }
+
+    fn visit_unit<E>(self) -> Result<Value, E> {
+        Ok(Value::Null)
+    }
+
+    fn visit_none<E>(self) -> Result<Value, E> {
+        Ok(Value::Null)
+    }
+
+    fn visit_seq<A: serde::de::SeqAccess<'de>>(self, mut seq: A) -> Result<Value, A::Error> {
+        let mut out = Vec::new();
+        while let Some(Strict(v)) = seq.next_element()? {
+            out.push(v);
+        }
+        Ok(Value::Array(out))
+    }
+
+    fn visit_map<A: serde::de::MapAccess<'de>>(self, mut map: A) -> Result<Value, A::Error> {
+        let mut out = Map::new();
+        while let Some(key) = map.next_key::<String>()? {
+            if out.contains_key(&key) {
+                return Err(serde::de::Error::custom(format!(
+                    "duplicate field `{key}` (given twice; one would silently win)"
+                )));
+            }
+            let Strict(v) = map.next_value()?;
+            out.insert(key, v);
+        }
+        Ok(Value::Object(out))
+    }
 }
 
 /// Deserialises a kind's wire type from its fields, located in `text`.

@@ -130,10 +130,18 @@ impl Visitor for Validate<'_> {
         let layout = K::layout(self.cx, &wire)?;
         let common = crate::study::common(self.cx, c, &layout)?;
         let section = K::validate(self.cx, &wire, &common)?;
-        let cases = common
-            .variants
-            .len()
-            .saturating_mul(section.items_per_variant(&common));
+        let per_variant = section.items_per_variant(&common);
+        let max_per_variant = crate::study::validate::MAX_CASES_PER_VARIANT;
+        if per_variant > max_per_variant {
+            return Err(self.cx.err(
+                &crate::study::validate::root(),
+                format!("{per_variant} cases per variant"),
+                format!(
+                    "a variant may have <= {max_per_variant} cases (its records are summarised together): use fewer frequencies, lengths or designs, or split the study"
+                ),
+            ));
+        }
+        let cases = common.variants.len().saturating_mul(per_variant);
         if cases > crate::study::validate::MAX_CASES {
             return Err(self.cx.err(
                 &crate::study::validate::root(),

@@ -27,8 +27,12 @@ pub const MAX_VALUES: usize = 1_000_000;
 /// Most variants (buoys times design-grid points) a study may have.
 pub const MAX_VARIANTS: usize = 1_000_000;
 
-/// Most cases a study may plan (its records are indexed at 24 bytes each).
+/// Most cases a study may plan (its records are indexed at 32 bytes each).
 pub const MAX_CASES: usize = 10_000_000;
+
+/// Most cases one variant may have: a variant's records are digested
+/// together, so this bounds the memory of a summary.
+pub const MAX_CASES_PER_VARIANT: usize = 100_000;
 
 /// Highest wave frequency a study may ask for, rad/s: ocean waves are below
 /// about 10 rad/s; far above, the impedance becomes numerically singular.
@@ -165,6 +169,14 @@ pub(crate) fn common(cx: &Ctx, w: &CommonFile, layout: &Layout) -> Result<Common
             ValuesWire::Range(_) => root().key("frequencies").key("range"),
         };
         cx.positive(&path, f)?;
+        let min = spamd_model::error::ranges::MIN_OMEGA_RAD_S;
+        if f < min {
+            return Err(cx.err(
+                &path,
+                spamd_model::error::Shown(f),
+                format!("must be >= {min} rad/s (periods of hours are not waves)"),
+            ));
+        }
         if f > MAX_OMEGA_RAD_S {
             return Err(cx.err(
                 &path,
@@ -615,14 +627,24 @@ fn hydro_choice(
                 ));
             }
             let mut read = |key: &str, written: &str| -> Result<String, StudyError> {
+                use std::io::Read as _;
                 let file = cx.inputs.resolve(written);
-                let text = std::fs::read_to_string(&file).map_err(|e| {
+                let at = path.key("wamit").key(key);
+                let unreadable = |e: String| {
                     cx.err(
-                        &path.key("wamit").key(key),
+                        &at,
                         format!("\"{written}\""),
                         format!("cannot be read as {} ({e})", file.display()),
                     )
-                })?;
+                };
+                let mut bytes = Vec::new();
+                std::fs::File::open(&file)
+                    .and_then(|f| f.take(MAX_INPUT_BYTES + 1).read_to_end(&mut bytes))
+                    .map_err(|e| unreadable(e.to_string()))?;
+                if bytes.len() as u64 > MAX_INPUT_BYTES {
+                    return Err(unreadable(format!("larger than {MAX_INPUT_BYTES} bytes")));
+                }
+                let text = String::from_utf8(bytes).map_err(|e| unreadable(e.to_string()))?;
                 inputs.push(InputFile {
                     name: Path::new(written)
                         .file_name()
@@ -639,10 +661,56 @@ fn hydro_choice(
             let table = read_wamit(&dot1, &dot3, &first.env, depth)
                 .and_then(|rows| HydroTable::new(rows, first.env.g_m_s2, depth))
                 .map_err(|e| cx.err(&path.key("wamit"), "{...}", e.to_string()))?;
+            check_same_sphere(cx, &path, &table, first)?;
             Source::Table(std::sync::Arc::new(table))
         }
     };
     Ok((HydroChoice { source }, inputs))
+}
+
+/// Largest input file (WAMIT) a study may read, bytes.
+pub const MAX_INPUT_BYTES: u64 = 64 * 1024 * 1024;
+
+/// Refuses WAMIT files of another sphere than the buoys': their heave added
+/// mass and damping at mid-range must be within 10 % of the multipole
+/// solution of the buoy's sphere (panel codes agree with it to about 1 %).
+fn check_same_sphere(
+    cx: &Ctx,
+    path: &JsonPath,
+    table: &HydroTable,
+    buoy: &Buoy,
+) -> Result<(), StudyError> {
+    use spamd_model::HydroSource as _;
+    let (lo, hi) = table.range_rad_s();
+    let w = 0.5 * (lo + hi);
+    let theirs = table
+        .coefficients(w)
+        .map_err(|e| cx.err(&path.key("wamit"), "{...}", e.to_string()))?;
+    let ours = HydroChoice {
+        source: Source::Multipole { rel_tol: 1e-6 },
+    }
+    .coefficients(buoy, w)
+    .map_err(|e| cx.err(&path.key("wamit"), "{...}", e.to_string()))?
+    .0;
+    let off = |a: f64, b: f64| (a - b).abs() > 0.1 * b.abs().max(1e-9);
+    if off(theirs.added_mass_heave_kg, ours.added_mass_heave_kg)
+        || off(theirs.added_mass_surge_kg, ours.added_mass_surge_kg)
+    {
+        return Err(cx.err(
+            &path.key("wamit"),
+            format!(
+                "added mass {:.4e} kg (heave) at {w:.3} rad/s",
+                theirs.added_mass_heave_kg
+            ),
+            format!(
+                "must describe the buoys' sphere (r = {} m, centre {} m deep): its multipole solution gives {:.4e} kg; these files are of another body",
+                buoy.radius_m(),
+                buoy.spec.geometry().centre_depth_m,
+                ours.added_mass_heave_kg
+            ),
+        ));
+    }
+    Ok(())
 }
 
 /// Checks the source covers every variant's sphere and every frequency.
@@ -652,6 +720,19 @@ fn check_covers(
     variants: &[Variant],
     frequencies_rad_s: &[f64],
 ) -> Result<(), StudyError> {
+    if let Source::Table(table) = &choice.source {
+        let (lo, hi) = table.range_rad_s();
+        for (i, &f) in frequencies_rad_s.iter().enumerate() {
+            if !(lo..=hi).contains(&f) {
+                return Err(cx.err(
+                    &root().key("frequencies").index(i),
+                    f,
+                    format!("must be in [{lo}, {hi}] rad/s, the range of the wamit files"),
+                ));
+            }
+        }
+        return Ok(());
+    }
     if choice.source != Source::PaperPanel {
         return Ok(());
     }

@@ -1,4 +1,4 @@
-//! The wave integrals J^m_{ns} of HYDRO.md section 3, in lengths scaled by the
+//! The wave integrals J^m_{ns} of docs/HYDRO.md section 4, in lengths scaled by the
 //! radius a (so K, k0 below are K a, k0 a and f, h are f / a, h / a), divided
 //! by (n + s)! so that nothing overflows:
 //!
@@ -99,7 +99,7 @@ pub(crate) struct QuadratureLayout {
     /// Panels on each half of the principal-value window.
     pub window_panels: usize,
     /// Tail margin: k_max = 1.5 max(k0 + delta, (L + margin) / (2 d)) + margin / (2 d)
-    /// (HYDRO.md section 6); when the pole lies beyond
+    /// (docs/HYDRO.md section 7); when the pole lies beyond
     /// k_decay = 1.5 (L + margin) / (2 d) + margin / (2 d) the integral stops at k_decay.
     pub tail_margin: f64,
 }
@@ -150,7 +150,7 @@ impl WaveIntegrals {
         // independent across nodes, so the passes vectorise).
         let mut nodes: Vec<(f64, f64)> = Vec::with_capacity(1024);
         // Nodes from tail_start on are in increasing k: each L stops at its
-        // own k_max (HYDRO.md section 6), the largest L at the shared one.
+        // own k_max (docs/HYDRO.md section 7), the largest L at the shared one.
         let mut tail_start = 0;
         let shortcut = k_decay < k0 - delta;
         if shortcut {

@@ -1,4 +1,4 @@
-//! Linton's (1991) multipole method for a submerged sphere (HYDRO.md).
+//! Linton's (1991) multipole method for a submerged sphere (docs/HYDRO.md).
 //!
 //! # Conventions
 //!
@@ -136,7 +136,7 @@ pub struct Multipole {
     ln_fact: Vec<f64>,
 }
 
-/// Truncation order from HYDRO.md section 6: N ~ ln(tol) / (2 ln rho_c) + 4.
+/// Truncation order from docs/HYDRO.md section 7: N ~ ln(tol) / (2 ln rho_c) + 4.
 fn order_for(d_over_a: f64, rel_tol: f64) -> usize {
     let rho_c = 1.0 / (d_over_a + (d_over_a * d_over_a - 1.0).sqrt());
     let n = (rel_tol.ln() / (2.0 * rho_c.ln())).ceil() + 4.0;
@@ -336,7 +336,7 @@ impl ScaledSolution {
     }
 
     /// The excitation from the radiation potential (Haskind relation,
-    /// HYDRO.md section 5), normalised as [`ScaledSolution::excitation`]:
+    /// docs/HYDRO.md section 6), normalised as [`ScaledSolution::excitation`]:
     /// (3/2) (1 + delta_{m0}) sum_n (n+m)!/(n-m)! b_n x_n.
     pub(crate) fn haskind_excitation(&self, m: usize) -> Complex64 {
         let o = &self.orders[m];
@@ -348,7 +348,7 @@ impl ScaledSolution {
         sum * factor
     }
 
-    /// The damping from the excitation (energy identity, HYDRO.md section 5),
+    /// The damping from the excitation (energy identity, docs/HYDRO.md section 6),
     /// normalised as [`ScaledSolution::damping`]:
     /// (2 pi / 3 or pi / 3) (k0 a)^2 |X|^2 / (K a (1 + 2 k0 h / sinh 2 k0 h)).
     pub(crate) fn energy_damping(&self, m: usize) -> f64 {

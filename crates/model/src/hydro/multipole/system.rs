@@ -1,4 +1,4 @@
-//! The radiation and diffraction systems of HYDRO.md section 4 for one
+//! The radiation and diffraction systems of docs/HYDRO.md section 5 for one
 //! azimuthal order m (0 = heave, 1 = surge), in lengths scaled by a and with
 //! the time factor exp(-i omega t). Both share one matrix: it is LU-factored
 //! once and solved for the two right-hand sides together.

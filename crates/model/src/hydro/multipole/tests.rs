@@ -262,7 +262,7 @@ fn identity_residual(mp: &Multipole, omega: f64, order: usize) -> f64 {
 proptest::proptest! {
     #![proptest_config(proptest::prelude::ProptestConfig::with_cases(200))]
 
-    /// HYDRO.md section 5: Haskind and energy identities hold at every
+    /// docs/HYDRO.md section 6: Haskind and energy identities hold at every
     /// truncation, here at the automatic order and at N = 3.
     #[test]
     fn property_haskind_and_energy_identities(
@@ -426,7 +426,7 @@ fn analytic_truncation_converged() {
             }
         }
     }
-    // The paper's sphere needs N ~ 12-13 for 1e-8 (HYDRO.md section 6).
+    // The paper's sphere needs N ~ 12-13 for 1e-8 (docs/HYDRO.md section 7).
     let mp = Multipole::new(
         sphere(5.0, 8.0, Some(60.0)),
         Environment::default(),

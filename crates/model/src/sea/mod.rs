@@ -16,11 +16,14 @@
 //!   spectrum, b = sqrt(8/pi) 1/2 rho C_D S sigma_v ([`response`]).
 //!
 //! See [`spectrum`] for the spectral formulas, the Te/Tp ratios and the
-//! discretisation rules.
+//! discretisation rules, and [`annual`] for the annual energy of a power
+//! matrix at a site (scatter diagram, rated power, capacity factor).
 
+pub mod annual;
 pub mod response;
 pub mod spectrum;
 
+pub use annual::{annual_energy, AnnualEnergy, ScatterDiagram, HOURS_PER_YEAR};
 pub use response::{
     solve_sea_response, SeaDragModel, SeaDragSettings, SeaResponse, SeaSolution, SeaSystem,
     STOCHASTIC_DRAG_FACTOR,

@@ -141,40 +141,7 @@ fn xval_per_frequency_reference_bounds_one_setting_without_drag() {
 }
 
 #[test]
-fn analytic_annual_energy_weights_caps_and_normalises() {
-    let diagram = ScatterDiagram::new(
-        vec![1.0, 2.0],
-        vec![8.0, 10.0],
-        &[vec![1000.0, 3000.0], vec![0.0, 4766.0]],
-    )
-    .unwrap();
-    let total: f64 = diagram.probability.iter().flatten().sum();
-    assert!((total - 1.0).abs() < 1e-15);
-    let m = vec![vec![Some(1e5), Some(2e5)], vec![Some(5e5), Some(9e5)]];
-    let e = annual_energy(&m, &diagram, None);
-    // Hours: 1000 * 0.1 MW + 3000 * 0.2 MW + 4766 * 0.9 MW = 100 + 600 + 4289.4 MWh.
-    let expected = 100.0 + 600.0 + 4289.4;
-    assert!(
-        (e.annual_energy_mwh - expected).abs() < 1e-9,
-        "{}",
-        e.annual_energy_mwh
-    );
-    let c = annual_energy(&m, &diagram, Some(5e5));
-    let capped = 100.0 + 600.0 + 4766.0 * 0.5;
-    assert!((c.annual_energy_mwh - capped).abs() < 1e-9);
-    assert!((c.capacity_factor.unwrap() - capped / (0.5 * HOURS_PER_YEAR)).abs() < 1e-12);
-    assert!(c.uncapped_mean_power_w > c.mean_power_w);
-    let missing = vec![vec![None, Some(2e5)], vec![Some(5e5), Some(9e5)]];
-    let e = annual_energy(&missing, &diagram, None);
-    assert!((e.covered_probability - (1.0 - 1000.0 / HOURS_PER_YEAR)).abs() < 1e-12);
-}
-
-#[test]
-fn rejects_bad_scatter_diagrams() {
-    assert!(ScatterDiagram::new(vec![1.0], vec![8.0], &[vec![0.0]]).is_err());
-    assert!(ScatterDiagram::new(vec![1.0], vec![8.0], &[vec![-1.0]]).is_err());
-    assert!(ScatterDiagram::new(vec![1.0, 2.0], vec![8.0], &[vec![1.0]]).is_err());
-    assert!(ScatterDiagram::new(vec![1.0], vec![8.0, 9.0], &[vec![1.0]]).is_err());
+fn rejects_bad_sea_state_settings_and_coefficients() {
     let b = spamd();
     let (d, h) = sea(1.0, 8.0, 8);
     let bad = SeaStateSettings {

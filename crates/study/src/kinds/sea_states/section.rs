@@ -1,11 +1,11 @@
 //! The validated `sea_states` section.
 
+use spamd_model::sea::ScatterDiagram;
 use spamd_model::sea::{
     discretise, DiscreteSea, FrequencyGrid, Normalisation, ParametricSpectrum, PeriodKind,
     SeaDragSettings, Spectrum, SpectrumShape,
 };
 use spamd_model::ModelError;
-use spamd_optimise::sea_state::ScatterDiagram;
 
 /// An (Hs, T) grid of parametric sea states and the site.
 #[derive(Debug, Clone)]

@@ -7,9 +7,9 @@ use std::collections::BTreeMap;
 
 use serde::Serialize;
 use spamd_model::sea::PeriodKind;
+use spamd_model::sea::{annual_energy, AnnualEnergy};
 use spamd_model::DragStatus;
 use spamd_optimise::passive::Status;
-use spamd_optimise::sea_state::{annual_energy, AnnualEnergy};
 
 use super::record::{SeaBody, SeaOptimumFields};
 use super::section::SeaStudy;

@@ -1,9 +1,9 @@
 //! Validation of the `sea_states` section.
 
+use spamd_model::sea::ScatterDiagram;
 use spamd_model::sea::{
     FrequencyGrid, Normalisation, PeriodKind, SeaDragModel, SeaDragSettings, SpectrumShape,
 };
-use spamd_optimise::sea_state::ScatterDiagram;
 
 use super::section::SeaStudy;
 use super::wire::{PeriodWire, SeaDragWire, SeaStatesWire, SpectrumWire};

@@ -5,12 +5,12 @@
 
 use spamd_model::{Buoy, DragSettings, WaveCase};
 use spamd_optimise::passive::{
-    classify_regime, optimise_frequency, Bounds, Method, OptimiseError, Problem, Settings,
-    TetherChoice,
+    classify_regime, optimise_frequency, Method, OptimiseError, Problem, Settings,
 };
 
 use super::common::{buoy_hydro, omega_flag, positive_flag, BuoyPreset, DragArg};
-use spamd_optimise::constrained::{constrained_frequency, ConstrainedSettings, Tether};
+use spamd_optimise::constrained::{constrained_frequency, ConstrainedSettings};
+use spamd_optimise::Tether;
 
 use super::CliError;
 
@@ -61,7 +61,7 @@ pub struct Args {
     pub limits: super::limits::LimitArgs,
 }
 
-fn parse_range(text: &str) -> Result<Bounds, CliError> {
+fn parse_range(text: &str) -> Result<Tether, CliError> {
     let bad = |why: &str| CliError::Input(format!("--tether-range {text}: {why}"));
     let (a, b) = text
         .split_once(':')
@@ -74,7 +74,10 @@ fn parse_range(text: &str) -> Result<Bounds, CliError> {
         .trim()
         .parse()
         .map_err(|_| bad("MAX is not a number (expected MIN:MAX in metres)"))?;
-    Ok(Bounds { min, max })
+    Ok(Tether::Range {
+        min_m: min,
+        max_m: max,
+    })
 }
 
 /// Names the flag behind an optimiser input error.
@@ -108,9 +111,9 @@ pub fn run(args: &Args) -> Result<(), CliError> {
     let hydro = buoy_hydro(&buoy, args.omega)?;
     let mut problem = Problem::paper(&buoy);
     if let Some(l) = args.tether_length {
-        problem.tether = TetherChoice::Fixed(l);
+        problem.tether = Tether::Fixed { length_m: l };
     } else if let Some(r) = &args.tether_range {
-        problem.tether = TetherChoice::Range(parse_range(r)?);
+        problem.tether = parse_range(r)?;
     }
     let wave = WaveCase {
         amplitude_m: args.wave_amplitude,
@@ -128,18 +131,11 @@ pub fn run(args: &Args) -> Result<(), CliError> {
     let constrained = match args.limits.limits(buoy.pretension_n)? {
         None => None,
         Some(limits) => {
-            let tether = match problem.tether {
-                TetherChoice::Fixed(length_m) => Tether::Fixed { length_m },
-                TetherChoice::Range(b) => Tether::Range {
-                    min_m: b.min,
-                    max_m: b.max,
-                },
-            };
             let report = constrained_frequency(
                 &buoy,
                 &hydro,
                 &wave,
-                tether,
+                problem.tether,
                 &limits,
                 &ConstrainedSettings::default(),
             )
@@ -152,8 +148,8 @@ pub fn run(args: &Args) -> Result<(), CliError> {
     let freqs = ev.modal.natural_frequencies_rad_s;
     if args.json {
         let bounds = match problem.tether {
-            TetherChoice::Fixed(_) => serde_json::Value::Null,
-            TetherChoice::Range(b) => serde_json::json!([b.min, b.max]),
+            Tether::Fixed { .. } => serde_json::Value::Null,
+            Tether::Range { min_m, max_m } => serde_json::json!([min_m, max_m]),
         };
         let mut out = serde_json::json!({
             "omega_rad_s": args.omega,

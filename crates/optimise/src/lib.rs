@@ -11,5 +11,10 @@
 //! invalid input.
 
 pub mod constrained;
+mod error;
 pub mod passive;
 pub mod sea_state;
+mod tether;
+
+pub use error::OptimiseError;
+pub use tether::Tether;

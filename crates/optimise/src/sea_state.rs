@@ -43,9 +43,10 @@ use spamd_model::response::LinearSystem;
 use spamd_model::sea::{solve_sea_response, DiscreteSea, SeaDragSettings, SeaResponse, SeaSystem};
 use spamd_model::{Buoy, DepthFactor, DragStatus, HydroCoefficients, PtoSettings, WaveCase};
 
+use crate::error::OptimiseError;
 use crate::passive::closed_form::TetherImpedance;
-use crate::passive::OptimiseError;
-use crate::passive::{optimise_frequency, Problem, Settings, Status, TetherChoice, Variable};
+use crate::passive::{optimise_frequency, Problem, Settings, Status, Variable};
+use crate::tether::BOUND_TOL;
 
 /// Cost of a non-finite power.
 const BAD_COST: f64 = 1e10;
@@ -55,9 +56,6 @@ const SEARCH_DRAG_TOL: f64 = 1e-12;
 
 /// Most restarts of a full refinement after its first run.
 const MAX_RESTARTS: usize = 4;
-
-/// Relative distance (of the L range) under which L counts as on a bound.
-const BOUND_TOL: f64 = 1e-6;
 
 /// How to optimise one sea state.
 #[derive(Debug, Clone, Copy, PartialEq, Serialize, serde::Deserialize)]
@@ -363,10 +361,7 @@ fn validate_sea(
     problem.validate(buoy)?;
     drag.validate()?;
     // Assembling with a valid PTO checks the coefficients against the sea.
-    let l = match problem.tether {
-        TetherChoice::Fixed(l) => l,
-        TetherChoice::Range(r) => r.min,
-    };
+    let l = problem.tether.range_m().0;
     let probe = PtoSettings {
         stiffness_n_m: fixed(problem.stiffness).unwrap_or(0.0),
         damping_n_s_m: fixed(problem.damping).unwrap_or(0.0),
@@ -454,10 +449,7 @@ pub fn optimise_sea_state(
             l: 0.0,
         }),
     };
-    let (lmin, lmax) = match problem.tether {
-        TetherChoice::Fixed(l) => (l, l),
-        TetherChoice::Range(r) => (r.min, r.max),
-    };
+    let (lmin, lmax) = problem.tether.range_m();
     let length_free = lmax > lmin;
     let kb = |k_scale: f64, b_scale: f64, l: LengthSlot| Layout {
         k: fixed(problem.stiffness),

@@ -39,11 +39,15 @@ use spamd_model::{
 };
 use thiserror::Error;
 
+use crate::error::OptimiseError;
+
 pub use any_force::{any_force_optimum, AnyForceOptimum};
 pub use limits::{LimitName, LimitValue, Limits};
 pub use passive::PassiveOptimum;
 pub use reactive::{reactive_optimum, ReactiveOptimum};
 pub use socp::SolveStatus;
+
+pub use crate::tether::Tether;
 
 /// Invalid input to a constrained solve.
 #[derive(Debug, Clone, PartialEq, Error)]
@@ -71,68 +75,6 @@ pub enum ConstrainedError {
     /// The model rejected an input (wave, tether length, coefficients).
     #[error(transparent)]
     Model(#[from] ModelError),
-}
-
-/// The tether length: fixed, or free in a range.
-#[derive(Debug, Clone, Copy, PartialEq, Serialize, Deserialize)]
-#[serde(rename_all = "snake_case")]
-pub enum Tether {
-    /// A fixed nominal length L, m.
-    Fixed {
-        /// L, m.
-        length_m: f64,
-    },
-    /// L free in [min_m, max_m].
-    Range {
-        /// L_min, m.
-        min_m: f64,
-        /// L_max, m.
-        max_m: f64,
-    },
-}
-
-impl Tether {
-    /// The paper's range r <= L <= 9 r.
-    pub fn paper(radius_m: f64) -> Self {
-        Tether::Range {
-            min_m: radius_m,
-            max_m: 9.0 * radius_m,
-        }
-    }
-
-    /// (L_min, L_max), equal for a fixed length.
-    pub fn range_m(&self) -> (f64, f64) {
-        match *self {
-            Tether::Fixed { length_m } => (length_m, length_m),
-            Tether::Range { min_m, max_m } => (min_m, max_m),
-        }
-    }
-
-    /// Checks 0 < L_min <= L_max <= the room under the buoy.
-    pub fn validate(&self, buoy: &Buoy) -> Result<(), ConstrainedError> {
-        let (lo, hi) = self.range_m();
-        for (field, v) in [("tether_min_m", lo), ("tether_max_m", hi)] {
-            PtoSettings {
-                stiffness_n_m: 0.0,
-                damping_n_s_m: 0.0,
-                tether_length_m: v,
-            }
-            .validate(buoy)
-            .map_err(|e| ConstrainedError::InvalidSetting {
-                field,
-                value: v,
-                rule: e.to_string(),
-            })?;
-        }
-        if lo > hi {
-            return Err(ConstrainedError::InvalidSetting {
-                field: "tether_min_m",
-                value: lo,
-                rule: format!("must be <= tether_max_m = {hi}"),
-            });
-        }
-        Ok(())
-    }
 }
 
 /// Numerical settings of the constrained solves.
@@ -365,7 +307,12 @@ pub fn constrained_frequency(
     settings: &ConstrainedSettings,
 ) -> Result<ConstrainedReport, ConstrainedError> {
     validate_inputs(buoy, hydro, wave, limits, settings)?;
-    tether.validate(buoy)?;
+    tether.validate(buoy).map_err(|e| match e {
+        OptimiseError::InvalidInput { field, value, rule } => {
+            ConstrainedError::InvalidSetting { field, value, rule }
+        }
+        OptimiseError::Model(m) => ConstrainedError::Model(m),
+    })?;
     let solve = |l: f64| reactive::reactive_unchecked(buoy, hydro, wave, l, limits, settings);
     let score = |r: &ReactiveOptimum| {
         if r.status.is_optimal() || r.status == SolveStatus::DragNotConverged {

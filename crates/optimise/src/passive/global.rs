@@ -7,15 +7,10 @@ use spamd_model::{evaluate, Buoy, HydroCoefficients, PtoSettings, WaveCase};
 
 use super::closed_form::frozen_drag_seed;
 use super::objective::PowerModel;
-use super::problem::invalid;
 use super::transform::{Best, Layout, LocalProblem, LocalResult};
-use super::{
-    lbfgs, nelder_mead, Method, OptimiseError, Optimum, Problem, Settings, Status, TetherChoice,
-    Variable,
-};
-
-/// Relative distance (of the L range) under which L counts as on a bound.
-pub(crate) const BOUND_TOL: f64 = 1e-6;
+use super::{lbfgs, nelder_mead, Method, Optimum, Problem, Settings, Status, Variable};
+use crate::error::{invalid, OptimiseError};
+use crate::tether::BOUND_TOL;
 
 /// Maximises the mean absorbed power of `buoy` at the frequency of `hydro`
 /// over the free variables of `problem`, globally over the tether range.
@@ -192,10 +187,7 @@ pub(crate) fn seed_at(
 /// Coarse scan plus local refinement plus snapping.
 pub(crate) fn global_search(model: &PowerModel, problem: &Problem, settings: &Settings) -> Found {
     let mut evaluations = 0;
-    let (min, max) = match problem.tether {
-        TetherChoice::Fixed(l) => (l, l),
-        TetherChoice::Range(b) => (b.min, b.max),
-    };
+    let (min, max) = problem.tether.range_m();
     let range = max - min;
     let length = if range > 0.0 {
         Ok((min, max))
@@ -360,17 +352,7 @@ pub(crate) fn finish(
         tether_length_m: b.l,
     };
     let evaluation = evaluate(buoy, hydro, &pto, wave)?;
-    let (lower, upper) = match problem.tether {
-        TetherChoice::Fixed(_) => (false, false),
-        TetherChoice::Range(r) => {
-            let range = r.max - r.min;
-            let tol = BOUND_TOL * range;
-            (
-                range > 0.0 && b.l - r.min <= tol,
-                range > 0.0 && r.max - b.l <= tol,
-            )
-        }
-    };
+    let (lower, upper) = problem.tether.at_bounds(b.l);
     Ok(Optimum {
         pto,
         power_w: evaluation.response.power.total_w,

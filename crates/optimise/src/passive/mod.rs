@@ -36,16 +36,18 @@ mod transform;
 #[cfg(test)]
 mod tests;
 
+pub use crate::error::OptimiseError;
+pub use crate::tether::Tether;
 pub use global::optimise_frequency;
 pub(crate) use nelder_mead::initial_simplex;
-pub use problem::{Bounds, Method, Problem, Settings, TetherChoice, Variable};
+pub use problem::{Method, Problem, Settings, Variable};
 pub use regime::{classify_regime, regime_boundaries, Regime, RegimeBoundary};
 pub use sweep::{
     frequency_sweep, paired_sweep, tether_sweep, FrequencySweep, PairedPoint, SweepPoint,
 };
 
 use serde::Serialize;
-use spamd_model::{Evaluation, ModelError, PtoSettings};
+use spamd_model::{Evaluation, PtoSettings};
 
 // Re-exported for the signatures' convenience.
 pub use spamd_model::{HydroCoefficients, WaveCase};
@@ -87,22 +89,4 @@ pub struct Optimum {
     pub at_upper_tether_bound: bool,
     /// Why the status is not `Converged`, if known.
     pub note: Option<String>,
-}
-
-/// Invalid input to the optimiser.
-#[derive(Debug, Clone, PartialEq, thiserror::Error)]
-pub enum OptimiseError {
-    /// The model rejected the input (buoy, hydro, wave, PTO values).
-    #[error(transparent)]
-    Model(#[from] ModelError),
-    /// An optimiser input outside its allowed range.
-    #[error("{field}: {rule}, got {value}")]
-    InvalidInput {
-        /// The offending field, e.g. `tether.min`.
-        field: &'static str,
-        /// The value given.
-        value: f64,
-        /// The rule it broke.
-        rule: String,
-    },
 }

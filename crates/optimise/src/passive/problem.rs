@@ -3,7 +3,8 @@
 use serde::{Deserialize, Serialize};
 use spamd_model::Buoy;
 
-use super::OptimiseError;
+use crate::error::{invalid, OptimiseError};
+use crate::tether::Tether;
 
 /// The local refinement method.
 #[derive(Debug, Clone, Copy, PartialEq, Eq, Hash, Default, Serialize, Deserialize)]
@@ -17,15 +18,6 @@ pub enum Method {
     Lbfgs,
 }
 
-/// An inclusive interval `[min, max]`, metres for the tether length.
-#[derive(Debug, Clone, Copy, PartialEq, Serialize, Deserialize)]
-pub struct Bounds {
-    /// Lower bound.
-    pub min: f64,
-    /// Upper bound (>= min).
-    pub max: f64,
-}
-
 /// A design variable that is searched or held fixed.
 #[derive(Debug, Clone, Copy, PartialEq, Default, Serialize, Deserialize)]
 #[serde(rename_all = "snake_case")]
@@ -37,16 +29,6 @@ pub enum Variable {
     Fixed(f64),
 }
 
-/// The tether length: fixed, or searched in a box.
-#[derive(Debug, Clone, Copy, PartialEq, Serialize, Deserialize)]
-#[serde(rename_all = "snake_case")]
-pub enum TetherChoice {
-    /// Held at this length, metres.
-    Fixed(f64),
-    /// Searched in this inclusive range, metres.
-    Range(Bounds),
-}
-
 /// What to optimise at one frequency.
 #[derive(Debug, Clone, Copy, PartialEq, Serialize, Deserialize)]
 pub struct Problem {
@@ -55,7 +37,7 @@ pub struct Problem {
     /// PTO damping B_pto >= 0, N s/m.
     pub damping: Variable,
     /// Nominal tether length L, metres.
-    pub tether: TetherChoice,
+    pub tether: Tether,
 }
 
 impl Problem {
@@ -66,17 +48,19 @@ impl Problem {
         Problem {
             stiffness: Variable::Free,
             damping: Variable::Free,
-            tether: TetherChoice::Range(Bounds {
-                min: r,
-                max: (9.0 * r).min(buoy.max_tether_length_m()),
-            }),
+            tether: Tether::Range {
+                min_m: r,
+                max_m: (9.0 * r).min(buoy.max_tether_length_m()),
+            },
         }
     }
 
     /// The same problem with the tether length held at `tether_length_m`.
     pub fn with_fixed_tether(&self, tether_length_m: f64) -> Problem {
         Problem {
-            tether: TetherChoice::Fixed(tether_length_m),
+            tether: Tether::Fixed {
+                length_m: tether_length_m,
+            },
             ..*self
         }
     }
@@ -92,37 +76,7 @@ impl Problem {
                 }
             }
         }
-        let room = buoy.max_tether_length_m();
-        let check_len = |field: &'static str, v: f64| {
-            if !(v.is_finite() && v > 0.0) {
-                Err(invalid(field, v, "must be finite and > 0"))
-            } else if v > room {
-                Err(invalid(
-                    field,
-                    v,
-                    &format!(
-                        "must be <= {room:.6} m, the room under the buoy (h - f - r cos alpha)"
-                    ),
-                ))
-            } else {
-                Ok(())
-            }
-        };
-        match self.tether {
-            TetherChoice::Fixed(l) => check_len("tether", l)?,
-            TetherChoice::Range(b) => {
-                check_len("tether.min", b.min)?;
-                check_len("tether.max", b.max)?;
-                if b.max < b.min {
-                    return Err(invalid(
-                        "tether.max",
-                        b.max,
-                        &format!("must be >= tether.min = {}", b.min),
-                    ));
-                }
-            }
-        }
-        Ok(())
+        self.tether.validate(buoy)
     }
 }
 
@@ -195,13 +149,5 @@ impl Settings {
             return Err(invalid("rel_tol", self.rel_tol, "must be in (0, 1)"));
         }
         Ok(())
-    }
-}
-
-pub(crate) fn invalid(field: &'static str, value: f64, rule: &str) -> OptimiseError {
-    OptimiseError::InvalidInput {
-        field,
-        value,
-        rule: rule.to_string(),
     }
 }

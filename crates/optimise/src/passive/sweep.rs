@@ -7,7 +7,7 @@ use spamd_model::{Buoy, HydroCoefficients, WaveCase};
 use super::global::{finish, global_search, refine_from, seed_at, validate_case, Found};
 use super::objective::PowerModel;
 use super::regime::{classify_regime, regime_boundaries, Regime, RegimeBoundary};
-use super::{Bounds, OptimiseError, Optimum, Problem, Settings, TetherChoice, Variable};
+use super::{OptimiseError, Optimum, Problem, Settings, Tether, Variable};
 
 /// K and B optimised at each of `lengths_m` (each a fixed tether length) at
 /// the frequency of `hydro`, warm-starting each length from the previous
@@ -22,7 +22,7 @@ pub fn tether_sweep(
     let free = Problem {
         stiffness: Variable::Free,
         damping: Variable::Free,
-        tether: TetherChoice::Fixed(1.0),
+        tether: Tether::Fixed { length_m: 1.0 },
     };
     for &l in lengths_m {
         validate_case(buoy, hydro, wave, &free.with_fixed_tether(l), settings)?;
@@ -158,11 +158,11 @@ pub fn paired_sweep(
     let room = generic.max_tether_length_m();
     let generic_problem = Problem {
         tether: match problem.tether {
-            TetherChoice::Fixed(l) => TetherChoice::Fixed(l),
-            TetherChoice::Range(b) => TetherChoice::Range(Bounds {
-                min: b.min.min(room),
-                max: b.max.min(room),
-            }),
+            Tether::Fixed { length_m } => Tether::Fixed { length_m },
+            Tether::Range { min_m, max_m } => Tether::Range {
+                min_m: min_m.min(room),
+                max_m: max_m.min(room),
+            },
         },
         ..*problem
     };

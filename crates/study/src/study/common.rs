@@ -49,14 +49,14 @@ pub(crate) struct Variant {
 impl Variant {
     /// The passive problem with K and B free and L in this variant's bounds.
     pub fn free_problem(&self) -> spamd_optimise::passive::Problem {
-        use spamd_optimise::passive::{Bounds, Problem, TetherChoice, Variable};
+        use spamd_optimise::passive::{Problem, Tether, Variable};
         Problem {
             stiffness: Variable::Free,
             damping: Variable::Free,
-            tether: TetherChoice::Range(Bounds {
-                min: self.tether_min_m,
-                max: self.tether_max_m,
-            }),
+            tether: Tether::Range {
+                min_m: self.tether_min_m,
+                max_m: self.tether_max_m,
+            },
         }
     }
 }

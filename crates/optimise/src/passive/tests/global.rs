@@ -58,14 +58,14 @@ fn xval_brute_force_grid_never_beats_the_global_optimum() {
     let buoy = spamd();
     let wave = WaveCase::default();
     let problem = Problem::paper(&buoy);
-    let TetherChoice::Range(r) = problem.tether else {
+    let Tether::Range { min_m, max_m } = problem.tether else {
         unreachable!()
     };
     for w in FREQS {
         let h = hydro(w);
         let opt = optimise_frequency(&buoy, &h, &wave, &problem, &Settings::default()).unwrap();
         let model = PowerModel::new(&buoy, &h, &wave);
-        let (p, k, b, l) = brute_force(&model, r.min, r.max);
+        let (p, k, b, l) = brute_force(&model, min_m, max_m);
         let gap = (p - opt.power_w) / opt.power_w;
         println!(
             "omega {w}: optimiser P = {:.9e} W at (K {:.4e}, B {:.4e}, L {:.4}); grid P = {p:.9e} at ({k:.4e}, {b:.4e}, {l:.4}); grid gain {gap:.2e}",

@@ -9,10 +9,10 @@ fn fixed_variables_stay_fixed() {
     let problem = Problem {
         stiffness: Variable::Fixed(1.0e5),
         damping: Variable::Free,
-        tether: TetherChoice::Range(Bounds {
-            min: 8.0,
-            max: 20.0,
-        }),
+        tether: Tether::Range {
+            min_m: 8.0,
+            max_m: 20.0,
+        },
     };
     let o = optimise_frequency(
         &buoy,
@@ -27,7 +27,7 @@ fn fixed_variables_stay_fixed() {
     let all_fixed = Problem {
         stiffness: Variable::Fixed(1.0e5),
         damping: Variable::Fixed(4.0e4),
-        tether: TetherChoice::Fixed(12.0),
+        tether: Tether::Fixed { length_m: 12.0 },
     };
     let o = optimise_frequency(
         &buoy,
@@ -52,14 +52,17 @@ fn invalid_input_is_an_error_naming_the_field() {
         other => panic!("unexpected {other:?}"),
     };
     let mut p = Problem::paper(&buoy);
-    p.tether = TetherChoice::Range(Bounds {
-        min: 20.0,
-        max: 10.0,
-    });
+    p.tether = Tether::Range {
+        min_m: 20.0,
+        max_m: 10.0,
+    };
     assert_eq!(field_of(run(p).unwrap_err()), "tether.max");
-    p.tether = TetherChoice::Range(Bounds { min: 5.0, max: 1e3 });
+    p.tether = Tether::Range {
+        min_m: 5.0,
+        max_m: 1e3,
+    };
     assert_eq!(field_of(run(p).unwrap_err()), "tether.max");
-    p.tether = TetherChoice::Fixed(-1.0);
+    p.tether = Tether::Fixed { length_m: -1.0 };
     assert_eq!(field_of(run(p).unwrap_err()), "tether");
     let mut p = Problem::paper(&buoy);
     p.damping = Variable::Fixed(f64::NAN);

@@ -1,7 +1,7 @@
 //! The per-frequency optimum of one variant, paired with its generic
 //! counterpart's.
 
-use spamd_optimise::passive::{classify_regime, optimise_frequency, TetherChoice};
+use spamd_optimise::passive::{classify_regime, optimise_frequency, Tether};
 
 use super::record::OptimumBody;
 use crate::engine::RunContext;
@@ -15,7 +15,7 @@ pub(crate) fn optimum_at(
     run: &RunContext<'_>,
     variant: &Variant,
     omega_rad_s: f64,
-    tether: Option<TetherChoice>,
+    tether: Option<Tether>,
     classify: bool,
     trajectory_samples: usize,
 ) -> Result<OptimumBody, String> {

@@ -5,7 +5,7 @@ pub(crate) mod figures;
 
 use schemars::JsonSchema;
 use serde::{Deserialize, Serialize};
-use spamd_optimise::passive::TetherChoice;
+use spamd_optimise::passive::Tether;
 
 use crate::engine::summary::{per_variant, VariantSummary};
 use crate::engine::{Record, RunContext};
@@ -148,7 +148,9 @@ impl Kind for TetherSweep {
             run,
             variant,
             item.omega_rad_s,
-            Some(TetherChoice::Fixed(item.tether_length_m)),
+            Some(Tether::Fixed {
+                length_m: item.tether_length_m,
+            }),
             false,
             self.trajectory_samples,
         )

@@ -14,6 +14,7 @@ pub mod constrained;
 mod error;
 pub mod passive;
 pub mod sea_state;
+mod search;
 mod tether;
 
 pub use error::OptimiseError;

@@ -306,8 +306,10 @@ fn refine(
     let mut note = None;
     let mut scale = 1.0;
     for _ in 0..=restarts {
-        let solver = match NelderMead::new(crate::passive::initial_simplex(&x, &steps, scale))
-            .with_sd_tolerance(0.1 * rel_tol)
+        let solver = match NelderMead::new(crate::search::nelder_mead::initial_simplex(
+            &x, &steps, scale,
+        ))
+        .with_sd_tolerance(0.1 * rel_tol)
         {
             Ok(s) => s,
             Err(e) => return (x, best_cost, Status::Failed, Some(e.to_string())),

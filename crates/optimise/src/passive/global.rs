@@ -5,12 +5,22 @@
 use spamd_model::modal::surge_pendulum_rad_s;
 use spamd_model::{evaluate, Buoy, HydroCoefficients, PtoSettings, WaveCase};
 
+use std::cell::Cell;
+
 use super::closed_form::frozen_drag_seed;
-use super::objective::PowerModel;
-use super::transform::{Best, Layout, LocalProblem, LocalResult};
-use super::{lbfgs, nelder_mead, Method, Optimum, Problem, Settings, Status, Variable};
+use super::objective::{PowerModel, WarmPower};
+use super::{Method, Optimum, Problem, Settings, Status, Tether, Variable};
 use crate::error::{invalid, OptimiseError};
+use crate::search::nelder_mead::{Plan, Progress};
+use crate::search::scan::{best_refinement, candidates, scan_lengths};
+use crate::search::snap::{snap_length, snap_stiffness, LengthSnap};
+use crate::search::{
+    design, lbfgs, nelder_mead, Layout, LengthStep, Local, Objective, Outcome, Steps, Tracked,
+};
 use crate::tether::BOUND_TOL;
+
+/// Most Nelder-Mead restarts after the first run.
+const MAX_RESTARTS: usize = 6;
 
 /// Maximises the mean absorbed power of `buoy` at the frequency of `hydro`
 /// over the free variables of `problem`, globally over the tether range.
@@ -51,15 +61,6 @@ pub(crate) fn validate_case(
     Ok(())
 }
 
-/// The outcome of a search before the final evaluation.
-#[derive(Debug, Clone)]
-pub(crate) struct Found {
-    pub best: Best,
-    pub status: Status,
-    pub note: Option<String>,
-    pub evaluations: usize,
-}
-
 fn fixed(v: Variable) -> Option<f64> {
     match v {
         Variable::Fixed(x) => Some(x),
@@ -83,87 +84,86 @@ pub(crate) fn pendulum_length_m(model: &PowerModel) -> f64 {
     c / (w * w) - b.radius_m()
 }
 
-/// Uniform scan of [min, max] with `n` points plus the P16 seed.
-fn scan_lengths(model: &PowerModel, min: f64, max: f64, n: usize) -> Vec<f64> {
-    let mut ls: Vec<f64> = (0..n)
-        .map(|i| min + (max - min) * i as f64 / (n - 1) as f64)
-        .collect();
-    ls[n - 1] = max;
-    let seed = pendulum_length_m(model);
-    if seed.is_finite() {
-        ls.push(seed.clamp(min, max));
-    }
-    ls.sort_by(f64::total_cmp);
-    ls.dedup_by(|a, b| (*a - *b).abs() <= 1e-9 * (max - min));
-    ls
-}
-
-/// Refines (K, B[, L]) from a start with the chosen method.
+/// Refines (K, B[, L]) from `start` with the chosen method, L free over
+/// `tether` (held when it is fixed); `amp` is the warm start of the drag
+/// amplitudes and `l_step_m` the initial Nelder-Mead step in L.
 #[allow(clippy::too_many_arguments)]
 pub(crate) fn refine_from(
     model: &PowerModel,
     problem: &Problem,
-    length: Result<(f64, f64), f64>,
-    start: (f64, f64, f64),
+    tether: Tether,
+    start: PtoSettings,
     p_ref_w: f64,
     amp: [f64; 2],
     l_step_m: f64,
     settings: &Settings,
-) -> LocalResult {
+) -> Outcome {
     let k_ref = stiffness_reference_n_m(model);
-    let k_scale = if start.0 > 1e-2 * k_ref {
-        start.0
+    let k_scale = if start.stiffness_n_m > 1e-2 * k_ref {
+        start.stiffness_n_m
     } else {
         k_ref
     };
-    let b_scale = if start.1 > 0.0 && start.1.is_finite() {
-        start.1
+    let b_scale = if start.damping_n_s_m > 0.0 && start.damping_n_s_m.is_finite() {
+        start.damping_n_s_m
     } else {
         model.hydro().damping_heave_n_s_m.max(1.0)
     };
-    let layout = Layout::new(
+    let layout = Layout::smooth(
         fixed(problem.stiffness),
         k_scale,
         fixed(problem.damping),
         b_scale,
-        length,
+        tether,
     );
-    let local = LocalProblem::new(model, layout, p_ref_w, amp);
+    let tracked = Tracked::new(WarmPower::new(model, layout.fixed_length(), amp));
+    let local = Local::new(&tracked, layout, p_ref_w);
     // The start itself is a candidate (also when nothing is free).
-    local.power_kbl(start.0, start.1, start.2);
-    if layout.dim == 0 {
-        return LocalResult {
-            best: local.best.get(),
-            status: Status::Converged,
-            note: None,
-            evaluations: local.evaluations.get(),
+    tracked.power(start);
+    let (status, note) = if layout.dim == 0 {
+        (Status::Converged, None)
+    } else {
+        let x0 = layout.encode(&start);
+        let res = match settings.method {
+            Method::NelderMead => {
+                let plan = Plan {
+                    steps: layout.steps(
+                        &x0,
+                        Steps {
+                            k: 0.1,
+                            b: 0.1,
+                            l: LengthStep::Metres(l_step_m),
+                        },
+                    ),
+                    rel_tol: settings.rel_tol,
+                    max_iterations: settings.max_iterations,
+                    restarts: MAX_RESTARTS,
+                    progress: Progress::BestPower,
+                };
+                nelder_mead::refine(&local, x0, &plan)
+            }
+            Method::Lbfgs => lbfgs::refine(&local, x0, settings.rel_tol, settings.max_iterations),
         };
-    }
-    let x0 = layout.encode_start(start.0, start.1, start.2);
-    match settings.method {
-        Method::NelderMead => {
-            let steps = layout.steps(&x0, l_step_m);
-            nelder_mead::refine(
-                &local,
-                x0,
-                &steps,
-                settings.rel_tol,
-                settings.max_iterations,
-            )
-        }
-        Method::Lbfgs => lbfgs::refine(&local, x0, settings.rel_tol, settings.max_iterations),
+        (res.status, res.note)
+    };
+    Outcome {
+        best: tracked.best(),
+        status,
+        note,
+        evaluations: tracked.evaluations(),
     }
 }
 
 /// The closed-form seed at one length, falling back to the P15 stiffness
-/// and the heave radiation damping if the system is singular.
+/// and the heave radiation damping if the system is singular: (K, B, L) and
+/// its power.
 pub(crate) fn seed_at(
     model: &PowerModel,
     problem: &Problem,
     l: f64,
     amp: &mut [f64; 2],
     evaluations: &mut usize,
-) -> (f64, f64, f64) {
+) -> (PtoSettings, f64) {
     let sys = model.at_length(l);
     match frozen_drag_seed(
         model,
@@ -173,161 +173,100 @@ pub(crate) fn seed_at(
         amp,
         evaluations,
     ) {
-        Some(s) => s,
+        Some((k, b, p)) => (design(k, b, l), p),
         None => {
             let k = fixed(problem.stiffness).unwrap_or_else(|| stiffness_reference_n_m(model));
             let b = fixed(problem.damping)
                 .unwrap_or_else(|| model.hydro().damping_heave_n_s_m.max(1.0));
             *evaluations += 1;
-            (k, b, model.power(&sys, k, b, amp))
+            (design(k, b, l), model.power(&sys, k, b, amp))
         }
     }
 }
 
-/// Coarse scan plus local refinement plus snapping.
-pub(crate) fn global_search(model: &PowerModel, problem: &Problem, settings: &Settings) -> Found {
-    let mut evaluations = 0;
-    let (min, max) = problem.tether.range_m();
-    let range = max - min;
-    let length = if range > 0.0 {
-        Ok((min, max))
-    } else {
-        Err(min)
-    };
-    let lengths = if range > 0.0 {
-        scan_lengths(model, min, max, settings.tether_scan_points)
+/// Coarse scan plus local refinement plus snapping (SPEC 8.4 steps 1-3).
+pub(crate) fn global_search(model: &PowerModel, problem: &Problem, settings: &Settings) -> Outcome {
+    let evaluations = Cell::new(0);
+    let tether = problem.tether;
+    let (min, max) = tether.range_m();
+    let lengths = if tether.is_free() {
+        scan_lengths(
+            min,
+            max,
+            settings.tether_scan_points,
+            Some(pendulum_length_m(model)),
+        )
     } else {
         vec![min]
     };
     // Scan, warm-starting the drag amplitudes along L.
     let mut amp = [1.0, 1.0];
-    let scan: Vec<(f64, f64, f64, f64, [f64; 2])> = lengths
+    let mut n = 0;
+    let scan: Vec<(PtoSettings, f64, [f64; 2])> = lengths
         .iter()
         .map(|&l| {
-            let (k, b, p) = seed_at(model, problem, l, &mut amp, &mut evaluations);
-            (l, k, b, p, amp)
+            let (seed, p) = seed_at(model, problem, l, &mut amp, &mut n);
+            (seed, p, amp)
         })
         .collect();
-    // Candidates: local maxima of the scan by power, then the rest.
-    let n = scan.len();
-    let power = |i: usize| {
-        if scan[i].3.is_finite() {
-            scan[i].3
-        } else {
-            f64::NEG_INFINITY
-        }
-    };
-    let mut order: Vec<usize> = (0..n).collect();
-    let is_peak =
-        |i: usize| (i == 0 || power(i) >= power(i - 1)) && (i + 1 == n || power(i) >= power(i + 1));
-    order.sort_by(|&a, &b| {
-        is_peak(b)
-            .cmp(&is_peak(a))
-            .then(power(b).total_cmp(&power(a)))
-    });
-    let l_step_m = if range > 0.0 {
-        0.5 * range / (settings.tether_scan_points - 1) as f64
+    evaluations.set(n);
+    let powers: Vec<f64> = scan.iter().map(|s| s.1).collect();
+    let l_step_m = if tether.is_free() {
+        0.5 * (max - min) / (settings.tether_scan_points - 1) as f64
     } else {
         0.0
     };
-    let mut found: Option<Found> = None;
-    for &i in order.iter().take(settings.refine_starts.min(n)) {
-        let (l, k, b, p, a) = scan[i];
-        let res = refine_from(model, problem, length, (k, b, l), p, a, l_step_m, settings);
-        evaluations += res.evaluations;
-        if found
-            .as_ref()
-            .is_none_or(|f| res.best.power_w > f.best.power_w)
-        {
-            found = Some(Found {
-                best: res.best,
-                status: res.status,
-                note: res.note,
-                evaluations: 0,
-            });
-        }
-    }
-    let mut found = found.expect("at least one refinement start");
+    let refine = |i: usize| {
+        let (seed, p, a) = scan[i];
+        let res = refine_from(model, problem, tether, seed, p, a, l_step_m, settings);
+        evaluations.set(evaluations.get() + res.evaluations);
+        res
+    };
+    let mut found = best_refinement(&candidates(&powers), settings.refine_starts, refine, |r| {
+        r.best.power_w
+    })
+    .expect("at least one refinement start");
     // Snap onto bounds that the transforms approach only asymptotically.
-    snap(
-        model,
-        problem,
-        length,
-        settings,
+    let count = |p: f64| {
+        evaluations.set(evaluations.get() + 1);
+        p
+    };
+    let fresh = |pto: PtoSettings| {
+        count(WarmPower::new(model, Some(pto.tether_length_m), [1.0, 1.0]).power_w(&pto))
+    };
+    snap_length(
         &mut found,
-        &mut evaluations,
-    );
-    found.evaluations = evaluations;
-    found
-}
-
-/// Puts K = 0 and L = L_min / L_max exactly when the optimum is next to
-/// them and the bound is at least as good (within the tolerance).
-fn snap(
-    model: &PowerModel,
-    problem: &Problem,
-    length: Result<(f64, f64), f64>,
-    settings: &Settings,
-    found: &mut Found,
-    evaluations: &mut usize,
-) {
-    let tol = settings.rel_tol;
-    if let Ok((min, max)) = length {
-        let range = max - min;
-        for bound in [min, max] {
-            let best = found.best;
-            let distance = (best.l - bound).abs();
-            if distance > 1e-3 * range || distance == 0.0 {
-                continue;
-            }
-            if distance <= BOUND_TOL * range {
-                // Too close for a re-optimisation to matter: put it there.
-                let mut amp = [1.0, 1.0];
-                let p = model.power(&model.at_length(bound), best.k, best.b, &mut amp);
-                *evaluations += 1;
-                if p >= best.power_w * (1.0 - tol) {
-                    found.best = Best {
-                        power_w: p,
-                        l: bound,
-                        ..best
-                    };
-                }
-                continue;
-            }
+        (min, max),
+        LengthSnap {
+            put_within: BOUND_TOL,
+            reoptimise_within: tether.is_free().then_some(1e-3),
+            tol: settings.rel_tol,
+        },
+        fresh,
+        |bound, best| {
             let res = refine_from(
                 model,
                 problem,
-                Err(bound),
-                (best.k, best.b, bound),
+                Tether::Fixed { length_m: bound },
+                PtoSettings {
+                    tether_length_m: bound,
+                    ..best.pto
+                },
                 best.power_w,
                 [1.0, 1.0],
                 0.0,
                 settings,
             );
-            *evaluations += res.evaluations;
-            if res.best.power_w >= best.power_w * (1.0 - tol) {
-                found.best = res.best;
-                found.status = res.status;
-                found.note = res.note;
-            }
-        }
-    }
+            evaluations.set(evaluations.get() + res.evaluations);
+            res
+        },
+    );
     if matches!(problem.stiffness, Variable::Free) {
-        let best = found.best;
         let k_ref = stiffness_reference_n_m(model);
-        if best.k > 0.0 && best.k < 1e-8 * k_ref {
-            let mut amp = [1.0, 1.0];
-            let p = model.power(&model.at_length(best.l), 0.0, best.b, &mut amp);
-            *evaluations += 1;
-            if p >= best.power_w * (1.0 - tol) {
-                found.best = Best {
-                    power_w: p,
-                    k: 0.0,
-                    ..best
-                };
-            }
-        }
+        snap_stiffness(&mut found, k_ref, 1e-8, settings.rel_tol, fresh);
     }
+    found.evaluations = evaluations.get();
+    found
 }
 
 /// Builds the [`Optimum`] with the model's full evaluation.
@@ -336,23 +275,19 @@ pub(crate) fn finish(
     hydro: &HydroCoefficients,
     wave: &WaveCase,
     problem: &Problem,
-    found: Found,
+    found: Outcome,
 ) -> Result<Optimum, OptimiseError> {
-    let b = found.best;
-    if !b.power_w.is_finite() {
+    let best = found.best;
+    if !best.power_w.is_finite() {
         return Err(OptimiseError::Model(
             spamd_model::ModelError::InvalidDesign(
                 "no design with a finite power was found (singular system everywhere)".into(),
             ),
         ));
     }
-    let pto = PtoSettings {
-        stiffness_n_m: b.k,
-        damping_n_s_m: b.b,
-        tether_length_m: b.l,
-    };
+    let pto = best.pto;
     let evaluation = evaluate(buoy, hydro, &pto, wave)?;
-    let (lower, upper) = problem.tether.at_bounds(b.l);
+    let (lower, upper) = problem.tether.at_bounds(pto.tether_length_m);
     Ok(Optimum {
         pto,
         power_w: evaluation.response.power.total_w,

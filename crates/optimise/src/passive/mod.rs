@@ -20,26 +20,27 @@
 //! - Global over L: a coarse scan of L (seeded by the closed-form impedance
 //!   match at each length, see [`closed_form`]) followed by local refinement of
 //!   the best few scan points with Nelder-Mead or L-BFGS (argmin).
+//! - The transforms, the scan, the refinements with their restarts, the
+//!   snapping and the status are the crate's search core, shared with the
+//!   sea-state and constrained passive optimisers; this module gives it the
+//!   objective ([`objective::PowerModel`]), the seeds and the settings.
 //! - Non-convergence is data ([`Status`]); `Err` is for invalid input only.
 //! - Pure and single-threaded: callers parallelise over cases.
 
 pub mod closed_form;
 mod global;
-mod lbfgs;
-mod nelder_mead;
 pub mod objective;
 mod problem;
 mod regime;
 mod sweep;
-mod transform;
 
 #[cfg(test)]
 mod tests;
 
 pub use crate::error::OptimiseError;
+pub use crate::search::Status;
 pub use crate::tether::Tether;
 pub use global::optimise_frequency;
-pub(crate) use nelder_mead::initial_simplex;
 pub use problem::{Method, Problem, Settings, Variable};
 pub use regime::{classify_regime, regime_boundaries, Regime, RegimeBoundary};
 pub use sweep::{
@@ -51,20 +52,6 @@ use spamd_model::{Evaluation, PtoSettings};
 
 // Re-exported for the signatures' convenience.
 pub use spamd_model::{HydroCoefficients, WaveCase};
-
-/// How a local or global optimisation ended.
-#[derive(Debug, Clone, Copy, PartialEq, Eq, Hash, Serialize, serde::Deserialize)]
-#[serde(rename_all = "snake_case")]
-pub enum Status {
-    /// The local refinement met its tolerance.
-    Converged,
-    /// The local refinement stopped at its iteration cap; the result is the
-    /// best point found.
-    MaxIterations,
-    /// The local solver failed (see [`Optimum::note`]); the result is the best
-    /// point found before the failure (at worst the seed).
-    Failed,
-}
 
 /// The best design found at one frequency.
 #[derive(Debug, Clone, Serialize)]

@@ -9,9 +9,13 @@
 //! previous amplitudes; a Newton step that would leave U > 0 falls back to
 //! the paper's under-relaxed step. Nothing here allocates.
 
+use std::cell::Cell;
+
 use nalgebra::{Matrix2, Matrix3, Vector2, Vector3};
 use spamd_model::response::LinearSystem;
 use spamd_model::{Buoy, Complex, HydroCoefficients, PtoSettings, WaveCase};
+
+use crate::search::Objective;
 
 /// Relative tolerance of the Newton drag fixed point.
 const DRAG_TOL: f64 = 1e-14;
@@ -298,6 +302,44 @@ impl PowerModel {
         zd[(1, 1)] += s * amp[1];
         let u = zd.try_inverse()? * force;
         Some((u, [s * amp[0], s * amp[1]], false))
+    }
+}
+
+/// The search's objective: [`PowerModel::power`] warm-started from the drag
+/// amplitudes of the last finite evaluation, with Z0(L) assembled once when
+/// the length is held fixed.
+pub(crate) struct WarmPower<'m> {
+    model: &'m PowerModel,
+    fixed: Option<LengthSystem>,
+    amp: Cell<[f64; 2]>,
+}
+
+impl<'m> WarmPower<'m> {
+    /// `model` at `fixed_length_m` (`None`: any length), drag amplitudes
+    /// starting at `amp`.
+    pub fn new(model: &'m PowerModel, fixed_length_m: Option<f64>, amp: [f64; 2]) -> Self {
+        Self {
+            model,
+            fixed: fixed_length_m.map(|l| model.at_length(l)),
+            amp: Cell::new(amp),
+        }
+    }
+}
+
+impl Objective for WarmPower<'_> {
+    fn power_w(&self, pto: &PtoSettings) -> f64 {
+        let (k, b) = (pto.stiffness_n_m, pto.damping_n_s_m);
+        let mut amp = self.amp.get();
+        let p = match &self.fixed {
+            Some(sys) => self.model.power(sys, k, b, &mut amp),
+            None => self
+                .model
+                .power(&self.model.at_length(pto.tether_length_m), k, b, &mut amp),
+        };
+        if p.is_finite() {
+            self.amp.set(amp);
+        }
+        p
     }
 }
 

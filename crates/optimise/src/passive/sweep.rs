@@ -4,10 +4,11 @@
 use serde::Serialize;
 use spamd_model::{Buoy, HydroCoefficients, WaveCase};
 
-use super::global::{finish, global_search, refine_from, seed_at, validate_case, Found};
+use super::global::{finish, global_search, refine_from, seed_at, validate_case};
 use super::objective::PowerModel;
 use super::regime::{classify_regime, regime_boundaries, Regime, RegimeBoundary};
 use super::{OptimiseError, Optimum, Problem, Settings, Tether, Variable};
+use crate::search::design;
 
 /// K and B optimised at each of `lengths_m` (each a fixed tether length) at
 /// the frequency of `hydro`, warm-starting each length from the previous
@@ -34,32 +35,27 @@ pub fn tether_sweep(
     for &l in lengths_m {
         let problem = free.with_fixed_tether(l);
         let mut evaluations = 0;
-        let mut start = seed_at(&model, &problem, l, &mut amp, &mut evaluations);
+        let (mut start, mut p_start) = seed_at(&model, &problem, l, &mut amp, &mut evaluations);
         if let Some((k, b)) = previous {
             let p = model.power(&model.at_length(l), k, b, &mut amp);
             evaluations += 1;
-            if p.is_finite() && (start.2.is_nan() || p > start.2) {
-                start = (k, b, p);
+            if p.is_finite() && (p_start.is_nan() || p > p_start) {
+                (start, p_start) = (design(k, b, l), p);
             }
         }
-        let res = refine_from(
+        let mut found = refine_from(
             &model,
             &problem,
-            Err(l),
-            (start.0, start.1, l),
-            start.2,
+            problem.tether,
+            start,
+            p_start,
             amp,
             0.0,
             settings,
         );
-        evaluations += res.evaluations;
-        previous = Some((res.best.k, res.best.b));
-        let found = Found {
-            best: res.best,
-            status: res.status,
-            note: res.note,
-            evaluations,
-        };
+        evaluations += found.evaluations;
+        found.evaluations = evaluations;
+        previous = Some((found.best.pto.stiffness_n_m, found.best.pto.damping_n_s_m));
         out.push(finish(buoy, hydro, wave, &problem, found)?);
     }
     Ok(out)

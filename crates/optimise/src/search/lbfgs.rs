@@ -1,23 +1,28 @@
 //! Local refinement by argmin's L-BFGS with the More-Thuente line search,
 //! gradients by central finite differences on the (smooth) transformed
-//! variables. A non-finite gradient component is set to zero; a second run
-//! from the result (fresh curvature memory) polishes it.
+//! variables. A non-finite gradient component is set to zero; further runs
+//! from the result (fresh curvature memory) polish it while they improve
+//! the best power by more than the tolerance.
 
 use argmin::core::{CostFunction, Error, Executor, Gradient, State};
 use argmin::solver::linesearch::MoreThuenteLineSearch;
 use argmin::solver::quasinewton::LBFGS;
 
-use super::transform::{status_of, LocalProblem, LocalResult};
-use super::Status;
+use super::nelder_mead::Refined;
+use super::objective::{Local, Objective};
+use super::status::{status_of, Status};
 
 /// Central-difference step in the transformed variables.
 const FD_STEP: f64 = 1e-6;
 /// L-BFGS memory.
 const MEMORY: usize = 7;
+/// Most runs.
+const RUNS: usize = 3;
 
-struct Smooth<'p, 'a>(&'p LocalProblem<'a>);
+/// The cost with its finite-difference gradient.
+struct Smooth<'l, 't, O>(&'l Local<'t, O>);
 
-impl CostFunction for Smooth<'_, '_> {
+impl<O: Objective> CostFunction for Smooth<'_, '_, O> {
     type Param = Vec<f64>;
     type Output = f64;
 
@@ -26,7 +31,7 @@ impl CostFunction for Smooth<'_, '_> {
     }
 }
 
-impl Gradient for Smooth<'_, '_> {
+impl<O: Objective> Gradient for Smooth<'_, '_, O> {
     type Param = Vec<f64>;
     type Gradient = Vec<f64>;
 
@@ -47,18 +52,19 @@ impl Gradient for Smooth<'_, '_> {
     }
 }
 
-/// Refines from `x0`.
-pub(crate) fn refine(
-    problem: &LocalProblem<'_>,
+/// L-BFGS from `x0`, each run capped at `max_iterations`.
+pub(crate) fn refine<O: Objective>(
+    local: &Local<'_, O>,
     x0: Vec<f64>,
     rel_tol: f64,
     max_iterations: usize,
-) -> LocalResult {
+) -> Refined {
     let mut x = x0;
+    let mut cost = f64::INFINITY;
     let mut status = Status::Converged;
     let mut note = None;
     let mut previous = f64::NEG_INFINITY;
-    for _ in 0..3 {
+    for _ in 0..RUNS {
         let solver = LBFGS::new(MoreThuenteLineSearch::new(), MEMORY)
             .with_tolerance_grad(1e-7)
             .and_then(|s| s.with_tolerance_cost(1e-3 * rel_tol));
@@ -70,14 +76,13 @@ pub(crate) fn refine(
                 break;
             }
         };
-        let run = Executor::new(Smooth(problem), solver)
+        let run = Executor::new(Smooth(local), solver)
             .configure(|s| s.param(x.clone()).max_iters(max_iterations as u64))
             .run();
         match run {
             Ok(res) => {
-                let (st, n) = status_of(res.state().get_termination_status());
-                status = st;
-                note = n;
+                (status, note) = status_of(res.state().get_termination_status());
+                cost = cost.min(res.state().get_best_cost());
                 if let Some(p) = res.state().get_best_param() {
                     x.clone_from(p);
                 }
@@ -89,16 +94,16 @@ pub(crate) fn refine(
                 break;
             }
         }
-        let p = problem.best.get().power_w;
+        let p = local.tracked().best().power_w;
         if p - previous <= rel_tol * p.abs() {
             break;
         }
         previous = p;
     }
-    LocalResult {
-        best: problem.best.get(),
+    Refined {
+        x,
+        cost,
         status,
         note,
-        evaluations: problem.evaluations.get(),
     }
 }

@@ -22,6 +22,10 @@
 //!   caller's drag settings.
 //! - Non-convergence is a [`Status`]; `Err` is for invalid input only.
 //!
+//! The transforms, the scan, the Nelder-Mead restarts, the snapping and the
+//! status are the crate's search core, shared with the passive optimiser;
+//! this module gives it the spectral objective, the seed and the settings.
+//!
 //! ## Per-frequency-optimal reference
 //!
 //! [`per_frequency_optimal`] gives every component its own regular-wave
@@ -36,8 +40,6 @@
 
 use std::cell::Cell;
 
-use argmin::core::{CostFunction, Error, Executor, State, TerminationReason, TerminationStatus};
-use argmin::solver::neldermead::NelderMead;
 use serde::Serialize;
 use spamd_model::response::LinearSystem;
 use spamd_model::sea::{solve_sea_response, DiscreteSea, SeaDragSettings, SeaResponse, SeaSystem};
@@ -45,11 +47,12 @@ use spamd_model::{Buoy, DepthFactor, DragStatus, HydroCoefficients, PtoSettings,
 
 use crate::error::OptimiseError;
 use crate::passive::closed_form::TetherImpedance;
-use crate::passive::{optimise_frequency, Problem, Settings, Status, Variable};
-use crate::tether::BOUND_TOL;
-
-/// Cost of a non-finite power.
-const BAD_COST: f64 = 1e10;
+use crate::passive::{optimise_frequency, Problem, Settings, Status};
+use crate::search::nelder_mead::{self, Plan, Progress};
+use crate::search::scan::{best_refinement, candidates, scan_lengths};
+use crate::search::snap::{snap_length, LengthSnap};
+use crate::search::{design, Layout, LengthStep, Local, Objective, Outcome, Steps, Tracked};
+use crate::tether::{Tether, BOUND_TOL};
 
 /// Relative tolerance of the drag fixed point inside the search.
 const SEARCH_DRAG_TOL: f64 = 1e-12;
@@ -132,225 +135,35 @@ pub struct SeaStateOptimum {
     pub note: Option<String>,
 }
 
-#[derive(Debug, Clone, Copy)]
-struct Best {
-    power_w: f64,
-    k: f64,
-    b: f64,
-    l: f64,
-}
-
-/// The spectral objective with its warm start and counters.
-struct Objective<'a> {
+/// The spectral objective: the sea-state mean power, the drag fixed point
+/// warm-started from the last evaluation whose fixed point converged.
+struct SeaPower<'a> {
     buoy: &'a Buoy,
     hydro: &'a [HydroCoefficients],
     sea: &'a DiscreteSea,
     drag: SeaDragSettings,
     warm: Cell<Option<[f64; 2]>>,
-    evaluations: Cell<usize>,
-    best: Cell<Best>,
 }
 
-impl Objective<'_> {
-    fn power(&self, k: f64, b: f64, l: f64) -> f64 {
-        self.evaluations.set(self.evaluations.get() + 1);
-        let pto = PtoSettings {
-            stiffness_n_m: k,
-            damping_n_s_m: b,
-            tether_length_m: l,
-        };
-        let sys = SeaSystem::assemble(self.buoy, self.hydro, self.sea, &pto);
+impl Objective for SeaPower<'_> {
+    fn power_w(&self, pto: &PtoSettings) -> f64 {
+        let sys = SeaSystem::assemble(self.buoy, self.hydro, self.sea, pto);
         let Some(sol) = sys.solve(&self.drag, self.warm.get()) else {
             return f64::NAN;
         };
         if sol.drag.status != DragStatus::NotConverged {
             self.warm.set(Some(sol.rms_velocity_m_s));
         }
-        let p = sys.mean_power_w(&sol);
-        if p.is_finite() && p > self.best.get().power_w {
-            self.best.set(Best {
-                power_w: p,
-                k,
-                b,
-                l,
-            });
-        }
-        p
+        sys.mean_power_w(&sol)
     }
 }
 
-#[derive(Debug, Clone, Copy)]
-enum LengthSlot {
-    Fixed(f64),
-    Free { min: f64, max: f64 },
-}
-
-/// Free variables and their transforms.
-#[derive(Debug, Clone, Copy)]
-struct Layout {
-    k: Option<f64>,
-    b: Option<f64>,
-    l: LengthSlot,
-    k_scale: f64,
-    b_scale: f64,
-}
-
-impl Layout {
-    fn dim(&self) -> usize {
-        usize::from(self.k.is_none())
-            + usize::from(self.b.is_none())
-            + usize::from(matches!(self.l, LengthSlot::Free { .. }))
-    }
-
-    fn decode(&self, x: &[f64]) -> (f64, f64, f64) {
-        let mut i = 0;
-        let mut next = || {
-            i += 1;
-            x[i - 1]
-        };
-        let k = self.k.unwrap_or_else(|| {
-            let v = next();
-            self.k_scale * v * v
-        });
-        let b = self
-            .b
-            .unwrap_or_else(|| self.b_scale * next().clamp(-700.0, 700.0).exp());
-        let l = match self.l {
-            LengthSlot::Fixed(l) => l,
-            LengthSlot::Free { min, max } => {
-                let s = next().sin();
-                (min + (max - min) * s * s).clamp(min, max)
-            }
-        };
-        (k, b, l)
-    }
-
-    fn encode(&self, k: f64, b: f64, l: f64) -> Vec<f64> {
-        let mut x = Vec::with_capacity(3);
-        if self.k.is_none() {
-            x.push((k.max(0.0) / self.k_scale).sqrt().max(0.05));
-        }
-        if self.b.is_none() {
-            x.push((b.max(1e-300) / self.b_scale).ln());
-        }
-        if let LengthSlot::Free { min, max } = self.l {
-            let t = ((l - min) / (max - min)).clamp(0.0, 1.0).sqrt().asin();
-            x.push(t.clamp(0.02, std::f64::consts::FRAC_PI_2 - 0.02));
-        }
-        x
-    }
-
-    fn steps(&self) -> Vec<f64> {
-        let mut s = Vec::with_capacity(3);
-        if self.k.is_none() {
-            s.push(0.3);
-        }
-        if self.b.is_none() {
-            s.push(0.7);
-        }
-        if matches!(self.l, LengthSlot::Free { .. }) {
-            s.push(0.15);
-        }
-        s
-    }
-}
-
-struct Local<'o, 'a> {
-    objective: &'o Objective<'a>,
-    layout: Layout,
-    p_ref_w: f64,
-}
-
-impl CostFunction for Local<'_, '_> {
-    type Param = Vec<f64>;
-    type Output = f64;
-
-    fn cost(&self, x: &Self::Param) -> Result<f64, Error> {
-        let (k, b, l) = self.layout.decode(x);
-        let p = self.objective.power(k, b, l);
-        Ok(if p.is_finite() {
-            -p / self.p_ref_w
-        } else {
-            BAD_COST
-        })
-    }
-}
-
-fn status_of(status: &TerminationStatus) -> (Status, Option<String>) {
-    match status {
-        TerminationStatus::Terminated(TerminationReason::SolverConverged)
-        | TerminationStatus::Terminated(TerminationReason::TargetCostReached) => {
-            (Status::Converged, None)
-        }
-        TerminationStatus::Terminated(TerminationReason::MaxItersReached) => {
-            (Status::MaxIterations, None)
-        }
-        other => (Status::Failed, Some(other.to_string())),
-    }
-}
-
-/// Nelder-Mead from `x0`, restarted (halved simplex) up to `restarts` times
-/// while a restart improves the best power by more than `rel_tol`. Returns
-/// the best point of this refinement, its status and note.
-fn refine(
-    local: &Local<'_, '_>,
-    x0: Vec<f64>,
-    rel_tol: f64,
-    max_iterations: usize,
-    restarts: usize,
-) -> (Vec<f64>, f64, Status, Option<String>) {
-    let steps = local.layout.steps();
-    let mut x = x0;
-    let mut best_cost = local.cost(&x).unwrap_or(BAD_COST);
-    let mut status = Status::Converged;
-    let mut note = None;
-    let mut scale = 1.0;
-    for _ in 0..=restarts {
-        let solver = match NelderMead::new(crate::search::nelder_mead::initial_simplex(
-            &x, &steps, scale,
-        ))
-        .with_sd_tolerance(0.1 * rel_tol)
-        {
-            Ok(s) => s,
-            Err(e) => return (x, best_cost, Status::Failed, Some(e.to_string())),
-        };
-        let run = Executor::new(
-            Local {
-                objective: local.objective,
-                layout: local.layout,
-                p_ref_w: local.p_ref_w,
-            },
-            solver,
-        )
-        .configure(|s| s.max_iters(max_iterations as u64))
-        .run();
-        let previous = best_cost;
-        match run {
-            Ok(res) => {
-                (status, note) = status_of(res.state().get_termination_status());
-                if res.state().get_best_cost() < best_cost {
-                    if let Some(p) = res.state().get_best_param() {
-                        x.clone_from(p);
-                        best_cost = res.state().get_best_cost();
-                    }
-                }
-            }
-            Err(e) => return (x, best_cost, Status::Failed, Some(e.to_string())),
-        }
-        if previous - best_cost <= rel_tol * best_cost.abs() && status == Status::Converged {
-            break;
-        }
-        scale *= 0.5;
-    }
-    (x, best_cost, status, note)
-}
-
-fn fixed(v: Variable) -> Option<f64> {
-    match v {
-        Variable::Fixed(x) => Some(x),
-        Variable::Free => None,
-    }
-}
+/// Initial simplex steps in the transformed variables.
+const STEPS: Steps = Steps {
+    k: 0.3,
+    b: 0.7,
+    l: LengthStep::Radians(0.15),
+};
 
 /// Checks the sea, the coefficients and the problem.
 fn validate_sea(
@@ -365,8 +178,8 @@ fn validate_sea(
     // Assembling with a valid PTO checks the coefficients against the sea.
     let l = problem.tether.range_m().0;
     let probe = PtoSettings {
-        stiffness_n_m: fixed(problem.stiffness).unwrap_or(0.0),
-        damping_n_s_m: fixed(problem.damping).unwrap_or(0.0),
+        stiffness_n_m: problem.stiffness.fixed().unwrap_or(0.0),
+        damping_n_s_m: problem.damping.fixed().unwrap_or(0.0),
         tether_length_m: l,
     };
     SeaSystem::new(buoy, hydro, sea, &probe)?;
@@ -433,7 +246,7 @@ pub fn optimise_sea_state(
 ) -> Result<SeaStateOptimum, OptimiseError> {
     settings.validate()?;
     validate_sea(buoy, hydro, sea, drag, problem)?;
-    let objective = Objective {
+    let tracked = Tracked::new(SeaPower {
         buoy,
         hydro,
         sea,
@@ -443,113 +256,95 @@ pub fn optimise_sea_state(
             ..*drag
         },
         warm: Cell::new(None),
-        evaluations: Cell::new(0),
-        best: Cell::new(Best {
-            power_w: f64::NEG_INFINITY,
-            k: 0.0,
-            b: 0.0,
-            l: 0.0,
-        }),
+    });
+    let tether = problem.tether;
+    let (lmin, lmax) = tether.range_m();
+    let length_free = tether.is_free();
+    let layout = |k_scale: f64, b_scale: f64, tether: Tether| {
+        Layout::smooth(
+            problem.stiffness.fixed(),
+            k_scale,
+            problem.damping.fixed(),
+            b_scale,
+            tether,
+        )
     };
-    let (lmin, lmax) = problem.tether.range_m();
-    let length_free = lmax > lmin;
-    let kb = |k_scale: f64, b_scale: f64, l: LengthSlot| Layout {
-        k: fixed(problem.stiffness),
-        b: fixed(problem.damping),
-        l,
-        k_scale,
-        b_scale,
+    // Nelder-Mead from `start` with (tolerance, iteration cap, restarts).
+    let refine = |local: &Local<'_, SeaPower<'_>>,
+                  start: &PtoSettings,
+                  (rel_tol, max_iterations, restarts): (f64, usize, usize)| {
+        let x0 = local.layout().encode(start);
+        let plan = Plan {
+            steps: local.layout().steps(&x0, STEPS),
+            rel_tol,
+            max_iterations,
+            restarts,
+            progress: Progress::BestCost,
+        };
+        let res = nelder_mead::refine(local, x0, &plan);
+        (
+            local.layout().decode(&res.x),
+            -res.cost * local.p_ref_w(),
+            res,
+        )
     };
+    let full = (settings.rel_tol, settings.max_iterations, MAX_RESTARTS);
     // Coarse scan of L, (K, B) searched at each length.
-    let n = if length_free {
-        settings.tether_scan_points
+    let lengths = if length_free {
+        scan_lengths(lmin, lmax, settings.tether_scan_points, None)
     } else {
-        1
+        vec![lmin]
     };
-    let mut scan: Vec<(f64, f64, f64, f64)> = Vec::with_capacity(n); // (L, K, B, P)
+    let mut scan: Vec<(PtoSettings, f64)> = Vec::with_capacity(lengths.len());
     let mut status = Status::Converged;
     let mut note = None;
-    for i in 0..n {
-        let l = if n == 1 {
-            lmin
-        } else {
-            lmin + (lmax - lmin) * i as f64 / (n - 1) as f64
-        };
+    for &l in &lengths {
         let (k0, b0, k_scale) = seed(buoy, hydro, sea, problem, l);
-        let layout = kb(k_scale, b0, LengthSlot::Fixed(l));
-        let p0 = objective.power(k0, b0, l);
-        let p_ref = if p0.is_finite() && p0 > 0.0 { p0 } else { 1.0 };
-        if layout.dim() == 0 {
-            scan.push((l, k0, b0, p0));
+        let start = design(k0, b0, l);
+        let layout = layout(k_scale, b0, Tether::Fixed { length_m: l });
+        let p0 = tracked.power(start);
+        if layout.dim == 0 {
+            scan.push((start, p0));
             continue;
         }
-        let local = Local {
-            objective: &objective,
-            layout,
-            p_ref_w: p_ref,
-        };
-        let x0 = layout.encode(k0, b0, l);
-        let (tol, iters, restarts) = if length_free {
-            (1e-6, 300, 0)
-        } else {
-            (settings.rel_tol, settings.max_iterations, MAX_RESTARTS)
-        };
-        let (x, cost, st, nt) = refine(&local, x0, tol, iters, restarts);
+        let local = Local::new(&tracked, layout, p0);
+        let runs = if length_free { (1e-6, 300, 0) } else { full };
+        let (found, p, res) = refine(&local, &start, runs);
         if !length_free {
-            status = st;
-            note = nt;
+            status = res.status;
+            note = res.note;
         }
-        let (k, b, _) = layout.decode(&x);
-        scan.push((l, k, b, -cost * p_ref));
+        scan.push((found, p));
     }
     if length_free {
-        // Local maxima of the scan first, then the rest, by power.
-        let p = |i: usize| scan[i].3;
-        let mut order: Vec<usize> = (0..scan.len()).collect();
-        let is_peak =
-            |i: usize| (i == 0 || p(i) >= p(i - 1)) && (i + 1 == scan.len() || p(i) >= p(i + 1));
-        order.sort_by(|&a, &b| is_peak(b).cmp(&is_peak(a)).then(p(b).total_cmp(&p(a))));
-        let mut best_run: Option<(f64, Status, Option<String>)> = None;
-        for &i in order.iter().take(settings.refine_starts) {
-            let (l, k, b, p_scan) = scan[i];
-            let k_scale = seed(buoy, hydro, sea, problem, l).2;
-            let layout = kb(
-                k_scale,
-                b,
-                LengthSlot::Free {
-                    min: lmin,
-                    max: lmax,
-                },
-            );
-            let p_ref = if p_scan.is_finite() && p_scan > 0.0 {
-                p_scan
-            } else {
-                1.0
-            };
-            let local = Local {
-                objective: &objective,
-                layout,
-                p_ref_w: p_ref,
-            };
-            let (_, cost, st, nt) = refine(
-                &local,
-                layout.encode(k, b, l),
-                settings.rel_tol,
-                settings.max_iterations,
-                MAX_RESTARTS,
-            );
-            let p_run = -cost * p_ref;
-            if best_run.as_ref().is_none_or(|(bp, _, _)| p_run > *bp) {
-                best_run = Some((p_run, st, nt));
-            }
-        }
-        if let Some((_, st, nt)) = best_run {
+        // Full (K, B, L) refinements from the best scan points.
+        let from_scan = |i: usize| {
+            let (start, p_scan) = scan[i];
+            let k_scale = seed(buoy, hydro, sea, problem, start.tether_length_m).2;
+            let layout = layout(k_scale, start.damping_n_s_m, tether);
+            let local = Local::new(&tracked, layout, p_scan);
+            let (_, p, res) = refine(&local, &start, full);
+            (p, res.status, res.note)
+        };
+        let powers: Vec<f64> = scan.iter().map(|s| s.1).collect();
+        let best = best_refinement(
+            &candidates(&powers),
+            settings.refine_starts,
+            from_scan,
+            |r| r.0,
+        );
+        if let Some((_, st, nt)) = best {
             status = st;
             note = nt;
         }
     }
-    let mut best = objective.best.get();
-    if !best.power_w.is_finite() {
+    let mut found = Outcome {
+        best: tracked.best(),
+        status,
+        note,
+        evaluations: 0,
+    };
+    if !found.best.power_w.is_finite() {
         return Err(OptimiseError::InvalidInput {
             field: "sea",
             value: f64::NAN,
@@ -557,36 +352,28 @@ pub fn optimise_sea_state(
         });
     }
     // Snap L onto a bound it practically sits on, if that is no worse.
-    if length_free {
-        let range = lmax - lmin;
-        for bound in [lmin, lmax] {
-            if (best.l - bound).abs() <= BOUND_TOL * range && best.l != bound {
-                let p = objective.power(best.k, best.b, bound);
-                if p >= best.power_w * (1.0 - 1e-12) {
-                    best = Best {
-                        power_w: p,
-                        l: bound,
-                        ..best
-                    };
-                }
-            }
-        }
-    }
-    let pto = PtoSettings {
-        stiffness_n_m: best.k,
-        damping_n_s_m: best.b,
-        tether_length_m: best.l,
-    };
+    snap_length(
+        &mut found,
+        (lmin, lmax),
+        LengthSnap {
+            put_within: BOUND_TOL,
+            reoptimise_within: None,
+            tol: 1e-12,
+        },
+        |pto| tracked.power(pto),
+        |_, _| unreachable!("no re-optimisation on a bound"),
+    );
+    let pto = found.best.pto;
     let response = solve_sea_response(buoy, hydro, sea, &pto, drag, depth_factor)?;
-    let range = (lmax - lmin).max(f64::MIN_POSITIVE);
+    let (lower, upper) = tether.at_bounds(pto.tether_length_m);
     Ok(SeaStateOptimum {
         pto,
         response,
-        evaluations: objective.evaluations.get(),
-        status,
-        at_lower_tether_bound: length_free && (best.l - lmin) <= BOUND_TOL * range,
-        at_upper_tether_bound: length_free && (lmax - best.l) <= BOUND_TOL * range,
-        note,
+        evaluations: tracked.evaluations(),
+        status: found.status,
+        at_lower_tether_bound: lower,
+        at_upper_tether_bound: upper,
+        note: found.note,
     })
 }
 

@@ -61,13 +61,6 @@ pub(crate) fn validate_case(
     Ok(())
 }
 
-fn fixed(v: Variable) -> Option<f64> {
-    match v {
-        Variable::Fixed(x) => Some(x),
-        Variable::Free => None,
-    }
-}
-
 /// Scale of K: the heave-resonance stiffness (m + A33) omega^2 (P15).
 fn stiffness_reference_n_m(model: &PowerModel) -> f64 {
     let h = model.hydro();
@@ -110,9 +103,9 @@ pub(crate) fn refine_from(
         model.hydro().damping_heave_n_s_m.max(1.0)
     };
     let layout = Layout::smooth(
-        fixed(problem.stiffness),
+        problem.stiffness.fixed(),
         k_scale,
-        fixed(problem.damping),
+        problem.damping.fixed(),
         b_scale,
         tether,
     );
@@ -175,8 +168,13 @@ pub(crate) fn seed_at(
     ) {
         Some((k, b, p)) => (design(k, b, l), p),
         None => {
-            let k = fixed(problem.stiffness).unwrap_or_else(|| stiffness_reference_n_m(model));
-            let b = fixed(problem.damping)
+            let k = problem
+                .stiffness
+                .fixed()
+                .unwrap_or_else(|| stiffness_reference_n_m(model));
+            let b = problem
+                .damping
+                .fixed()
                 .unwrap_or_else(|| model.hydro().damping_heave_n_s_m.max(1.0));
             *evaluations += 1;
             (design(k, b, l), model.power(&sys, k, b, amp))

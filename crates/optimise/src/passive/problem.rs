@@ -29,6 +29,16 @@ pub enum Variable {
     Fixed(f64),
 }
 
+impl Variable {
+    /// The value it is held at, `None` when searched.
+    pub fn fixed(self) -> Option<f64> {
+        match self {
+            Variable::Fixed(x) => Some(x),
+            Variable::Free => None,
+        }
+    }
+}
+
 /// What to optimise at one frequency.
 #[derive(Debug, Clone, Copy, PartialEq, Serialize, Deserialize)]
 pub struct Problem {

@@ -97,6 +97,11 @@ impl<'t, O: Objective> Local<'t, O> {
         }
     }
 
+    /// The search variables.
+    pub fn layout(&self) -> &Layout {
+        &self.layout
+    }
+
     /// The reference power P_ref, W.
     pub fn p_ref_w(&self) -> f64 {
         self.p_ref_w

@@ -25,7 +25,7 @@ use serde::Serialize;
 use spamd_model::response::LinearSystem;
 use spamd_model::{Buoy, Complex, HydroCoefficients, PtoSettings, WaveCase};
 
-use super::limits::{active_names, limit_value, LimitName, LimitValue, Limits};
+use super::limits::{active_names, limit_value, LimitMap, LimitName, LimitValue, Limits};
 use super::socp::{Bound, ComplexCone, CubeCone, Socp, SolveStatus};
 use super::{validate_inputs, ConstrainedError, ConstrainedSettings};
 
@@ -134,13 +134,10 @@ pub(crate) fn any_force_unchecked(
     // Cone index per entry (None: not a cone).
     let mut cone_of = Vec::new();
     for &(name, limit) in &entries {
-        let coeff = match name {
-            LimitName::Stroke if stroke_free => None,
-            LimitName::Stroke => Some([0.0, 1.0, lever]),
-            LimitName::Surge => Some([1.0, 0.0, 0.0]),
-            LimitName::Heave => Some([0.0, 1.0, 0.0]),
-            LimitName::Pitch => Some([0.0, 0.0, 1.0]),
-            LimitName::PtoForce | LimitName::Taut => None,
+        let coeff = match name.map(lever) {
+            _ if name == LimitName::Stroke && stroke_free => None,
+            LimitMap::Motion(c) => Some(c),
+            LimitMap::Force => None,
         };
         cone_of.push(coeff.map(|c| {
             socp.cones.push(cone(c, Bound::Const(limit * w)));
@@ -197,13 +194,8 @@ pub(crate) fn any_force_unchecked(
         .iter()
         .zip(&cone_of)
         .map(|(&(name, limit), cone)| {
-            let value = match name {
-                LimitName::Stroke => (velocity[1] + velocity[2] * lever).norm() / w,
-                LimitName::Surge => velocity[0].norm() / w,
-                LimitName::Heave => velocity[1].norm() / w,
-                LimitName::Pitch => velocity[2].norm() / w,
-                LimitName::PtoForce | LimitName::Taut => 0.0,
-            };
+            // Force limits do not apply (entries holds amplitudes only).
+            let value = name.map(lever).value(&velocity, w, zero);
             let dual = optimal.then(|| cone.map_or(0.0, |k| ps * sol.sensitivity[k] * w));
             let mut v = limit_value(name, limit, if optimal { value } else { 0.0 }, dual, tol);
             if cone.is_none() {

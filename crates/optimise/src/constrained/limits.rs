@@ -1,6 +1,8 @@
 //! Amplitude, stroke and force limits (SPEC section 9) and their names.
 
+use nalgebra::Vector3;
 use serde::{Deserialize, Serialize};
+use spamd_model::Complex;
 
 use super::ConstrainedError;
 
@@ -38,7 +40,55 @@ impl LimitName {
 
     /// Whether the limit bounds a motion amplitude (as opposed to a force).
     pub fn is_amplitude(self) -> bool {
-        !matches!(self, LimitName::PtoForce | LimitName::Taut)
+        matches!(self.map(0.0), LimitMap::Motion(_))
+    }
+}
+
+/// The linear map whose modulus a limit bounds (SPEC 9.2).
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub(crate) enum LimitMap {
+    /// A motion amplitude |c . X| of the displacement phasors
+    /// X = u / (j omega) (surge m, heave m, pitch rad), i.e. |c . u| / omega
+    /// of the velocities, for a real row c.
+    Motion([f64; 3]),
+    /// The PTO force amplitude |f| along the tether.
+    Force,
+}
+
+impl LimitName {
+    /// This limit's map, for the pitch lever r sin(alpha) of the tether
+    /// (the stroke is dL = X_z + r sin(alpha) X_theta, the tether Jacobian).
+    pub(crate) fn map(self, lever_m: f64) -> LimitMap {
+        match self {
+            LimitName::Stroke => LimitMap::Motion([0.0, 1.0, lever_m]),
+            LimitName::Surge => LimitMap::Motion([1.0, 0.0, 0.0]),
+            LimitName::Heave => LimitMap::Motion([0.0, 1.0, 0.0]),
+            LimitName::Pitch => LimitMap::Motion([0.0, 0.0, 1.0]),
+            LimitName::PtoForce | LimitName::Taut => LimitMap::Force,
+        }
+    }
+}
+
+impl LimitMap {
+    /// c . v for the motion row `c` and phasors `v` (velocities or
+    /// displacements); terms with c_i = 0 are left out.
+    pub(crate) fn combine(c: &[f64; 3], v: &Vector3<Complex>) -> Complex {
+        c.iter()
+            .zip(v.iter())
+            .filter(|(c, _)| **c != 0.0)
+            .map(|(&c, &v)| v * c)
+            .reduce(|a, b| a + b)
+            .unwrap_or_default()
+    }
+
+    /// The limited quantity: |c . motion| / `per` for a motion limit
+    /// (`per` = omega for velocities, 1 for displacements), |`force_n`| for a
+    /// force limit.
+    pub(crate) fn value(&self, motion: &Vector3<Complex>, per: f64, force_n: Complex) -> f64 {
+        match self {
+            LimitMap::Motion(c) => Self::combine(c, motion).norm() / per,
+            LimitMap::Force => force_n.norm(),
+        }
     }
 }
 

@@ -55,16 +55,11 @@ fn evaluate(
     let r = solve_response(buoy, hydro, pto, wave.amplitude_m, &wave.drag).ok()?;
     let w = hydro.omega_rad_s;
     let z_pto = Complex::new(pto.damping_n_s_m, -pto.stiffness_n_m / w);
-    let force = (z_pto * r.tether_velocity_m_s).norm();
+    let force = z_pto * r.tether_velocity_m_s;
+    let lever = buoy.pitch_lever_m();
     let values = entries
         .iter()
-        .map(|&(name, _)| match name {
-            LimitName::Stroke => r.tether_extension_m.norm(),
-            LimitName::Surge => r.displacement[0].norm(),
-            LimitName::Heave => r.displacement[1].norm(),
-            LimitName::Pitch => r.displacement[2].norm(),
-            LimitName::PtoForce | LimitName::Taut => force,
-        })
+        .map(|&(name, _)| name.map(lever).value(&r.displacement, 1.0, force))
         .collect::<Vec<_>>();
     if !r.power.total_w.is_finite() || values.iter().any(|v| !v.is_finite()) {
         return None;

@@ -16,7 +16,7 @@ use spamd_model::{
     Buoy, Complex, DragOutcome, DragStatus, HydroCoefficients, PtoSettings, WaveCase,
 };
 
-use super::limits::{active_names, limit_value, LimitName, LimitValue, Limits};
+use super::limits::{active_names, limit_value, LimitMap, LimitName, LimitValue, Limits};
 use super::socp::{Bound, ComplexCone, Socp, SolveStatus};
 use super::{validate_inputs, ConstrainedError, ConstrainedSettings};
 
@@ -64,6 +64,7 @@ pub struct ReactiveOptimum {
 #[derive(Debug, Clone, Copy)]
 pub(crate) struct Plant {
     pub omega: f64,
+    pub lever_m: f64,
     pub u0: Vector3<Complex>,
     pub w: Vector3<Complex>,
     pub v0: Complex,
@@ -82,6 +83,7 @@ impl Plant {
         let w = lu.solve(&jac)?;
         Some(Self {
             omega: system.omega_rad_s,
+            lever_m: system.jacobian[2],
             u0,
             w,
             v0: jac.dot(&u0),
@@ -89,16 +91,17 @@ impl Plant {
         })
     }
 
-    /// (alpha, beta) of the complex affine map f -> alpha f + beta whose
-    /// modulus, divided by `divisor`, is the limited quantity.
+    /// (alpha, beta, divisor) of the complex affine map f -> alpha f + beta
+    /// whose modulus, divided by `divisor`, is the limited quantity: the
+    /// limit's map of u = u0 + w f, or f itself.
     fn affine(&self, name: LimitName) -> (Complex, Complex, f64) {
-        let one = Complex::new(1.0, 0.0);
-        match name {
-            LimitName::Stroke => (self.g, self.v0, self.omega),
-            LimitName::Surge => (self.w[0], self.u0[0], self.omega),
-            LimitName::Heave => (self.w[1], self.u0[1], self.omega),
-            LimitName::Pitch => (self.w[2], self.u0[2], self.omega),
-            LimitName::PtoForce | LimitName::Taut => (one, Complex::new(0.0, 0.0), 1.0),
+        match name.map(self.lever_m) {
+            LimitMap::Motion(c) => (
+                LimitMap::combine(&c, &self.w),
+                LimitMap::combine(&c, &self.u0),
+                self.omega,
+            ),
+            LimitMap::Force => (Complex::new(1.0, 0.0), Complex::new(0.0, 0.0), 1.0),
         }
     }
 }

@@ -2,18 +2,23 @@
 //! maximising the absorbed power under the limits, by Nelder-Mead (argmin)
 //! on a quadratic penalty of the relative violations, from SOCP-derived
 //! starts. Each evaluation is the full model response (drag fixed point of
-//! SPEC section 4). The bounds are kept by reflection (|K|, |B|, L folded
-//! into its box), so every evaluated design is admissible.
+//! SPEC section 4). The bounds are kept by the search core's folded maps
+//! (|K|, |B|, L reflected into its box), so every evaluated design is
+//! admissible; the Nelder-Mead runs and their status are the core's too.
 
-use argmin::core::{CostFunction, Executor, State};
-use argmin::solver::neldermead::NelderMead;
+use std::cell::Cell;
+
+use argmin::core::CostFunction;
 use serde::Serialize;
 use spamd_model::{
     solve_response, Buoy, Complex, DragOutcome, HydroCoefficients, PtoSettings, WaveCase,
 };
 
 use super::limits::{active_names, limit_value, LimitName, LimitValue, Limits};
-use super::{ConstrainedSettings, Tether};
+use super::ConstrainedSettings;
+use crate::search::nelder_mead::{self, initial_simplex};
+use crate::search::{Layout, Status};
+use crate::tether::Tether;
 
 /// The best spring-damper design found under the limits: passive
 /// (K_pto >= 0) for [`super::ConstrainedReport::passive`], K_pto of either
@@ -36,6 +41,11 @@ pub struct PassiveOptimum {
     pub drag: DragOutcome,
     /// Model evaluations spent.
     pub evaluations: usize,
+    /// How the last penalty stage of the search that found the design
+    /// ended (`Failed` with a note when no start gave a solvable design).
+    pub status: Status,
+    /// Why the status is not `Converged`, if known.
+    pub note: Option<String>,
 }
 
 /// A design evaluated: power and each limited quantity.
@@ -71,54 +81,23 @@ fn evaluate(
     })
 }
 
-fn reflect(x: f64, lo: f64, hi: f64) -> f64 {
-    if hi <= lo {
-        return lo;
-    }
-    let w = hi - lo;
-    let mut t = (x - lo).rem_euclid(2.0 * w);
-    if t > w {
-        t = 2.0 * w - t;
-    }
-    lo + t
-}
-
-struct Problem<'a> {
+/// The cost of one penalty stage: -P / P_scale plus `penalty` times the
+/// squared relative violations of the limits tightened by `margin` (so the
+/// quadratic penalty's small overshoot stays inside the limit); 1e12 where
+/// the model cannot solve the design.
+struct Penalised<'a> {
     buoy: &'a Buoy,
     hydro: &'a HydroCoefficients,
     wave: &'a WaveCase,
     entries: &'a [(LimitName, f64)],
-    k_scale: f64,
-    b_scale: f64,
-    tether: (f64, f64),
+    layout: Layout,
     power_scale: f64,
     penalty: f64,
-    signed_stiffness: bool,
     margin: f64,
-    evaluations: std::cell::Cell<usize>,
+    evaluations: Cell<usize>,
 }
 
-impl Problem<'_> {
-    fn design(&self, x: &[f64]) -> PtoSettings {
-        let (lo, hi) = self.tether;
-        let l = if hi > lo {
-            reflect(lo + x[2] * (hi - lo), lo, hi)
-        } else {
-            lo
-        };
-        PtoSettings {
-            stiffness_n_m: if self.signed_stiffness {
-                x[0] * self.k_scale
-            } else {
-                x[0].abs() * self.k_scale
-            },
-            damping_n_s_m: x[1].abs() * self.b_scale,
-            tether_length_m: l,
-        }
-    }
-
-    /// Squared relative violations of the limits tightened by `margin`
-    /// (so the quadratic penalty's small overshoot stays inside the limit).
+impl Penalised<'_> {
     fn violation_sq(&self, values: &[f64]) -> f64 {
         self.entries
             .iter()
@@ -128,13 +107,13 @@ impl Problem<'_> {
     }
 }
 
-impl CostFunction for Problem<'_> {
+impl CostFunction for &Penalised<'_> {
     type Param = Vec<f64>;
     type Output = f64;
 
     fn cost(&self, x: &Self::Param) -> Result<f64, argmin::core::Error> {
         self.evaluations.set(self.evaluations.get() + 1);
-        let pto = self.design(x);
+        let pto = self.layout.decode(x);
         Ok(
             match evaluate(self.buoy, self.hydro, self.wave, &pto, self.entries) {
                 Some(e) => {
@@ -163,109 +142,77 @@ pub(crate) fn passive_unchecked(
     settings: &ConstrainedSettings,
 ) -> PassiveOptimum {
     let entries = limits.entries(buoy.pretension_n);
-    let range = tether.range_m();
-    let free_l = range.1 > range.0;
-    let mut best: Option<(PtoSettings, Eval, f64)> = None;
+    let mut best: Option<(PtoSettings, Eval, f64, Status, Option<String>)> = None;
     let mut evaluations = 0;
     for start in starts {
-        let k_scale = start.stiffness_n_m.abs().max(1e4);
-        let b_scale = start.damping_n_s_m.abs().max(1e4);
-        let l_frac = if free_l {
-            (start.tether_length_m.clamp(range.0, range.1) - range.0) / (range.1 - range.0)
-        } else {
-            0.0
-        };
-        let k0 = if signed_stiffness {
-            start.stiffness_n_m
-        } else {
-            start.stiffness_n_m.max(0.0)
-        };
-        let mut x = vec![k0 / k_scale, start.damping_n_s_m.max(0.0) / b_scale];
-        if free_l {
-            x.push(l_frac);
-        }
+        let layout = Layout::folded(
+            start.stiffness_n_m.abs().max(1e4),
+            signed_stiffness,
+            start.damping_n_s_m.abs().max(1e4),
+            tether,
+        );
+        let mut x = layout.encode(start);
+        let (mut status, mut note) = (Status::Converged, None);
+        // Penalty stages, each a Nelder-Mead run from the last one's best
+        // vertex with a simplex 0.3 times as large (K and B relative to
+        // their values, L 0.25 of the step in its range).
         let mut step = 0.2;
         for &penalty in &settings.passive_penalties {
-            let problem = Problem {
+            let cost = Penalised {
                 buoy,
                 hydro,
                 wave,
                 entries: &entries,
-                k_scale,
-                b_scale,
-                tether: range,
+                layout,
                 power_scale: power_scale_w.max(f64::MIN_POSITIVE),
                 penalty,
-                signed_stiffness,
                 margin: settings.passive_margin,
-                evaluations: std::cell::Cell::new(0),
+                evaluations: Cell::new(0),
             };
-            let mut simplex = vec![x.clone()];
-            for i in 0..x.len() {
-                let mut p = x.clone();
-                let s = if i == 2 {
-                    0.25 * step
-                } else {
-                    step * x[i].abs().max(0.05)
-                };
-                p[i] += s;
-                simplex.push(p);
-            }
-            let solver = match NelderMead::new(simplex).with_sd_tolerance(1e-12) {
-                Ok(s) => s,
-                Err(_) => break,
-            };
-            let run = Executor::new(problem, solver)
-                .configure(|s| s.max_iters(settings.passive_max_iters))
-                .run();
-            match run {
-                Ok(res) => {
-                    evaluations += res
-                        .problem
-                        .problem
-                        .as_ref()
-                        .map_or(0, |p| p.evaluations.get());
-                    if let Some(p) = res.state().get_best_param() {
-                        x = p.clone();
+            let steps: Vec<f64> = (0..x.len())
+                .map(|i| {
+                    if Some(i) == layout.length_index() {
+                        0.25
+                    } else {
+                        x[i].abs().max(0.05)
                     }
+                })
+                .collect();
+            let simplex = initial_simplex(&x, &steps, step);
+            match nelder_mead::run(&cost, simplex, 1e-12, settings.passive_max_iters) {
+                Ok(run) => {
+                    evaluations += cost.evaluations.get();
+                    if let Some(p) = run.param {
+                        x = p;
+                    }
+                    (status, note) = (run.status, run.note);
                 }
-                Err(_) => break,
+                Err(e) => {
+                    (status, note) = (Status::Failed, Some(e));
+                    break;
+                }
             }
             step *= 0.3;
         }
-        let probe = Problem {
-            buoy,
-            hydro,
-            wave,
-            entries: &entries,
-            k_scale,
-            b_scale,
-            tether: range,
-            power_scale: 1.0,
-            penalty: 0.0,
-            signed_stiffness,
-            margin: 0.0,
-            evaluations: std::cell::Cell::new(0),
-        };
-        let pto = probe.design(&x);
+        let pto = layout.decode(&x);
         if let Some(e) = evaluate(buoy, hydro, wave, &pto, &entries) {
             let viol = max_violation(&entries, &e.values);
             let better = match &best {
                 None => true,
-                Some((_, b, bv)) => {
+                Some((_, b, bv, _, _)) => {
                     let feas = viol <= settings.feasibility_tol;
                     let bfeas = *bv <= settings.feasibility_tol;
                     (feas && !bfeas) || (feas == bfeas && e.power_w > b.power_w)
                 }
             };
             if better {
-                best = Some((pto, e, viol));
+                best = Some((pto, e, viol, status, note));
             }
         }
     }
     let tol = settings.active_tol;
     match best {
-        Some((pto, e, viol)) => {
+        Some((pto, e, viol, status, note)) => {
             let values: Vec<LimitValue> = entries
                 .iter()
                 .zip(&e.values)
@@ -280,6 +227,8 @@ pub(crate) fn passive_unchecked(
                 limits: values,
                 drag: e.drag,
                 evaluations,
+                status,
+                note,
             }
         }
         None => PassiveOptimum {
@@ -297,6 +246,8 @@ pub(crate) fn passive_unchecked(
                 damping_heave_n_s_m: 0.0,
             },
             evaluations,
+            status: Status::Failed,
+            note: Some("no start gave a design the model could solve".into()),
         },
     }
 }

@@ -28,7 +28,7 @@ pub(crate) mod snap;
 pub(crate) mod status;
 pub(crate) mod transform;
 
-pub(crate) use objective::{Best, Local, Objective, Tracked};
+pub(crate) use objective::{Local, Objective, Tracked};
 pub(crate) use snap::Outcome;
 pub use status::Status;
 pub(crate) use transform::{Layout, LengthStep, Steps};

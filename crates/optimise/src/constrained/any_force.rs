@@ -25,9 +25,10 @@ use serde::Serialize;
 use spamd_model::response::LinearSystem;
 use spamd_model::{Buoy, Complex, HydroCoefficients, PtoSettings, WaveCase};
 
+use super::error::ConstrainedError;
 use super::limits::{active_names, limit_value, LimitMap, LimitName, LimitValue, Limits};
+use super::settings::{validate_inputs, ConstrainedSettings};
 use super::socp::{Bound, ComplexCone, CubeCone, Socp, SolveStatus};
-use super::{validate_inputs, ConstrainedError, ConstrainedSettings};
 
 /// The any-force (3-DOF actuator) bound at one frequency.
 #[derive(Debug, Clone, PartialEq, Serialize)]

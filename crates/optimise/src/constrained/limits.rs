@@ -4,7 +4,7 @@ use nalgebra::Vector3;
 use serde::{Deserialize, Serialize};
 use spamd_model::Complex;
 
-use super::ConstrainedError;
+use super::error::ConstrainedError;
 
 /// Which limit a constraint is.
 #[derive(Debug, Clone, Copy, PartialEq, Eq, Hash, PartialOrd, Ord, Serialize, Deserialize)]

@@ -15,7 +15,7 @@ use spamd_model::{
 };
 
 use super::limits::{active_names, limit_value, LimitName, LimitValue, Limits};
-use super::ConstrainedSettings;
+use super::settings::ConstrainedSettings;
 use crate::search::nelder_mead::{self, initial_simplex};
 use crate::search::{Layout, Status};
 use crate::tether::Tether;

@@ -16,9 +16,10 @@ use spamd_model::{
     Buoy, Complex, DragOutcome, DragStatus, HydroCoefficients, PtoSettings, WaveCase,
 };
 
+use super::error::ConstrainedError;
 use super::limits::{active_names, limit_value, LimitMap, LimitName, LimitValue, Limits};
+use super::settings::{validate_inputs, ConstrainedSettings};
 use super::socp::{Bound, ComplexCone, Socp, SolveStatus};
-use super::{validate_inputs, ConstrainedError, ConstrainedSettings};
 
 /// The optimal tether force of sub-problem 1 at one frequency and one L.
 #[derive(Debug, Clone, PartialEq, Serialize)]

@@ -6,7 +6,8 @@ use super::*;
 use spamd_model::power::DepthFactor;
 use spamd_model::response::LinearSystem;
 use spamd_model::{
-    solve_response, BuoySpec, Complex, DragModel, DragSettings, Environment, HydroTable,
+    solve_response, Buoy, BuoySpec, Complex, DragModel, DragSettings, Environment,
+    HydroCoefficients, HydroSource, HydroTable, PtoSettings, WaveCase,
 };
 
 const FREQS: [f64; 6] = [0.34, 0.5, 0.7, 0.9, 1.1, 1.4];

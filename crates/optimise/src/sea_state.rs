@@ -51,7 +51,7 @@ use crate::passive::{optimise_frequency, Problem, Settings, Status};
 use crate::search::nelder_mead::{self, Plan, Progress};
 use crate::search::scan::{best_refinement, candidates, scan_lengths};
 use crate::search::snap::{snap_length, LengthSnap};
-use crate::search::{design, Layout, LengthStep, Local, Objective, Outcome, Steps, Tracked};
+use crate::search::{design, LengthStep, Local, Objective, Outcome, Steps, Tracked};
 use crate::tether::{Tether, BOUND_TOL};
 
 /// Relative tolerance of the drag fixed point inside the search.
@@ -260,15 +260,6 @@ pub fn optimise_sea_state(
     let tether = problem.tether;
     let (lmin, lmax) = tether.range_m();
     let length_free = tether.is_free();
-    let layout = |k_scale: f64, b_scale: f64, tether: Tether| {
-        Layout::smooth(
-            problem.stiffness.fixed(),
-            k_scale,
-            problem.damping.fixed(),
-            b_scale,
-            tether,
-        )
-    };
     // Nelder-Mead from `start` with (tolerance, iteration cap, restarts).
     let refine = |local: &Local<'_, SeaPower<'_>>,
                   start: &PtoSettings,
@@ -301,7 +292,7 @@ pub fn optimise_sea_state(
     for &l in &lengths {
         let (k0, b0, k_scale) = seed(buoy, hydro, sea, problem, l);
         let start = design(k0, b0, l);
-        let layout = layout(k_scale, b0, Tether::Fixed { length_m: l });
+        let layout = problem.layout(k_scale, b0, Tether::Fixed { length_m: l });
         let p0 = tracked.power(start);
         if layout.dim == 0 {
             scan.push((start, p0));
@@ -321,7 +312,7 @@ pub fn optimise_sea_state(
         let from_scan = |i: usize| {
             let (start, p_scan) = scan[i];
             let k_scale = seed(buoy, hydro, sea, problem, start.tether_length_m).2;
-            let layout = layout(k_scale, start.damping_n_s_m, tether);
+            let layout = problem.layout(k_scale, start.damping_n_s_m, tether);
             let local = Local::new(&tracked, layout, p_scan);
             let (_, p, res) = refine(&local, &start, full);
             (p, res.status, res.note)

@@ -59,7 +59,7 @@ impl SolveStatus {
 pub(crate) enum Bound {
     /// A constant c > 0.
     Const(f64),
-    /// A variable z[i] (epigraph).
+    /// A variable z\[i\] (epigraph).
     Var(usize),
 }
 
@@ -73,7 +73,7 @@ pub(crate) struct ComplexCone {
     pub bound: Bound,
 }
 
-/// z[t] >= z[r]^3 with z[r] >= 0 (power cone (t, 1, r), alpha = 1/3).
+/// z\[t\] >= z\[r\]^3 with z\[r\] >= 0 (power cone (t, 1, r), alpha = 1/3).
 #[derive(Debug, Clone, Copy)]
 pub(crate) struct CubeCone {
     pub t: usize,

@@ -2,10 +2,10 @@
 //! (frozen-drag) (K, B) at each length, local refinement of the best few scan
 //! points in (K, B, L), snapping onto bounds, and the final evaluation.
 
+use std::cell::Cell;
+
 use spamd_model::modal::surge_pendulum_rad_s;
 use spamd_model::{evaluate, Buoy, HydroCoefficients, PtoSettings, WaveCase};
-
-use std::cell::Cell;
 
 use super::closed_form::frozen_drag_seed;
 use super::objective::{PowerModel, WarmPower};
@@ -15,7 +15,7 @@ use crate::search::nelder_mead::{Plan, Progress};
 use crate::search::scan::{best_refinement, candidates, scan_lengths};
 use crate::search::snap::{snap_length, snap_stiffness, LengthSnap};
 use crate::search::{
-    design, lbfgs, nelder_mead, Layout, LengthStep, Local, Objective, Outcome, Steps, Tracked,
+    design, lbfgs, nelder_mead, LengthStep, Local, Objective, Outcome, Steps, Tracked,
 };
 use crate::tether::BOUND_TOL;
 
@@ -102,13 +102,7 @@ pub(crate) fn refine_from(
     } else {
         model.hydro().damping_heave_n_s_m.max(1.0)
     };
-    let layout = Layout::smooth(
-        problem.stiffness.fixed(),
-        k_scale,
-        problem.damping.fixed(),
-        b_scale,
-        tether,
-    );
+    let layout = problem.layout(k_scale, b_scale, tether);
     let tracked = Tracked::new(WarmPower::new(model, layout.fixed_length(), amp));
     let local = Local::new(&tracked, layout, p_ref_w);
     // The start itself is a candidate (also when nothing is free).
@@ -224,13 +218,11 @@ pub(crate) fn global_search(model: &PowerModel, problem: &Problem, settings: &Se
         r.best.power_w
     })
     .expect("at least one refinement start");
-    // Snap onto bounds that the transforms approach only asymptotically.
-    let count = |p: f64| {
-        evaluations.set(evaluations.get() + 1);
-        p
-    };
+    // Snap onto bounds that the transforms approach only asymptotically;
+    // a design put on a bound is evaluated from a cold drag start.
     let fresh = |pto: PtoSettings| {
-        count(WarmPower::new(model, Some(pto.tether_length_m), [1.0, 1.0]).power_w(&pto))
+        evaluations.set(evaluations.get() + 1);
+        WarmPower::new(model, Some(pto.tether_length_m), [1.0, 1.0]).power_w(&pto)
     };
     snap_length(
         &mut found,

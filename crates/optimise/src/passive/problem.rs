@@ -4,6 +4,7 @@ use serde::{Deserialize, Serialize};
 use spamd_model::Buoy;
 
 use crate::error::{invalid, OptimiseError};
+use crate::search::Layout;
 use crate::tether::Tether;
 
 /// The local refinement method.
@@ -73,6 +74,18 @@ impl Problem {
             },
             ..*self
         }
+    }
+
+    /// The search variables of this problem (the smooth transforms) with
+    /// the scales `k_scale`, `b_scale`, L free over `tether`.
+    pub(crate) fn layout(&self, k_scale: f64, b_scale: f64, tether: Tether) -> Layout {
+        Layout::smooth(
+            self.stiffness.fixed(),
+            k_scale,
+            self.damping.fixed(),
+            b_scale,
+            tether,
+        )
     }
 
     /// Checks the problem against `buoy`: fixed values finite and >= 0 (the

@@ -327,6 +327,7 @@ impl<'m> WarmPower<'m> {
 }
 
 impl Objective for WarmPower<'_> {
+    #[inline]
     fn power_w(&self, pto: &PtoSettings) -> f64 {
         let (k, b) = (pto.stiffness_n_m, pto.damping_n_s_m);
         let mut amp = self.amp.get();

@@ -53,6 +53,7 @@ impl<O: Objective> Tracked<O> {
     }
 
     /// Power of `pto`, W; counted, and recorded if the best so far.
+    #[inline]
     pub fn power(&self, pto: PtoSettings) -> f64 {
         let p = self.objective.power_w(&pto);
         self.evaluations.set(self.evaluations.get() + 1);
@@ -113,6 +114,7 @@ impl<'t, O: Objective> Local<'t, O> {
     }
 
     /// -P / P_ref at the search vector `x` (guarded).
+    #[inline]
     pub fn cost_at(&self, x: &[f64]) -> f64 {
         if x.iter().any(|v| !v.is_finite()) {
             return BAD_COST;

@@ -166,6 +166,7 @@ impl Layout {
     }
 
     /// The design at the search vector `x`.
+    #[inline]
     pub fn decode(&self, x: &[f64]) -> PtoSettings {
         let value = |slot: Slot| match slot {
             Slot::Fixed(v) => v,

@@ -98,6 +98,7 @@ struct Penalised<'a> {
 }
 
 impl Penalised<'_> {
+    /// Sum of the squared relative violations of the tightened limits.
     fn violation_sq(&self, values: &[f64]) -> f64 {
         self.entries
             .iter()

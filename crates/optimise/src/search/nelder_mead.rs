@@ -67,9 +67,9 @@ pub(crate) fn initial_simplex(x: &[f64], steps: &[f64], scale: f64) -> Vec<Vec<f
 /// What a restart has to improve to earn the next one.
 #[derive(Debug, Clone, Copy, PartialEq, Eq)]
 pub(crate) enum Progress {
-    /// The best power the objective has seen (every run counts, so at least
-    /// two runs are made); each run restarts from the previous run's best
-    /// vertex (SPEC 8.4).
+    /// The best power the objective has seen, whichever evaluation found it
+    /// (the first run always earns a restart); each run restarts from the
+    /// previous run's best vertex (SPEC 8.4).
     BestPower,
     /// The lowest cost of the runs, starting from the cost at the start
     /// (one evaluation); a run's best vertex replaces the restart point only

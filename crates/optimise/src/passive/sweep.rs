@@ -4,10 +4,11 @@
 use serde::Serialize;
 use spamd_model::{Buoy, HydroCoefficients, WaveCase};
 
-use super::global::{finish, global_search, refine_from, seed_at, validate_case, Found};
+use super::global::{finish, global_search, refine_from, seed_at, validate_case};
 use super::objective::PowerModel;
 use super::regime::{classify_regime, regime_boundaries, Regime, RegimeBoundary};
-use super::{Bounds, OptimiseError, Optimum, Problem, Settings, TetherChoice, Variable};
+use super::{OptimiseError, Optimum, Problem, Settings, Tether, Variable};
+use crate::search::design;
 
 /// K and B optimised at each of `lengths_m` (each a fixed tether length) at
 /// the frequency of `hydro`, warm-starting each length from the previous
@@ -22,7 +23,7 @@ pub fn tether_sweep(
     let free = Problem {
         stiffness: Variable::Free,
         damping: Variable::Free,
-        tether: TetherChoice::Fixed(1.0),
+        tether: Tether::Fixed { length_m: 1.0 },
     };
     for &l in lengths_m {
         validate_case(buoy, hydro, wave, &free.with_fixed_tether(l), settings)?;
@@ -34,32 +35,27 @@ pub fn tether_sweep(
     for &l in lengths_m {
         let problem = free.with_fixed_tether(l);
         let mut evaluations = 0;
-        let mut start = seed_at(&model, &problem, l, &mut amp, &mut evaluations);
+        let (mut start, mut p_start) = seed_at(&model, &problem, l, &mut amp, &mut evaluations);
         if let Some((k, b)) = previous {
             let p = model.power(&model.at_length(l), k, b, &mut amp);
             evaluations += 1;
-            if p.is_finite() && (start.2.is_nan() || p > start.2) {
-                start = (k, b, p);
+            if p.is_finite() && (p_start.is_nan() || p > p_start) {
+                (start, p_start) = (design(k, b, l), p);
             }
         }
-        let res = refine_from(
+        let mut found = refine_from(
             &model,
             &problem,
-            Err(l),
-            (start.0, start.1, l),
-            start.2,
+            problem.tether,
+            start,
+            p_start,
             amp,
             0.0,
             settings,
         );
-        evaluations += res.evaluations;
-        previous = Some((res.best.k, res.best.b));
-        let found = Found {
-            best: res.best,
-            status: res.status,
-            note: res.note,
-            evaluations,
-        };
+        evaluations += found.evaluations;
+        found.evaluations = evaluations;
+        previous = Some((found.best.pto.stiffness_n_m, found.best.pto.damping_n_s_m));
         out.push(finish(buoy, hydro, wave, &problem, found)?);
     }
     Ok(out)
@@ -158,11 +154,11 @@ pub fn paired_sweep(
     let room = generic.max_tether_length_m();
     let generic_problem = Problem {
         tether: match problem.tether {
-            TetherChoice::Fixed(l) => TetherChoice::Fixed(l),
-            TetherChoice::Range(b) => TetherChoice::Range(Bounds {
-                min: b.min.min(room),
-                max: b.max.min(room),
-            }),
+            Tether::Fixed { length_m } => Tether::Fixed { length_m },
+            Tether::Range { min_m, max_m } => Tether::Range {
+                min_m: min_m.min(room),
+                max_m: max_m.min(room),
+            },
         },
         ..*problem
     };

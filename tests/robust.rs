@@ -137,11 +137,7 @@ fn work_is_capped_before_anything_is_built() {
         ]
     });
     let cases = [
-        (
-            "grid",
-            base.clone(),
-            vec!["parameters", "<= 1000000 points"],
-        ),
+        ("grid", base.clone(), vec!["parameters", "<= 100000 points"]),
         (
             "frequencies",
             serde_json::json!({"schema_version": 1, "name": "f", "kind": "frequency_sweep",
@@ -154,6 +150,16 @@ fn work_is_capped_before_anything_is_built() {
                 "frequencies": {"range": {"from": 0.1, "to": 2, "count": 1000000}},
                 "parameters": [{"name": "buoy.mass_ratio",
                     "values": {"range": {"from": 1, "to": 4, "count": 1000}}}]}),
+            vec!["cases per variant", "<= 100000"],
+        ),
+        (
+            "cases",
+            serde_json::json!({"schema_version": 1, "name": "c", "kind": "design_sweep",
+            "frequencies": {"range": {"from": 0.1, "to": 2, "count": 200}},
+            "parameters": [
+                {"name": "buoy.mass_ratio", "values": {"range": {"from": 1, "to": 4, "count": 100}}},
+                {"name": "buoy.drag_coefficient", "values": {"range": {"from": 0.5, "to": 1.5, "count": 1000}}}
+            ]}),
             vec!["cases", "<= 10000000"],
         ),
     ];

@@ -21,7 +21,7 @@ pub(crate) const SWEEPABLE: &[&str] = &[
 ];
 
 /// Most points a design grid may have.
-pub(crate) const MAX_GRID_POINTS: usize = 1_000_000;
+pub(crate) const MAX_GRID_POINTS: usize = 100_000;
 
 /// The Cartesian product of the swept parameters, first parameter slowest.
 pub(crate) fn parameter_grid(

@@ -25,7 +25,7 @@ use crate::hydro::{HydroChoice, Source};
 pub const MAX_VALUES: usize = 1_000_000;
 
 /// Most variants (buoys times design-grid points) a study may have.
-pub const MAX_VARIANTS: usize = 1_000_000;
+pub const MAX_VARIANTS: usize = 100_000;
 
 /// Most cases a study may plan (its records are indexed at 32 bytes each).
 pub const MAX_CASES: usize = 10_000_000;

@@ -1,3 +1,4 @@
+#![warn(missing_docs)]
 //! # spamd-model
 //!
 //! Hydrodynamics and frequency-domain dynamics of a single-tether submerged

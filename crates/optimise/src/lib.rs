@@ -1,3 +1,4 @@
+#![warn(missing_docs)]
 //! # spamd-optimise
 //!
 //! Optimal PTO settings for the SPAMD (SPEC sections 7-10):

@@ -55,6 +55,11 @@ pub enum StudyError {
     /// A run folder cannot be plotted (missing, incomplete, unreadable records) or a figure failed to draw.
     #[error("plot: {0}")]
     Plot(String),
+    /// The work could not be done although the input was valid: a
+    /// computation that failed for the whole run (hydrodynamics, the
+    /// radiation kernel) or an internal inconsistency (exit code 1).
+    #[error("{0}")]
+    Failure(String),
     /// Reading or writing a file failed.
     #[error("{path}: {source}")]
     Io {
@@ -68,7 +73,7 @@ pub enum StudyError {
 impl StudyError {
     /// True for errors caused by the user's input (exit code 2 in the CLI).
     pub fn is_input(&self) -> bool {
-        !matches!(self, StudyError::Io { .. })
+        !matches!(self, StudyError::Io { .. } | StudyError::Failure(_))
     }
 
     /// Wraps an I/O error with its path.

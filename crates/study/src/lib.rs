@@ -1,3 +1,4 @@
+#![warn(missing_docs)]
 //! # spamd-study
 //!
 //! Declarative JSON studies for spamd. A study file is parsed with unknown

@@ -20,7 +20,7 @@ use crate::kinds::kind::Kind;
 use crate::study::common::Common;
 
 fn bad_record(e: serde_json::Error) -> StudyError {
-    StudyError::Request(format!("internal: a record on disk does not parse: {e}"))
+    StudyError::Failure(format!("internal: a record on disk does not parse: {e}"))
 }
 
 /// Feeds sorted records one variant at a time to the kind's digest; returns

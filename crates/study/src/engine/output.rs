@@ -107,7 +107,7 @@ impl Manifest {
 pub(crate) fn study_hash(text: &str) -> String {
     let text = text.strip_prefix('\u{feff}').unwrap_or(text);
     match serde_json::from_str::<Value>(text) {
-        Ok(v) => sha256_hex(v.to_string().as_bytes()),
+        Ok(v) => sha256_hex(numbers_as_f64(v).to_string().as_bytes()),
         Err(_) => sha256_hex(text.as_bytes()),
     }
 }
@@ -123,6 +123,22 @@ pub(crate) fn content_hash(text: &str, input_sha256: &[String]) -> String {
     sha256_hex(format!("{study} {}", input_sha256.join(" ")).as_bytes())
 }
 
+/// `v` with every number as an f64, so that `17` and `17.0` are the same
+/// study.
+fn numbers_as_f64(v: Value) -> Value {
+    match v {
+        Value::Number(n) => n
+            .as_f64()
+            .and_then(serde_json::Number::from_f64)
+            .map_or(Value::Number(n), Value::Number),
+        Value::Array(a) => Value::Array(a.into_iter().map(numbers_as_f64).collect()),
+        Value::Object(m) => {
+            Value::Object(m.into_iter().map(|(k, x)| (k, numbers_as_f64(x))).collect())
+        }
+        other => other,
+    }
+}
+
 /// True for the names a run writes into its folder (finished or not).
 pub(crate) fn is_run_file(name: &str) -> bool {
     [
@@ -136,9 +152,8 @@ pub(crate) fn is_run_file(name: &str) -> bool {
         INPUTS_DIR,
     ]
     .contains(&name)
-        || [".tmp", ".sorting", ".writing"]
-            .iter()
-            .any(|s| name.ends_with(s))
+        || ["study.tmp", "manifest.tmp"].contains(&name)
+        || [".sorting", ".writing"].iter().any(|s| name.ends_with(s))
 }
 
 /// SHA-256 of `bytes` as hex.
@@ -222,7 +237,7 @@ impl RecordWriter {
 /// One record as one line of JSON.
 pub(crate) fn to_line<T: Serialize>(record: &T) -> Result<String, StudyError> {
     serde_json::to_string(record)
-        .map_err(|e| StudyError::Request(format!("internal: a record does not serialise: {e}")))
+        .map_err(|e| StudyError::Failure(format!("internal: a record does not serialise: {e}")))
 }
 
 /// The CSV cell of a string: cells a spreadsheet would run as a formula

@@ -205,7 +205,7 @@ fn run_case<K: Kind>(
         Err(error) => Outcome::Failed { error },
         Ok(body) => {
             let value = serde_json::to_value(&body).map_err(|e| {
-                StudyError::Request(format!("internal: a record does not serialise: {e}"))
+                StudyError::Failure(format!("internal: a record does not serialise: {e}"))
             })?;
             match first_null(&value, "") {
                 Some(field) => Outcome::Failed {

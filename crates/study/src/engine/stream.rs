@@ -1,7 +1,7 @@
 //! Records on disk, streamed: the case indices of a results file (with a
 //! torn last line repaired), and every record of one or more results files
 //! in case order through an index of byte offsets. Memory grows with the
-//! number of cases only by the index (24 bytes a case), never by the
+//! number of cases only by the index (32 bytes a case), never by the
 //! records themselves.
 
 use std::fs::{File, OpenOptions};

@@ -36,7 +36,7 @@ pub(crate) fn summary_text<S: Serialize>(
         body: summary,
     };
     Ok(serde_json::to_string_pretty(&file).map_err(|e| {
-        StudyError::Request(format!("internal: the summary does not serialise: {e}"))
+        StudyError::Failure(format!("internal: the summary does not serialise: {e}"))
     })? + "\n")
 }
 

@@ -130,7 +130,7 @@ impl HydroProvider {
         buoys: impl IntoIterator<Item = &'b Buoy>,
         frequencies_rad_s: &[f64],
     ) -> Result<Self, StudyError> {
-        let fail = |e: ModelError| StudyError::Request(format!("hydrodynamics: {e}"));
+        let fail = |e: ModelError| StudyError::Failure(format!("hydrodynamics: {e}"));
         let mut geometries: Vec<(GeometryKey, Buoy)> = Vec::new();
         let mut seen = HashSet::new();
         for b in buoys {

@@ -72,7 +72,6 @@ pub(crate) trait Kind: Sized + Send + Sync + 'static {
         item: &Self::Item,
     ) -> Result<Self::Body, String>;
 
-    /// Summarises the sorted records of a complete run.
     /// Digests the records of one variant (all its cases, in plan order).
     /// Called once per variant while the sorted records stream past, so a
     /// run's summary never holds more than one variant's records.

@@ -209,8 +209,8 @@ fn name_owner(e: StudyError, kind: StudyKind) -> StudyError {
             .collect()
     });
     let message = match (&field, owners.is_empty()) {
-        (Some(f), false) => format!(
-            "{f}: only a {} study takes it, not a {} study",
+        (Some(_), false) => format!(
+            "only a {} study takes it, not a {} study",
             owners.join(" or "),
             kind.wire_name()
         ),

@@ -124,7 +124,7 @@ impl Kind for TimeDomainCheck {
                 ))
             })
             .collect::<Result<HashMap<_, _>, spamd_model::ModelError>>()
-            .map_err(|e| StudyError::Request(format!("radiation kernel: {e}")))
+            .map_err(|e| StudyError::Failure(format!("radiation kernel: {e}")))
     }
 
     fn run(

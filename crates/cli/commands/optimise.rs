@@ -103,6 +103,39 @@ fn flag_error(err: OptimiseError, args: &Args) -> CliError {
     CliError::input(err)
 }
 
+/// The `--json` output of `spamd optimise`: the optimum and, with limits,
+/// the constrained results beside it (docs/OUTPUTS.md section 10).
+#[derive(serde::Serialize)]
+struct OptimiseJson {
+    omega_rad_s: f64,
+    buoy: &'static str,
+    method: Method,
+    drag: spamd_model::DragModel,
+    wave_amplitude_m: f64,
+    tether_bounds_m: Option<[f64; 2]>,
+    tether_length_m: f64,
+    pto_stiffness_n_m: f64,
+    pto_damping_n_s_m: f64,
+    power_w: f64,
+    rcw: f64,
+    evaluations: usize,
+    optimiser_status: spamd_optimise::passive::Status,
+    optimiser_note: Option<String>,
+    drag_status: spamd_model::DragStatus,
+    drag_iterations: usize,
+    regime: spamd_optimise::passive::Regime,
+    at_lower_tether_bound: bool,
+    natural_frequencies_rad_s: [f64; 3],
+    power_heave_w: f64,
+    power_pitch_w: f64,
+    power_cross_w: f64,
+    psi_deg: f64,
+    capture_limits_rcw: spamd_model::CaptureLimits,
+    wave_power_w_m: f64,
+    #[serde(flatten, skip_serializing_if = "Option::is_none")]
+    constrained: Option<spamd_study::ConstrainedFields>,
+}
+
 /// Runs `spamd optimise`.
 pub fn run(args: &Args) -> Result<(), CliError> {
     omega_flag(args.omega)?;
@@ -147,44 +180,39 @@ pub fn run(args: &Args) -> Result<(), CliError> {
     let power = ev.response.power;
     let freqs = ev.modal.natural_frequencies_rad_s;
     if args.json {
-        let bounds = match problem.tether {
-            Tether::Fixed { .. } => serde_json::Value::Null,
-            Tether::Range { min_m, max_m } => serde_json::json!([min_m, max_m]),
+        let out = OptimiseJson {
+            omega_rad_s: args.omega,
+            buoy: args.buoy.name(),
+            method,
+            drag: spamd_model::DragModel::from(args.drag),
+            wave_amplitude_m: args.wave_amplitude,
+            tether_bounds_m: match problem.tether {
+                Tether::Fixed { .. } => None,
+                Tether::Range { min_m, max_m } => Some([min_m, max_m]),
+            },
+            tether_length_m: opt.pto.tether_length_m,
+            pto_stiffness_n_m: opt.pto.stiffness_n_m,
+            pto_damping_n_s_m: opt.pto.damping_n_s_m,
+            power_w: opt.power_w,
+            rcw: opt.rcw,
+            evaluations: opt.evaluations,
+            optimiser_status: opt.status,
+            optimiser_note: opt.note.clone(),
+            drag_status: ev.response.drag.status,
+            drag_iterations: ev.response.drag.iterations,
+            regime,
+            at_lower_tether_bound: opt.at_lower_tether_bound,
+            natural_frequencies_rad_s: freqs,
+            power_heave_w: power.heave_w,
+            power_pitch_w: power.pitch_w,
+            power_cross_w: power.cross_w,
+            psi_deg: ev.modal_response.psi_deg,
+            capture_limits_rcw: ev.limits,
+            wave_power_w_m: ev.flux.power_per_metre_w_m,
+            constrained: constrained
+                .as_ref()
+                .map(spamd_study::ConstrainedFields::from),
         };
-        let mut out = serde_json::json!({
-            "omega_rad_s": args.omega,
-            "buoy": args.buoy.name(),
-            "method": method,
-            "drag": spamd_model::DragModel::from(args.drag),
-            "wave_amplitude_m": args.wave_amplitude,
-            "tether_bounds_m": bounds,
-            "tether_length_m": opt.pto.tether_length_m,
-            "pto_stiffness_n_m": opt.pto.stiffness_n_m,
-            "pto_damping_n_s_m": opt.pto.damping_n_s_m,
-            "power_w": opt.power_w,
-            "rcw": opt.rcw,
-            "evaluations": opt.evaluations,
-            "optimiser_status": opt.status,
-            "optimiser_note": opt.note,
-            "drag_status": ev.response.drag.status,
-            "drag_iterations": ev.response.drag.iterations,
-            "regime": regime,
-            "at_lower_tether_bound": opt.at_lower_tether_bound,
-            "natural_frequencies_rad_s": freqs,
-            "power_heave_w": power.heave_w,
-            "power_pitch_w": power.pitch_w,
-            "power_cross_w": power.cross_w,
-            "psi_deg": ev.modal_response.psi_deg,
-            "capture_limits_rcw": ev.limits,
-            "wave_power_w_m": ev.flux.power_per_metre_w_m,
-        });
-        if let (Some(report), Some(obj)) = (&constrained, out.as_object_mut()) {
-            let fields = serde_json::to_value(spamd_study::ConstrainedFields::from(report))
-                .map_err(CliError::failure)?;
-            if let serde_json::Value::Object(m) = fields {
-                obj.extend(m);
-            }
-        }
         let text = serde_json::to_string_pretty(&out).map_err(CliError::failure)?;
         say!("{text}");
     } else {

@@ -42,8 +42,8 @@ pub(crate) trait Kind: Sized + Send + Sync + 'static {
     type Digest: Serialize;
     /// The kind's part of `summary.json`.
     type Summary: Serialize;
-    /// Data built once per run and shared by every case.
-    type Shared: Sync;
+    /// Data built once per run and shared by every case (`()` for most).
+    type Shared: Sync + Default;
 
     /// The variants the kind asks for (design grid, generic counterparts).
     fn layout(_cx: &Ctx, _wire: &Self::Wire) -> Result<Layout, StudyError> {
@@ -60,8 +60,10 @@ pub(crate) trait Kind: Sized + Send + Sync + 'static {
     /// The items of one variant, in plan order.
     fn items(&self, common: &Common, variant: &Variant) -> Vec<Self::Item>;
 
-    /// Builds the per-run shared data.
-    fn prepare(&self, run: &RunContext<'_>) -> Result<Self::Shared, StudyError>;
+    /// Builds the per-run shared data (default: none).
+    fn prepare(&self, _run: &RunContext<'_>) -> Result<Self::Shared, StudyError> {
+        Ok(Self::Shared::default())
+    }
 
     /// Computes one case. `Err` is a message recorded with the case.
     fn run(

@@ -85,6 +85,14 @@ pub(crate) struct Layout {
 }
 
 impl Layout {
+    /// No grid; the generic counterparts if `compare_generic`.
+    pub fn comparing(compare_generic: bool) -> Self {
+        Self {
+            compare_generic,
+            ..Self::single()
+        }
+    }
+
     /// No grid, no generic counterpart.
     pub fn single() -> Self {
         Self {

@@ -99,10 +99,6 @@ impl Kind for DesignSweep {
         }
     }
 
-    fn prepare(&self, _run: &RunContext<'_>) -> Result<(), StudyError> {
-        Ok(())
-    }
-
     fn run(
         &self,
         run: &RunContext<'_>,

@@ -114,10 +114,6 @@ impl Kind for Evaluate {
             .collect()
     }
 
-    fn prepare(&self, _run: &RunContext<'_>) -> Result<(), StudyError> {
-        Ok(())
-    }
-
     fn run(
         &self,
         run: &RunContext<'_>,

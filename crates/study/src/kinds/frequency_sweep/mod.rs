@@ -40,10 +40,7 @@ impl Kind for FrequencySweep {
     type Shared = ();
 
     fn layout(_cx: &Ctx, wire: &Self::Wire) -> Result<Layout, StudyError> {
-        Ok(Layout {
-            compare_generic: wire.compare_generic,
-            ..Layout::single()
-        })
+        Ok(Layout::comparing(wire.compare_generic))
     }
 
     fn validate(cx: &Ctx, wire: &Self::Wire, _common: &Common) -> Result<Self, StudyError> {
@@ -58,10 +55,6 @@ impl Kind for FrequencySweep {
 
     fn items(&self, common: &Common, _variant: &Variant) -> Vec<f64> {
         common.frequencies_rad_s.clone()
-    }
-
-    fn prepare(&self, _run: &RunContext<'_>) -> Result<(), StudyError> {
-        Ok(())
     }
 
     fn run(

@@ -40,10 +40,6 @@ impl Kind for Hydro {
         common.frequencies_rad_s.clone()
     }
 
-    fn prepare(&self, _run: &RunContext<'_>) -> Result<(), StudyError> {
-        Ok(())
-    }
-
     fn run(
         &self,
         run: &RunContext<'_>,

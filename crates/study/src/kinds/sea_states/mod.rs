@@ -43,10 +43,7 @@ impl Kind for SeaStates {
     type Shared = ();
 
     fn layout(_cx: &Ctx, wire: &Self::Wire) -> Result<Layout, StudyError> {
-        Ok(Layout {
-            compare_generic: wire.compare_generic,
-            ..Layout::single()
-        })
+        Ok(Layout::comparing(wire.compare_generic))
     }
 
     fn validate(cx: &Ctx, wire: &Self::Wire, common: &Common) -> Result<Self, StudyError> {
@@ -68,10 +65,6 @@ impl Kind for SeaStates {
 
     fn items(&self, _common: &Common, _variant: &Variant) -> Vec<usize> {
         (0..self.sea.count()).collect()
-    }
-
-    fn prepare(&self, _run: &RunContext<'_>) -> Result<(), StudyError> {
-        Ok(())
     }
 
     fn run(

@@ -88,10 +88,7 @@ impl Kind for TetherSweep {
     type Shared = ();
 
     fn layout(_cx: &Ctx, wire: &Self::Wire) -> Result<Layout, StudyError> {
-        Ok(Layout {
-            compare_generic: wire.compare_generic,
-            ..Layout::single()
-        })
+        Ok(Layout::comparing(wire.compare_generic))
     }
 
     fn validate(cx: &Ctx, wire: &TetherSweepWire, common: &Common) -> Result<Self, StudyError> {
@@ -139,10 +136,6 @@ impl Kind for TetherSweep {
                     })
             })
             .collect()
-    }
-
-    fn prepare(&self, _run: &RunContext<'_>) -> Result<(), StudyError> {
-        Ok(())
     }
 
     fn run(

@@ -40,6 +40,13 @@ pub(crate) fn summary_text<S: Serialize>(
     })? + "\n")
 }
 
+/// A kind's summary that is just every variant's digest.
+#[derive(Debug, Clone, Serialize)]
+pub(crate) struct PerVariant<D> {
+    /// Per variant, in variant order.
+    pub variants: Vec<VariantSummary<D>>,
+}
+
 /// The header of one variant's summary.
 #[derive(Debug, Clone, Serialize)]
 pub(crate) struct VariantHeader {

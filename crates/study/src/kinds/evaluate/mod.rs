@@ -63,12 +63,8 @@ pub(crate) struct EvaluateDigest {
     pub peak_power_w: Option<Peak>,
 }
 
-/// The summary.
-#[derive(Debug, Serialize)]
-pub(crate) struct EvaluateSummary {
-    /// Per variant.
-    pub variants: Vec<VariantSummary<EvaluateDigest>>,
-}
+/// The summary: every variant's digest.
+pub(crate) type EvaluateSummary = crate::engine::summary::PerVariant<EvaluateDigest>;
 
 impl Kind for Evaluate {
     const KIND: StudyKind = StudyKind::Evaluate;

@@ -6,7 +6,7 @@ use serde::Serialize;
 use spamd_optimise::passive::{regime_boundaries, Regime, RegimeBoundary, Status};
 
 use super::record::OptimumBody;
-use crate::engine::summary::{mean, peak, Peak, VariantSummary};
+use crate::engine::summary::{mean, peak, Peak};
 use crate::engine::Record;
 
 /// Per-variant digest of optimum records over frequency.
@@ -73,9 +73,5 @@ pub(crate) fn frequency_digest(records: &[&Record<OptimumBody>]) -> FrequencyDig
     }
 }
 
-/// The summary of a frequency sweep.
-#[derive(Debug, Serialize)]
-pub(crate) struct FrequencySummary {
-    /// Per variant.
-    pub variants: Vec<VariantSummary<FrequencyDigest>>,
-}
+/// The summary: every variant's digest.
+pub(crate) type FrequencySummary = crate::engine::summary::PerVariant<FrequencyDigest>;

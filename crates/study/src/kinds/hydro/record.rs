@@ -2,7 +2,6 @@
 
 use serde::{Deserialize, Serialize};
 
-use crate::engine::summary::VariantSummary;
 use crate::file::NoFields;
 use crate::records::HydroFields;
 
@@ -17,9 +16,5 @@ pub(crate) struct HydroBody {
     pub truncation_order: Option<usize>,
 }
 
-/// The summary: the variants.
-#[derive(Debug, Serialize)]
-pub(crate) struct HydroSummary {
-    /// Per variant, the shared header only.
-    pub variants: Vec<VariantSummary<NoFields>>,
-}
+/// The summary: every variant's digest.
+pub(crate) type HydroSummary = crate::engine::summary::PerVariant<NoFields>;

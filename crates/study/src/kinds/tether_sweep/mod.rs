@@ -70,12 +70,8 @@ pub(crate) struct TetherDigest {
     pub per_frequency: Vec<BestTether>,
 }
 
-/// The summary.
-#[derive(Debug, Serialize)]
-pub(crate) struct TetherSummary {
-    /// Per variant.
-    pub variants: Vec<VariantSummary<TetherDigest>>,
-}
+/// The summary: every variant's digest.
+pub(crate) type TetherSummary = crate::engine::summary::PerVariant<TetherDigest>;
 
 impl Kind for TetherSweep {
     const KIND: StudyKind = StudyKind::TetherSweep;

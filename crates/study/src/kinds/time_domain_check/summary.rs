@@ -6,7 +6,6 @@ use serde::Serialize;
 use spamd_model::time_domain::SimulationStatus;
 
 use super::record::{DesignRef, TimeDomainBody};
-use crate::engine::summary::VariantSummary;
 use crate::engine::Record;
 
 /// One amplitude's row.
@@ -80,12 +79,8 @@ pub(crate) struct TimeDomainDigest {
     pub diverged: usize,
 }
 
-/// The summary.
-#[derive(Debug, Serialize)]
-pub(crate) struct TimeDomainSummary {
-    /// Per variant.
-    pub variants: Vec<VariantSummary<TimeDomainDigest>>,
-}
+/// The summary: every variant's digest.
+pub(crate) type TimeDomainSummary = crate::engine::summary::PerVariant<TimeDomainDigest>;
 
 /// The groups of one variant's records: (frequency, design) in plan order.
 pub(crate) fn groups<'r>(records: &[&'r Record<TimeDomainBody>]) -> Vec<Vec<&'r TimeDomainBody>> {

@@ -1131,10 +1131,26 @@ fn draw_secondary_axis(
     let axis = ShapeStyle::from(&BLACK).stroke_width(1);
     root.draw(&PathElement::new(vec![(x, py.start), (x, py.end)], axis))
         .map_err(plot_err)?;
-    let d = decimals(y2r.0, y2r.1);
+    let y_of =
+        |t: f64| py.end - ((t - y2r.0) / (y2r.1 - y2r.0) * (py.end - py.start) as f64) as i32;
+    right_scale(root, x, y2r, y_of, label, (py.start + py.end) / 2)
+}
+
+/// Ticks, tick labels and the rotated axis label right of the vertical line
+/// at `x` (a secondary axis, a colour bar): `y_of` places a value.
+fn right_scale(
+    root: &DrawingArea<SVGBackend<'_>, Shift>,
+    x: i32,
+    (lo, hi): (f64, f64),
+    y_of: impl Fn(f64) -> i32,
+    label: &str,
+    label_y: i32,
+) -> Result<(), StudyError> {
+    let axis = ShapeStyle::from(&BLACK).stroke_width(1);
+    let d = decimals(lo, hi);
     let mut widest = 0;
-    for t in nice_ticks(y2r.0, y2r.1) {
-        let y = py.end - ((t - y2r.0) / (y2r.1 - y2r.0) * (py.end - py.start) as f64) as i32;
+    for t in nice_ticks(lo, hi) {
+        let y = y_of(t);
         root.draw(&PathElement::new(vec![(x, y), (x + 5, y)], axis))
             .map_err(plot_err)?;
         let s = tick(t, d);
@@ -1152,7 +1168,7 @@ fn draw_secondary_axis(
     }
     root.draw(&Text::new(
         label.to_string(),
-        (x + 8 + widest + 10, (py.start + py.end) / 2),
+        (x + 8 + widest + 10, label_y),
         text(AXIS_PX)
             .transform(FontTransform::Rotate270)
             .pos(Pos::new(HPos::Center, VPos::Top)),
@@ -1366,34 +1382,8 @@ fn draw_colour_bar(
     let frame = ShapeStyle::from(&RGBColor(160, 160, 160)).stroke_width(1);
     root.draw(&Rectangle::new([(x0, top), (x1, bottom)], frame))
         .map_err(plot_err)?;
-    let axis = ShapeStyle::from(&BLACK).stroke_width(1);
-    let d = decimals(lo, hi);
-    let mut widest = 0;
-    for t in nice_ticks(lo, hi) {
-        let y = bottom - ((t - lo) / (hi - lo) * h as f64).round() as i32;
-        root.draw(&PathElement::new(vec![(x1, y), (x1 + 5, y)], axis))
-            .map_err(plot_err)?;
-        let s = tick(t, d);
-        widest = widest.max(
-            root.estimate_text_size(&s, &text(TICK_PX))
-                .map_err(plot_err)?
-                .0 as i32,
-        );
-        root.draw(&Text::new(
-            s,
-            (x1 + 8, y),
-            text(TICK_PX).pos(Pos::new(HPos::Left, VPos::Center)),
-        ))
-        .map_err(plot_err)?;
-    }
-    root.draw(&Text::new(
-        label.to_string(),
-        (x1 + 8 + widest + 10, (top + bottom) / 2),
-        text(AXIS_PX)
-            .transform(FontTransform::Rotate270)
-            .pos(Pos::new(HPos::Center, VPos::Top)),
-    ))
-    .map_err(plot_err)?;
+    let y_of = |t: f64| bottom - ((t - lo) / (hi - lo) * h as f64).round() as i32;
+    right_scale(root, x1, (lo, hi), y_of, label, (top + bottom) / 2)?;
     if any_empty {
         let corners = [(x0, py.end - SWATCH_H), (x1, py.end)];
         root.draw(&Rectangle::new(corners, NO_VALUE.filled()))

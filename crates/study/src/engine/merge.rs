@@ -145,14 +145,7 @@ pub(crate) fn merge<K: Kind>(
             message: "must be empty or not exist".into(),
         });
     }
-    if !common.inputs.is_empty() {
-        let folder = out.join(INPUTS_DIR);
-        fs::create_dir_all(&folder).map_err(|e| StudyError::io(&folder, e))?;
-        for input in &common.inputs {
-            let bytes = fs::read(&input.path).map_err(|e| StudyError::io(&input.path, e))?;
-            write_atomic(&folder.join(&input.name), &bytes)?;
-        }
-    }
+    write_inputs(out, &common.inputs)?;
     write_atomic(&out.join(STUDY_COPY), job.text.as_bytes())?;
     let started = job
         .manifests

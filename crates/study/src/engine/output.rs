@@ -199,6 +199,23 @@ pub(crate) fn write_atomic(path: &Path, content: &[u8]) -> Result<(), StudyError
     io(path, fs::rename(&tmp, path))
 }
 
+/// Writes the copies of a study's input files into `dir/inputs/`: the
+/// bytes validation read and hashed, so the copy is what the run used.
+pub(crate) fn write_inputs(
+    dir: &Path,
+    inputs: &[crate::study::common::InputFile],
+) -> Result<(), StudyError> {
+    if inputs.is_empty() {
+        return Ok(());
+    }
+    let folder = dir.join(INPUTS_DIR);
+    io(&folder, fs::create_dir_all(&folder))?;
+    for input in inputs {
+        write_atomic(&folder.join(&input.name), &input.bytes)?;
+    }
+    Ok(())
+}
+
 /// Writes `manifest.json`.
 pub(crate) fn write_manifest(dir: &Path, m: &Manifest) -> Result<(), StudyError> {
     let text = serde_json::to_string_pretty(m).expect("manifest serialises") + "\n";

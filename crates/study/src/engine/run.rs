@@ -336,14 +336,7 @@ fn prepare_dir(
             Some(m)
         }
     };
-    if !common.inputs.is_empty() {
-        let folder = dir.join(INPUTS_DIR);
-        fs::create_dir_all(&folder).map_err(|e| StudyError::io(&folder, e))?;
-        for input in &common.inputs {
-            let bytes = fs::read(&input.path).map_err(|e| StudyError::io(&input.path, e))?;
-            write_atomic(&folder.join(&input.name), &bytes)?;
-        }
-    }
+    write_inputs(dir, &common.inputs)?;
     write_atomic(&dir.join(STUDY_COPY), text.as_bytes())?;
     let manifest = Manifest {
         spamd_version: env!("CARGO_PKG_VERSION").into(),

@@ -14,10 +14,10 @@ pub(crate) type GridPoint = Vec<(usize, String, f64)>;
 pub(crate) struct InputFile {
     /// Its file name, under which a run keeps a copy in `inputs/`.
     pub name: String,
-    /// Where it was read from.
-    pub path: std::path::PathBuf,
     /// SHA-256 of its content.
     pub sha256: String,
+    /// Its content as read (copied into a run's `inputs/`).
+    pub bytes: std::sync::Arc<[u8]>,
 }
 
 /// What every kind shares.

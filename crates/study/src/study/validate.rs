@@ -650,8 +650,8 @@ fn hydro_choice(
                         .file_name()
                         .map(|n| n.to_string_lossy().into_owned())
                         .unwrap_or_default(),
-                    path: file,
                     sha256: crate::engine::output::sha256_hex(text.as_bytes()),
+                    bytes: text.as_bytes().into(),
                 });
                 Ok(text)
             };

@@ -94,3 +94,13 @@ pub fn positive_flag(flag: &str, value: f64) -> Result<f64, CliError> {
         )))
     }
 }
+
+/// The name a value has in JSON output (`"amplitude"`, `"converged"`), for
+/// text that must use the same words as the files.
+pub fn wire_name<T: serde::Serialize>(value: &T) -> String {
+    match serde_json::to_value(value) {
+        Ok(serde_json::Value::String(s)) => s,
+        Ok(other) => other.to_string(),
+        Err(_) => String::from("?"),
+    }
+}

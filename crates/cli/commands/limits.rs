@@ -1,22 +1,23 @@
-//! Amplitude and force limit flags shared by `spamd optimise` (SPEC
-//! section 9). Flatten [`LimitArgs`] into a command's `Args`, turn it into
-//! [`Limits`] with [`LimitArgs::limits`], and report it with `spamd_study::ConstrainedFields`.
+//! Limit flags shared by `spamd evaluate` and `spamd optimise` (SPEC
+//! section 9). Physical admissibility (hull submerged and off the bed,
+//! tether taut) is on unless `--no-admissibility`; engineering limits are
+//! opt-in. Flatten [`LimitArgs`] into a command's `Args` and turn it into
+//! [`Limits`] with [`LimitArgs::limits`].
 
-use spamd_optimise::constrained::{ConstrainedError, Limits};
+use spamd_model::{Buoy, Limits, ModelError};
 
 use super::CliError;
 
-/// Motion and force limits; any set flag switches on the constrained
-/// sub-problems (SOCP bounds and the constrained passive design).
+/// Physical admissibility margins and engineering limits.
 #[derive(Debug, Clone, Default, clap::Args)]
 pub struct LimitArgs {
     /// Tether stroke amplitude limit |dL|, m.
     #[arg(long = "max-stroke", value_name = "S", allow_hyphen_values = true)]
     pub max_stroke_m: Option<f64>,
-    /// Heave amplitude limit, m (paper: 3, so the buoy stays submerged).
+    /// Heave amplitude limit, m.
     #[arg(long = "max-heave", value_name = "Z", allow_hyphen_values = true)]
     pub max_heave_m: Option<f64>,
-    /// Pitch amplitude limit, degrees (paper: 10).
+    /// Pitch amplitude limit, degrees.
     #[arg(long = "max-pitch-deg", value_name = "T", allow_hyphen_values = true)]
     pub max_pitch_deg: Option<f64>,
     /// Surge amplitude limit (watch circle), m.
@@ -25,39 +26,40 @@ pub struct LimitArgs {
     /// PTO force amplitude limit, N.
     #[arg(long = "max-pto-force", value_name = "F", allow_hyphen_values = true)]
     pub max_pto_force_n: Option<f64>,
-    /// Keep the tether taut: |f| <= F_pre - M, N (0 allowed).
+    /// Least tether tension: |f| <= F_pre - M, N [default: 0].
     #[arg(long = "taut-margin", value_name = "M", allow_hyphen_values = true)]
     pub taut_margin_n: Option<f64>,
+    /// Least clearance of the sphere's top under the incident surface, m
+    /// [default: 0].
+    #[arg(long = "surface-margin", value_name = "M", allow_hyphen_values = true)]
+    pub surface_margin_m: Option<f64>,
+    /// Least clearance of the sphere's bottom above the sea bed, m (finite
+    /// depth) [default: 0].
+    #[arg(long = "bed-margin", value_name = "M", allow_hyphen_values = true)]
+    pub bed_margin_m: Option<f64>,
+    /// Drop physical admissibility (unconstrained linear theory); the
+    /// engineering limits given still apply.
+    #[arg(long, conflicts_with_all = ["taut_margin_n", "surface_margin_m", "bed_margin_m"])]
+    pub no_admissibility: bool,
 }
 
 impl LimitArgs {
-    /// True when no limit flag is given.
-    pub fn is_empty(&self) -> bool {
-        self.max_stroke_m.is_none()
-            && self.max_heave_m.is_none()
-            && self.max_pitch_deg.is_none()
-            && self.max_surge_m.is_none()
-            && self.max_pto_force_n.is_none()
-            && self.taut_margin_n.is_none()
-    }
-
-    /// The limits, validated for a buoy with pretension `pretension_n`
-    /// (N); `None` when no flag is set. Errors name the flag, the value and
-    /// the rule (exit code 2).
-    pub fn limits(&self, pretension_n: f64) -> Result<Option<Limits>, CliError> {
-        if self.is_empty() {
-            return Ok(None);
-        }
+    /// The limits for `buoy`, validated. Errors name the flag, the value
+    /// and the rule (exit code 2).
+    pub fn limits(&self, buoy: &Buoy) -> Result<Limits, CliError> {
+        let margin = |v: Option<f64>| (!self.no_admissibility).then(|| v.unwrap_or(0.0));
         let limits = Limits {
             max_stroke_m: self.max_stroke_m,
             max_surge_m: self.max_surge_m,
             max_heave_m: self.max_heave_m,
             max_pitch_rad: self.max_pitch_deg.map(f64::to_radians),
             max_pto_force_n: self.max_pto_force_n,
-            taut_margin_n: self.taut_margin_n,
+            taut_margin_n: margin(self.taut_margin_n),
+            surface_margin_m: margin(self.surface_margin_m),
+            bed_margin_m: margin(self.bed_margin_m),
         };
-        limits.validate(pretension_n).map_err(|e| match e {
-            ConstrainedError::InvalidLimit { field, value, rule } => {
+        limits.validate(buoy).map_err(|e| match e {
+            ModelError::InvalidInput { field, value, rule } => {
                 let (flag, value) = match field {
                     "max_stroke_m" => ("--max-stroke", value),
                     "max_surge_m" => ("--max-surge", value),
@@ -65,12 +67,14 @@ impl LimitArgs {
                     "max_pitch_rad" => ("--max-pitch-deg", value.to_degrees()),
                     "max_pto_force_n" => ("--max-pto-force", value),
                     "taut_margin_n" => ("--taut-margin", value),
+                    "surface_margin_m" => ("--surface-margin", value),
+                    "bed_margin_m" => ("--bed-margin", value),
                     other => (other, value),
                 };
                 CliError::Input(format!("{flag}: {rule}, got {value}"))
             }
             other => CliError::input(other),
         })?;
-        Ok(Some(limits))
+        Ok(limits)
     }
 }

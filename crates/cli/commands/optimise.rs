@@ -3,13 +3,12 @@
 //!
 //! Hydrodynamic coefficients come from the multipole solver (1e-8).
 
-use spamd_model::{Buoy, DragSettings, WaveCase};
-use spamd_optimise::passive::{
-    classify_regime, optimise_frequency, Method, OptimiseError, Problem, Settings,
-};
+use spamd_model::{Buoy, DragSettings, LimitName, WaveCase};
+use spamd_optimise::admissible::{optimise_admissible, Headline};
+use spamd_optimise::passive::{classify_regime, Method, OptimiseError, Optimum, Problem, Settings};
 
-use super::common::{buoy_hydro, omega_flag, positive_flag, BuoyPreset, DragArg};
-use spamd_optimise::constrained::{constrained_frequency, ConstrainedSettings};
+use super::common::{buoy_hydro, omega_flag, positive_flag, wire_name, BuoyPreset, DragArg};
+use spamd_optimise::constrained::{ConstrainedError, ConstrainedSettings};
 use spamd_optimise::Tether;
 
 use super::CliError;
@@ -103,8 +102,48 @@ fn flag_error(err: OptimiseError, args: &Args) -> CliError {
     CliError::input(err)
 }
 
-/// The `--json` output of `spamd optimise`: the optimum and, with limits,
-/// the constrained results beside it (docs/OUTPUTS.md section 10).
+/// A design's motion amplitudes and PTO force amplitude.
+#[derive(serde::Serialize)]
+struct Motion {
+    surge_amplitude_m: f64,
+    heave_amplitude_m: f64,
+    pitch_amplitude_deg: f64,
+    stroke_amplitude_m: f64,
+    pto_force_amplitude_n: f64,
+}
+
+impl Motion {
+    fn of(o: &Optimum) -> Self {
+        let r = &o.evaluation.response;
+        let w = r.omega_rad_s;
+        let z = spamd_model::Complex::new(o.pto.damping_n_s_m, -o.pto.stiffness_n_m / w);
+        Self {
+            surge_amplitude_m: r.displacement[0].norm(),
+            heave_amplitude_m: r.displacement[1].norm(),
+            pitch_amplitude_deg: r.displacement[2].norm().to_degrees(),
+            stroke_amplitude_m: r.tether_extension_m.norm(),
+            pto_force_amplitude_n: (z * r.tether_velocity_m_s).norm(),
+        }
+    }
+}
+
+/// The unconstrained optimum beside the headline.
+#[derive(serde::Serialize)]
+struct UnconstrainedJson {
+    tether_length_m: f64,
+    pto_stiffness_n_m: f64,
+    pto_damping_n_s_m: f64,
+    power_w: f64,
+    rcw: f64,
+    admissible: bool,
+    violated: Vec<LimitName>,
+    #[serde(flatten)]
+    motion: Motion,
+}
+
+/// The `--json` output of `spamd optimise`: the headline (the best design
+/// under the limits), the unconstrained optimum beside it and, with limits,
+/// the bounds (docs/OUTPUTS.md section 10).
 #[derive(serde::Serialize)]
 struct OptimiseJson {
     omega_rad_s: f64,
@@ -113,11 +152,17 @@ struct OptimiseJson {
     drag: spamd_model::DragModel,
     wave_amplitude_m: f64,
     tether_bounds_m: Option<[f64; 2]>,
+    headline: Headline,
     tether_length_m: f64,
     pto_stiffness_n_m: f64,
     pto_damping_n_s_m: f64,
     power_w: f64,
     rcw: f64,
+    admissible: bool,
+    violated: Vec<LimitName>,
+    limit_checks: Vec<spamd_model::LimitValue>,
+    #[serde(flatten)]
+    motion: Motion,
     evaluations: usize,
     optimiser_status: spamd_optimise::passive::Status,
     optimiser_note: Option<String>,
@@ -132,6 +177,7 @@ struct OptimiseJson {
     psi_deg: f64,
     capture_limits_rcw: spamd_model::CaptureLimits,
     wave_power_w_m: f64,
+    unconstrained: UnconstrainedJson,
     #[serde(flatten, skip_serializing_if = "Option::is_none")]
     constrained: Option<spamd_study::ConstrainedFields>,
 }
@@ -158,24 +204,34 @@ pub fn run(args: &Args) -> Result<(), CliError> {
         MethodChoice::Lbfgs => Method::Lbfgs,
     };
     let settings = Settings::with_method(method);
-    let opt = optimise_frequency(&buoy, &hydro, &wave, &problem, &settings)
+    problem
+        .tether
+        .validate(&buoy)
         .map_err(|e| flag_error(e, args))?;
-    let regime = classify_regime(&opt, args.omega, settings.regime_tol);
-    let constrained = match args.limits.limits(buoy.pretension_n)? {
-        None => None,
-        Some(limits) => {
-            let report = constrained_frequency(
-                &buoy,
-                &hydro,
-                &wave,
-                problem.tether,
-                &limits,
-                &ConstrainedSettings::default(),
-            )
-            .map_err(CliError::input)?;
-            Some(report)
+    let limits = args.limits.limits(&buoy)?;
+    let best = optimise_admissible(
+        &buoy,
+        &hydro,
+        &wave,
+        &problem,
+        &settings,
+        &limits,
+        &ConstrainedSettings::default(),
+        true,
+    )
+    .map_err(|e| match e {
+        ConstrainedError::InvalidSetting { field, value, rule } => {
+            flag_error(OptimiseError::InvalidInput { field, value, rule }, args)
         }
+        other => CliError::input(other),
+    })?;
+    let opt = &best.optimum;
+    let regime = classify_regime(opt, args.omega, settings.regime_tol);
+    let (free, free_checks) = match &best.unconstrained {
+        Some(u) => (&u.0, &u.1),
+        None => (opt, &best.admissibility),
     };
+    let constrained = best.report.as_deref();
     let ev = &opt.evaluation;
     let power = ev.response.power;
     let freqs = ev.modal.natural_frequencies_rad_s;
@@ -190,11 +246,16 @@ pub fn run(args: &Args) -> Result<(), CliError> {
                 Tether::Fixed { .. } => None,
                 Tether::Range { min_m, max_m } => Some([min_m, max_m]),
             },
+            headline: best.headline,
             tether_length_m: opt.pto.tether_length_m,
             pto_stiffness_n_m: opt.pto.stiffness_n_m,
             pto_damping_n_s_m: opt.pto.damping_n_s_m,
             power_w: opt.power_w,
             rcw: opt.rcw,
+            admissible: best.admissibility.admissible,
+            violated: best.admissibility.violated.clone(),
+            limit_checks: best.admissibility.checks.clone(),
+            motion: Motion::of(opt),
             evaluations: opt.evaluations,
             optimiser_status: opt.status,
             optimiser_note: opt.note.clone(),
@@ -209,78 +270,130 @@ pub fn run(args: &Args) -> Result<(), CliError> {
             psi_deg: ev.modal_response.psi_deg,
             capture_limits_rcw: ev.limits,
             wave_power_w_m: ev.flux.power_per_metre_w_m,
-            constrained: constrained
-                .as_ref()
-                .map(spamd_study::ConstrainedFields::from),
+            unconstrained: UnconstrainedJson {
+                tether_length_m: free.pto.tether_length_m,
+                pto_stiffness_n_m: free.pto.stiffness_n_m,
+                pto_damping_n_s_m: free.pto.damping_n_s_m,
+                power_w: free.power_w,
+                rcw: free.rcw,
+                admissible: free_checks.admissible,
+                violated: free_checks.violated.clone(),
+                motion: Motion::of(free),
+            },
+            constrained: constrained.map(spamd_study::ConstrainedFields::from),
         };
         let text = serde_json::to_string_pretty(&out).map_err(CliError::failure)?;
         say!("{text}");
-    } else {
-        say!(
-            "optimum at omega = {} rad/s ({:?} buoy, {:?}, drag {:?})",
-            args.omega,
-            args.buoy,
-            method,
-            args.drag
-        );
-        say!(
-            "  tether length L   {:.6} m{}",
-            opt.pto.tether_length_m,
-            if opt.at_lower_tether_bound {
-                " (at lower bound)"
-            } else {
-                ""
-            }
-        );
-        say!("  PTO stiffness K   {:.6e} N/m", opt.pto.stiffness_n_m);
-        say!("  PTO damping B     {:.6e} N s/m", opt.pto.damping_n_s_m);
-        say!(
-            "  power             {:.6e} W (heave {:.4e}, pitch {:.4e}, cross {:.4e})",
-            opt.power_w,
-            power.heave_w,
-            power.pitch_w,
-            power.cross_w
-        );
-        say!(
-            "  RCW               {:.6} (limit {:.4})",
-            opt.rcw,
-            ev.limits.total_rcw
-        );
-        say!(
-            "  modes             {:.4}, {:.4}, {:.4} rad/s; psi {:.2} deg; regime {:?}",
-            freqs[0],
-            freqs[1],
-            freqs[2],
-            ev.modal_response.psi_deg,
-            regime
-        );
-        say!(
-            "  status            {:?} after {} evaluations",
-            opt.status,
-            opt.evaluations
-        );
-        if let Some(r) = &constrained {
-            let names: Vec<&str> = r.active_constraints.iter().map(|n| n.as_str()).collect();
-            say!("constrained (limits on):");
-            say!(
-                "  passive           {:.6e} W (K {:.4e} N/m, B {:.4e} N s/m, L {:.4} m, feasible {})",
-                r.passive.power_w,
-                r.passive.pto.stiffness_n_m,
-                r.passive.pto.damping_n_s_m,
-                r.passive.pto.tether_length_m,
-                r.passive.feasible
-            );
-            say!("  reactive bound    {:.6e} W", r.reactive_bound_w);
-            say!("  any-force bound   {:.6e} W", r.any_force_bound_w);
-            say!(
-                "  active            {}",
-                if names.is_empty() {
-                    "none".to_string()
-                } else {
-                    names.join(", ")
-                }
-            );
+        return Ok(());
+    }
+    let names = |v: &[LimitName]| {
+        if v.is_empty() {
+            "none".to_string()
+        } else {
+            v.iter().map(|n| n.as_str()).collect::<Vec<_>>().join(", ")
         }
+    };
+    say!(
+        "best design at omega = {} rad/s ({} buoy, {}, drag {})",
+        args.omega,
+        args.buoy.name(),
+        match method {
+            Method::NelderMead => "Nelder-Mead",
+            Method::Lbfgs => "L-BFGS",
+        },
+        wire_name(&spamd_model::DragModel::from(args.drag))
+    );
+    say!(
+        "  {}",
+        match (best.headline, best.admissibility.admissible) {
+            (Headline::Unconstrained, true) =>
+                "the unconstrained optimum meets every limit".to_string(),
+            (Headline::Constrained, true) => format!(
+                "constrained optimum (the unconstrained one violates {})",
+                names(&free_checks.violated)
+            ),
+            (_, false) => format!(
+                "NOT ADMISSIBLE: no design found meets {}",
+                names(&best.admissibility.violated)
+            ),
+        }
+    );
+    say!(
+        "  tether length L   {:.6} m{}",
+        opt.pto.tether_length_m,
+        if opt.at_lower_tether_bound {
+            " (at lower bound)"
+        } else {
+            ""
+        }
+    );
+    say!("  PTO stiffness K   {:.6e} N/m", opt.pto.stiffness_n_m);
+    say!("  PTO damping B     {:.6e} N s/m", opt.pto.damping_n_s_m);
+    say!(
+        "  power             {:.6e} W (heave {:.4e}, pitch {:.4e}, cross {:.4e})",
+        opt.power_w,
+        power.heave_w,
+        power.pitch_w,
+        power.cross_w
+    );
+    say!(
+        "  RCW               {:.6} (3/k limit {:.4})",
+        opt.rcw,
+        ev.limits.total_rcw
+    );
+    let m = Motion::of(opt);
+    say!(
+        "  amplitudes        surge {:.4} m, heave {:.4} m, pitch {:.3} deg, stroke {:.4} m, PTO force {:.4e} N",
+        m.surge_amplitude_m,
+        m.heave_amplitude_m,
+        m.pitch_amplitude_deg,
+        m.stroke_amplitude_m,
+        m.pto_force_amplitude_n
+    );
+    for c in &best.admissibility.checks {
+        say!(
+            "  limit {:<11} {:.4e} of {:.4e} ({:.1} %){}",
+            c.name.as_str(),
+            c.value,
+            c.limit,
+            100.0 * c.ratio,
+            if c.met() { "" } else { "  VIOLATED" }
+        );
+    }
+    say!(
+        "  modes             {:.4}, {:.4}, {:.4} rad/s; psi {:.2} deg; regime {}",
+        freqs[0],
+        freqs[1],
+        freqs[2],
+        ev.modal_response.psi_deg,
+        wire_name(&regime)
+    );
+    say!(
+        "  status            {} after {} evaluations",
+        wire_name(&opt.status),
+        opt.evaluations
+    );
+    if best.headline == Headline::Constrained {
+        say!(
+            "unconstrained optimum (violates {}): {:.6e} W (K {:.4e} N/m, B {:.4e} N s/m, L {:.4} m)",
+            names(&free_checks.violated),
+            free.power_w,
+            free.pto.stiffness_n_m,
+            free.pto.damping_n_s_m,
+            free.pto.tether_length_m
+        );
+    }
+    if let Some(r) = constrained {
+        say!("bounds under the same limits:");
+        say!("  reactive bound    {:.6e} W", r.reactive_bound_w);
+        say!(
+            "  any-force bound   {:.6e} W (an ideal 3-DOF actuator: no tether design realises it)",
+            r.any_force_bound_w
+        );
+        say!(
+            "  active at reactive optimum: {}",
+            names(&r.active_constraints)
+        );
     }
     Ok(())
 }

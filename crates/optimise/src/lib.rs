@@ -10,6 +10,8 @@
 //! - [`constrained`]: amplitude- and stroke-limited sub-problems as
 //!   second-order cone programs (clarabel), and the best passive design
 //!   under the limits.
+//! - [`admissible`]: the headline answer at one frequency, the best passive
+//!   design that meets the limits (the unconstrained optimum when it does).
 //!
 //! Every optimiser takes its tether length as a [`Tether`] (fixed, or a
 //! range in metres). The passive, sea-state and constrained passive
@@ -21,6 +23,7 @@
 //! Non-convergence is a status in the result, never an `Err`; `Err` is for
 //! invalid input.
 
+pub mod admissible;
 pub mod constrained;
 mod error;
 pub mod passive;

@@ -20,6 +20,7 @@
 //! matrix at a site (scatter diagram, rated power, capacity factor).
 
 pub mod annual;
+mod extremes;
 pub mod response;
 pub mod spectrum;
 

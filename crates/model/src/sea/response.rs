@@ -142,11 +142,11 @@ pub struct SeaResponse {
 /// One design in one sea: the per-component linear systems, assembled once.
 #[derive(Debug, Clone)]
 pub struct SeaSystem {
-    systems: Vec<LinearSystem>,
-    amplitudes_m: Vec<f64>,
+    pub(super) systems: Vec<LinearSystem>,
+    pub(super) amplitudes_m: Vec<f64>,
     wavenumbers_rad_m: Vec<f64>,
-    pto: PtoSettings,
-    lever_m: f64,
+    pub(super) pto: PtoSettings,
+    pub(super) lever_m: f64,
     radius_m: f64,
 }
 

@@ -85,7 +85,7 @@ pub(crate) fn any_force_unchecked(
     let lever = buoy.pitch_lever_m();
     let drag_c = wave.drag.model.factor() * system.drag_scale_kg_m;
     let entries: Vec<(LimitName, f64)> = limits
-        .entries(buoy.pretension_n)
+        .entries(buoy)
         .into_iter()
         .filter(|(n, _)| n.is_amplitude())
         .collect();
@@ -114,8 +114,9 @@ pub(crate) fn any_force_unchecked(
         socp.q[2 * k] = -0.5 * us * force[k].re / ps;
         socp.q[2 * k + 1] = -0.5 * us * force[k].im / ps;
     }
-    // |coeff . u| for a real combination of the DOF velocities.
-    let cone = |coeff: [f64; 3], bound: Bound| {
+    let zero = Complex::new(0.0, 0.0);
+    // |coeff . u - offset| for a real combination of the DOF velocities.
+    let cone = |coeff: [f64; 3], offset: Complex, bound: Bound| {
         let mut re = vec![0.0; n];
         let mut im = vec![0.0; n];
         for (dof, &c) in coeff.iter().enumerate() {
@@ -126,22 +127,24 @@ pub(crate) fn any_force_unchecked(
         }
         ComplexCone {
             re,
-            re0: 0.0,
+            re0: -offset.re,
             im,
-            im0: 0.0,
+            im0: -offset.im,
             bound,
         }
     };
     // Cone index per entry (None: not a cone).
     let mut cone_of = Vec::new();
     for &(name, limit) in &entries {
-        let coeff = match name.map(lever) {
+        let map = name.map(lever);
+        let coeff = match map {
             _ if name == LimitName::Stroke && stroke_free => None,
-            LimitMap::Motion(c) => Some(c),
+            LimitMap::Motion { row, .. } => Some(row),
             LimitMap::Force => None,
         };
+        let offset = map.velocity_offset(w, wave.amplitude_m);
         cone_of.push(coeff.map(|c| {
-            socp.cones.push(cone(c, Bound::Const(limit * w)));
+            socp.cones.push(cone(c, offset, Bound::Const(limit * w)));
             socp.cones.len() - 1
         }));
     }
@@ -150,7 +153,7 @@ pub(crate) fn any_force_unchecked(
             let (r, t) = (nu + 2 * k, nu + 2 * k + 1);
             let mut c = [0.0; 3];
             c[k] = 1.0;
-            socp.cones.push(cone(c, Bound::Var(r)));
+            socp.cones.push(cone(c, zero, Bound::Var(r)));
             socp.cubes.push(CubeCone { t, r });
             // r bounds |u_k| in m/s (the cone carries the scale us).
             socp.q[t] = 0.5 * drag_c / ps;
@@ -158,7 +161,6 @@ pub(crate) fn any_force_unchecked(
     }
     let sol = socp.solve();
     let optimal = sol.status.is_optimal();
-    let zero = Complex::new(0.0, 0.0);
     let mut velocity = Vector3::from_element(zero);
     if optimal {
         for dof in 0..nu / 2 {
@@ -196,7 +198,8 @@ pub(crate) fn any_force_unchecked(
         .zip(&cone_of)
         .map(|(&(name, limit), cone)| {
             // Force limits do not apply (entries holds amplitudes only).
-            let value = name.map(lever).value(&velocity, w, zero);
+            let x = velocity.map(|v| v / Complex::new(0.0, w));
+            let value = name.map(lever).phasor(&x, wave.amplitude_m, zero).norm();
             let dual = optimal.then(|| cone.map_or(0.0, |k| ps * sol.sensitivity[k] * w));
             let mut v = limit_value(name, limit, if optimal { value } else { 0.0 }, dual, tol);
             if cone.is_none() {

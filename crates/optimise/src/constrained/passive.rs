@@ -69,7 +69,11 @@ fn evaluate(
     let lever = buoy.pitch_lever_m();
     let values = entries
         .iter()
-        .map(|&(name, _)| name.map(lever).value(&r.displacement, 1.0, force))
+        .map(|&(name, _)| {
+            name.map(lever)
+                .phasor(&r.displacement, wave.amplitude_m, force)
+                .norm()
+        })
         .collect::<Vec<_>>();
     if !r.power.total_w.is_finite() || values.iter().any(|v| !v.is_finite()) {
         return None;
@@ -142,7 +146,7 @@ pub(crate) fn passive_unchecked(
     signed_stiffness: bool,
     settings: &ConstrainedSettings,
 ) -> PassiveOptimum {
-    let entries = limits.entries(buoy.pretension_n);
+    let entries = limits.entries(buoy);
     let mut best: Option<(PtoSettings, Eval, f64, Status, Option<String>)> = None;
     let mut evaluations = 0;
     for start in starts {

@@ -66,6 +66,7 @@ pub struct ReactiveOptimum {
 pub(crate) struct Plant {
     pub omega: f64,
     pub lever_m: f64,
+    pub wave_amplitude_m: f64,
     pub u0: Vector3<Complex>,
     pub w: Vector3<Complex>,
     pub v0: Complex,
@@ -74,7 +75,12 @@ pub(crate) struct Plant {
 
 impl Plant {
     /// `None` if the impedance is singular.
-    pub fn new(system: &LinearSystem, b_surge: f64, b_heave: f64) -> Option<Self> {
+    pub fn new(
+        system: &LinearSystem,
+        wave_amplitude_m: f64,
+        b_surge: f64,
+        b_heave: f64,
+    ) -> Option<Self> {
         let mut z = system.impedance;
         z[(0, 0)] += b_surge;
         z[(1, 1)] += b_heave;
@@ -85,6 +91,7 @@ impl Plant {
         Some(Self {
             omega: system.omega_rad_s,
             lever_m: system.jacobian[2],
+            wave_amplitude_m,
             u0,
             w,
             v0: jac.dot(&u0),
@@ -96,10 +103,12 @@ impl Plant {
     /// whose modulus, divided by `divisor`, is the limited quantity: the
     /// limit's map of u = u0 + w f, or f itself.
     fn affine(&self, name: LimitName) -> (Complex, Complex, f64) {
-        match name.map(self.lever_m) {
-            LimitMap::Motion(c) => (
-                LimitMap::combine(&c, &self.w),
-                LimitMap::combine(&c, &self.u0),
+        let map = name.map(self.lever_m);
+        match map {
+            LimitMap::Motion { row, .. } => (
+                LimitMap::combine(&row, &self.w),
+                LimitMap::combine(&row, &self.u0)
+                    - map.velocity_offset(self.omega, self.wave_amplitude_m),
                 self.omega,
             ),
             LimitMap::Force => (Complex::new(1.0, 0.0), Complex::new(0.0, 0.0), 1.0),
@@ -294,12 +303,12 @@ pub(crate) fn reactive_unchecked(
         tether_length_m,
     };
     let system = LinearSystem::new(buoy, hydro, &pto, wave.amplitude_m);
-    let entries = limits.entries(buoy.pretension_n);
+    let entries = limits.entries(buoy);
     let scale = wave.drag.model.factor() * system.drag_scale_kg_m;
     let tol = settings.active_tol;
     let f_pre = buoy.pretension_n;
     let solve = |bx: f64, bz: f64| -> Inner {
-        match Plant::new(&system, bx, bz) {
+        match Plant::new(&system, wave.amplitude_m, bx, bz) {
             Some(plant) => solve_plant(&plant, &entries, f_pre, tol, settings.socp_shortcut),
             None => Inner {
                 status: SolveStatus::Failed("singular impedance".into()),

@@ -33,7 +33,7 @@ fn plant(b: &Buoy, h: &HydroCoefficients, l: f64) -> Plant {
         damping_n_s_m: 0.0,
         tether_length_m: l,
     };
-    Plant::new(&LinearSystem::new(b, h, &pto, 0.1), 0.0, 0.0).unwrap()
+    Plant::new(&LinearSystem::new(b, h, &pto, 0.1), 0.1, 0.0, 0.0).unwrap()
 }
 
 fn rel(a: f64, b: f64) -> f64 {
@@ -163,8 +163,10 @@ fn analytic_any_force_unconstrained_is_three_over_k() {
     assert!(table_3k < 1e-2);
 }
 
-/// Limits with one bound at `fraction` of its unconstrained value.
-fn one_limit(name: LimitName, value: f64, pretension: f64) -> Limits {
+/// Limits with the one bound `value` on `name` (margins set so that the
+/// bound is `value`).
+fn one_limit(name: LimitName, value: f64, b: &Buoy) -> Limits {
+    let pretension = b.pretension_n;
     let mut l = Limits::none();
     match name {
         LimitName::Stroke => l.max_stroke_m = Some(value),
@@ -173,6 +175,10 @@ fn one_limit(name: LimitName, value: f64, pretension: f64) -> Limits {
         LimitName::Pitch => l.max_pitch_rad = Some(value),
         LimitName::PtoForce => l.max_pto_force_n = Some(value),
         LimitName::Taut => l.taut_margin_n = Some(pretension - value),
+        LimitName::Submerged => l.surface_margin_m = Some(b.spec.submergence_m - value),
+        LimitName::OffBed => {
+            l.bed_margin_m = Some(spamd_model::limits::bed_gap_m(b).unwrap() - value)
+        }
     }
     l
 }
@@ -188,6 +194,8 @@ fn analytic_active_limit_met_with_equality_and_dual_is_sensitivity() {
         LimitName::Pitch,
         LimitName::PtoForce,
         LimitName::Taut,
+        LimitName::Submerged,
+        LimitName::OffBed,
     ];
     let mut worst_eq = 0.0f64;
     let mut worst_fd = 0.0f64;
@@ -202,14 +210,21 @@ fn analytic_active_limit_met_with_equality_and_dual_is_sensitivity() {
             let v = match name {
                 LimitName::Stroke => (p.v0 + p.g * f).norm() / w,
                 LimitName::Surge => (p.u0[0] + p.w[0] * f).norm() / w,
-                LimitName::Heave => (p.u0[1] + p.w[1] * f).norm() / w,
+                LimitName::Heave | LimitName::OffBed => (p.u0[1] + p.w[1] * f).norm() / w,
+                // Relative to the incident surface: |X_z - A_w|.
+                LimitName::Submerged => {
+                    ((p.u0[1] + p.w[1] * f) / Complex::new(0.0, w) - wv.amplitude_m).norm()
+                }
                 LimitName::Pitch => (p.u0[2] + p.w[2] * f).norm() / w,
                 LimitName::PtoForce | LimitName::Taut => f.norm(),
             };
-            let c = 0.5 * v;
-            let solve = |c: f64| {
-                reactive_optimum(&b, &h, &wv, l, &one_limit(name, c, b.pretension_n), &s).unwrap()
+            // Half the free value (a surface bound within the room d).
+            let c = match name {
+                LimitName::Submerged => (0.5 * v).min(0.5 * b.spec.submergence_m),
+                _ => 0.5 * v,
             };
+            let solve =
+                |c: f64| reactive_optimum(&b, &h, &wv, l, &one_limit(name, c, &b), &s).unwrap();
             let r = solve(c);
             assert!(r.status.is_optimal(), "{name}: {:?}", r.status);
             let lv = r.limits[0];
@@ -224,14 +239,19 @@ fn analytic_active_limit_met_with_equality_and_dual_is_sensitivity() {
             worst_fd = worst_fd.max(rel(dual, fd));
             assert!(r.power_w < free.power_w);
         }
-        // Any-force: heave and surge limits bind with a positive dual.
+        // Any-force: heave, surge and surface-clearance limits bind with a
+        // positive dual.
         let af = any_force_optimum(&b, &h, &wv, &Limits::none(), &s).unwrap();
-        for name in [LimitName::Surge, LimitName::Heave] {
+        for name in [LimitName::Surge, LimitName::Heave, LimitName::Submerged] {
             let k = if name == LimitName::Surge { 0 } else { 1 };
-            let c = 0.5 * af.velocity[k].norm() / w;
-            let solve = |c: f64| {
-                any_force_optimum(&b, &h, &wv, &one_limit(name, c, b.pretension_n), &s).unwrap()
+            let x = af.velocity[k] / Complex::new(0.0, w);
+            let c = if name == LimitName::Submerged {
+                (0.5 * (x - wv.amplitude_m).norm()).min(0.5 * b.spec.submergence_m)
+            } else {
+                0.5 * x.norm()
             };
+            let solve =
+                |c: f64| any_force_optimum(&b, &h, &wv, &one_limit(name, c, &b), &s).unwrap();
             let r = solve(c);
             let lv = r.limits[0];
             worst_eq = worst_eq.max((lv.ratio - 1.0).abs());

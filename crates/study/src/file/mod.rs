@@ -7,6 +7,7 @@
 //!
 //! Units are in the field names; angles in files are degrees (`_deg`).
 
+mod limits;
 mod locate;
 pub(crate) mod schema;
 
@@ -16,6 +17,7 @@ use serde::{Deserialize, Serialize};
 use serde_json::{Map, Value};
 
 use crate::error::{JsonPath, StudyError};
+pub use limits::{LimitsWire, StatisticWire};
 pub(crate) use locate::locate;
 
 /// The kinds of study (the `kind` field of a study file).
@@ -117,6 +119,9 @@ pub struct CommonFile {
     /// Optimiser options and tether bounds.
     #[serde(default)]
     pub optimiser: OptimiserWire,
+    /// Physical admissibility (default on) and engineering limits.
+    #[serde(default)]
+    pub limits: LimitsWire,
 }
 
 /// Top-level keys of [`CommonFile`] (a test keeps this in step with the
@@ -132,6 +137,7 @@ pub(crate) const COMMON_KEYS: &[&str] = &[
     "wave",
     "hydro",
     "optimiser",
+    "limits",
 ];
 
 /// A study file split into its common part and the raw fields of its kind.

@@ -275,6 +275,10 @@ pub struct LimitsFields {
     pub max_pto_force_n: Option<f64>,
     /// Taut-tether margin, N.
     pub taut_margin_n: Option<f64>,
+    /// Surface clearance margin, m.
+    pub surface_margin_m: Option<f64>,
+    /// Bed clearance margin, m.
+    pub bed_margin_m: Option<f64>,
 }
 
 /// The best passive design within the limits.
@@ -402,6 +406,8 @@ impl From<&ConstrainedReport> for ConstrainedFields {
                 max_pitch_deg: l.max_pitch_rad.map(f64::to_degrees),
                 max_pto_force_n: l.max_pto_force_n,
                 taut_margin_n: l.taut_margin_n,
+                surface_margin_m: l.surface_margin_m,
+                bed_margin_m: l.bed_margin_m,
             },
             passive_constrained: PassiveConstrainedFields {
                 pto_stiffness_n_m: p.pto.stiffness_n_m,

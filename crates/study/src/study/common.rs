@@ -57,6 +57,11 @@ pub(crate) struct Variant {
     pub tether_max_m: f64,
     /// Swept parameter values of this grid point (name, value).
     pub parameters: Vec<(String, f64)>,
+    /// Limits every design of this variant is held to (physical
+    /// admissibility by default).
+    pub limits: spamd_model::Limits,
+    /// The sea-state statistic the limits bound.
+    pub statistic: spamd_model::SeaStatistic,
 }
 
 impl Variant {

@@ -1,6 +1,7 @@
 //! The design grid: the Cartesian product of swept design parameters.
 
 use super::common::GridPoint;
+use super::limits::SWEEPABLE_LIMITS;
 use super::validate::{root, values, Ctx};
 use crate::error::StudyError;
 use crate::file::ParameterWire;
@@ -45,11 +46,15 @@ pub(crate) fn parameter_grid(
     let mut grid: Vec<GridPoint> = vec![Vec::new()];
     for (i, p) in parameters.iter().enumerate() {
         let path = root().key("parameters").index(i);
-        if !SWEEPABLE.contains(&p.name.as_str()) {
+        if !SWEEPABLE.contains(&p.name.as_str()) && !SWEEPABLE_LIMITS.contains(&p.name.as_str()) {
             return Err(cx.err(
                 &path.key("name"),
                 format!("\"{}\"", p.name),
-                format!("must be one of {}", SWEEPABLE.join(", ")),
+                format!(
+                    "must be one of {}, {}",
+                    SWEEPABLE.join(", "),
+                    SWEEPABLE_LIMITS.join(", ")
+                ),
             ));
         }
         if parameters[..i].iter().any(|q| q.name == p.name) {

@@ -5,6 +5,7 @@
 
 pub(crate) mod common;
 mod grid;
+mod limits;
 pub(crate) mod validate;
 
 #[cfg(test)]

@@ -14,6 +14,7 @@ use spamd_model::hydro::wamit::read_wamit;
 use spamd_model::HydroTable;
 
 use super::common::{Common, GridPoint, InputFile, Layout, Variant};
+use super::limits::variant_limits;
 use crate::engine::output::INPUTS_DIR;
 use crate::error::{JsonPath, StudyError};
 use crate::file::{locate, *};
@@ -340,6 +341,7 @@ fn variant(
             "wave.amplitude_m" => amplitude = *v,
             "optimiser.tether_min_m" => tmin = Some(*v),
             "optimiser.tether_max_m" => tmax = Some(*v),
+            limit if limit.starts_with("limits.") => {}
             other => {
                 return Err(cx.err(
                     &ppath,
@@ -456,6 +458,10 @@ fn variant(
         BuoyPresetWire::Spamd => "spamd".into(),
         BuoyPresetWire::Generic => "generic".into(),
     });
+    let (limits, statistic) = variant_limits(cx, &w.limits, point, &buoy, &buoy_name)?;
+    if let Some(g) = &generic {
+        variant_limits(cx, &w.limits, point, g, &format!("{buoy_name} (generic)"))?;
+    }
     Ok(Variant {
         index,
         buoy_name,
@@ -465,6 +471,8 @@ fn variant(
         tether_min_m: lo,
         tether_max_m: hi,
         parameters: point.iter().map(|(_, n, v)| (n.clone(), *v)).collect(),
+        limits,
+        statistic,
     })
 }
 

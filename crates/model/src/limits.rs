@@ -338,7 +338,9 @@ pub struct LimitValue {
     pub ratio: f64,
     /// Shadow price dP*/d(limit): watts per unit of the limit (W/m, W/rad,
     /// W/N), from the cone dual; 0 for an inactive limit. `None` where no
-    /// dual exists (a passive design, a limit met implicitly, a check).
+    /// dual exists (a passive design, a limit met implicitly, a check);
+    /// left out of JSON then.
+    #[serde(default, skip_serializing_if = "Option::is_none")]
     pub dual_w_per_unit: Option<f64>,
     /// Whether the limit binds (ratio >= 1 - [`ACTIVE_TOL`]).
     pub active: bool,

@@ -55,7 +55,7 @@ use crate::search::{design, LengthStep, Local, Objective, Outcome, Steps, Tracke
 use crate::tether::{Tether, BOUND_TOL};
 
 /// Relative tolerance of the drag fixed point inside the search.
-const SEARCH_DRAG_TOL: f64 = 1e-12;
+pub(crate) const SEARCH_DRAG_TOL: f64 = 1e-12;
 
 /// Most restarts of a full refinement after its first run.
 const MAX_RESTARTS: usize = 4;
@@ -257,11 +257,74 @@ pub fn optimise_sea_state(
         },
         warm: Cell::new(None),
     });
+    let (status, note) = search(&tracked, buoy, hydro, sea, problem, settings, None);
+    let pto = finish(&tracked, problem, status, note.as_ref())?;
+    let response = solve_sea_response(buoy, hydro, sea, &pto, drag, depth_factor)?;
+    let (lower, upper) = problem.tether.at_bounds(pto.tether_length_m);
+    Ok(SeaStateOptimum {
+        pto,
+        response,
+        evaluations: tracked.evaluations(),
+        status,
+        at_lower_tether_bound: lower,
+        at_upper_tether_bound: upper,
+        note,
+    })
+}
+
+/// The best design of a search, with L snapped onto a bound it practically
+/// sits on when that is no worse. Errors when no evaluation was finite.
+pub(crate) fn finish<O: Objective>(
+    tracked: &Tracked<O>,
+    problem: &Problem,
+    status: Status,
+    note: Option<&String>,
+) -> Result<PtoSettings, OptimiseError> {
+    let mut found = Outcome {
+        best: tracked.best(),
+        status,
+        note: note.cloned(),
+        evaluations: 0,
+    };
+    if !found.best.power_w.is_finite() {
+        return Err(OptimiseError::InvalidInput {
+            field: "sea",
+            value: f64::NAN,
+            rule: "no finite power anywhere in the search (singular systems)".into(),
+        });
+    }
+    snap_length(
+        &mut found,
+        problem.tether.range_m(),
+        LengthSnap {
+            put_within: BOUND_TOL,
+            reoptimise_within: None,
+            tol: 1e-12,
+        },
+        |pto| tracked.power(pto),
+        |_, _| unreachable!("no re-optimisation on a bound"),
+    );
+    Ok(found.best.pto)
+}
+
+/// The scan over L and the (K, B, L) refinements of the module docs on any
+/// objective (the sea-state power, or a penalised merit under limits); with
+/// `from` only a full refinement from that design. Returns how the last
+/// refinement ended; the best design is in `tracked`.
+pub(crate) fn search<O: Objective>(
+    tracked: &Tracked<O>,
+    buoy: &Buoy,
+    hydro: &[HydroCoefficients],
+    sea: &DiscreteSea,
+    problem: &Problem,
+    settings: &SeaStateSettings,
+    from: Option<(PtoSettings, f64)>,
+) -> (Status, Option<String>) {
     let tether = problem.tether;
     let (lmin, lmax) = tether.range_m();
     let length_free = tether.is_free();
     // Nelder-Mead from `start` with (tolerance, iteration cap, restarts).
-    let refine = |local: &Local<'_, SeaPower<'_>>,
+    let refine = |local: &Local<'_, O>,
                   start: &PtoSettings,
                   (rel_tol, max_iterations, restarts): (f64, usize, usize)| {
         let x0 = local.layout().encode(start);
@@ -280,6 +343,13 @@ pub fn optimise_sea_state(
         )
     };
     let full = (settings.rel_tol, settings.max_iterations, MAX_RESTARTS);
+    if let Some((start, p_start)) = from {
+        let k_scale = seed(buoy, hydro, sea, problem, start.tether_length_m).2;
+        let layout = problem.layout(k_scale, start.damping_n_s_m.max(1e3), tether);
+        let local = Local::new(tracked, layout, p_start);
+        let (_, _, res) = refine(&local, &start, full);
+        return (res.status, res.note);
+    }
     // Coarse scan of L, (K, B) searched at each length.
     let lengths = if length_free {
         scan_lengths(lmin, lmax, settings.tether_scan_points, None)
@@ -298,7 +368,7 @@ pub fn optimise_sea_state(
             scan.push((start, p0));
             continue;
         }
-        let local = Local::new(&tracked, layout, p0);
+        let local = Local::new(tracked, layout, p0);
         let runs = if length_free { (1e-6, 300, 0) } else { full };
         let (found, p, res) = refine(&local, &start, runs);
         if !length_free {
@@ -313,7 +383,7 @@ pub fn optimise_sea_state(
             let (start, p_scan) = scan[i];
             let k_scale = seed(buoy, hydro, sea, problem, start.tether_length_m).2;
             let layout = problem.layout(k_scale, start.damping_n_s_m, tether);
-            let local = Local::new(&tracked, layout, p_scan);
+            let local = Local::new(tracked, layout, p_scan);
             let (_, p, res) = refine(&local, &start, full);
             (p, res.status, res.note)
         };
@@ -329,43 +399,7 @@ pub fn optimise_sea_state(
             note = nt;
         }
     }
-    let mut found = Outcome {
-        best: tracked.best(),
-        status,
-        note,
-        evaluations: 0,
-    };
-    if !found.best.power_w.is_finite() {
-        return Err(OptimiseError::InvalidInput {
-            field: "sea",
-            value: f64::NAN,
-            rule: "no finite power anywhere in the search (singular systems)".into(),
-        });
-    }
-    // Snap L onto a bound it practically sits on, if that is no worse.
-    snap_length(
-        &mut found,
-        (lmin, lmax),
-        LengthSnap {
-            put_within: BOUND_TOL,
-            reoptimise_within: None,
-            tol: 1e-12,
-        },
-        |pto| tracked.power(pto),
-        |_, _| unreachable!("no re-optimisation on a bound"),
-    );
-    let pto = found.best.pto;
-    let response = solve_sea_response(buoy, hydro, sea, &pto, drag, depth_factor)?;
-    let (lower, upper) = tether.at_bounds(pto.tether_length_m);
-    Ok(SeaStateOptimum {
-        pto,
-        response,
-        evaluations: tracked.evaluations(),
-        status: found.status,
-        at_lower_tether_bound: lower,
-        at_upper_tether_bound: upper,
-        note: found.note,
-    })
+    (status, note)
 }
 
 /// One component of the per-frequency-optimal reference.
@@ -446,5 +480,8 @@ pub fn per_frequency_optimal(
     })
 }
 
+mod admissible;
 #[cfg(test)]
 mod tests;
+
+pub use admissible::{optimise_sea_state_admissible, sea_checks, AdmissibleSeaOptimum, SeaLimits};

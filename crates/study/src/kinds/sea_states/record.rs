@@ -2,9 +2,10 @@
 //! discretisation, and the optimum of the buoy and its generic counterpart.
 
 use serde::{Deserialize, Serialize};
-use spamd_model::{Buoy, DragStatus};
+use spamd_model::{Buoy, DragStatus, LimitName, LimitValue};
+use spamd_optimise::admissible::Headline;
 use spamd_optimise::passive::Status;
-use spamd_optimise::sea_state::SeaStateOptimum;
+use spamd_optimise::sea_state::{AdmissibleSeaOptimum, SeaStateOptimum};
 
 /// The optimum of one buoy in one sea state.
 #[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
@@ -65,6 +66,22 @@ pub(crate) struct SeaOptimumFields {
     /// Why not converged, if known.
     #[serde(default, skip_serializing_if = "Option::is_none")]
     pub optimiser_note: Option<String>,
+    /// The setting meets every limit (statistics of the sea state).
+    pub admissible: bool,
+    /// The limits it misses (empty when admissible).
+    pub violated: Vec<LimitName>,
+    /// Every limit's statistic at the setting (value, bound, ratio; SI
+    /// units: m, rad, N).
+    pub limit_checks: Vec<LimitValue>,
+    /// Whether the setting is the unconstrained optimum (it meets the
+    /// limits) or the constrained search's.
+    pub headline: Headline,
+    /// The unconstrained optimum's mean power when it violates a limit, W.
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub unconstrained_power_w: Option<f64>,
+    /// The limits the unconstrained optimum violates, when it does.
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub unconstrained_violated: Option<Vec<LimitName>>,
     /// Mean power with every component at its own regular-wave optimum, W.
     #[serde(default, skip_serializing_if = "Option::is_none")]
     pub per_frequency_power_w: Option<f64>,
@@ -77,7 +94,8 @@ pub(crate) struct SeaOptimumFields {
 }
 
 impl SeaOptimumFields {
-    pub(crate) fn new(o: &SeaStateOptimum, buoy: &Buoy, rated_power_w: Option<f64>) -> Self {
+    pub(crate) fn new(a: &AdmissibleSeaOptimum, buoy: &Buoy, rated_power_w: Option<f64>) -> Self {
+        let o: &SeaStateOptimum = &a.optimum;
         let r = &o.response;
         Self {
             power_w: r.mean_power_w,
@@ -107,6 +125,12 @@ impl SeaOptimumFields {
             evaluations: o.evaluations,
             optimiser_status: o.status,
             optimiser_note: o.note.clone(),
+            admissible: a.admissibility.admissible,
+            violated: a.admissibility.violated.clone(),
+            limit_checks: a.admissibility.checks.clone(),
+            headline: a.headline,
+            unconstrained_power_w: a.unconstrained.as_ref().map(|u| u.0.response.mean_power_w),
+            unconstrained_violated: a.unconstrained.as_ref().map(|u| u.1.violated.clone()),
             per_frequency_power_w: None,
             power_over_per_frequency: None,
             per_frequency_not_converged: None,

@@ -2,7 +2,9 @@
 //! state of the grid.
 
 use spamd_model::{Buoy, HydroCoefficients};
-use spamd_optimise::sea_state::{optimise_sea_state, per_frequency_optimal, SeaStateSettings};
+use spamd_optimise::sea_state::{
+    optimise_sea_state_admissible, per_frequency_optimal, SeaLimits, SeaStateSettings,
+};
 
 use super::record::{SeaBody, SeaOptimumFields};
 use super::section::SeaStudy;
@@ -20,7 +22,7 @@ fn solve(
 ) -> Result<SeaOptimumFields, String> {
     let (_, d) = sea.sea(s).map_err(|e| e.to_string())?;
     let problem = v.free_problem();
-    let o = optimise_sea_state(
+    let o = optimise_sea_state_admissible(
         buoy,
         hydro,
         &d,
@@ -28,6 +30,10 @@ fn solve(
         v.wave.depth_factor,
         &problem,
         &SeaStateSettings::default(),
+        &SeaLimits {
+            limits: v.limits,
+            statistic: v.statistic,
+        },
     )
     .map_err(|e| e.to_string())?;
     let mut m = SeaOptimumFields::new(&o, buoy, sea.rated_power_w);
@@ -35,7 +41,7 @@ fn solve(
         let r = per_frequency_optimal(buoy, hydro, &d, &v.wave, &problem, &run.common.optimiser)
             .map_err(|e| e.to_string())?;
         m.per_frequency_power_w = Some(r.mean_power_w);
-        m.power_over_per_frequency = Some(o.response.mean_power_w / r.mean_power_w);
+        m.power_over_per_frequency = Some(o.optimum.response.mean_power_w / r.mean_power_w);
         m.per_frequency_not_converged = Some(r.not_converged);
     }
     Ok(m)

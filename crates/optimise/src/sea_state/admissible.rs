@@ -1,0 +1,185 @@
+//! The best single setting for a sea state under statistical limits (SPEC
+//! section 10.9).
+//!
+//! The unconstrained optimum is found first; when every limit's statistic
+//! ([`SeaStatistic`]) meets its bound it is the answer. Otherwise the
+//! limits are constraints of the search, not a filter: the sea-state power
+//! minus a quadratic penalty of the relative violations (limits tightened
+//! by a relative margin of 1e-6), maximised with the same scan over L and
+//! (K, B, L) refinements as the unconstrained search at the first penalty
+//! weight, then refined from the best design at each larger weight.
+
+use std::cell::Cell;
+
+use serde::Serialize;
+use spamd_model::limits::{Admissibility, Limits, SeaStatistic};
+use spamd_model::sea::{solve_sea_response, DiscreteSea, SeaDragSettings, SeaResponse, SeaSystem};
+use spamd_model::{Buoy, DepthFactor, DragStatus, HydroCoefficients, ModelError, PtoSettings};
+
+use super::{
+    finish, optimise_sea_state, search, SeaStateOptimum, SeaStateSettings, SEARCH_DRAG_TOL,
+};
+use crate::admissible::Headline;
+use crate::error::OptimiseError;
+use crate::passive::Problem;
+use crate::search::{Objective, Tracked};
+
+/// The penalty weights, smallest first.
+const PENALTIES: [f64; 4] = [1e2, 1e4, 1e6, 1e8];
+
+/// Relative tightening of the limits inside the penalty.
+const MARGIN: f64 = 1e-6;
+
+/// The limits a sea-state design is held to and the statistic they bound.
+#[derive(Debug, Clone, Copy, PartialEq, Default, Serialize, serde::Deserialize)]
+pub struct SeaLimits {
+    /// The limits (amplitudes of regular waves become statistics here).
+    pub limits: Limits,
+    /// Which statistic of each limited quantity is held to its bound.
+    pub statistic: SeaStatistic,
+}
+
+/// The best setting found for one sea state under its limits.
+#[derive(Debug, Clone, Serialize)]
+pub struct AdmissibleSeaOptimum {
+    /// The headline: the best setting found that meets the limits (the
+    /// least-violating one when none does; see `admissibility`).
+    pub optimum: SeaStateOptimum,
+    /// The headline against every limit.
+    pub admissibility: Admissibility,
+    /// Whether the headline is the unconstrained optimum.
+    pub headline: Headline,
+    /// The unconstrained optimum when it violates a limit, with its checks.
+    pub unconstrained: Option<Box<(SeaStateOptimum, Admissibility)>>,
+}
+
+/// The checks of `limits` for `pto` in `sea` (the design's own drag fixed
+/// point with `drag`).
+pub fn sea_checks(
+    buoy: &Buoy,
+    hydro: &[HydroCoefficients],
+    sea: &DiscreteSea,
+    pto: &PtoSettings,
+    drag: &SeaDragSettings,
+    limits: &SeaLimits,
+) -> Result<Admissibility, ModelError> {
+    let system = SeaSystem::new(buoy, hydro, sea, pto)?;
+    let solution = system
+        .solve(drag, None)
+        .ok_or_else(|| ModelError::InvalidDesign("singular impedance matrix".into()))?;
+    Ok(system.limit_checks(buoy, &solution, &limits.limits, limits.statistic))
+}
+
+/// Sea-state power minus the penalty of the limits' violations.
+struct Merit<'a> {
+    buoy: &'a Buoy,
+    hydro: &'a [HydroCoefficients],
+    sea: &'a DiscreteSea,
+    drag: SeaDragSettings,
+    limits: &'a SeaLimits,
+    scale_w: f64,
+    penalty: f64,
+    warm: Cell<Option<[f64; 2]>>,
+}
+
+impl Objective for Merit<'_> {
+    fn power_w(&self, pto: &PtoSettings) -> f64 {
+        let sys = SeaSystem::assemble(self.buoy, self.hydro, self.sea, pto);
+        let Some(sol) = sys.solve(&self.drag, self.warm.get()) else {
+            return f64::NAN;
+        };
+        if sol.drag.status != DragStatus::NotConverged {
+            self.warm.set(Some(sol.rms_velocity_m_s));
+        }
+        let checks = sys.limit_checks(self.buoy, &sol, &self.limits.limits, self.limits.statistic);
+        let excess: f64 = checks
+            .checks
+            .iter()
+            .map(|c| {
+                (c.value / (c.limit * (1.0 - MARGIN)) - 1.0)
+                    .max(0.0)
+                    .powi(2)
+            })
+            .sum();
+        sys.mean_power_w(&sol) - self.scale_w * self.penalty * excess
+    }
+}
+
+/// [`optimise_sea_state`] under `limits` (module docs). Errors only for
+/// invalid input, including limits that do not fit the buoy.
+#[allow(clippy::too_many_arguments)]
+pub fn optimise_sea_state_admissible(
+    buoy: &Buoy,
+    hydro: &[HydroCoefficients],
+    sea: &DiscreteSea,
+    drag: &SeaDragSettings,
+    depth_factor: DepthFactor,
+    problem: &Problem,
+    settings: &SeaStateSettings,
+    limits: &SeaLimits,
+) -> Result<AdmissibleSeaOptimum, OptimiseError> {
+    limits.limits.validate(buoy)?;
+    limits.statistic.validate()?;
+    let free = optimise_sea_state(buoy, hydro, sea, drag, depth_factor, problem, settings)?;
+    let free_checks = sea_checks(buoy, hydro, sea, &free.pto, drag, limits)?;
+    if limits.limits.is_empty() || free_checks.admissible {
+        return Ok(AdmissibleSeaOptimum {
+            optimum: free,
+            admissibility: free_checks,
+            headline: Headline::Unconstrained,
+            unconstrained: None,
+        });
+    }
+    let merit = |penalty: f64| Merit {
+        buoy,
+        hydro,
+        sea,
+        drag: SeaDragSettings {
+            rel_tol: SEARCH_DRAG_TOL.min(drag.rel_tol),
+            max_iterations: drag.max_iterations.max(200),
+            ..*drag
+        },
+        limits,
+        scale_w: free.response.mean_power_w.abs().max(1.0),
+        penalty,
+        warm: Cell::new(None),
+    };
+    let tracked = Tracked::new(merit(PENALTIES[0]));
+    let (mut status, mut note) = search(&tracked, buoy, hydro, sea, problem, settings, None);
+    let mut evaluations = tracked.evaluations();
+    let mut best = finish(&tracked, problem, status, note.as_ref())?;
+    for &penalty in &PENALTIES[1..] {
+        // A fresh record per weight: merits of different weights differ.
+        let stage = Tracked::new(merit(penalty));
+        let p0 = stage.power(best);
+        (status, note) = search(
+            &stage,
+            buoy,
+            hydro,
+            sea,
+            problem,
+            settings,
+            Some((best, p0)),
+        );
+        evaluations += stage.evaluations();
+        best = finish(&stage, problem, status, note.as_ref())?;
+    }
+    let response: SeaResponse = solve_sea_response(buoy, hydro, sea, &best, drag, depth_factor)?;
+    let admissibility = sea_checks(buoy, hydro, sea, &best, drag, limits)?;
+    let (lower, upper) = problem.tether.at_bounds(best.tether_length_m);
+    let optimum = SeaStateOptimum {
+        pto: best,
+        response,
+        evaluations: free.evaluations + evaluations,
+        status,
+        at_lower_tether_bound: lower,
+        at_upper_tether_bound: upper,
+        note,
+    };
+    Ok(AdmissibleSeaOptimum {
+        optimum,
+        admissibility,
+        headline: Headline::Constrained,
+        unconstrained: Some(Box::new((free, free_checks))),
+    })
+}

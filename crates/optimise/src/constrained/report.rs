@@ -9,7 +9,7 @@ use spamd_model::{
 use super::any_force::{any_force_unchecked, AnyForceOptimum};
 use super::error::ConstrainedError;
 use super::limits::{LimitName, LimitValue, Limits};
-use super::passive::{passive_unchecked, PassiveOptimum};
+use super::passive::{passive_global, passive_unchecked, PassiveOptimum};
 use super::reactive::{reactive_unchecked, ReactiveOptimum};
 use super::settings::{validate_inputs, ConstrainedSettings};
 use super::socp::SolveStatus;
@@ -34,10 +34,23 @@ pub struct ConstrainedReport {
     pub reactive_refined: Option<PassiveOptimum>,
     /// Best 3-DOF motion under the amplitude limits.
     pub any_force: AnyForceOptimum,
-    /// The reactive value, W: `reactive.power_w` (drag off: the exact
-    /// optimum at the best L), or with drag the larger of it and the feasible
-    /// `reactive_refined` (then the best reactive design found, not a proof).
+    /// The reactive value, W: the largest of `reactive.power_w` (drag off:
+    /// the exact optimum at the best L, to the SOCP solver's accuracy), the
+    /// feasible `reactive_refined` and the feasible `passive` (each a
+    /// tether force meeting the limits; with drag this is the best reactive
+    /// design found, not a proof). 0 when none of them is available (the
+    /// SOCP infeasible or failed and no feasible design found).
     pub reactive_bound_w: f64,
+    /// The design that realises `reactive_bound_w`: evaluating it with
+    /// `spamd_model::solve_response` in the same wave gives that power. It
+    /// is the SOCP's own (K_pto, B_pto, L) of `reactive` when the SOCP value
+    /// is the bound (with drag at the SOCP's converged drag fixed point,
+    /// which is the design's own; a `drag_not_converged` SOCP's last
+    /// iterate need not reproduce it), else the `reactive_refined` or
+    /// `passive` design that exceeds it. `None` only when no design
+    /// realises the value (`reactive_bound_w` is then 0). The any-force
+    /// bound has no such design: no tether PTO need realise it (SPEC 9.7).
+    pub reactive_bound_design: Option<PtoSettings>,
     /// `any_force.power_w`, W.
     pub any_force_bound_w: f64,
     /// Names of the limits binding at the reactive optimum.
@@ -149,8 +162,10 @@ pub fn constrained_frequency(
     }
     let any = any_force_unchecked(buoy, hydro, wave, limits, settings);
 
-    // Passive starts: the SOCP impedance clamped to K, B >= 0, and a pure
-    // damper of the SOCP's |Z_pto|, at the best reactive lengths.
+    // Passive: global over L (the feasible set may be disconnected in L).
+    // Fallback starts when no scanned length admits a feasible passive
+    // design: the SOCP impedance clamped to K, B >= 0, and a pure damper of
+    // the SOCP's |Z_pto|, at the best reactive lengths.
     let mut starts = Vec::new();
     let mut push_starts = |r: &ReactiveOptimum| {
         let z = r
@@ -176,8 +191,8 @@ pub fn constrained_frequency(
         push_starts(&scan[i]);
     }
     let scale_w = best.power_w.abs().max(any.power_w.abs()).max(1.0);
-    let passive = passive_unchecked(
-        buoy, hydro, wave, tether, limits, &starts, scale_w, false, settings,
+    let passive = passive_global(
+        buoy, hydro, wave, tether, limits, &starts, scale_w, settings,
     );
     // The scan may miss a narrow peak the passive search found: solve the
     // SOCP at the passive L too.
@@ -206,15 +221,26 @@ pub fn constrained_frequency(
             buoy, hydro, wave, tether, limits, &starts, scale_w, true, settings,
         )
     });
-    let socp_power = if score(&best).is_finite() {
-        best.power_w
-    } else {
-        0.0
-    };
-    let reactive_bound_w = match &reactive_refined {
-        Some(r) if r.feasible => socp_power.max(r.power_w),
-        _ => socp_power,
-    };
+    // The reactive value and the design that realises it: the SOCP's own
+    // (K, B, L), or a feasible design of the full model that beats it (the
+    // drag refinement; or the passive optimum, a feasible tether force too:
+    // with drag off it can exceed the SOCP only by the interior-point
+    // solver's accuracy).
+    let mut bound: Option<(f64, PtoSettings)> = score(&best).is_finite().then_some((
+        best.power_w,
+        PtoSettings {
+            stiffness_n_m: best.pto_stiffness_n_m,
+            damping_n_s_m: best.pto_damping_n_s_m,
+            tether_length_m: best.tether_length_m,
+        },
+    ));
+    for r in reactive_refined.iter().chain([&passive]) {
+        if r.feasible && bound.is_none_or(|(p, _)| r.power_w > p) {
+            bound = Some((r.power_w, r.pto));
+        }
+    }
+    let reactive_bound_w = bound.map_or(0.0, |b| b.0);
+    let reactive_bound_design = bound.map(|b| b.1);
 
     let flux = wave.flux(buoy, hydro);
     let r = buoy.radius_m();
@@ -226,6 +252,7 @@ pub fn constrained_frequency(
         any_force_rcw: flux.rcw(any.power_w, r),
         capture_limits: CaptureLimits::new(r, hydro.wavenumber_rad_m),
         reactive_bound_w,
+        reactive_bound_design,
         reactive_refined,
         any_force_bound_w: any.power_w,
         active_constraints: best.active.clone(),

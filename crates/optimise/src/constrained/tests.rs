@@ -659,3 +659,457 @@ fn analytic_any_force_stroke_is_met_through_free_pitch() {
     assert!(rel(a.power_w, c.power_w) < 1e-7);
     assert!(a.active.contains(&LimitName::Stroke));
 }
+
+/// The CLI's coefficients (multipole, default settings) and tether range.
+fn cli_case(buoy: &Buoy, omega: f64) -> (HydroCoefficients, Tether) {
+    use spamd_model::hydro::multipole::{Multipole, MultipoleSettings};
+    let h = Multipole::new(buoy.spec.geometry(), buoy.env, MultipoleSettings::default())
+        .unwrap()
+        .coefficients(omega)
+        .unwrap();
+    (h, crate::passive::Problem::paper(buoy).tether)
+}
+
+#[test]
+#[ignore = "timing; run for the report"]
+fn timing_constrained_frequency_cli_cases() {
+    let b = spamd();
+    let s = ConstrainedSettings::default();
+    let cases = [
+        (
+            "0.45 drag off heave 0.5",
+            0.45,
+            DragModel::Off,
+            Limits {
+                max_heave_m: Some(0.5),
+                ..Limits::none()
+            },
+        ),
+        (
+            "0.48 drag amplitude heave 3 pitch 10",
+            0.48,
+            DragModel::Amplitude,
+            Limits {
+                max_heave_m: Some(3.0),
+                max_pitch_rad: Some(10f64.to_radians()),
+                ..Limits::none()
+            },
+        ),
+    ];
+    for (name, w, model, lim) in cases {
+        let (h, tether) = cli_case(&b, w);
+        let wv = wave(model);
+        let reps = 20;
+        let t = std::time::Instant::now();
+        let mut r = None;
+        for _ in 0..reps {
+            r = Some(constrained_frequency(&b, &h, &wv, tether, &lim, &s).unwrap());
+        }
+        let dt = t.elapsed().as_secs_f64() / reps as f64;
+        let r = r.unwrap();
+        println!(
+            "{name}: {:.3} ms per frequency; passive P = {:.3} W, K = {:.4e}, B = {:.4e}, L = {:.4}, evaluations {} + {} fixed-length solves (refined {:?}), feasible {}",
+            dt * 1e3,
+            r.passive.power_w,
+            r.passive.pto.stiffness_n_m,
+            r.passive.pto.damping_n_s_m,
+            r.passive.pto.tether_length_m,
+            r.passive.evaluations,
+            r.passive.length_solves,
+            r.reactive_refined.as_ref().map(|x| x.evaluations),
+            r.passive.feasible
+        );
+    }
+}
+
+#[test]
+fn regress_constrained_passive_global_heave_limited_045() {
+    // spamd optimise --omega 0.45 --drag off --max-heave 0.5: no passive
+    // design meets the limit for L in about 20.17-20.6 m, where the best
+    // reactive scan lengths lie; seeded there, the search found 10,675 W at
+    // L = 20.62 m before it was global over L. The reference is the design
+    // K = 0, L = 20.112 m with B on the heave limit (bisection on the
+    // model; heave grows with B here): 17,759 W. (The rounded
+    // B = 1.481e5 N s/m gives heave 0.5005 m, just over the limit, and
+    // 17,790 W.)
+    let b = spamd();
+    let (h, tether) = cli_case(&b, 0.45);
+    let wv = wave(DragModel::Off);
+    let lim = Limits {
+        max_heave_m: Some(0.5),
+        ..Limits::none()
+    };
+    let at = |bb: f64| {
+        let design = PtoSettings {
+            stiffness_n_m: 0.0,
+            damping_n_s_m: bb,
+            tether_length_m: 20.112,
+        };
+        solve_response(&b, &h, &design, 0.1, &wv.drag).unwrap()
+    };
+    let (mut lo, mut hi) = (1.3e5, 1.481e5);
+    assert!(at(lo).displacement[1].norm() < 0.5 && at(hi).displacement[1].norm() > 0.5);
+    for _ in 0..100 {
+        let mid = 0.5 * (lo + hi);
+        if at(mid).displacement[1].norm() > 0.5 {
+            hi = mid;
+        } else {
+            lo = mid;
+        }
+    }
+    let resp = at(lo);
+    let p_ref = resp.power.total_w;
+    assert!(resp.displacement[1].norm() <= 0.5);
+    assert!(
+        rel(lo, 1.481e5) < 1e-2 && rel(p_ref, 17_759.0) < 1e-4,
+        "{lo} {p_ref}"
+    );
+    let r =
+        constrained_frequency(&b, &h, &wv, tether, &lim, &ConstrainedSettings::default()).unwrap();
+    let p = &r.passive;
+    println!(
+        "passive {:.4} W (reference {p_ref:.4} W), K = {:.4e}, B = {:.5e}, L = {:.5} m, violation {:.2e}",
+        p.power_w, p.pto.stiffness_n_m, p.pto.damping_n_s_m, p.pto.tether_length_m, p.violation
+    );
+    assert!(p.feasible);
+    assert!(p.power_w >= p_ref * (1.0 - 1e-5));
+    let again = solve_response(&b, &h, &p.pto, 0.1, &wv.drag).unwrap();
+    assert!(again.displacement[1].norm() <= 0.5 * (1.0 + 1e-6));
+    assert!(rel(again.power.total_w, p.power_w) < 1e-12);
+}
+
+/// A deterministic generator for the property tests (splitmix64).
+struct Rng(u64);
+
+impl Rng {
+    fn next(&mut self) -> f64 {
+        self.0 = self.0.wrapping_add(0x9e37_79b9_7f4a_7c15);
+        let mut z = self.0;
+        z = (z ^ (z >> 30)).wrapping_mul(0xbf58_476d_1ce4_e5b9);
+        z = (z ^ (z >> 27)).wrapping_mul(0x94d0_49bb_1331_11eb);
+        ((z ^ (z >> 31)) >> 11) as f64 / (1u64 << 53) as f64
+    }
+
+    fn range(&mut self, lo: f64, hi: f64) -> f64 {
+        lo + (hi - lo) * self.next()
+    }
+}
+
+/// Each limited quantity of `pto`, recomputed from the model response
+/// (displacements, tether extension, |Z_pto dL_dot|), over its limit: the
+/// largest ratio, and the power.
+fn ratio_and_power(
+    b: &Buoy,
+    h: &HydroCoefficients,
+    wv: &WaveCase,
+    pto: &PtoSettings,
+    lim: &Limits,
+) -> Option<(f64, f64)> {
+    let r = solve_response(b, h, pto, wv.amplitude_m, &wv.drag).ok()?;
+    let w = h.omega_rad_s;
+    let force =
+        (Complex::new(pto.damping_n_s_m, -pto.stiffness_n_m / w) * r.tether_velocity_m_s).norm();
+    let q = [
+        (lim.max_stroke_m, r.tether_extension_m.norm()),
+        (lim.max_surge_m, r.displacement[0].norm()),
+        (lim.max_heave_m, r.displacement[1].norm()),
+        (lim.max_pitch_rad, r.displacement[2].norm()),
+        (lim.max_pto_force_n, force),
+    ];
+    let ratio = q
+        .iter()
+        .filter_map(|&(l, v)| l.map(|l| v / l))
+        .fold(0.0, f64::max);
+    Some((ratio, r.power.total_w))
+}
+
+#[test]
+fn prop_constrained_passive_global_beats_brute_force_grid() {
+    // Random frequency (0.3-1.2 rad/s), amplitude (0.5-2 m), buoy (SPAMD or
+    // generic), drag (off, amplitude, Lorentz) and 1-3 of the heave, stroke,
+    // pitch and PTO-force limits at 0.05-0.9 (log-uniform) of their values
+    // at the unconstrained passive optimum (so they bind). Brute force: every
+    // (K, B, L) of a grid (K = 0 and 19 log-spaced in 1e3..3e7 N/m, B 28
+    // log-spaced in 1e3..3e7 N s/m, L 36 evenly spaced over the range) that
+    // meets every limit strictly, then zoomed (finer grids around the best
+    // 3 points, below). Grid points are admissible designs, so the
+    // optimiser should reach the best of them; the allowance is the final
+    // grid's resolution at its best point (the largest power change to a
+    // feasible neighbour one final step away in K, B or L) plus 1e-5
+    // relative (the penalty acts on limits tightened by 1e-6, which costs
+    // up to the power's elasticity to the limits, < 10, times that).
+    let s = ConstrainedSettings::default();
+    let buoys = [
+        spamd(),
+        Buoy::new(BuoySpec::paper_spamd().generic(), Environment::default()).unwrap(),
+    ];
+    let mut rng = Rng(0x5eed_2018);
+    let ks: Vec<f64> = std::iter::once(0.0)
+        .chain((0..19).map(|i| 1e3 * (3e4f64).powf(i as f64 / 18.0)))
+        .collect();
+    let bs: Vec<f64> = (0..28)
+        .map(|i| 1e3 * (3e4f64).powf(i as f64 / 27.0))
+        .collect();
+    let t0 = std::time::Instant::now();
+    let (mut cases, mut worst, mut beat) = (0, f64::INFINITY, 0);
+    while cases < 100 {
+        let w = rng.range(0.3, 1.2);
+        let amp = rng.range(0.5, 2.0);
+        let which = (rng.next() * 2.0) as usize % 2;
+        let model = [DragModel::Off, DragModel::Amplitude, DragModel::Lorentz]
+            [(rng.next() * 3.0) as usize % 3];
+        let b = &buoys[which];
+        let (h, tether) = cli_case(b, w);
+        let wv = WaveCase {
+            amplitude_m: amp,
+            ..wave(model)
+        };
+        let free = constrained_frequency(b, &h, &wv, tether, &Limits::none(), &s).unwrap();
+        let fp = free.passive.pto;
+        let resp = solve_response(b, &h, &fp, amp, &wv.drag).unwrap();
+        let force = (Complex::new(fp.damping_n_s_m, -fp.stiffness_n_m / w)
+            * resp.tether_velocity_m_s)
+            .norm();
+        let mut lim = Limits::none();
+        let mut set = 0;
+        while set == 0 {
+            for k in 0..4 {
+                if rng.next() < 0.4 {
+                    let f = 0.9 * (0.05f64 / 0.9).powf(rng.next());
+                    set += 1;
+                    match k {
+                        0 => lim.max_heave_m = Some(f * resp.displacement[1].norm()),
+                        1 => lim.max_stroke_m = Some(f * resp.tether_extension_m.norm()),
+                        2 => lim.max_pitch_rad = Some(f * resp.displacement[2].norm().max(1e-4)),
+                        _ => lim.max_pto_force_n = Some(f * force),
+                    }
+                }
+            }
+        }
+        let (lo, hi) = tether.range_m();
+        let ls: Vec<f64> = (0..36).map(|i| lo + (hi - lo) * i as f64 / 35.0).collect();
+        let mut grid = vec![f64::NEG_INFINITY; ls.len() * ks.len() * bs.len()];
+        let idx = |il: usize, ik: usize, ib: usize| (il * ks.len() + ik) * bs.len() + ib;
+        for (il, &l) in ls.iter().enumerate() {
+            for (ik, &k) in ks.iter().enumerate() {
+                for (ib, &bb) in bs.iter().enumerate() {
+                    let pto = PtoSettings {
+                        stiffness_n_m: k,
+                        damping_n_s_m: bb,
+                        tether_length_m: l,
+                    };
+                    if let Some((ratio, p)) = ratio_and_power(b, &h, &wv, &pto, &lim) {
+                        if ratio <= 1.0 {
+                            grid[idx(il, ik, ib)] = p;
+                        }
+                    }
+                }
+            }
+        }
+        let (mut best, mut at) = (f64::NEG_INFINITY, (0, 0, 0));
+        for il in 0..ls.len() {
+            for ik in 0..ks.len() {
+                for ib in 0..bs.len() {
+                    if grid[idx(il, ik, ib)] > best {
+                        best = grid[idx(il, ik, ib)];
+                        at = (il, ik, ib);
+                    }
+                }
+            }
+        }
+        if !best.is_finite() {
+            continue; // no grid design meets the limits: draw again
+        }
+        // Zoom: from the best grid points (up to 3, pairwise not adjacent),
+        // 7 x 7 x 7 sub-grids spanning one coarse step each way, the span
+        // divided by 3 at each of 6 levels, around the best point so far.
+        let mut order: Vec<usize> = (0..grid.len()).filter(|&i| grid[i].is_finite()).collect();
+        order.sort_by(|&a, &b| grid[b].total_cmp(&grid[a]));
+        let split = |i: usize| {
+            (
+                i / (ks.len() * bs.len()),
+                (i / bs.len()) % ks.len(),
+                i % bs.len(),
+            )
+        };
+        let mut tops: Vec<(usize, usize, usize)> = Vec::new();
+        for &i in &order {
+            let c = split(i);
+            let near = |t: &(usize, usize, usize)| {
+                t.0.abs_diff(c.0) <= 1 && t.1.abs_diff(c.1) <= 1 && t.2.abs_diff(c.2) <= 1
+            };
+            if !tops.iter().any(near) {
+                tops.push(c);
+            }
+            if tops.len() == 3 {
+                break;
+            }
+        }
+        let gap = |v: &[f64], i: usize| {
+            let lo = if i > 0 { v[i] - v[i - 1] } else { 0.0 };
+            let hi = if i + 1 < v.len() {
+                v[i + 1] - v[i]
+            } else {
+                0.0
+            };
+            lo.max(hi)
+        };
+        let mut cell = 0.0f64;
+        let mut best_at = (ls[at.0], ks[at.1], bs[at.2]);
+        let _ = &at;
+        for &(il, ik, ib) in &tops {
+            let mut x = [ls[il], ks[ik], bs[ib]];
+            let mut px = grid[idx(il, ik, ib)];
+            let mut span = [gap(&ls, il), gap(&ks, ik), gap(&bs, ib)];
+            let bounds = [(lo, hi), (0.0, f64::INFINITY), (1.0, f64::INFINITY)];
+            let mut last_cell = 0.0f64;
+            for _level in 0..6 {
+                let axis = |d: usize| -> Vec<f64> {
+                    (0..7)
+                        .map(|i| {
+                            (x[d] + span[d] * (i as f64 / 3.0 - 1.0))
+                                .clamp(bounds[d].0, bounds[d].1)
+                        })
+                        .collect()
+                };
+                let (al, ak, ab) = (axis(0), axis(1), axis(2));
+                let mut sub = [[[f64::NEG_INFINITY; 7]; 7]; 7];
+                let mut arg = (3, 3, 3);
+                for (a, &l) in al.iter().enumerate() {
+                    for (c, &k) in ak.iter().enumerate() {
+                        for (e, &bb) in ab.iter().enumerate() {
+                            let pto = PtoSettings {
+                                stiffness_n_m: k,
+                                damping_n_s_m: bb,
+                                tether_length_m: l,
+                            };
+                            if let Some((ratio, p)) = ratio_and_power(b, &h, &wv, &pto, &lim) {
+                                if ratio <= 1.0 {
+                                    sub[a][c][e] = p;
+                                    if p > px {
+                                        px = p;
+                                        arg = (a, c, e);
+                                    }
+                                }
+                            }
+                        }
+                    }
+                }
+                let (a, c, e) = arg;
+                last_cell = 0.0;
+                for (da, dc, de) in [(1i64, 0i64, 0i64), (0, 1, 0), (0, 0, 1)] {
+                    for sg in [-1i64, 1] {
+                        let n = (a as i64 + sg * da, c as i64 + sg * dc, e as i64 + sg * de);
+                        if [n.0, n.1, n.2].iter().all(|&v| (0..7).contains(&v)) {
+                            let p = sub[n.0 as usize][n.1 as usize][n.2 as usize];
+                            if p.is_finite() && sub[a][c][e].is_finite() {
+                                last_cell = last_cell.max((sub[a][c][e] - p).abs());
+                            }
+                        }
+                    }
+                }
+                x = [al[a], ak[c], ab[e]];
+                span = span.map(|v| v / 3.0);
+            }
+            if px > best {
+                best = px;
+                best_at = (x[0], x[1], x[2]);
+                cell = last_cell;
+            }
+        }
+        let tol = cell + 1e-5 * best;
+        let r = constrained_frequency(b, &h, &wv, tether, &lim, &s).unwrap();
+        let o = &r.passive;
+        let (ratio, p) = ratio_and_power(b, &h, &wv, &o.pto, &lim).unwrap();
+        let ctx = format!(
+            "case {cases}: w={w:.4} A={amp:.3} buoy {which} {model:?} {lim:?}: optimiser {} W (K {:.4e} B {:.4e} L {:.3}) vs grid {best} W at {:?}, tol {tol:.3e}",
+            o.power_w, o.pto.stiffness_n_m, o.pto.damping_n_s_m, o.pto.tether_length_m,
+            best_at
+        );
+        assert!(o.feasible, "{ctx}");
+        assert!(ratio <= 1.0 + s.feasibility_tol, "{ctx}: ratio {ratio}");
+        assert!(rel(p, o.power_w) < 1e-9, "{ctx}");
+        assert!(o.power_w >= best - tol, "{ctx}");
+        worst = worst.min((o.power_w - best) / best);
+        if o.power_w > best {
+            beat += 1;
+        }
+        cases += 1;
+    }
+    println!(
+        "{cases} cases in {:.2} s: optimiser >= grid best in {beat}; worst (optimiser - grid) / grid {worst:.3e}",
+        t0.elapsed().as_secs_f64()
+    );
+}
+
+#[test]
+fn prop_reactive_bound_realised_by_its_design() {
+    // Evaluating the report's realising design on the model (the same wave)
+    // reproduces reactive_bound_w, and the SOCP block's own (K, B, L)
+    // reproduces its power: drag off and each drag model, both buoys,
+    // several frequencies, paper limits plus a stroke limit.
+    let s = ConstrainedSettings::default();
+    let buoys = [
+        spamd(),
+        Buoy::new(BuoySpec::paper_spamd().generic(), Environment::default()).unwrap(),
+    ];
+    let lims = [
+        Limits::paper().with_taut_margin(0.0),
+        Limits {
+            max_stroke_m: Some(0.3),
+            ..Limits::paper()
+        },
+        Limits {
+            max_heave_m: Some(1000.0),
+            ..Limits::none()
+        },
+    ];
+    let (mut worst_bound, mut worst_socp, mut n) = (0.0f64, 0.0f64, 0);
+    for (ib, b) in buoys.iter().enumerate() {
+        for w in [0.4, 0.48, 0.7, 1.0] {
+            let (h, tether) = cli_case(b, w);
+            for model in [DragModel::Off, DragModel::Amplitude, DragModel::Lorentz] {
+                for amp in [0.1, 1.0] {
+                    let wv = WaveCase {
+                        amplitude_m: amp,
+                        ..wave(model)
+                    };
+                    for lim in &lims {
+                        let r = constrained_frequency(b, &h, &wv, tether, lim, &s).unwrap();
+                        let ctx = format!("buoy {ib} w={w} {model:?} A={amp} {lim:?}");
+                        let d = r.reactive_bound_design.unwrap_or_else(|| panic!("{ctx}"));
+                        let p = solve_response(b, &h, &d, amp, &wv.drag).unwrap();
+                        let e = rel(p.power.total_w, r.reactive_bound_w);
+                        assert!(
+                            e < 1e-6,
+                            "{ctx}: {} vs {}",
+                            p.power.total_w,
+                            r.reactive_bound_w
+                        );
+                        worst_bound = worst_bound.max(e);
+                        let q = &r.reactive;
+                        assert!(q.status.is_optimal(), "{ctx}: {:?}", q.status);
+                        let own = PtoSettings {
+                            stiffness_n_m: q.pto_stiffness_n_m,
+                            damping_n_s_m: q.pto_damping_n_s_m,
+                            tether_length_m: q.tether_length_m,
+                        };
+                        let p = solve_response(b, &h, &own, amp, &wv.drag).unwrap();
+                        let e = rel(p.power.total_w, q.power_w);
+                        assert!(
+                            e < 1e-6,
+                            "{ctx}: SOCP {} vs its design {}",
+                            q.power_w,
+                            p.power.total_w
+                        );
+                        worst_socp = worst_socp.max(e);
+                        n += 1;
+                    }
+                }
+            }
+        }
+    }
+    println!(
+        "{n} cases: worst relative error, bound {worst_bound:.2e}, SOCP block {worst_socp:.2e}"
+    );
+}

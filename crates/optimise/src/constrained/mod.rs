@@ -4,8 +4,9 @@
 //! Per frequency three numbers bracket what the limits allow:
 //!
 //! 1. [`passive`]: the best passive spring-damper (K_pto >= 0, B_pto >= 0,
-//!    L in a box) that meets the limits (argmin Nelder-Mead with a penalty,
-//!    started from the SOCP point);
+//!    L in a box) that meets the limits (global over L: the exact best
+//!    passive design of the linear plant at each scanned length, then argmin
+//!    Nelder-Mead with a penalty from the best local maxima over L);
 //! 2. [`reactive`]: the best tether force f, reactive control allowed (an
 //!    SOCP in Re f, Im f at fixed L, drag dampers iterated to a fixed point
 //!    around it, L scanned and refined when free);

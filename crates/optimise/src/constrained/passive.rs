@@ -1,7 +1,9 @@
 //! The constrained passive design: K_pto >= 0, B_pto >= 0 and L in a box
-//! maximising the absorbed power under the limits, by Nelder-Mead (argmin)
-//! on a quadratic penalty of the relative violations, from SOCP-derived
-//! starts. Each evaluation is the full model response (drag fixed point of
+//! maximising the absorbed power under the limits. Global over L
+//! (`passive_global`): at each scanned length the exact best passive
+//! design of the linear plant (limits are circles in the impedance plane),
+//! then Nelder-Mead (argmin) on a quadratic penalty of the relative
+//! violations from the best local maxima over L. Each evaluation is the full model response (drag fixed point of
 //! SPEC section 4). The bounds are kept by the search core's folded maps
 //! (|K|, |B|, L reflected into its box), so every evaluated design is
 //! admissible; the Nelder-Mead runs and their status are the core's too.

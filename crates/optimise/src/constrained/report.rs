@@ -99,8 +99,9 @@ impl ConstrainedReport {
 
 /// The three constrained sub-problems at the frequency of `hydro`: reactive
 /// bound (L scanned over `tether` then refined by golden section when free),
-/// any-force bound, and the passive optimum started from the best scan
-/// points. Errors only for invalid input.
+/// any-force bound, and the passive optimum, global over L (SPEC 9.5: the
+/// exact best passive design of the linear plant at each scan length, the
+/// best local maxima refined). Errors only for invalid input.
 pub fn constrained_frequency(
     buoy: &Buoy,
     hydro: &HydroCoefficients,

@@ -26,7 +26,11 @@ pub struct ConstrainedSettings {
     /// The passive penalty acts on the limits tightened by this relative
     /// margin, so its overshoot stays feasible (default 1e-6).
     pub passive_margin: f64,
-    /// Number of best scan lengths the passive search starts from (default 3).
+    /// Number of local maxima over L of the passive scan (the best passive
+    /// design at each scanned length) refined by golden section in L and
+    /// then over (K, B, L); when no scanned length admits a feasible passive
+    /// design, the number of best reactive scan lengths the passive search
+    /// starts from instead (default 3).
     pub passive_candidates: usize,
     /// A passive design is feasible when its largest relative violation is
     /// below this (default 1e-3).

@@ -18,7 +18,8 @@ use spamd_model::{
 
 use spamd_model::response::LinearSystem;
 
-use super::limits::{active_names, limit_value, LimitMap, LimitName, LimitValue, Limits};
+use super::limits::{active_names, limit_value, LimitName, LimitValue, Limits};
+use super::reactive::quantity;
 use super::reactive::Plant;
 use super::settings::ConstrainedSettings;
 use crate::search::nelder_mead::{self, initial_simplex};
@@ -488,17 +489,9 @@ fn best_passive_on_plant(
             c: 0.0,
         },
     ];
-    let affine = |name: LimitName| match name.map(plant.lever_m) {
-        LimitMap::Motion(c) => (
-            LimitMap::combine(&c, &plant.w),
-            LimitMap::combine(&c, &plant.u0),
-            plant.omega,
-        ),
-        LimitMap::Force => (one, Complex::new(0.0, 0.0), 1.0),
-    };
     for &(name, limit) in entries {
         // |c0 + c1 z|^2 - lambda^2 |1 + gn z|^2 <= 0.
-        let (alpha, beta, d) = affine(name);
+        let (alpha, beta, d) = plant.affine(name);
         let c0 = beta;
         let c1 = (beta * g - alpha * plant.v0) * zs;
         let l2 = (limit * d).powi(2);
@@ -540,11 +533,9 @@ fn best_passive_on_plant(
         let zp = Complex::new(z.re.max(0.0), z.im.min(0.0)) * zs;
         let dl = plant.v0 / (one + g * zp);
         let f = -zp * dl;
-        let u = plant.u0 + plant.w * f;
-        let ok = entries.iter().all(|&(name, limit)| {
-            let v = name.map(plant.lever_m).value(&u, plant.omega, f);
-            v <= limit * (1.0 + tol)
-        });
+        let ok = entries
+            .iter()
+            .all(|&(name, limit)| quantity(plant, name, f) <= limit * (1.0 + tol));
         let p = 0.5 * zp.re * dl.norm_sqr();
         if ok && p.is_finite() && best.is_none_or(|(_, bp)| p > bp) {
             best = Some((zp, p));
@@ -580,14 +571,14 @@ fn seed_at_length(
     };
     if scale <= 0.0 {
         *solves += 1;
-        let plant = Plant::new(&system, 0.0, 0.0)?;
+        let plant = Plant::new(&system, wave.amplitude_m, 0.0, 0.0)?;
         return best_passive_on_plant(&plant, entries, 1e-9).map(|(z, _)| design(z));
     }
     let mut amp = [wave.drag.initial_velocity_m_s; 2];
     let mut out = None;
     for _ in 0..30 {
         *solves += 1;
-        let plant = Plant::new(&system, scale * amp[0], scale * amp[1])?;
+        let plant = Plant::new(&system, wave.amplitude_m, scale * amp[0], scale * amp[1])?;
         // Where the limits cannot be met at these dampers, follow the
         // unconstrained passive optimum's motion (the set may open up).
         let found = best_passive_on_plant(&plant, entries, 1e-9);
@@ -631,7 +622,7 @@ pub(crate) fn passive_global(
     power_scale_w: f64,
     settings: &ConstrainedSettings,
 ) -> PassiveOptimum {
-    let entries = limits.entries(buoy.pretension_n);
+    let entries = limits.entries(buoy);
     let (lo, hi) = tether.range_m();
     let lengths = if tether.is_free() {
         scan_lengths(lo, hi, settings.tether_scan_points, None)

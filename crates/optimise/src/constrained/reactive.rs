@@ -102,7 +102,7 @@ impl Plant {
     /// (alpha, beta, divisor) of the complex affine map f -> alpha f + beta
     /// whose modulus, divided by `divisor`, is the limited quantity: the
     /// limit's map of u = u0 + w f, or f itself.
-    fn affine(&self, name: LimitName) -> (Complex, Complex, f64) {
+    pub(crate) fn affine(&self, name: LimitName) -> (Complex, Complex, f64) {
         let map = name.map(self.lever_m);
         match map {
             LimitMap::Motion { row, .. } => (
@@ -128,7 +128,7 @@ pub(crate) struct Inner {
 }
 
 /// The limited quantity for `name` at force `f`.
-fn quantity(plant: &Plant, name: LimitName, f: Complex) -> f64 {
+pub(crate) fn quantity(plant: &Plant, name: LimitName, f: Complex) -> f64 {
     let (a, b, d) = plant.affine(name);
     (a * f + b).norm() / d
 }

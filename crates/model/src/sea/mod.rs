@@ -16,14 +16,20 @@
 //!   spectrum, b = sqrt(8/pi) 1/2 rho C_D S sigma_v ([`response`]).
 //!
 //! See [`spectrum`] for the spectral formulas, the Te/Tp ratios and the
-//! discretisation rules, and [`annual`] for the annual energy of a power
+//! discretisation rules, [`quadrature`] for converged spectral integrals
+//! with an error estimate (independent of a user's frequency list), and [`annual`] for the annual energy of a power
 //! matrix at a site (scatter diagram, rated power, capacity factor).
 
 pub mod annual;
+pub mod quadrature;
 pub mod response;
 pub mod spectrum;
 
 pub use annual::{annual_energy, AnnualEnergy, ScatterDiagram, HOURS_PER_YEAR};
+pub use quadrature::{
+    converged_sea_response, gauss_legendre, grid_error, grid_for, ConvergedSea, GridCheck,
+    QuadratureGrid, QuadratureStatus, QuantityErrors, SpectralQuadrature,
+};
 pub use response::{
     solve_sea_response, SeaDragModel, SeaDragSettings, SeaResponse, SeaSolution, SeaSystem,
     STOCHASTIC_DRAG_FACTOR,
@@ -33,5 +39,7 @@ pub use spectrum::{
     SeaComponent, Spectrum, SpectrumShape, TableSpectrum, PM_TE_OVER_TP,
 };
 
+#[cfg(test)]
+mod quadrature_tests;
 #[cfg(test)]
 mod tests;

@@ -211,6 +211,24 @@ impl SeaSystem {
         Some([vx.sqrt(), vz.sqrt()])
     }
 
+    /// Velocity phasors of every component (surge, heave, pitch) with the
+    /// shared drag dampers held at `damping_n_s_m` = (b_x, b_z), N s/m,
+    /// instead of solved for (no fixed point). `None` if a system is singular.
+    /// Used to compare two quadratures of one spectrum at the same dampers.
+    pub fn velocities_with_dampers(
+        &self,
+        damping_n_s_m: [f64; 2],
+    ) -> Option<Vec<Vector3<Complex>>> {
+        let mut out = Vec::with_capacity(self.systems.len());
+        self.velocities(damping_n_s_m[0], damping_n_s_m[1], &mut out)?;
+        Some(out)
+    }
+
+    /// Component frequencies omega_i, rad/s.
+    pub fn omegas_rad_s(&self) -> Vec<f64> {
+        self.systems.iter().map(|s| s.omega_rad_s).collect()
+    }
+
     /// Solves the drag fixed point (module docs), starting from `start`
     /// (sigma_x, sigma_z) in m/s if given. `None` if a system is singular.
     pub fn solve(&self, drag: &SeaDragSettings, start: Option<[f64; 2]>) -> Option<SeaSolution> {

@@ -25,6 +25,20 @@
 //! spectral tail is not hidden inside one wide panel), plus the knots of a
 //! table spectrum (where its S has kinks) when they are few enough.
 //!
+//! For a given design ([`converged_sea_response`]) the natural frequencies
+//! where they are self-consistent with the added mass
+//! ([`resonances_rad_s`]) and +-[`RESONANCE_BAND_REL`] around them are
+//! added as edges, the span extended to cover them (a resonance just below
+//! the spectral span can make the little variance there matter more than the
+//! frozen-transfer truncation estimate assumes: seen for Pierson-Moskowitz
+//! Tp 7 s, whose span starts at 0.54 rad/s, above the SPAMD's 0.40 and
+//! 0.48 rad/s modes): a lightly damped resonance can be far narrower than any
+//! panel, and a peak that falls between the nodes of both the coarse and
+//! the fine rule is invisible to their difference (seen without these
+//! edges: the pitch mode near 2.1 rad/s of the SPAMD with B = 8 kN s/m,
+//! 3e-4 of the pitch variance missed, estimate 2.6e-4). A peak at a panel
+//! edge is seen: the panel's integrand then falls steeply from one end.
+//!
 //! ## Refinement: adaptive bisection per panel
 //!
 //! The integrand S |H|^2 has two kinds of peaks in different places: the
@@ -47,7 +61,9 @@
 //! stroke, PTO force; the surge and heave velocity variances of the drag
 //! fixed point):
 //!
-//!     e_q = ( sum_panels |fine_p - coarse_p| + tail_q ) / |fine|
+//! ```text
+//! e_q = ( sum_panels |fine_p - coarse_p| + tail_q ) / |fine|
+//! ```
 //!
 //! The panel sum bounds |fine - coarse| and cannot cancel between panels. It
 //! measures the coarse rule's error, so as an estimate of the returned fine
@@ -292,18 +308,47 @@ impl QuadratureGrid {
     ) -> Result<Self, ModelError> {
         settings.validate()?;
         let (lo, hi) = span_rad_s(spectrum, settings.tail_fraction, hydro_range_rad_s)?;
+        Self::initial_on(spectrum, settings, lo, hi)
+    }
+
+    /// [`QuadratureGrid::initial`] on a given span [lo, hi] (validated settings).
+    fn initial_on(
+        spectrum: &Spectrum,
+        settings: &SpectralQuadrature,
+        lo: f64,
+        hi: f64,
+    ) -> Result<Self, ModelError> {
         let mut edges = equal_variance_edges(spectrum, lo, hi, settings.initial_panels)?;
-        if let Spectrum::Table(t) = spectrum {
-            let knots: Vec<f64> = t
-                .omega_rad_s()
-                .iter()
-                .copied()
-                .filter(|&w| w > lo && w < hi)
-                .collect();
-            if knots.len() * 4 * settings.points_per_panel <= settings.max_components {
-                edges.extend(knots);
-                edges.sort_by(f64::total_cmp);
-                edges.dedup_by(|a, b| (*a - *b).abs() <= 1e-9 * *b);
+        match spectrum {
+            Spectrum::Table(t) => {
+                let knots: Vec<f64> = t
+                    .omega_rad_s()
+                    .iter()
+                    .copied()
+                    .filter(|&w| w > lo && w < hi)
+                    .collect();
+                if knots.len() * 4 * settings.points_per_panel <= settings.max_components {
+                    edges.extend(knots);
+                    edges.sort_by(f64::total_cmp);
+                    edges.dedup_by(|a, b| (*a - *b).abs() <= 1e-9 * *b);
+                }
+            }
+            Spectrum::Parametric(p) => {
+                // JONSWAP's sigma jumps at omega_p (S'' is discontinuous
+                // there): make it an edge, dropping edges within 2 % of it.
+                let wp = p.peak_rad_s();
+                if wp > lo * 1.02 && wp < hi / 1.02 {
+                    let last = edges.len() - 1;
+                    let mut kept: Vec<f64> = edges
+                        .iter()
+                        .enumerate()
+                        .filter(|&(i, &e)| i == 0 || i == last || (e / wp - 1.0).abs() > 0.02)
+                        .map(|(_, &e)| e)
+                        .collect();
+                    kept.push(wp);
+                    kept.sort_by(f64::total_cmp);
+                    edges = kept;
+                }
             }
         }
         let r = settings.max_panel_ratio;
@@ -390,6 +435,20 @@ impl QuadratureGrid {
         }
     }
 
+    /// The same grid with `extra` edges inserted (those strictly inside the
+    /// span; duplicates within 1e-9 relative dropped).
+    pub fn with_edges(&self, extra: &[f64]) -> Self {
+        let (lo, hi) = self.span_rad_s();
+        let mut e = self.edges_rad_s.clone();
+        e.extend(extra.iter().copied().filter(|&w| w > lo && w < hi));
+        e.sort_by(f64::total_cmp);
+        e.dedup_by(|a, b| (*a - *b).abs() <= 1e-9 * *b);
+        Self {
+            edges_rad_s: e,
+            points_per_panel: self.points_per_panel,
+        }
+    }
+
     /// `spectrum` on this grid: a_i = sqrt(2 S(omega_i) w_i), as is. Errors
     /// if S vanishes at every node.
     pub fn sea(&self, spectrum: &Spectrum) -> Result<DiscreteSea, ModelError> {
@@ -434,6 +493,69 @@ fn span_rad_s(
     Ok((lo, hi))
 }
 
+/// Half-width of the band around each natural frequency whose ends become
+/// panel edges, relative to the frequency.
+pub const RESONANCE_BAND_REL: f64 = 0.03;
+
+/// The natural frequencies of `buoy` with `pto` where they are
+/// self-consistent with the frequency-dependent added mass,
+/// omega_n = omega_n(A(omega_n)) (SPEC section 6; fixed point from the
+/// value at 0.5 rad/s, at most 20 steps, to 1e-9 relative), rad/s,
+/// ascending. Unstable or zero modes, and modes the source cannot provide
+/// (outside `hydro_range_rad_s`), are left out.
+pub fn resonances_rad_s(
+    buoy: &Buoy,
+    source: &dyn HydroSource,
+    pto: &PtoSettings,
+    hydro_range_rad_s: Option<(f64, f64)>,
+) -> Vec<f64> {
+    let (a, b) = hydro_range_rad_s.unwrap_or((1e-3, 1e3));
+    let natural = |w: f64| -> Option<[f64; 3]> {
+        let h = source.coefficients(w.clamp(a, b)).ok()?;
+        crate::modal::ModalAnalysis::new(buoy, &h, pto).map(|m| m.natural_frequencies_rad_s)
+    };
+    let Some(first) = natural(0.5_f64.clamp(a, b)) else {
+        return Vec::new();
+    };
+    let mut out = Vec::new();
+    for (mode, &w0) in first.iter().enumerate() {
+        let mut w = w0;
+        for _ in 0..20 {
+            if !(w.is_finite() && w > 0.0) {
+                break;
+            }
+            let Some(next) = natural(w).map(|f| f[mode]) else {
+                w = f64::NAN;
+                break;
+            };
+            let done = (next - w).abs() <= 1e-9 * w;
+            w = next;
+            if done {
+                break;
+            }
+        }
+        if w.is_finite() && w >= a && w <= b {
+            out.push(w);
+        }
+    }
+    out.sort_by(f64::total_cmp);
+    out
+}
+
+/// Panel edges at each resonance and RESONANCE_BAND_REL either side.
+fn resonance_edges(resonances_rad_s: &[f64]) -> Vec<f64> {
+    resonances_rad_s
+        .iter()
+        .flat_map(|&w| {
+            [
+                w * (1.0 - RESONANCE_BAND_REL),
+                w,
+                w * (1.0 + RESONANCE_BAND_REL),
+            ]
+        })
+        .collect()
+}
+
 /// Edges of `n` panels holding equal variance on [lo, hi] (trapezoids of S
 /// on 2048 geometric points, inverted linearly: the edges need not be exact).
 fn equal_variance_edges(
@@ -452,7 +574,7 @@ fn equal_variance_edges(
         c[k] = c[k - 1] + 0.5 * (s[k] + s[k - 1]) * (t[k] - t[k - 1]);
     }
     let total = c[M - 1];
-    if !(total > 0.0) {
+    if total.is_nan() || total <= 0.0 {
         return Err(invalid(
             "spectrum",
             total,
@@ -785,6 +907,19 @@ fn panel_sums(c: &[[f64; NQ]], per: usize) -> Vec<[f64; NQ]> {
         .collect()
 }
 
+/// Per-panel sums of contributions at `omegas` for the panels between
+/// `edges` (every omega inside the span).
+fn panel_sums_by_edges(omegas: &[f64], c: &[[f64; NQ]], edges: &[f64]) -> Vec<[f64; NQ]> {
+    let mut s = vec![[0.0; NQ]; edges.len() - 1];
+    for (&w, v) in omegas.iter().zip(c) {
+        let p = edges.partition_point(|&e| e <= w).clamp(1, edges.len() - 1) - 1;
+        for q in 0..NQ {
+            s[p][q] += v[q];
+        }
+    }
+    s
+}
+
 /// Evaluates `buoy` with `pto` in `spectrum` to a converged spectral
 /// integral (module docs): adaptive bisection of Gauss-Legendre panels
 /// until the estimated relative error of the mean power and of every
@@ -808,7 +943,18 @@ pub fn converged_sea_response(
 ) -> Result<ConvergedSea, ModelError> {
     drag.validate()?;
     pto.validate(buoy)?;
-    let start_grid = QuadratureGrid::initial(spectrum, settings, hydro_range_rad_s)?;
+    settings.validate()?;
+    let (mut lo, mut hi) = span_rad_s(spectrum, settings.tail_fraction, hydro_range_rad_s)?;
+    let resonances = resonances_rad_s(buoy, source, pto, hydro_range_rad_s);
+    // A resonance just outside the spectral span can dominate what lies
+    // beyond the span's edge: cover it and its band.
+    let (a, b) = hydro_range_rad_s.unwrap_or((0.0, f64::INFINITY));
+    for &w in &resonances {
+        lo = lo.min((w * (1.0 - 2.0 * RESONANCE_BAND_REL)).max(a));
+        hi = hi.max((w * (1.0 + 2.0 * RESONANCE_BAND_REL)).min(b));
+    }
+    let start_grid = QuadratureGrid::initial_on(spectrum, settings, lo, hi)?
+        .with_edges(&resonance_edges(&resonances));
     let rule = gauss_legendre(settings.points_per_panel);
     let n = settings.points_per_panel;
     let (lo, hi) = start_grid.span_rad_s();
@@ -968,7 +1114,8 @@ pub fn grid_for(
 }
 
 /// The error of a fixed `grid` for one design: the grid against its
-/// bisection [`QuadratureGrid::refined`] (see [`GridCheck::error_rel`]).
+/// bisection [`QuadratureGrid::refined`] with this design's resonance edges
+/// added (see [`GridCheck::error_rel`]).
 /// The span's truncation is counted as in [`converged_sea_response`].
 pub fn grid_error(
     grid: &QuadratureGrid,
@@ -992,8 +1139,16 @@ pub fn grid_error(
         Ok((w, sea, sys, sol))
     };
     let (cw, coarse_sea, coarse_sys, coarse_sol) = solve(grid)?;
-    let (fw, fine_sea, fine_sys, fine_sol) = solve(&grid.refined())?;
-    if !(coarse_sea.raw_variance_m2 > 0.0) {
+    let reference = grid
+        .refined()
+        .with_edges(&resonance_edges(&resonances_rad_s(
+            buoy,
+            source,
+            pto,
+            Some(grid.span_rad_s()),
+        )));
+    let (fw, fine_sea, fine_sys, fine_sol) = solve(&reference)?;
+    if coarse_sea.raw_variance_m2.is_nan() || coarse_sea.raw_variance_m2 <= 0.0 {
         return Err(invalid(
             "quadrature_grid",
             coarse_sea.raw_variance_m2,
@@ -1009,7 +1164,7 @@ pub fn grid_error(
         ])
         .ok_or_else(singular)?;
     let local_c = contributions(&cw, &at_fine, lever, pto);
-    let fine_p = panel_sums(&fine_c, 2 * n);
+    let fine_p = panel_sums_by_edges(&fw, &fine_c, grid.edges_rad_s());
     let local_p = panel_sums(&local_c, n);
     let (mut total, mut local, mut own) = ([0.0; NQ], [0.0; NQ], [0.0; NQ]);
     for ((f, c), o) in fine_p.iter().zip(&local_p).zip(panel_sums(&own_c, n)) {

@@ -27,8 +27,8 @@ pub mod spectrum;
 
 pub use annual::{annual_energy, AnnualEnergy, ScatterDiagram, HOURS_PER_YEAR};
 pub use quadrature::{
-    converged_sea_response, gauss_legendre, grid_error, grid_for, ConvergedSea, GridCheck,
-    QuadratureGrid, QuadratureStatus, QuantityErrors, SpectralQuadrature,
+    converged_sea_response, gauss_legendre, grid_error, grid_for, resonances_rad_s, ConvergedSea,
+    GridCheck, QuadratureGrid, QuadratureStatus, QuantityErrors, SpectralQuadrature,
 };
 pub use response::{
     solve_sea_response, SeaDragModel, SeaDragSettings, SeaResponse, SeaSolution, SeaSystem,

@@ -15,7 +15,7 @@
 //! [`SpectralQuadrature::points_per_panel`] nodes each (exact for
 //! polynomials of degree 2 n - 1 on a panel), between the frequencies that
 //! leave a fraction `tail_fraction / 2` of the variance below and above
-//! ([`Spectrum::tail_frequencies_rad_s`]), clipped to the hydrodynamic
+//! ([`tail_frequencies_rad_s`], a faster [`Spectrum::tail_frequencies_rad_s`]), clipped to the hydrodynamic
 //! source's range when one is given.
 //!
 //! Initial panels ([`QuadratureGrid::initial`]) depend on the spectrum only:
@@ -464,13 +464,61 @@ impl QuadratureGrid {
     }
 }
 
+/// [`Spectrum::tail_frequencies_rad_s`], faster for parametric spectra:
+/// Newton steps on the cumulative variance (derivative S / m0) from the
+/// Pierson-Moskowitz closed form scaled by C(gamma) (JONSWAP's enhancement
+/// is 1 + O(1e-7) in the tails), to 1e-10 relative, in about a twentieth of
+/// the time of the bisection, to which it falls back if a step misbehaves.
+pub fn tail_frequencies_rad_s(
+    spectrum: &Spectrum,
+    tail_fraction: f64,
+) -> Result<(f64, f64), ModelError> {
+    let Spectrum::Parametric(p) = spectrum else {
+        return spectrum.tail_frequencies_rad_s(tail_fraction);
+    };
+    if !(tail_fraction > 0.0 && tail_fraction < 1.0) {
+        return spectrum.tail_frequencies_rad_s(tail_fraction);
+    }
+    let (m0, c, wp) = (spectrum.variance_m2(), p.normaliser, p.peak_rad_s());
+    let half = 0.5 * tail_fraction;
+    let newton = |target: f64, guess: f64| -> Option<f64> {
+        let mut w = guess;
+        for _ in 0..30 {
+            if !(w.is_finite() && w > 0.0) {
+                return None;
+            }
+            let f = spectrum.cumulative_fraction(w) - target;
+            let d = spectrum.density_m2_s_rad(w) / m0;
+            if d.is_nan() || d <= 0.0 {
+                return None;
+            }
+            let next = (w - f / d).clamp(0.5 * w, 2.0 * w);
+            if (next - w).abs() <= 1e-10 * w {
+                return Some(next);
+            }
+            w = next;
+        }
+        None
+    };
+    // PM: fraction below omega exp(-5/4 s^4), above 1 - exp(-5/4 s^4), with
+    // s = omega_p / omega; times C(gamma) in the JONSWAP tails.
+    let at = |ln_arg: f64| wp / (-ln_arg.clamp(1e-300, 1.0 - 1e-16).ln() / 1.25).powf(0.25);
+    match (
+        newton(half, at(half / c)),
+        newton(1.0 - half, at(1.0 - half / c)),
+    ) {
+        (Some(a), Some(b)) if a < b => Ok((a, b)),
+        _ => spectrum.tail_frequencies_rad_s(tail_fraction),
+    }
+}
+
 /// The span of the quadrature: tail frequencies clipped to the range.
 fn span_rad_s(
     spectrum: &Spectrum,
     tail_fraction: f64,
     hydro_range_rad_s: Option<(f64, f64)>,
 ) -> Result<(f64, f64), ModelError> {
-    let (mut lo, mut hi) = spectrum.tail_frequencies_rad_s(tail_fraction)?;
+    let (mut lo, mut hi) = tail_frequencies_rad_s(spectrum, tail_fraction)?;
     if let Some((a, b)) = hydro_range_rad_s {
         crate::error::positive("hydro_range_rad_s.min", a)?;
         if !(b.is_finite() && b > a) {

@@ -621,69 +621,22 @@ fn timing_converged_evaluation() {
 }
 
 #[test]
-#[ignore]
-fn explore() {
-    let b = spamd();
-    let s = jonswap(2.0, 10.0, 3.3);
-    let pto = PtoSettings {
-        damping_n_s_m: 8.0e3,
-        ..DESIGN
-    };
-    let drag = SeaDragSettings::default();
-    let q = converged(&b, &s, &pto, &drag, &SpectralQuadrature::default());
-    let d = [
-        q.response.drag.damping_surge_n_s_m,
-        q.response.drag.damping_heave_n_s_m,
-    ];
-    let (lo, hi) = q.grid.span_rad_s();
-    let g = FrequencyGrid::uniform(lo, hi, 200_000).unwrap();
-    let sea = discretise(&s, &g, Normalisation::AsIs).unwrap();
-    let h: Vec<HydroCoefficients> = g
-        .centres_rad_s()
-        .iter()
-        .map(|&w| multipole().coefficients(w).unwrap())
-        .collect();
-    let sys = SeaSystem::new(&b, &h, &sea, &pto).unwrap();
-    let u = sys.velocities_with_dampers(d).unwrap();
-    let om = sys.omegas_rad_s();
-    let pitch: Vec<f64> = u
-        .iter()
-        .zip(&om)
-        .map(|(u, w)| 0.5 * (u[2] / w).norm_sqr())
-        .collect();
-    let qsys = SeaSystem::new(&b, &q.hydro, &q.sea, &pto).unwrap();
-    let qu = qsys.velocities_with_dampers(d).unwrap();
-    let qom = qsys.omegas_rad_s();
-    let qp: Vec<f64> = qu
-        .iter()
-        .zip(&qom)
-        .map(|(u, w)| 0.5 * (u[2] / w).norm_sqr())
-        .collect();
-    let total: f64 = pitch.iter().sum();
-    let e = q.grid.edges_rad_s();
-    let n = q.grid.points_per_panel();
-    for (k, p) in e.windows(2).enumerate() {
-        let bf: f64 = om
-            .iter()
-            .zip(&pitch)
-            .filter(|(w, _)| **w >= p[0] && **w < p[1])
-            .map(|(_, v)| v)
-            .sum();
-        let qq: f64 = qp[k * n..(k + 1) * n].iter().sum();
-        eprintln!(
-            "[{:.4}, {:.4}] brute {:.4e} quad {:.4e} diff/total {:.2e}",
-            p[0],
-            p[1],
-            bf,
-            qq,
-            (qq - bf) / total
-        );
+fn prop_fast_tail_frequencies_match_the_bisection() {
+    for s in [
+        jonswap(2.0, 10.0, 3.3),
+        jonswap(3.0, 12.0, 7.0),
+        jonswap(1.0, 6.0, 20.0),
+        pm(1.5, 7.0),
+    ] {
+        for tail in [1e-6, 1e-4, 1e-2, 0.1, 0.5] {
+            let t = std::time::Instant::now();
+            let fast = super::quadrature::tail_frequencies_rad_s(&s, tail).unwrap();
+            let dt = t.elapsed();
+            let slow = s.tail_frequencies_rad_s(tail).unwrap();
+            eprintln!("tail {tail:e}: {fast:?} vs {slow:?} in {dt:?}");
+            // 1e-8: the upper tail of a 1e-6 fraction is flat to rounding
+            // (1 - F ~ 5e-7 known to 2e-10 relative); edges need ~1e-6.
+            assert!((fast.0 / slow.0 - 1.0).abs() < 1e-8 && (fast.1 / slow.1 - 1.0).abs() < 1e-8);
+        }
     }
-    // peak of pitch transfer
-    let (imax, _) = pitch
-        .iter()
-        .enumerate()
-        .max_by(|a, b| a.1.total_cmp(b.1))
-        .unwrap();
-    eprintln!("pitch contribution peak at {}", om[imax]);
 }

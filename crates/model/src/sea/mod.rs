@@ -17,8 +17,9 @@
 //!
 //! See [`spectrum`] for the spectral formulas, the Te/Tp ratios and the
 //! discretisation rules, [`quadrature`] for converged spectral integrals
-//! with an error estimate (independent of a user's frequency list), and [`annual`] for the annual energy of a power
-//! matrix at a site (scatter diagram, rated power, capacity factor).
+//! with an error estimate (independent of a user's frequency list), and
+//! [`annual`] for the annual energy of a power matrix at a site (scatter
+//! diagram, rated power, capacity factor).
 
 pub mod annual;
 pub mod quadrature;

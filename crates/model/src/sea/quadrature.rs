@@ -15,8 +15,8 @@
 //! [`SpectralQuadrature::points_per_panel`] nodes each (exact for
 //! polynomials of degree 2 n - 1 on a panel), between the frequencies that
 //! leave a fraction `tail_fraction / 2` of the variance below and above
-//! ([`tail_frequencies_rad_s`], a faster [`Spectrum::tail_frequencies_rad_s`]), clipped to the hydrodynamic
-//! source's range when one is given.
+//! ([`tail_frequencies_rad_s`], a faster [`Spectrum::tail_frequencies_rad_s`]),
+//! clipped to the hydrodynamic source's range when one is given.
 //!
 //! Initial panels ([`QuadratureGrid::initial`]) depend on the spectrum only:
 //! `initial_panels` panels holding equal shares of the variance (narrow where
@@ -25,19 +25,21 @@
 //! spectral tail is not hidden inside one wide panel), plus the knots of a
 //! table spectrum (where its S has kinks) when they are few enough.
 //!
-//! For a given design ([`converged_sea_response`]) the natural frequencies
-//! where they are self-consistent with the added mass
-//! ([`resonances_rad_s`]) and +-[`RESONANCE_BAND_REL`] around them are
-//! added as edges, the span extended to cover them (a resonance just below
-//! the spectral span can make the little variance there matter more than the
-//! frozen-transfer truncation estimate assumes: seen for Pierson-Moskowitz
-//! Tp 7 s, whose span starts at 0.54 rad/s, above the SPAMD's 0.40 and
-//! 0.48 rad/s modes): a lightly damped resonance can be far narrower than any
-//! panel, and a peak that falls between the nodes of both the coarse and
-//! the fine rule is invisible to their difference (seen without these
-//! edges: the pitch mode near 2.1 rad/s of the SPAMD with B = 8 kN s/m,
-//! 3e-4 of the pitch variance missed, estimate 2.6e-4). A peak at a panel
-//! edge is seen: the panel's integrand then falls steeply from one end.
+//! For a given design ([`converged_sea_response`]) two things are added:
+//!
+//! - its natural frequencies, where they are self-consistent with the added
+//!   mass ([`resonances_rad_s`]), and +-[`RESONANCE_BAND_REL`] around them
+//!   become edges. A lightly damped resonance can be far narrower than any
+//!   panel, and a peak that falls between the nodes of both the coarse and
+//!   the fine rule is invisible to their difference; at a panel edge it is
+//!   seen (the panel's integrand falls steeply from one end). Without these
+//!   edges the pitch mode near 2.1 rad/s of the SPAMD with B = 8 kN s/m lost
+//!   3e-4 of the pitch variance while the estimate said 2.6e-4.
+//! - the span grows to cover each resonance and twice its band: a mode just
+//!   outside the spectral span makes the little variance there matter more
+//!   than the frozen-transfer truncation estimate below assumes
+//!   (Pierson-Moskowitz Tp 7 s: span from 0.54 rad/s, above the SPAMD's 0.44
+//!   and 0.49 rad/s modes; estimate 4.4e-4, actual 6.8e-4 on the power).
 //!
 //! ## Refinement: adaptive bisection per panel
 //!
@@ -73,7 +75,12 @@
 //! reported `quadrature_error_rel` is max_q e_q. Panels are bisected,
 //! largest first, while their share exceeds the target over twice the number
 //! of panels, until the estimate is at most `rel_tol` (default 1e-3) or the
-//! next bisection would exceed `max_components`. Hitting the cap, or a
+//! next bisection would exceed `max_components`. (Defaults: against
+//! 200 000-point midpoint sums for 64 cases, both buoys, four seas, four
+//! designs, drag off and stochastic, the actual error never exceeded the
+//! estimate, at most 0.79 of it, and was at most 1.8e-4; with
+//! `max_panel_ratio` 2 three quantities exceeded their estimate.) Hitting
+//! the cap, or a
 //! truncation estimate that refinement cannot reduce (a table source whose
 //! range cuts the spectrum), is a [`QuadratureStatus`], not an error.
 //!

@@ -640,3 +640,68 @@ fn prop_fast_tail_frequencies_match_the_bisection() {
         }
     }
 }
+
+/// The sweep behind the defaults' claim in the module docs (64 cases; about
+/// a minute): cargo test --release -p spamd-model xval_error_estimate_sweep
+/// -- --ignored --nocapture.
+#[test]
+#[ignore]
+fn xval_error_estimate_sweep() {
+    let designs = [
+        DESIGN,
+        PtoSettings {
+            stiffness_n_m: 3.0e5,
+            damping_n_s_m: 2.0e5,
+            tether_length_m: 17.0,
+        },
+        PtoSettings {
+            damping_n_s_m: 8.0e3,
+            ..DESIGN
+        },
+        PtoSettings {
+            stiffness_n_m: 5.0e4,
+            damping_n_s_m: 3.0e4,
+            tether_length_m: 12.0,
+        },
+    ];
+    let seas = [
+        jonswap(2.0, 10.0, 3.3),
+        pm(1.5, 7.0),
+        jonswap(4.0, 14.0, 3.3),
+        jonswap(0.5, 6.0, 3.3),
+    ];
+    let settings = SpectralQuadrature::default();
+    let (mut worst_ratio, mut worst_actual): (f64, f64) = (0.0, 0.0);
+    let mut components = Vec::new();
+    for b in [spamd(), generic()] {
+        for s in &seas {
+            for pto in &designs {
+                for drag in [off(), SeaDragSettings::default()] {
+                    let q = converged(&b, s, pto, &drag, &settings);
+                    let actual = rel_diffs(&q.response, &brute_force(&b, s, pto, &drag));
+                    let est = estimates(&q.errors);
+                    assert!(q.converged, "{:?}", q.status);
+                    for k in 0..6 {
+                        assert!(
+                            actual[k] <= est[k] + 1e-6,
+                            "{k}: {} > {}",
+                            actual[k],
+                            est[k]
+                        );
+                        worst_ratio = worst_ratio.max(actual[k] / est[k]);
+                        worst_actual = worst_actual.max(actual[k]);
+                    }
+                    components.push(q.components);
+                }
+            }
+        }
+    }
+    components.sort_unstable();
+    eprintln!(
+        "{} cases: actual / estimated at most {worst_ratio:.3}, actual at most {worst_actual:.2e}, \
+         components median {} max {}",
+        components.len(),
+        components[components.len() / 2],
+        components[components.len() - 1]
+    );
+}

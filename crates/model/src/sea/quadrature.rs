@@ -92,7 +92,44 @@
 //! [`QuadratureGrid::hydro`] (both design-independent), then check the grid
 //! at the optimum with [`grid_error`] (the grid against its bisection
 //! [`QuadratureGrid::refined`]) and re-optimise on a grid chosen at the
-//! optimum if the error exceeds the tolerance.
+//! optimum if the error exceeds the tolerance:
+//!
+//! ```
+//! use spamd_model::hydro::multipole::{Multipole, MultipoleSettings};
+//! use spamd_model::sea::*;
+//! use spamd_model::{Buoy, BuoySpec, DepthFactor, Environment, PtoSettings};
+//!
+//! let buoy = Buoy::new(BuoySpec::paper_spamd(), Environment::default()).unwrap();
+//! let source =
+//!     Multipole::new(buoy.spec.geometry(), buoy.env, MultipoleSettings::default()).unwrap();
+//! let spectrum = Spectrum::Parametric(
+//!     ParametricSpectrum::new(SpectrumShape::Jonswap { gamma: 3.3 }, 2.0, 10.0, PeriodKind::Peak)
+//!         .unwrap(),
+//! );
+//! let (drag, depth) = (SeaDragSettings::default(), DepthFactor::GroupVelocity);
+//! let settings = SpectralQuadrature::default();
+//! let seed = PtoSettings { stiffness_n_m: 1.27e5, damping_n_s_m: 7.5e4, tether_length_m: 17.6 };
+//! // 1. One grid, chosen at the seed design.
+//! let mut grid =
+//!     grid_for(&buoy, &source, &spectrum, &seed, &drag, depth, &settings, None).unwrap();
+//! for _round in 0..3 {
+//!     // 2. The optimiser's objective: fixed sea and coefficients.
+//!     let (sea, hydro) = (grid.sea(&spectrum).unwrap(), grid.hydro(&source).unwrap());
+//!     let objective = |pto: &PtoSettings| {
+//!         solve_sea_response(&buoy, &hydro, &sea, pto, &drag, depth).map(|r| r.mean_power_w)
+//!     };
+//!     let optimum = seed; // ... the optimiser's result, using `objective`
+//!     assert!(objective(&optimum).unwrap() > 0.0);
+//!     // 3. The grid's error at the optimum; accept, or choose a new grid there.
+//!     let check =
+//!         grid_error(&grid, &buoy, &source, &spectrum, &optimum, &drag, depth).unwrap();
+//!     if check.error_rel <= settings.rel_tol {
+//!         break;
+//!     }
+//!     grid = grid_for(&buoy, &source, &spectrum, &optimum, &drag, depth, &settings, None)
+//!         .unwrap();
+//! }
+//! ```
 
 use nalgebra::Vector3;
 use serde::{Deserialize, Serialize};
@@ -135,7 +172,9 @@ pub struct SpectralQuadrature {
     pub max_panel_ratio: f64,
     /// Cap on the number of components of the fine grid, at least
     /// 2 `points_per_panel` `initial_panels`, at most [`MAX_COMPONENTS_LIMIT`].
-    /// Default 1024.
+    /// Default 1024. A starting grid that already exceeds it (split panels,
+    /// resonance edges) is evaluated as it is, with status
+    /// [`QuadratureStatus::ComponentCap`].
     pub max_components: usize,
 }
 
@@ -265,9 +304,25 @@ fn panel_nodes(
 /// A composite Gauss-Legendre rule in omega: panel edges and nodes per panel.
 /// Design-independent: the same grid serves every (K, B, L) of one sphere.
 #[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+#[serde(try_from = "QuadratureGridFields")]
 pub struct QuadratureGrid {
     edges_rad_s: Vec<f64>,
     points_per_panel: usize,
+}
+
+/// The serialised form of a [`QuadratureGrid`], validated on the way in.
+#[derive(Deserialize)]
+struct QuadratureGridFields {
+    edges_rad_s: Vec<f64>,
+    points_per_panel: usize,
+}
+
+impl TryFrom<QuadratureGridFields> for QuadratureGrid {
+    type Error = ModelError;
+
+    fn try_from(f: QuadratureGridFields) -> Result<Self, ModelError> {
+        Self::new(f.edges_rad_s, f.points_per_panel)
+    }
 }
 
 impl QuadratureGrid {
@@ -841,7 +896,9 @@ fn tail_estimate(sea: &DiscreteSea, c: &[[f64; NQ]], below_m2: f64, above_m2: f6
     let transfer = |i: usize| {
         let comp = &sea.components[i];
         let sw = comp.density_m2_s_rad * comp.width_rad_s;
-        (sw > 0.0).then(|| c[i].map(|v| v / sw))
+        // Below 1e-200 m^2 a component carries nothing and its ratio
+        // would only be rounding.
+        (sw > 1e-200).then(|| c[i].map(|v| v / sw))
     };
     let n = c.len();
     if let Some(h) = (0..n).find_map(transfer) {

@@ -568,6 +568,14 @@ fn rejects_bad_quadrature_settings() {
     assert!(QuadratureGrid::new(vec![1.0], 4).is_err());
     assert!(QuadratureGrid::new(vec![1.0, 0.5], 4).is_err());
     assert!(QuadratureGrid::new(vec![0.5, 1.0], 0).is_err());
+    // A grid is validated when deserialised.
+    let g = QuadratureGrid::new(vec![0.5, 1.0, 2.0], 4).unwrap();
+    let text = serde_json::to_string(&g).unwrap();
+    assert_eq!(serde_json::from_str::<QuadratureGrid>(&text).unwrap(), g);
+    assert!(serde_json::from_str::<QuadratureGrid>(
+        r#"{"edges_rad_s": [1.0, 0.5], "points_per_panel": 4}"#
+    )
+    .is_err());
     // Serde: missing fields take the documented defaults.
     let s: SpectralQuadrature = serde_json::from_str(r#"{"rel_tol": 1e-4}"#).unwrap();
     assert_eq!(s, SpectralQuadrature { rel_tol: 1e-4, ..d });

@@ -316,6 +316,36 @@ fn xval_error_estimate_bounds_the_brute_force_error() {
 }
 
 #[test]
+fn xval_table_spectrum_brute_force() {
+    // A JONSWAP sampled at 30 frequencies: S piecewise linear with kinks at
+    // the knots, which become panel edges.
+    let j = jonswap(2.0, 10.0, 3.3);
+    let w: Vec<f64> = (0..30).map(|i| 0.3 + 0.05 * i as f64).collect();
+    let sv: Vec<f64> = w.iter().map(|&x| j.density_m2_s_rad(x)).collect();
+    let s = Spectrum::Table(TableSpectrum::new(w, sv).unwrap());
+    let b = spamd();
+    for drag in [off(), SeaDragSettings::default()] {
+        let q = converged(&b, &s, &DESIGN, &drag, &SpectralQuadrature::default());
+        let brute = brute_force(&b, &s, &DESIGN, &drag);
+        let actual = rel_diffs(&q.response, &brute);
+        let est = estimates(&q.errors);
+        eprintln!(
+            "table spectrum, {:?} drag: P {:.2} W, {} components, estimated {:.2e}, actual {:?}",
+            drag.model, q.response.mean_power_w, q.components, q.quadrature_error_rel, actual
+        );
+        assert!(q.converged);
+        for k in 0..6 {
+            assert!(
+                actual[k] <= est[k] + 1e-6,
+                "{k}: {} > {}",
+                actual[k],
+                est[k]
+            );
+        }
+    }
+}
+
+#[test]
 fn analytic_quadrature_reproduces_m0() {
     let b = spamd();
     for s in [

@@ -63,6 +63,9 @@ pub fn check(args: &CheckArgs) -> Result<(), CliError> {
             study.variant_count(),
             study.case_count()
         );
+        for w in study.warnings() {
+            note!("warning: {w}");
+        }
     }
     Ok(())
 }
@@ -128,6 +131,12 @@ pub fn run(args: &RunArgs) -> Result<(), CliError> {
         shard: args.shard,
         threads: args.threads,
     };
+    // Warnings about how the file was read, before the run (a run fails
+    // on the same file with the same error, so a bad file stops here).
+    let study = parse_study(&text, &args.study.display().to_string()).map_err(study_error)?;
+    for w in study.warnings() {
+        note!("warning: {w}");
+    }
     let progress = TerminalProgress::new(args.quiet);
     let report = run_study(
         &text,

@@ -108,8 +108,11 @@ pub struct CommonFile {
     /// Buoys, each a preset with optional overrides (default: the paper's SPAMD).
     #[serde(default = "default_buoys")]
     pub buoys: Vec<BuoyWire>,
-    /// Wave frequencies, rad/s (sea states: the spectral components).
-    pub frequencies: ValuesWire,
+    /// Wave frequencies, rad/s. Required by every kind except sea states
+    /// (and annual-energy design sweeps) with the default converged
+    /// quadrature, which choose their own spectral components.
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub frequencies: Option<ValuesWire>,
     /// Wave amplitude, drag and depth-factor options.
     #[serde(default)]
     pub wave: WaveWire,

@@ -60,6 +60,13 @@ pub(crate) trait Kind: Sized + Send + Sync + 'static {
     /// The items of one variant, in plan order.
     fn items(&self, common: &Common, variant: &Variant) -> Vec<Self::Item>;
 
+    /// What a user should know about how the study file was read (a
+    /// normalised table, say); printed by the CLI, kept in the summary where
+    /// the kind has one. Default: nothing.
+    fn warnings(&self) -> Vec<String> {
+        Vec::new()
+    }
+
     /// Builds the per-run shared data (default: none).
     fn prepare(&self, _run: &RunContext<'_>) -> Result<Self::Shared, StudyError> {
         Ok(Self::Shared::default())

@@ -54,6 +54,8 @@ impl StudyKind {
 pub(crate) trait Erased: Send + Sync {
     /// Number of cases the study plans.
     fn case_count(&self, common: &Common) -> usize;
+    /// The kind's warnings about the file.
+    fn warnings(&self) -> Vec<String>;
     /// Runs (or resumes) the study into a folder.
     fn run(
         &self,
@@ -80,6 +82,10 @@ pub(crate) struct Typed<K: Kind>(pub K);
 impl<K: Kind> Erased for Typed<K> {
     fn case_count(&self, common: &Common) -> usize {
         crate::engine::plan(&self.0, common).len()
+    }
+
+    fn warnings(&self) -> Vec<String> {
+        self.0.warnings()
     }
 
     fn run(

@@ -87,9 +87,21 @@ pub(crate) struct Layout {
     pub grid: Vec<GridPoint>,
     /// Build the generic counterpart of every offset-mass buoy.
     pub compare_generic: bool,
+    /// `None` when the kind needs the study's `frequencies`; otherwise why
+    /// it does not use them (then they must be left out).
+    pub frequencies_unused: Option<&'static str>,
 }
 
 impl Layout {
+    /// This layout for a kind that does not use the study's `frequencies`
+    /// (`why` says what it uses instead).
+    pub fn without_frequencies(self, why: &'static str) -> Self {
+        Self {
+            frequencies_unused: Some(why),
+            ..self
+        }
+    }
+
     /// No grid; the generic counterparts if `compare_generic`.
     pub fn comparing(compare_generic: bool) -> Self {
         Self {
@@ -103,6 +115,7 @@ impl Layout {
         Self {
             grid: vec![Vec::new()],
             compare_generic: false,
+            frequencies_unused: None,
         }
     }
 }

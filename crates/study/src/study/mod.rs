@@ -56,6 +56,12 @@ impl Study {
     pub fn case_count(&self) -> usize {
         self.section.case_count(&self.common)
     }
+
+    /// What a user should know about how the file was read (e.g. an
+    /// occurrence table normalised from a sum that is not a whole year).
+    pub fn warnings(&self) -> Vec<String> {
+        self.section.warnings()
+    }
 }
 
 /// Parses and validates a study file; `file` names it in errors, and the

@@ -163,11 +163,32 @@ pub(crate) fn common(cx: &Ctx, w: &CommonFile, layout: &Layout) -> Result<Common
         }
         other => cx.err(&root().key("environment"), "{...}", other.to_string()),
     })?;
-    let frequencies_rad_s = values(cx, &root().key("frequencies"), &w.frequencies)?;
+    let listed = match (&w.frequencies, layout.frequencies_unused) {
+        (None, None) => {
+            return Err(cx.err(
+                &root().key("frequencies"),
+                "missing",
+                format!("is required by a {} study", w.kind),
+            ))
+        }
+        (Some(_), Some(why)) => {
+            return Err(cx.err(
+                &root().key("frequencies"),
+                "given",
+                format!("is not used here ({why}): leave it out"),
+            ))
+        }
+        (Some(f), None) => Some(f),
+        (None, Some(_)) => None,
+    };
+    let frequencies_rad_s = match listed {
+        Some(f) => values(cx, &root().key("frequencies"), f)?,
+        None => Vec::new(),
+    };
     for (i, &f) in frequencies_rad_s.iter().enumerate() {
-        let path = match &w.frequencies {
-            ValuesWire::List(_) => root().key("frequencies").key("list").index(i),
-            ValuesWire::Range(_) => root().key("frequencies").key("range"),
+        let path = match listed {
+            Some(ValuesWire::Range(_)) => root().key("frequencies").key("range"),
+            _ => root().key("frequencies").key("list").index(i),
         };
         cx.positive(&path, f)?;
         let min = spamd_model::error::ranges::MIN_OMEGA_RAD_S;

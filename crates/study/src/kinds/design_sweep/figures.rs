@@ -457,6 +457,7 @@ fn energy_figures(
             .cloned()
             .collect(),
         ranked_by_annual_energy: Some(vec![best.clone()]),
+        occurrence_note: None,
     };
     crate::kinds::sea_states::figures::render(sea, &best_summary, figures)
 }

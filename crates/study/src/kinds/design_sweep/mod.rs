@@ -14,7 +14,9 @@ use crate::figure::Figures;
 use crate::kinds::frequency_sweep::{
     frequency_digest, optimum_at, trajectory_samples, FrequencyDigest,
 };
-use crate::kinds::sea_states::{sea_digest, sea_state_case, sea_study, sea_summary};
+use crate::kinds::sea_states::{
+    frequencies_unused, sea_digest, sea_state_case, sea_study, sea_summary,
+};
 use crate::kinds::{Kind, StudyKind};
 use crate::study::{parameter_grid, root, Common, Ctx, Layout, Variant};
 
@@ -43,9 +45,14 @@ impl Kind for DesignSweep {
                 "a design_sweep needs at least one entry in parameters",
             ));
         }
+        let unused = match (wire.objective, &wire.sea_states) {
+            (ObjectiveWire::AnnualEnergy, Some(s)) => frequencies_unused(s),
+            _ => None,
+        };
         Ok(Layout {
             grid: parameter_grid(cx, &wire.parameters)?,
             compare_generic: wire.compare_generic,
+            frequencies_unused: unused,
         })
     }
 
@@ -75,10 +82,18 @@ impl Kind for DesignSweep {
                         true,
                         &common.frequencies_rad_s,
                         drag_tol,
+                        common.hydro.range_rad_s(),
                     )?))
                 }
             };
         Ok(Self { objective })
+    }
+
+    fn warnings(&self) -> Vec<String> {
+        match &self.objective {
+            Objective::AnnualEnergy(sea) => sea.occurrence_note.iter().cloned().collect(),
+            Objective::Rcw { .. } => Vec::new(),
+        }
     }
 
     fn items_per_variant(&self, common: &Common) -> usize {

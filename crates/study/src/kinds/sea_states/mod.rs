@@ -23,7 +23,7 @@ pub(crate) use record::SeaBody;
 pub(crate) use section::SeaStudy;
 pub(crate) use solve::sea_state_case;
 pub(crate) use summary::{sea_digest, sea_summary, SeaDigest, SeaSummary};
-pub(crate) use validate::sea_study;
+pub(crate) use validate::{frequencies_unused, sea_study};
 use wire::SeaStatesStudyWire;
 
 /// A validated sea-state study.
@@ -43,7 +43,11 @@ impl Kind for SeaStates {
     type Shared = ();
 
     fn layout(_cx: &Ctx, wire: &Self::Wire) -> Result<Layout, StudyError> {
-        Ok(Layout::comparing(wire.compare_generic))
+        let layout = Layout::comparing(wire.compare_generic);
+        Ok(match frequencies_unused(&wire.sea_states) {
+            Some(why) => layout.without_frequencies(why),
+            None => layout,
+        })
     }
 
     fn validate(cx: &Ctx, wire: &Self::Wire, common: &Common) -> Result<Self, StudyError> {
@@ -55,8 +59,13 @@ impl Kind for SeaStates {
                 false,
                 &common.frequencies_rad_s,
                 drag_tol,
+                common.hydro.range_rad_s(),
             )?,
         })
+    }
+
+    fn warnings(&self) -> Vec<String> {
+        self.sea.occurrence_note.iter().cloned().collect()
     }
 
     fn items_per_variant(&self, _common: &Common) -> usize {

@@ -2,6 +2,7 @@
 //! discretisation, and the optimum of the buoy and its generic counterpart.
 
 use serde::{Deserialize, Serialize};
+use spamd_model::sea::DiscreteSea;
 use spamd_model::{Buoy, DragStatus, LimitName, LimitValue};
 use spamd_optimise::admissible::Headline;
 use spamd_optimise::passive::Status;
@@ -82,6 +83,13 @@ pub(crate) struct SeaOptimumFields {
     /// The limits the unconstrained optimum violates, when it does.
     #[serde(default, skip_serializing_if = "Option::is_none")]
     pub unconstrained_violated: Option<Vec<LimitName>>,
+    /// Spectral components of the quadrature the setting was found on.
+    pub components: usize,
+    /// Discrete over spectral variance of those components.
+    pub variance_ratio: f64,
+    /// Estimated relative error of the mean power and variances at the
+    /// setting (the components against a converged quadrature).
+    pub quadrature_error_rel: f64,
     /// Mean power with every component at its own regular-wave optimum, W.
     #[serde(default, skip_serializing_if = "Option::is_none")]
     pub per_frequency_power_w: Option<f64>,
@@ -94,7 +102,13 @@ pub(crate) struct SeaOptimumFields {
 }
 
 impl SeaOptimumFields {
-    pub(crate) fn new(a: &AdmissibleSeaOptimum, buoy: &Buoy, rated_power_w: Option<f64>) -> Self {
+    pub(crate) fn new(
+        a: &AdmissibleSeaOptimum,
+        buoy: &Buoy,
+        rated_power_w: Option<f64>,
+        sea: &DiscreteSea,
+        quadrature_error_rel: f64,
+    ) -> Self {
         let o: &SeaStateOptimum = &a.optimum;
         let r = &o.response;
         Self {
@@ -131,6 +145,9 @@ impl SeaOptimumFields {
             headline: a.headline,
             unconstrained_power_w: a.unconstrained.as_ref().map(|u| u.0.response.mean_power_w),
             unconstrained_violated: a.unconstrained.as_ref().map(|u| u.1.violated.clone()),
+            components: sea.components.len(),
+            variance_ratio: sea.variance_ratio(),
+            quadrature_error_rel,
             per_frequency_power_w: None,
             power_over_per_frequency: None,
             per_frequency_not_converged: None,
@@ -160,10 +177,6 @@ pub(crate) struct SeaBody {
     pub tp_s: f64,
     /// Energy period, s.
     pub te_s: f64,
-    /// Spectral components.
-    pub components: usize,
-    /// Discrete over spectral variance.
-    pub variance_ratio: f64,
     /// The buoy's optimum.
     #[serde(flatten)]
     pub optimum: SeaOptimumFields,

@@ -3,7 +3,7 @@
 use spamd_model::sea::ScatterDiagram;
 use spamd_model::sea::{
     discretise, DiscreteSea, FrequencyGrid, Normalisation, ParametricSpectrum, PeriodKind,
-    SeaDragSettings, Spectrum, SpectrumShape,
+    SeaDragSettings, SpectralQuadrature, Spectrum, SpectrumShape,
 };
 use spamd_model::ModelError;
 
@@ -28,8 +28,20 @@ pub(crate) struct SeaStudy {
     pub drag: SeaDragSettings,
     /// Also compute the per-frequency-optimal reference.
     pub per_frequency_reference: bool,
-    /// Component bins (the study's frequencies as centres).
-    pub grid: FrequencyGrid,
+    /// How the spectral integrals are computed.
+    pub quadrature: SeaQuadrature,
+    /// What normalising the occurrence table did, when its sum is off its
+    /// unit's whole by more than 1 %.
+    pub occurrence_note: Option<String>,
+}
+
+/// How the spectral integrals of a sea state are computed.
+#[derive(Debug, Clone)]
+pub(crate) enum SeaQuadrature {
+    /// Converged Gauss-Legendre panels (docs/SPEC.md section 10.3).
+    Converged(SpectralQuadrature),
+    /// One bin per study frequency; the error is estimated and reported.
+    Bins(FrequencyGrid),
 }
 
 impl SeaStudy {
@@ -49,10 +61,15 @@ impl SeaStudy {
         ParametricSpectrum::new(self.shape, self.hs_m[i], self.periods_s[j], self.period)
     }
 
-    /// Sea state `s` discretised on the grid.
-    pub fn sea(&self, s: usize) -> Result<(ParametricSpectrum, DiscreteSea), ModelError> {
-        let p = self.spectrum(s)?;
-        let d = discretise(&Spectrum::Parametric(p), &self.grid, self.normalisation)?;
-        Ok((p, d))
+    /// Sea state `s` discretised on the study's bins (`None` with a
+    /// converged quadrature, whose components depend on the design).
+    pub fn binned(&self, s: usize) -> Option<Result<DiscreteSea, ModelError>> {
+        let SeaQuadrature::Bins(grid) = &self.quadrature else {
+            return None;
+        };
+        Some(
+            self.spectrum(s)
+                .and_then(|p| discretise(&Spectrum::Parametric(p), grid, self.normalisation)),
+        )
     }
 }

@@ -196,6 +196,10 @@ pub(crate) struct SeaSummary {
     /// Variants by annual energy, best first (with an occurrence table).
     #[serde(skip_serializing_if = "Option::is_none")]
     pub ranked_by_annual_energy: Option<Vec<RankedDesign>>,
+    /// How the occurrence table was normalised, when its sum is not its
+    /// unit's whole (one year, 100 %, 1) within 1 %.
+    #[serde(skip_serializing_if = "Option::is_none")]
+    pub occurrence_note: Option<String>,
 }
 
 /// Summarises sea-state records (shared with the design sweep).
@@ -204,5 +208,6 @@ pub(crate) fn sea_summary(sea: &SeaStudy, variants: Vec<VariantSummary<SeaDigest
     SeaSummary {
         variants,
         ranked_by_annual_energy,
+        occurrence_note: sea.occurrence_note.clone(),
     }
 }

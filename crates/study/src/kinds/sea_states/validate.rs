@@ -2,11 +2,14 @@
 
 use spamd_model::sea::ScatterDiagram;
 use spamd_model::sea::{
-    FrequencyGrid, Normalisation, PeriodKind, SeaDragModel, SeaDragSettings, SpectrumShape,
+    FrequencyGrid, Normalisation, PeriodKind, QuadratureGrid, SeaDragModel, SeaDragSettings,
+    SpectralQuadrature, Spectrum, SpectrumShape,
 };
 
-use super::section::SeaStudy;
-use super::wire::{PeriodWire, SeaDragWire, SeaStatesWire, SpectrumWire};
+use super::section::{SeaQuadrature, SeaStudy};
+use super::wire::{
+    OccurrenceUnitWire, PeriodWire, QuadratureWire, SeaDragWire, SeaStatesWire, SpectrumWire,
+};
 use crate::error::{JsonPath, StudyError};
 use crate::file::ValuesWire;
 use crate::study::{root, values, Ctx};
@@ -27,15 +30,54 @@ fn element(path: &JsonPath, v: &ValuesWire, i: usize) -> JsonPath {
     }
 }
 
+/// Whether a `sea_states` section uses the study's `frequencies` (`None`)
+/// or says why not (for [`crate::study::Layout::without_frequencies`]).
+pub(crate) fn frequencies_unused(s: &SeaStatesWire) -> Option<&'static str> {
+    match s.quadrature {
+        QuadratureWire::Converged { .. } => Some(
+            "sea states converge their spectral integrals by quadrature (sea_states.quadrature); \
+             for components at the study's frequencies set \"quadrature\": {\"kind\": \"study_frequencies\"}",
+        ),
+        QuadratureWire::StudyFrequencies => None,
+    }
+}
+
+/// How far an occurrence table's sum may be from its unit's whole (one
+/// year, 100 %, 1) before a warning.
+const OCCURRENCE_SUM_TOL: f64 = 0.01;
+
+/// What the normalisation of an occurrence table did, when its sum is more
+/// than 1 % from a whole year (hours), 100 % or 1.
+fn occurrence_note(unit: OccurrenceUnitWire, table: &[Vec<f64>]) -> Option<String> {
+    let total: f64 = table.iter().flatten().sum();
+    let (whole, what) = match unit {
+        OccurrenceUnitWire::HoursPerYear => (spamd_model::sea::HOURS_PER_YEAR, "hours per year"),
+        OccurrenceUnitWire::Percent => (100.0, "percent"),
+        OccurrenceUnitWire::Probability => (1.0, "probability"),
+    };
+    let off = total / whole - 1.0;
+    (off.abs() > OCCURRENCE_SUM_TOL).then(|| {
+        format!(
+            "sea_states.occurrence: the table ({what}) sums to {total} instead of {whole} \
+             ({:+.1} %); it was normalised by its sum, so each cell's probability is its \
+             entry / {total} and the annual energy counts a full year",
+            100.0 * off
+        )
+    })
+}
+
 /// Validates a `sea_states` section; `require_occurrence` for objectives
 /// that need the annual energy. `frequencies_rad_s` are the component
-/// centres and `drag_tol` the drag fixed-point tolerance.
+/// centres (study_frequencies quadrature only), `drag_tol` the drag
+/// fixed-point tolerance and `hydro_range_rad_s` the coefficient source's
+/// range.
 pub(crate) fn sea_study(
     cx: &Ctx,
     s: &SeaStatesWire,
     require_occurrence: bool,
     frequencies_rad_s: &[f64],
     drag_tol: f64,
+    hydro_range_rad_s: Option<(f64, f64)>,
 ) -> Result<SeaStudy, StudyError> {
     let path = root().key("sea_states");
     if require_occurrence && s.occurrence.is_none() {
@@ -111,15 +153,40 @@ pub(crate) fn sea_study(
     if let Some(r) = s.rated_power_w {
         cx.positive(&path.key("rated_power_w"), r)?;
     }
-    let grid = FrequencyGrid::from_centres(frequencies_rad_s).map_err(|e| {
-        cx.err(
-            &root().key("frequencies"),
-            format!("{} values", frequencies_rad_s.len()),
-            format!(
-                "a sea_states study takes its spectral components from frequencies: >= 2 strictly increasing values ({e})"
-            ),
-        )
-    })?;
+    let quadrature = match s.quadrature {
+        QuadratureWire::Converged { rel_tol } => {
+            let qpath = path.key("quadrature").key("rel_tol");
+            if !(rel_tol.is_finite() && (1e-6..=0.1).contains(&rel_tol)) {
+                return Err(cx.err(&qpath, rel_tol, "must be in [1e-6, 0.1]"));
+            }
+            if s.normalise_variance {
+                return Err(cx.err(
+                    &path.key("normalise_variance"),
+                    true,
+                    "has no effect with a converged quadrature (its variance is converged): leave it out",
+                ));
+            }
+            SeaQuadrature::Converged(SpectralQuadrature {
+                rel_tol,
+                ..SpectralQuadrature::default()
+            })
+        }
+        QuadratureWire::StudyFrequencies => SeaQuadrature::Bins(
+            FrequencyGrid::from_centres(frequencies_rad_s).map_err(|e| {
+                cx.err(
+                    &root().key("frequencies"),
+                    format!("{} values", frequencies_rad_s.len()),
+                    format!(
+                        "a study_frequencies quadrature takes its spectral components from frequencies: >= 2 strictly increasing values ({e})"
+                    ),
+                )
+            })?,
+        ),
+    };
+    let occurrence_note = s
+        .occurrence
+        .as_ref()
+        .and_then(|o| occurrence_note(o.unit, &o.table));
     let study = SeaStudy {
         shape,
         period: match s.period {
@@ -144,23 +211,32 @@ pub(crate) fn sea_study(
             ..SeaDragSettings::default()
         },
         per_frequency_reference: s.per_frequency_reference,
-        grid,
+        quadrature,
+        occurrence_note,
     };
     for k in 0..study.count() {
         let (i, j) = study.cell(k);
         let at = element(&path.key("periods_s"), &s.periods_s, j);
-        match study.sea(k) {
+        let checked = match &study.quadrature {
+            SeaQuadrature::Bins(_) => study.binned(k).map(|r| r.map(Some)),
+            SeaQuadrature::Converged(q) => Some(study.spectrum(k).and_then(|p| {
+                QuadratureGrid::initial(&Spectrum::Parametric(p), q, hydro_range_rad_s)
+                    .map(|_| None)
+            })),
+        };
+        match checked.unwrap_or(Ok(None)) {
             Err(e) => {
                 return Err(cx.err(
                     &at,
                     study.periods_s[j],
                     format!(
-                        "sea state Hs = {} m, T = {} s cannot be discretised on frequencies: {e}",
+                        "sea state Hs = {} m, T = {} s cannot be discretised: {e}",
                         study.hs_m[i], study.periods_s[j]
                     ),
                 ))
             }
-            Ok((_, d)) => {
+            Ok(None) => {}
+            Ok(Some(d)) => {
                 let ratio = d.raw_variance_m2 / d.spectrum_variance_m2;
                 if ratio < MIN_VARIANCE_RATIO {
                     return Err(cx.err(

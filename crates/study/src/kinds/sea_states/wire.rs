@@ -1,8 +1,11 @@
 //! Wire types of the `sea_states` section: an (Hs, T) grid of parametric
 //! spectra, an optional occurrence table (scatter diagram) and rated power.
-//! The component frequencies of every sea state are the study's
+//! The spectral integrals are converged by quadrature by default
+//! (`quadrature`, docs/SPEC.md section 10.3); with `"quadrature":
+//! {"kind": "study_frequencies"}` the components are the study's
 //! `frequencies` (bin centres; bin widths from the midpoints between
-//! neighbours, see `spamd_model::sea::FrequencyGrid::from_centres`).
+//! neighbours, see `spamd_model::sea::FrequencyGrid::from_centres`) and the
+//! error of that grid is estimated and reported.
 
 use schemars::JsonSchema;
 use serde::{Deserialize, Serialize};
@@ -45,6 +48,40 @@ pub struct SeaStatesWire {
     /// component with its own regular-wave optimum; slow; default false).
     #[serde(default)]
     pub per_frequency_reference: bool,
+    /// How the spectral integrals are computed (default converged to a
+    /// relative error of 1e-3).
+    #[serde(default)]
+    pub quadrature: QuadratureWire,
+}
+
+/// How the spectral integrals of a sea state are computed.
+#[derive(Debug, Clone, Copy, PartialEq, Serialize, Deserialize, JsonSchema)]
+#[serde(tag = "kind", rename_all = "snake_case", deny_unknown_fields)]
+pub enum QuadratureWire {
+    /// Gauss-Legendre panels refined until the estimated relative error of
+    /// the mean power and of every variance is at most `rel_tol`; the
+    /// study's `frequencies` must be left out.
+    Converged {
+        /// Target relative error, in [1e-6, 0.1] (default 1e-3).
+        #[serde(default = "default_rel_tol")]
+        rel_tol: f64,
+    },
+    /// One component per study frequency (bins between midpoints); the
+    /// error of that grid is estimated against a converged quadrature and
+    /// reported.
+    StudyFrequencies,
+}
+
+fn default_rel_tol() -> f64 {
+    1e-3
+}
+
+impl Default for QuadratureWire {
+    fn default() -> Self {
+        QuadratureWire::Converged {
+            rel_tol: default_rel_tol(),
+        }
+    }
 }
 
 fn default_gamma() -> f64 {
@@ -113,8 +150,8 @@ pub enum OccurrenceUnitWire {
 #[derive(Debug, Clone, Serialize, Deserialize, schemars::JsonSchema)]
 #[serde(deny_unknown_fields)]
 pub struct SeaStatesStudyWire {
-    /// The (Hs, T) grid, spectrum, site occurrence and rated power;
-    /// `frequencies` are the spectral components.
+    /// The (Hs, T) grid, spectrum, site occurrence, rated power and
+    /// quadrature.
     pub sea_states: SeaStatesWire,
     /// Also optimise each buoy's generic counterpart (default true).
     #[serde(default = "default_true")]

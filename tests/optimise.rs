@@ -73,7 +73,14 @@ fn limits_bind_with_equality_and_order_the_bounds() {
         passive <= reactive * (1.0 + 1e-6) && reactive <= any * (1.0 + 1e-6),
         "{passive} {reactive} {any}"
     );
-    assert!(passive < f(&v, "power_w"), "the limits must cost power");
+    assert!(
+        passive < f(&v["unconstrained"], "power_w"),
+        "the limits must cost power"
+    );
+    // The headline is the constrained passive design, not the unconstrained one.
+    assert_eq!(v["headline"], "constrained");
+    assert!((f(&v, "power_w") / passive - 1.0).abs() < 1e-9);
+    assert_eq!(v["admissible"], true);
     let active: Vec<&str> = v["active_constraints"]
         .as_array()
         .unwrap()

@@ -83,7 +83,8 @@ fn example_site_checks_and_runs_with_annual_energy() {
 fn small_sea_state_study_without_drag_scales_with_hs_squared() {
     let mut v = example();
     v["name"] = "seas-scaling".into();
-    v["frequencies"] = serde_json::json!({"range": {"from": 0.3, "to": 1.6, "count": 14}});
+    // Linear theory: without limits and drag every statistic scales with Hs^2.
+    v["limits"] = serde_json::json!({"admissibility": false});
     v["compare_generic"] = false.into();
     let s = &mut v["sea_states"];
     s["hs_m"] = serde_json::json!({"list": [1.0, 3.0]});

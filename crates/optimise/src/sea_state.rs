@@ -244,6 +244,32 @@ pub fn optimise_sea_state(
     problem: &Problem,
     settings: &SeaStateSettings,
 ) -> Result<SeaStateOptimum, OptimiseError> {
+    optimise_sea_state_from(
+        buoy,
+        hydro,
+        sea,
+        drag,
+        depth_factor,
+        problem,
+        settings,
+        None,
+    )
+}
+
+/// [`optimise_sea_state`], or with `from` only the full (K, B, L)
+/// refinement from that design (a polish on a finer quadrature of a
+/// coarse-grid optimum).
+#[allow(clippy::too_many_arguments)]
+pub(crate) fn optimise_sea_state_from(
+    buoy: &Buoy,
+    hydro: &[HydroCoefficients],
+    sea: &DiscreteSea,
+    drag: &SeaDragSettings,
+    depth_factor: DepthFactor,
+    problem: &Problem,
+    settings: &SeaStateSettings,
+    from: Option<PtoSettings>,
+) -> Result<SeaStateOptimum, OptimiseError> {
     settings.validate()?;
     validate_sea(buoy, hydro, sea, drag, problem)?;
     let tracked = Tracked::new(SeaPower {
@@ -257,7 +283,8 @@ pub fn optimise_sea_state(
         },
         warm: Cell::new(None),
     });
-    let (status, note) = search(&tracked, buoy, hydro, sea, problem, settings, None);
+    let from = from.map(|p| (p, tracked.power(p)));
+    let (status, note) = search(&tracked, buoy, hydro, sea, problem, settings, from);
     let pto = finish(&tracked, problem, status, note.as_ref())?;
     let response = solve_sea_response(buoy, hydro, sea, &pto, drag, depth_factor)?;
     let (lower, upper) = problem.tether.at_bounds(pto.tether_length_m);
@@ -481,7 +508,9 @@ pub fn per_frequency_optimal(
 }
 
 mod admissible;
+mod converged;
 #[cfg(test)]
 mod tests;
 
 pub use admissible::{optimise_sea_state_admissible, sea_checks, AdmissibleSeaOptimum, SeaLimits};
+pub use converged::{optimise_sea_state_converged, ConvergedSeaOptimum, SpectralSea};

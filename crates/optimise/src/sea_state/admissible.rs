@@ -17,7 +17,7 @@ use spamd_model::sea::{solve_sea_response, DiscreteSea, SeaDragSettings, SeaResp
 use spamd_model::{Buoy, DepthFactor, DragStatus, HydroCoefficients, ModelError, PtoSettings};
 
 use super::{
-    finish, optimise_sea_state, search, SeaStateOptimum, SeaStateSettings, SEARCH_DRAG_TOL,
+    finish, optimise_sea_state_from, search, SeaStateOptimum, SeaStateSettings, SEARCH_DRAG_TOL,
 };
 use crate::admissible::Headline;
 use crate::error::OptimiseError;
@@ -118,9 +118,49 @@ pub fn optimise_sea_state_admissible(
     settings: &SeaStateSettings,
     limits: &SeaLimits,
 ) -> Result<AdmissibleSeaOptimum, OptimiseError> {
+    optimise_admissible_from(
+        buoy,
+        hydro,
+        sea,
+        drag,
+        depth_factor,
+        problem,
+        settings,
+        limits,
+        None,
+    )
+}
+
+/// [`optimise_sea_state_admissible`], or with `from` (an optimum of the same
+/// sea on another quadrature) only local refinements from its designs.
+#[allow(clippy::too_many_arguments)]
+pub(crate) fn optimise_admissible_from(
+    buoy: &Buoy,
+    hydro: &[HydroCoefficients],
+    sea: &DiscreteSea,
+    drag: &SeaDragSettings,
+    depth_factor: DepthFactor,
+    problem: &Problem,
+    settings: &SeaStateSettings,
+    limits: &SeaLimits,
+    from: Option<&AdmissibleSeaOptimum>,
+) -> Result<AdmissibleSeaOptimum, OptimiseError> {
     limits.limits.validate(buoy)?;
     limits.statistic.validate()?;
-    let free = optimise_sea_state(buoy, hydro, sea, drag, depth_factor, problem, settings)?;
+    let free_start = from.map(|f| match &f.unconstrained {
+        Some(u) => u.0.pto,
+        None => f.optimum.pto,
+    });
+    let free = optimise_sea_state_from(
+        buoy,
+        hydro,
+        sea,
+        drag,
+        depth_factor,
+        problem,
+        settings,
+        free_start,
+    )?;
     let free_checks = sea_checks(buoy, hydro, sea, &free.pto, drag, limits)?;
     if limits.limits.is_empty() || free_checks.admissible {
         return Ok(AdmissibleSeaOptimum {
@@ -145,7 +185,8 @@ pub fn optimise_sea_state_admissible(
         warm: Cell::new(None),
     };
     let tracked = Tracked::new(merit(PENALTIES[0]));
-    let (mut status, mut note) = search(&tracked, buoy, hydro, sea, problem, settings, None);
+    let start = from.map(|f| (f.optimum.pto, tracked.power(f.optimum.pto)));
+    let (mut status, mut note) = search(&tracked, buoy, hydro, sea, problem, settings, start);
     let mut evaluations = tracked.evaluations();
     let mut best = finish(&tracked, problem, status, note.as_ref())?;
     for &penalty in &PENALTIES[1..] {

@@ -3,7 +3,8 @@
 
 use schemars::JsonSchema;
 use serde::{Deserialize, Serialize};
-use spamd_model::{evaluate, PtoSettings};
+use spamd_model::limits::regular_checks;
+use spamd_model::{evaluate, LimitName, LimitValue, PtoSettings};
 
 use crate::engine::summary::{peak, Peak, VariantSummary};
 use crate::engine::{Record, RunContext};
@@ -54,6 +55,12 @@ pub(crate) struct EvaluateBody {
     pub pto_damping_n_s_m: f64,
     /// Tether length, m.
     pub tether_length_m: f64,
+    /// The design meets every limit of the study.
+    pub admissible: bool,
+    /// The limits it misses (empty when admissible).
+    pub violated: Vec<LimitName>,
+    /// Every limit at the design (value, bound, ratio; SI units: m, rad, N).
+    pub limit_checks: Vec<LimitValue>,
 }
 
 /// Per-variant digest.
@@ -123,7 +130,11 @@ impl Kind for Evaluate {
             .map_err(|e| e.to_string())?;
         let pto = &self.designs[item.design];
         let e = evaluate(&variant.buoy, &h, pto, &variant.wave).map_err(|e| e.to_string())?;
+        let checks = regular_checks(&variant.buoy, &variant.limits, &e.response, pto);
         Ok(EvaluateBody {
+            admissible: checks.admissible,
+            violated: checks.violated,
+            limit_checks: checks.checks,
             evaluation: EvaluationFields::new(&e, &variant.buoy, self.trajectory_samples),
             design: item.design,
             pto_stiffness_n_m: pto.stiffness_n_m,

@@ -2,23 +2,17 @@
 //! state of the grid, under the variant's limits, with the spectral
 //! integrals converged (or on the study's bins, their error estimated).
 
-use spamd_model::sea::{
-    converged_sea_response, grid_error, grid_for, DiscreteSea, QuadratureGrid, Spectrum,
-};
+use spamd_model::sea::{converged_sea_response, DiscreteSea, Spectrum};
 use spamd_model::{Buoy, HydroCoefficients, HydroSource};
 use spamd_optimise::sea_state::{
-    optimise_sea_state_admissible, per_frequency_optimal, AdmissibleSeaOptimum, SeaLimits,
-    SeaStateSettings,
+    optimise_sea_state_admissible, optimise_sea_state_converged, per_frequency_optimal,
+    AdmissibleSeaOptimum, SeaLimits, SeaStateSettings, SpectralSea,
 };
 
 use super::record::{SeaBody, SeaOptimumFields};
 use super::section::{SeaQuadrature, SeaStudy};
 use crate::engine::RunContext;
 use crate::study::Variant;
-
-/// Most re-optimisations on a finer grid when the optimum's quadrature
-/// error exceeds the target.
-const MAX_REGRIDS: usize = 3;
 
 /// The optimum of `buoy` in `sea` (with `hydro` at its components).
 fn optimise_on(
@@ -36,12 +30,17 @@ fn optimise_on(
         v.wave.depth_factor,
         &v.free_problem(),
         &SeaStateSettings::default(),
-        &SeaLimits {
-            limits: v.limits,
-            statistic: v.statistic,
-        },
+        &limits(v),
     )
     .map_err(|e| e.to_string())
+}
+
+/// The variant's limits and the statistic they bound.
+fn limits(v: &Variant) -> SeaLimits {
+    SeaLimits {
+        limits: v.limits,
+        statistic: v.statistic,
+    }
 }
 
 /// One buoy in sea state `s`: the optimum, the components it was found on
@@ -89,40 +88,22 @@ fn solve(
             (o, d, hydro, error)
         }
         SeaQuadrature::Converged(q) => {
-            // Optimise on the design-independent starting grid; while the
-            // optimum's estimated error is above the target, re-grid for
-            // that design and optimise again.
-            let mut grid =
-                QuadratureGrid::initial(&spectrum, q, range).map_err(|e| e.to_string())?;
-            let mut regrids = 0;
-            loop {
-                let d = grid.sea(&spectrum).map_err(|e| e.to_string())?;
-                let hydro = grid.hydro(source.as_ref()).map_err(|e| e.to_string())?;
-                let o = optimise_on(sea, v, buoy, &d, &hydro)?;
-                let pto = o.optimum.pto;
-                let check = grid_error(&grid, buoy, source.as_ref(), &spectrum, &pto, drag, depth)
-                    .map_err(|e| e.to_string())?;
-                if check.error_rel <= q.rel_tol || regrids == MAX_REGRIDS {
-                    break (o, d, hydro, check.error_rel);
-                }
-                regrids += 1;
-                let finer = grid_for(
-                    buoy,
-                    source.as_ref(),
-                    &spectrum,
-                    &pto,
-                    drag,
-                    depth,
-                    q,
-                    range,
-                )
-                .map_err(|e| e.to_string())?;
-                grid = if finer.len() > grid.len() {
-                    finer
-                } else {
-                    grid.refined()
-                };
-            }
+            let c = optimise_sea_state_converged(
+                buoy,
+                SpectralSea {
+                    spectrum: &spectrum,
+                    source: source.as_ref(),
+                    range_rad_s: range,
+                    quadrature: q,
+                },
+                drag,
+                depth,
+                &v.free_problem(),
+                &SeaStateSettings::default(),
+                &limits(v),
+            )
+            .map_err(|e| e.to_string())?;
+            (c.optimum, c.sea, c.hydro, c.quadrature_error_rel)
         }
     };
     let mut m = SeaOptimumFields::new(&o, buoy, sea.rated_power_w, &d, error);

@@ -1,0 +1,268 @@
+//! Irregular-sea flags shared by `spamd evaluate` and `spamd optimise`:
+//! `--spectrum` instead of `--omega` gives a sea state (SPEC section 10),
+//! solved on a converged quadrature, its limits held as statistics of the
+//! sea state.
+
+use spamd_model::limits::{Admissibility, SeaStatistic};
+use spamd_model::sea::{
+    ParametricSpectrum, PeriodKind, SeaDragModel, SeaDragSettings, SeaResponse,
+    SpectralQuadrature, Spectrum, SpectrumShape,
+};
+use spamd_model::{LimitName, LimitValue, PtoSettings};
+
+use super::common::{positive_flag, DragArg};
+use super::CliError;
+
+/// Spectrum shapes as flag values.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, clap::ValueEnum)]
+pub enum SpectrumChoice {
+    /// JONSWAP (DNV form), peak enhancement `--gamma`.
+    Jonswap,
+    /// Pierson-Moskowitz / Bretschneider.
+    PiersonMoskowitz,
+}
+
+/// A sea state instead of a regular wave.
+#[derive(Debug, Clone, Default, clap::Args)]
+pub struct SpectrumArgs {
+    /// Solve in a sea state of this spectrum instead of a regular wave
+    /// (`--omega`); needs --hs and --tp.
+    #[arg(long, value_enum, conflicts_with = "omega", requires_all = ["hs", "tp"])]
+    pub spectrum: Option<SpectrumChoice>,
+    /// Significant wave height Hs, m.
+    #[arg(long, value_name = "M", requires = "spectrum", allow_hyphen_values = true)]
+    pub hs: Option<f64>,
+    /// Peak period Tp, s.
+    #[arg(long, value_name = "S", requires = "spectrum", allow_hyphen_values = true)]
+    pub tp: Option<f64>,
+    /// JONSWAP peak enhancement gamma, in [1, 1e4] [default: 3.3].
+    #[arg(long, value_name = "G", requires = "spectrum", allow_hyphen_values = true)]
+    pub gamma: Option<f64>,
+    /// Hold limits to the most probable maximum over this exposure, s
+    /// [default: 10800, 3 hours].
+    #[arg(long, value_name = "S", requires = "spectrum", conflicts_with = "significant", allow_hyphen_values = true)]
+    pub exposure: Option<f64>,
+    /// Hold limits to the significant amplitude 2 sigma instead.
+    #[arg(long, requires = "spectrum")]
+    pub significant: bool,
+    /// Target relative error of the spectral integrals [default: 1e-3].
+    #[arg(long, value_name = "E", requires = "spectrum", allow_hyphen_values = true)]
+    pub quadrature_tol: Option<f64>,
+}
+
+/// A validated sea state from the flags.
+pub struct SeaFlags {
+    /// The spectrum.
+    pub spectrum: Spectrum,
+    /// The statistic the limits bound.
+    pub statistic: SeaStatistic,
+    /// The quadrature.
+    pub quadrature: SpectralQuadrature,
+    /// The spectral drag settings.
+    pub drag: SeaDragSettings,
+}
+
+impl SpectrumArgs {
+    /// The sea state, `None` without `--spectrum`. `drag` is the `--drag`
+    /// flag (default stochastic; only stochastic or off in a sea).
+    pub fn sea(&self, drag: Option<DragArg>) -> Result<Option<SeaFlags>, CliError> {
+        let Some(choice) = self.spectrum else {
+            return Ok(None);
+        };
+        let hs = positive_flag("--hs", self.hs.unwrap_or(f64::NAN))?;
+        let tp = positive_flag("--tp", self.tp.unwrap_or(f64::NAN))?;
+        let shape = match choice {
+            SpectrumChoice::Jonswap => SpectrumShape::Jonswap {
+                gamma: self.gamma.unwrap_or(3.3),
+            },
+            SpectrumChoice::PiersonMoskowitz => {
+                if self.gamma.is_some() {
+                    return Err(CliError::Input(
+                        "--gamma: applies to --spectrum jonswap only".into(),
+                    ));
+                }
+                SpectrumShape::PiersonMoskowitz
+            }
+        };
+        let p = ParametricSpectrum::new(shape, hs, tp, PeriodKind::Peak)
+            .map_err(|e| CliError::Input(format!("--spectrum: {e}")))?;
+        let statistic = if self.significant {
+            SeaStatistic::Significant
+        } else {
+            SeaStatistic::MostProbableMaximum {
+                duration_s: self.exposure.unwrap_or(10800.0),
+            }
+        };
+        statistic
+            .validate()
+            .map_err(|e| CliError::Input(format!("--exposure: {e}")))?;
+        let quadrature = SpectralQuadrature {
+            rel_tol: self.quadrature_tol.unwrap_or(1e-3),
+            ..SpectralQuadrature::default()
+        };
+        quadrature
+            .validate()
+            .map_err(|e| CliError::Input(format!("--quadrature-tol: {e}")))?;
+        let model = match drag {
+            None | Some(DragArg::Stochastic) => SeaDragModel::Stochastic,
+            Some(DragArg::Off) => SeaDragModel::Off,
+            Some(other) => {
+                return Err(CliError::Input(format!(
+                    "--drag {}: a regular-wave linearisation; in a sea state use stochastic or off",
+                    super::common::wire_name(&spamd_model::DragModel::from(other))
+                )))
+            }
+        };
+        Ok(Some(SeaFlags {
+            spectrum: Spectrum::Parametric(p),
+            statistic,
+            quadrature,
+            drag: SeaDragSettings::with_model(model),
+        }))
+    }
+}
+
+/// A design in a sea state as `--json` prints it.
+#[derive(serde::Serialize)]
+pub struct SeaJson {
+    /// Hs, m.
+    pub hs_m: f64,
+    /// Tp, s.
+    pub tp_s: f64,
+    /// The spectrum's shape.
+    pub spectrum: SpectrumShape,
+    /// The statistic the limits bound.
+    pub statistic: SeaStatistic,
+    /// PTO stiffness, N/m.
+    pub pto_stiffness_n_m: f64,
+    /// PTO damping, N s/m.
+    pub pto_damping_n_s_m: f64,
+    /// Tether length, m.
+    pub tether_length_m: f64,
+    /// Mean absorbed power, W.
+    pub power_w: f64,
+    /// Capture width ratio.
+    pub capture_width_ratio: f64,
+    /// Incident power per metre of crest, W/m.
+    pub incident_power_w_m: f64,
+    /// 4 sigma of surge, m.
+    pub surge_significant_m: f64,
+    /// 4 sigma of heave, m.
+    pub heave_significant_m: f64,
+    /// 4 sigma of pitch, degrees.
+    pub pitch_significant_deg: f64,
+    /// 4 sigma of stroke, m.
+    pub stroke_significant_m: f64,
+    /// 4 sigma of the PTO force, N.
+    pub pto_force_significant_n: f64,
+    /// The design meets every limit (as the statistic).
+    pub admissible: bool,
+    /// The limits it misses.
+    pub violated: Vec<LimitName>,
+    /// Every limit's statistic, bound and ratio (SI units).
+    pub limit_checks: Vec<LimitValue>,
+    /// Estimated relative error of the spectral integrals.
+    pub quadrature_error_rel: f64,
+    /// Quadrature components.
+    pub components: usize,
+    /// The drag fixed point's status.
+    pub drag_status: spamd_model::DragStatus,
+}
+
+impl SeaJson {
+    /// The record of `pto` with `response` and `checks` in `sea`.
+    pub fn new(
+        sea: &SeaFlags,
+        pto: &PtoSettings,
+        response: &SeaResponse,
+        checks: &Admissibility,
+        quadrature_error_rel: f64,
+        components: usize,
+    ) -> Self {
+        let (hs_m, tp_s, spectrum) = match &sea.spectrum {
+            Spectrum::Parametric(p) => (p.hs_m, p.tp_s, p.shape),
+            Spectrum::Table(_) => (sea.spectrum.hs_m(), f64::NAN, SpectrumShape::PiersonMoskowitz),
+        };
+        Self {
+            hs_m,
+            tp_s,
+            spectrum,
+            statistic: sea.statistic,
+            pto_stiffness_n_m: pto.stiffness_n_m,
+            pto_damping_n_s_m: pto.damping_n_s_m,
+            tether_length_m: pto.tether_length_m,
+            power_w: response.mean_power_w,
+            capture_width_ratio: response.capture_width_ratio,
+            incident_power_w_m: response.incident_power_w_m,
+            surge_significant_m: response.surge_significant_m,
+            heave_significant_m: response.heave_significant_m,
+            pitch_significant_deg: response.pitch_significant_rad.to_degrees(),
+            stroke_significant_m: response.stroke_significant_m,
+            pto_force_significant_n: response.pto_force_significant_n,
+            admissible: checks.admissible,
+            violated: checks.violated.clone(),
+            limit_checks: checks.checks.clone(),
+            quadrature_error_rel,
+            components,
+            drag_status: response.drag.status,
+        }
+    }
+
+    /// The record as text lines.
+    pub fn lines(&self) -> Vec<String> {
+        let mut out = vec![
+            format!(
+                "sea state Hs {} m, Tp {} s; limits as {}",
+                self.hs_m,
+                self.tp_s,
+                match self.statistic {
+                    SeaStatistic::Significant => "significant amplitudes (2 sigma)".to_string(),
+                    SeaStatistic::MostProbableMaximum { duration_s } =>
+                        format!("most probable maxima in {duration_s} s"),
+                }
+            ),
+            format!(
+                "  design            K {:.6e} N/m, B {:.6e} N s/m, L {:.6} m",
+                self.pto_stiffness_n_m, self.pto_damping_n_s_m, self.tether_length_m
+            ),
+            format!(
+                "  mean power        {:.6e} W (CWR {:.6}; quadrature error {:.1e}, {} components)",
+                self.power_w, self.capture_width_ratio, self.quadrature_error_rel, self.components
+            ),
+            format!(
+                "  significant (4 sigma)  surge {:.4} m, heave {:.4} m, pitch {:.3} deg, stroke {:.4} m, PTO force {:.4e} N",
+                self.surge_significant_m,
+                self.heave_significant_m,
+                self.pitch_significant_deg,
+                self.stroke_significant_m,
+                self.pto_force_significant_n
+            ),
+        ];
+        for c in &self.limit_checks {
+            out.push(format!(
+                "  limit {:<11} {:.4e} of {:.4e} ({:.1} %){}",
+                c.name.as_str(),
+                c.value,
+                c.limit,
+                100.0 * c.ratio,
+                if c.met() { "" } else { "  VIOLATED" }
+            ));
+        }
+        out.push(format!(
+            "  {}",
+            if self.admissible {
+                "admissible".to_string()
+            } else {
+                format!(
+                    "NOT ADMISSIBLE: violates {}",
+                    self.violated
+                        .iter()
+                        .map(|n| n.as_str())
+                        .collect::<Vec<_>>()
+                        .join(", ")
+                )
+            }
+        ));
+        out
+    }
+}

@@ -481,7 +481,15 @@ pub fn per_frequency_optimal(
 }
 
 mod admissible;
+pub mod bounds;
+#[cfg(test)]
+mod bounds_tests;
+mod cone;
 #[cfg(test)]
 mod tests;
 
 pub use admissible::{optimise_sea_state_admissible, sea_checks, AdmissibleSeaOptimum, SeaLimits};
+pub use bounds::{
+    sea_any_force_bound, sea_bounds, sea_reactive_bound, SeaAnyForceBound, SeaBounds,
+    SeaFixedPoint, SeaForceComponent, SeaMotionComponent, SeaReactiveBound,
+};

@@ -36,6 +36,12 @@
 //!   update rides in the same loop). As in 9.6, with drag the fixed point
 //!   prices drag at the linearised damper, so it is the best
 //!   frequency-dependent controller at its own dampers, not a proof.
+//! - Accuracy: the cone program is solved to a 1e-10 gap and then polished
+//!   by Newton's method on its KKT system with the binding cones as
+//!   equalities (see `cone::ConeProgram::polish`): an interior point fixes
+//!   the forces along weakly curved directions of the optimum only to about
+//!   the square root of its tolerance, enough to keep the damper fixed point
+//!   from converging (sigma_z wandered by 6e-5 before the polish).
 //! - Shortcut: when the unconstrained per-component optimum
 //!   f_i* = -v0_i / (2 Re G_i) meets every limit, no cone program is solved
 //!   (duals 0).

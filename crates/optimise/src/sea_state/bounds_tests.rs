@@ -569,3 +569,82 @@ fn xval_sea_dual_matches_finite_difference() {
     eprintln!("heave dual {dual:.6e} W/m, central difference {fd:.6e} W/m");
     assert!(rel(dual, fd) < 1e-5, "{dual} vs {fd}");
 }
+
+/// The measured case of SPEC 10.10 (run with `--ignored --nocapture`): the
+/// paper SPAMD in JONSWAP Hs 2 m, Tp 10 s, gamma 3.3 on the 36 geometric
+/// bins 0.25-2 rad/s of studies/examples/site-annual-energy.json, physical
+/// admissibility (most probable maximum in 3 h), stochastic drag, default
+/// settings (40 lengths + 30 golden-section steps).
+#[test]
+#[ignore]
+fn regress_measure_jonswap_hs2_tp10_spamd() {
+    let b = spamd();
+    let centres: Vec<f64> = (0..36).map(|i| 0.25 * 8f64.powf(i as f64 / 35.0)).collect();
+    let grid = FrequencyGrid::from_centres(&centres).unwrap();
+    let s = Spectrum::Parametric(
+        ParametricSpectrum::new(
+            SpectrumShape::Jonswap { gamma: 3.3 },
+            2.0,
+            10.0,
+            PeriodKind::Peak,
+        )
+        .unwrap(),
+    );
+    let d = discretise(&s, &grid, Normalisation::AsIs).unwrap();
+    let h = coefficients(&d);
+    let drag = SeaDragSettings::default();
+    let sl = SeaLimits {
+        limits: Limits::admissible(),
+        statistic: SeaStatistic::default(),
+    };
+    let problem = crate::passive::Problem::paper(&b);
+    let settings = ConstrainedSettings::default();
+    let t = std::time::Instant::now();
+    let r = sea_reactive_bound(&b, &h, &d, &drag, problem.tether, &sl, &settings).unwrap();
+    let tr = t.elapsed().as_secs_f64();
+    let t = std::time::Instant::now();
+    let a = sea_any_force_bound(&b, &h, &d, &drag, &sl, &settings).unwrap();
+    let ta = t.elapsed().as_secs_f64();
+    let t = std::time::Instant::now();
+    let p = optimise_sea_state_admissible(
+        &b,
+        &h,
+        &d,
+        &drag,
+        DepthFactor::GroupVelocity,
+        &problem,
+        &SeaStateSettings::default(),
+        &sl,
+    )
+    .unwrap();
+    let tp = t.elapsed().as_secs_f64();
+    eprintln!(
+        "passive {:.1} W ({:?}, admissible {}, {:?}) in {tp:.2} s",
+        p.optimum.response.mean_power_w, p.optimum.pto, p.admissibility.admissible, p.headline
+    );
+    eprintln!("passive checks {:?}", p.admissibility.checks);
+    eprintln!(
+        "reactive {:.1} W ({:?}, L {:.3} m, {} lengths, {} cone solves, fixed point {:?}, dampers {:?}) in {tr:.2} s",
+        r.power_w, r.status, r.tether_length_m, r.length_evaluations, r.cone_solves, r.fixed_point, r.drag_damping_n_s_m
+    );
+    eprintln!(
+        "reactive limits {:?} kappa {:?}",
+        r.limits, r.statistic_factors
+    );
+    for c in &r.components {
+        eprintln!(
+            "  omega {:.3} a {:.4} P {:.1} B {:.4e} K {:.4e}",
+            c.omega_rad_s, c.amplitude_m, c.power_w, c.pto_damping_n_s_m, c.pto_stiffness_n_m
+        );
+    }
+    eprintln!(
+        "any-force {:.1} W ({:?}, drag loss {:.1} W, rms {:?}, {} cone solves, fixed point {:?}) in {ta:.2} s",
+        a.power_w, a.status, a.drag_loss_w, a.rms_velocity_m_s, a.cone_solves, a.fixed_point
+    );
+    eprintln!(
+        "any-force limits {:?} kappa {:?}",
+        a.limits, a.statistic_factors
+    );
+    assert!(p.optimum.response.mean_power_w <= r.power_w * (1.0 + 1e-6));
+    assert!(r.power_w <= a.power_w * (1.0 + 1e-6));
+}

@@ -403,12 +403,23 @@ fn prop_passive_below_reactive_below_any_force_in_sea_states() {
     for (bi, b) in [spamd(), generic()].iter().enumerate() {
         let problem = crate::passive::Problem::paper(b);
         for &(shape, hs, tp) in &cases {
-            for model in [SeaDragModel::Off, SeaDragModel::Stochastic] {
+            // The stroke limit on every case; physical admissibility alone
+            // on the milder seas (where no limit need bind).
+            let strokes = [Some(0.25 * hs + 0.5), None];
+            let runs = if hs <= 2.0 {
+                &strokes[..]
+            } else {
+                &strokes[..1]
+            };
+            for (model, &stroke) in [SeaDragModel::Off, SeaDragModel::Stochastic]
+                .into_iter()
+                .flat_map(|m| runs.iter().map(move |s| (m, s)))
+            {
                 let (d, h) = sea(shape, hs, tp, 14);
                 let drag = SeaDragSettings::with_model(model);
                 let sl = SeaLimits {
                     limits: Limits {
-                        max_stroke_m: Some(0.25 * hs + 0.5),
+                        max_stroke_m: stroke,
                         ..Limits::admissible()
                     },
                     statistic: SeaStatistic::default(),
@@ -429,7 +440,7 @@ fn prop_passive_below_reactive_below_any_force_in_sea_states() {
                 let pp = passive.optimum.response.mean_power_w;
                 let viol = passive.admissibility.violation();
                 eprintln!(
-                    "buoy {bi} {shape:?} Hs {hs} Tp {tp} {model:?}: passive {pp:.4e} W \
+                    "buoy {bi} {shape:?} Hs {hs} Tp {tp} {model:?} stroke {stroke:?}: passive {pp:.4e} W \
                      (admissible {}, violation {viol:.1e}), reactive {:.4e} W ({:?}, L {:.2}, \
                      {} rounds), any-force {:.4e} W ({:?}), active {:?}",
                     passive.admissibility.admissible,
@@ -463,6 +474,16 @@ fn prop_passive_below_reactive_below_any_force_in_sea_states() {
                     r.power_w,
                     a.power_w
                 );
+                // No limit binds: the reactive bound is at least the
+                // unconstrained passive optimum (one (K, B, L) is one
+                // choice of the per-component forces).
+                if r.limits.iter().all(|l| !l.active) {
+                    let free = passive
+                        .unconstrained
+                        .as_ref()
+                        .map_or(pp, |u| u.0.response.mean_power_w);
+                    assert!(r.power_w >= free * (1.0 - 1e-6), "{} < {free}", r.power_w);
+                }
                 // The limits, recomputed from the phasors.
                 let names: Vec<LimitName> = r.limits.iter().map(|l| l.name).collect();
                 let phasors: Vec<_> = r

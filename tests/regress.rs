@@ -16,10 +16,55 @@ use serde_json::{Map, Value};
 use crate::support::{repo, run_and_load};
 
 /// Shipped studies without a golden file, and why.
-const NOT_COVERED: &[(&str, &str)] = &[(
-    "studies/examples/design-sweep-1000.json",
-    "too slow for CI (18 s)",
-)];
+const NOT_COVERED: &[(&str, &str)] = &[
+    (
+        "studies/examples/design-sweep-1000.json",
+        "too slow for CI (18 s)",
+    ),
+    (
+        "studies/examples/site-annual-energy-limits.json",
+        "engineering limits are new (no previous version to compare with); \
+         tests/seas.rs checks every design meets them",
+    ),
+    (
+        "studies/examples/power-vs-heave-limit.json",
+        "limits are new (no previous version to compare with)",
+    ),
+];
+
+/// The golden files hold the previous version's physics: unconstrained
+/// linear theory (no limits) and sea states on bins at the study's
+/// frequencies. Each study is run with those settings: `limits.admissibility`
+/// false, and for studies with a `sea_states` section the `study_frequencies`
+/// quadrature with the frequencies (and occurrence table) the shipped file
+/// had when the golden file was written, where it has changed since.
+fn previous_settings(study: &str, mut v: Value) -> Value {
+    v["limits"] = serde_json::json!({"admissibility": false});
+    if v.get("sea_states").is_some() {
+        v["sea_states"]["quadrature"] = serde_json::json!({"kind": "study_frequencies"});
+        match study {
+            "studies/examples/site-annual-energy.json" => {
+                v["frequencies"] = serde_json::json!(
+                    {"range": {"from": 0.25, "to": 2.0, "count": 36, "spacing": "geometric"}}
+                );
+                v["sea_states"]["occurrence"]["table"] = serde_json::json!([
+                    [60, 120, 150, 100, 40, 10],
+                    [150, 500, 800, 600, 250, 60],
+                    [80, 450, 1100, 1000, 500, 120],
+                    [10, 150, 600, 800, 500, 150],
+                    [0, 20, 150, 350, 300, 110]
+                ]);
+            }
+            "studies/examples/design-annual-energy.json" => {
+                v["frequencies"] = serde_json::json!(
+                    {"range": {"from": 0.3, "to": 2.0, "count": 24, "spacing": "geometric"}}
+                );
+            }
+            _ => {}
+        }
+    }
+    v
+}
 
 /// Tolerance rule: numbers `old` (golden) and `new` agree when
 ///     |old - new| <= max(1e-9 * max(|old|, |new|), 1e-12 * scale),
@@ -274,8 +319,13 @@ fn regress_shipped_studies_match_previous_version() {
             std::env::temp_dir().join(format!("spamd-regress-{}-{name}", std::process::id())),
         );
         let _ = fs::remove_dir_all(&out.0);
-        let study_path = repo().join(study);
+        let shipped: Value =
+            serde_json::from_str(&fs::read_to_string(repo().join(study)).unwrap()).unwrap();
+        let study_path =
+            std::env::temp_dir().join(format!("spamd-regress-{}-{name}.json", std::process::id()));
+        fs::write(&study_path, previous_settings(study, shipped).to_string()).unwrap();
         let run = std::panic::catch_unwind(|| run_and_load(&study_path, &out.0));
+        let _ = fs::remove_file(&study_path);
         drop(out);
         let (records, summary) = match run {
             Ok(r) => r,
@@ -363,4 +413,41 @@ fn regress_tolerance_rule() {
     );
     assert_eq!(out.len(), 1);
     assert_eq!(lookup(&rec, "generic.power_w"), Some(&Value::from(1.0)));
+}
+
+/// The paper's studies run with the shipped files, physical admissibility
+/// on by default: every optimum the paper reports is admissible (the hull
+/// stays under the surface and off the bed, the tether taut at 0.1 m
+/// waves), so the headline of every record is the unconstrained optimum
+/// and the regression above (run without limits) covers the paper's
+/// numbers as shipped.
+#[test]
+fn regress_paper_optima_admissible_under_default_limits() {
+    let mut checked = 0;
+    for study in shipped_studies()
+        .iter()
+        .filter(|s| s.starts_with("studies/paper/"))
+    {
+        let name = golden_name(study);
+        let out = TempDir(
+            std::env::temp_dir().join(format!("spamd-admissible-{}-{name}", std::process::id())),
+        );
+        let (records, _) = run_and_load(&repo().join(study), &out.0);
+        for r in &records {
+            // Hydro records hold no design.
+            let Some(admissible) = r.get("admissible") else {
+                continue;
+            };
+            assert_eq!(admissible, &Value::Bool(true), "{study}: {r}");
+            if let Some(h) = r.get("headline") {
+                assert_eq!(h, "unconstrained", "{study}: {r}");
+            }
+            if let Some(g) = r.get("generic_admissible") {
+                assert_eq!(g, &Value::Bool(true), "{study} generic: {r}");
+            }
+            checked += 1;
+        }
+    }
+    println!("paper: {checked} optima admissible under the default limits");
+    assert!(checked > 500, "{checked}");
 }

@@ -194,21 +194,61 @@ fn bad_sea_state_studies_are_located_input_errors() {
         ),
         (
             bad("one-frequency", |v| {
-                v["frequencies"] = serde_json::json!({"list": [0.6]})
+                v["frequencies"] = serde_json::json!({"list": [0.6]});
+                v["sea_states"]["quadrature"] = serde_json::json!({"kind": "study_frequencies"});
             }),
             vec!["frequencies", ">= 2 strictly increasing"],
         ),
         (
             bad("no-variance", |v| {
-                v["frequencies"] = serde_json::json!({"list": [5.0, 6.0]})
+                v["frequencies"] = serde_json::json!({"list": [5.0, 6.0]});
+                v["sea_states"]["quadrature"] = serde_json::json!({"kind": "study_frequencies"});
             }),
             vec!["sea_states.periods_s", "of the variance of sea state"],
         ),
         (
             bad("underflow", |v| {
-                v["frequencies"] = serde_json::json!({"list": [0.01, 0.02]})
+                v["frequencies"] = serde_json::json!({"list": [0.01, 0.02]});
+                v["sea_states"]["quadrature"] = serde_json::json!({"kind": "study_frequencies"});
             }),
             vec!["sea_states.periods_s", "cannot be discretised"],
+        ),
+        (
+            // A converged quadrature picks its own components: a frequency
+            // list would be silently ignored.
+            bad("unused-frequencies", |v| {
+                v["frequencies"] = serde_json::json!({"list": [0.5, 0.6]})
+            }),
+            vec!["frequencies", "is not used here", "study_frequencies"],
+        ),
+        (
+            bad("quadrature-tol", |v| {
+                v["sea_states"]["quadrature"] =
+                    serde_json::json!({"kind": "converged", "rel_tol": 0.5})
+            }),
+            vec!["sea_states.quadrature.rel_tol", "[1e-6, 0.1]"],
+        ),
+        (
+            bad("normalise-converged", |v| {
+                v["sea_states"]["normalise_variance"] = true.into()
+            }),
+            vec!["sea_states.normalise_variance", "converged quadrature"],
+        ),
+        (
+            bad(
+                "margin-without-admissibility",
+                |v| {
+                    v["limits"] =
+                        serde_json::json!({"admissibility": false, "surface_margin_m": 0.5})
+                },
+            ),
+            vec!["limits.surface_margin_m", "admissibility"],
+        ),
+        (
+            bad("margin-too-large", |v| {
+                v["limits"] = serde_json::json!({"surface_margin_m": 3.0})
+            }),
+            vec!["limits.surface_margin_m", "[0, d)"],
         ),
     ];
     for (path, needles) in cases {
@@ -221,6 +261,29 @@ fn bad_sea_state_studies_are_located_input_errors() {
         assert!(!stderr.contains(":0:0:"), "not located: {stderr}");
         let _ = fs::remove_file(&path);
     }
+}
+
+#[test]
+fn occurrence_table_off_a_year_is_reported() {
+    // 9230 hours in a table of hours per year: normalised, with a warning.
+    let p = bad("occurrence-off-year", |v| {
+        let t = &mut v["sea_states"]["occurrence"]["table"];
+        t[2][2] = (1045.0 + 464.0).into();
+    });
+    let out = spamd(&["check", &p.display().to_string()]);
+    assert!(out.status.success());
+    let stderr = String::from_utf8_lossy(&out.stderr);
+    assert!(
+        stderr.contains("warning: sea_states.occurrence")
+            && stderr.contains("sums to 9230")
+            && stderr.contains("normalised by its sum"),
+        "{stderr}"
+    );
+    // The shipped site sums to a year: no warning.
+    let path = repo().join(EXAMPLE).display().to_string();
+    let out = spamd(&["check", &path]);
+    assert!(!String::from_utf8_lossy(&out.stderr).contains("warning"));
+    let _ = fs::remove_file(&p);
 }
 
 #[test]

@@ -45,6 +45,13 @@ impl Kind for DesignSweep {
                 "a design_sweep needs at least one entry in parameters",
             ));
         }
+        if wire.objective == ObjectiveWire::Rcw && wire.sea_states.is_some() {
+            return Err(cx.err(
+                &root().key("sea_states"),
+                "{...}",
+                "a design_sweep takes sea_states only with \"objective\": \"annual_energy\"",
+            ));
+        }
         let unused = match (wire.objective, &wire.sea_states) {
             (ObjectiveWire::AnnualEnergy, Some(s)) => frequencies_unused(s),
             _ => None,

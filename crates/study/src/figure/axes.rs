@@ -75,6 +75,13 @@ pub const GENERIC: RGBColor = PALETTE[1];
 /// Colour of reference lines (limits, decoupled estimates).
 pub const REFERENCE: RGBColor = RGBColor(70, 70, 70);
 
+/// Colour of the marks of inadmissible designs (a dark red, apart from
+/// the palette's vermilion) and of the hatch over inadmissible cells.
+pub const INADMISSIBLE: RGBColor = RGBColor(190, 0, 30);
+
+/// Outline of heatmap cells whose mean power is capped at the rated power.
+pub const CAPPED: RGBColor = RGBColor(230, 159, 0);
+
 /// Fill of heatmap cells without a value.
 pub const NO_VALUE: RGBColor = RGBColor(222, 222, 222);
 
@@ -297,6 +304,32 @@ pub struct Heatmap {
     pub decimals: usize,
     /// Colour bar description, e.g. "mean power (kW)".
     pub bar_label: String,
+    /// Rows of cell flags, as `values` (missing: no flag): capped cells
+    /// get an orange outline, inadmissible ones a red hatch.
+    pub flags: Vec<Vec<CellFlags>>,
+    /// Text under the plot (explaining the flags); lines split at '\n'.
+    pub note: String,
+}
+
+/// What a heatmap cell is flagged with over its colour.
+#[derive(Debug, Clone, Copy, Default, PartialEq, Eq)]
+pub struct CellFlags {
+    /// The cell's mean power is capped at the rated power (orange outline).
+    pub capped: bool,
+    /// The cell's design violates a limit (red diagonal hatch).
+    pub inadmissible: bool,
+}
+
+/// Height of one line of a heatmap's note, px.
+const NOTE_LINE_H: u32 = 22;
+
+/// The extra panel height a heatmap note of `note` takes, px.
+pub fn note_px(note: &str) -> u32 {
+    if note.is_empty() {
+        0
+    } else {
+        NOTE_LINE_H * note.lines().count() as u32 + 6
+    }
 }
 
 /// The grid and colour scale of a heatmap.
@@ -1250,11 +1283,13 @@ fn draw_heatmap(
     let (nx, ny) = (hm.cols(), hm.rows());
     let (lo, hi) = hm.scale();
     let (ax, ay) = area.get_base_pixel();
+    let (_, ah) = area.dim_in_pixel();
+    let note_h = note_px(&hm.note);
     let mut chart = ChartBuilder::on(area)
         .margin_top(MARGIN_TOP)
         .margin_right(MARGIN_RIGHT + BAR_AREA)
         .margin_left(MARGIN_LEFT)
-        .margin_bottom(MARGIN_BOTTOM)
+        .margin_bottom(MARGIN_BOTTOM + note_h)
         .x_label_area_size(X_LABEL_AREA)
         .y_label_area_size(Y_LABEL_AREA)
         .build_cartesian_2d(CellAxis::new(nx), CellAxis::new(ny))
@@ -1306,15 +1341,22 @@ fn draw_heatmap(
                     Rectangle::new(corners, ShapeStyle::from(&WHITE).stroke_width(1)),
                 ])
                 .map_err(plot_err)?;
+            let (a, b) = (
+                plot_area.map_coordinate(&corners[0]),
+                plot_area.map_coordinate(&corners[1]),
+            );
+            let flags = hm
+                .flags
+                .get(i)
+                .and_then(|row| row.get(j))
+                .copied()
+                .unwrap_or_default();
+            draw_cell_flags(root, (a, b), flags)?;
             let (Some(v), Some(t)) = (value, t) else {
                 continue;
             };
             cells += 1;
             let label = tick(v, hm.decimals);
-            let (a, b) = (
-                plot_area.map_coordinate(&corners[0]),
-                plot_area.map_coordinate(&corners[1]),
-            );
             let w = root
                 .estimate_text_size(&label, &value_style)
                 .map_err(plot_err)?
@@ -1347,7 +1389,54 @@ fn draw_heatmap(
         &hm.bar_label,
         any_empty,
     )?;
+    for (k, line) in hm.note.lines().enumerate() {
+        root.draw(&Text::new(
+            line.to_string(),
+            (
+                ax + MARGIN_LEFT as i32 + 6,
+                ay + (ah - MARGIN_BOTTOM - note_h) as i32 + 6 + (NOTE_LINE_H as i32) * k as i32,
+            ),
+            text(LEGEND_PX).pos(Pos::new(HPos::Left, VPos::Top)),
+        ))
+        .map_err(plot_err)?;
+    }
     Ok(cells)
+}
+
+/// Draws a cell's flags inside its pixel rectangle `a`-`b` (opposite
+/// corners): a red diagonal hatch (inadmissible), an orange inner outline
+/// (capped).
+fn draw_cell_flags(
+    root: &DrawingArea<SVGBackend<'_>, Shift>,
+    (a, b): ((i32, i32), (i32, i32)),
+    flags: CellFlags,
+) -> Result<(), StudyError> {
+    let (x0, x1) = (a.0.min(b.0) + 1, a.0.max(b.0) - 1);
+    let (y0, y1) = (a.1.min(b.1) + 1, a.1.max(b.1) - 1);
+    let (w, h) = (x1 - x0, y1 - y0);
+    if w <= 2 || h <= 2 {
+        return Ok(());
+    }
+    if flags.inadmissible {
+        let st = ShapeStyle::from(&INADMISSIBLE.mix(0.75)).stroke_width(2);
+        // Lines up to the right at 45 degrees, every 9 px, clipped to the cell.
+        for c in (-h..w).step_by(9) {
+            let (t0, t1) = ((-c).max(0), h.min(w - c));
+            if t0 < t1 {
+                root.draw(&PathElement::new(
+                    vec![(x0 + c + t0, y1 - t0), (x0 + c + t1, y1 - t1)],
+                    st,
+                ))
+                .map_err(plot_err)?;
+            }
+        }
+    }
+    if flags.capped {
+        let st = ShapeStyle::from(&CAPPED).stroke_width(3);
+        root.draw(&Rectangle::new([(x0 + 1, y0 + 1), (x1 - 1, y1 - 1)], st))
+            .map_err(plot_err)?;
+    }
+    Ok(())
 }
 
 /// The colour bar of a heatmap right of the plot rectangle: the scale
@@ -1569,6 +1658,20 @@ mod tests {
                 range: None,
                 decimals: 0,
                 bar_label: "mean power (kW)".into(),
+                flags: vec![
+                    vec![
+                        CellFlags::default(),
+                        CellFlags {
+                            capped: true,
+                            inadmissible: false,
+                        },
+                    ],
+                    vec![CellFlags {
+                        capped: false,
+                        inadmissible: true,
+                    }],
+                ],
+                note: "hatched: inadmissible\noutlined: capped".into(),
             }),
             ..Panel::default()
         };
@@ -1589,9 +1692,14 @@ mod tests {
             "mean power (kW)",
             "\n80\n",
             "\n10\n",
+            "hatched: inadmissible",
+            "outlined: capped",
         ] {
             assert!(svg.contains(text), "no {text:?} in the SVG");
         }
+        // The capped cell's outline and the inadmissible cell's hatch.
+        assert!(svg.contains("stroke=\"#E69F00\""), "no capped outline");
+        assert!(svg.contains("stroke=\"#BE001E\""), "no hatch");
         assert!(
             !svg.contains("hidden"),
             "an off-range mark set is in the legend"

@@ -126,3 +126,25 @@ pub(crate) fn slug(s: &str) -> String {
         })
         .collect()
 }
+
+/// The legend text of inadmissible designs, naming the limits they miss
+/// in first-seen order: "inadmissible (violates heave, submerged)", or
+/// "inadmissible (violates limits)" when none is named.
+pub(crate) fn inadmissible_label<'a>(
+    violated: impl IntoIterator<Item = &'a spamd_model::LimitName>,
+) -> String {
+    let mut names: Vec<&str> = Vec::new();
+    for n in violated {
+        if !names.contains(&n.as_str()) {
+            names.push(n.as_str());
+        }
+    }
+    if names.is_empty() {
+        "inadmissible (violates limits)".into()
+    } else {
+        format!("inadmissible (violates {})", names.join(", "))
+    }
+}
+
+/// The legend text of the unconstrained comparison lines.
+pub(crate) const UNCONSTRAINED: &str = "unconstrained (violates limits)";

@@ -6,14 +6,17 @@
 
 use spamd_optimise::passive::Regime;
 
-use super::record::OptimumBody;
+use super::record::{OptimumBody, UnconstrainedFields};
 use super::summary::FrequencySummary;
 use crate::engine::Record;
 use crate::error::StudyError;
 use crate::figure::axes::{
-    regime_bands, Band, Figure, Panel, Series, Stroke, GENERIC, PALETTE, REFERENCE, SPAMD,
+    regime_bands, Band, Figure, MarkerShape, Marks, Panel, Series, Stroke, GENERIC, INADMISSIBLE,
+    PALETTE, REFERENCE, SPAMD,
 };
-use crate::figure::{has_data, variant_bodies, variant_tag, xy, Figures};
+use crate::figure::{
+    has_data, inadmissible_label, variant_bodies, variant_tag, xy, Figures, UNCONSTRAINED,
+};
 use crate::kinds::tether_sweep::figures::{COMPONENTS, COMPONENT_COLORS, MODE_COLORS};
 use crate::records::OptimumFields;
 use crate::study::Common;
@@ -106,6 +109,60 @@ impl<'a> Sweep<'a> {
             );
         }
         out
+    }
+
+    /// Red crosses over the SPAMD's headline points (`f` of the optimum)
+    /// that miss a limit and over the generic points whose optimum misses
+    /// one; none when every optimum is admissible.
+    fn inadmissible(&self, f: impl Fn(&OptimumFields) -> f64) -> Vec<Marks> {
+        let mut points = Vec::new();
+        let mut names = Vec::new();
+        for r in &self.recs {
+            if !r.admissible {
+                points.push((omega(r), f(&r.optimum)));
+                names.extend(r.violated.iter());
+            }
+            if let (Some(g), Some(false)) = (&r.generic, r.generic_admissible) {
+                points.push((omega(r), f(g)));
+            }
+        }
+        if points.is_empty() {
+            return Vec::new();
+        }
+        vec![Marks::new(
+            inadmissible_label(names),
+            points,
+            MarkerShape::Cross,
+            INADMISSIBLE,
+        )
+        .sized(7)]
+    }
+
+    /// This panel with the inadmissible optima of `f` marked.
+    fn flagged(&self, panel: Panel, f: impl Fn(&OptimumFields) -> f64) -> Panel {
+        Panel {
+            marks: self.inadmissible(f),
+            ..panel
+        }
+    }
+
+    /// The unconstrained optimum's `u` as a thin dashed comparison line
+    /// (`headline` where the headline is the unconstrained optimum), when
+    /// some constrained headline differs from it.
+    fn unconstrained(
+        &self,
+        u: impl Fn(&UnconstrainedFields) -> f64,
+        headline: impl Fn(&OptimumFields) -> f64,
+    ) -> Option<Series> {
+        self.recs
+            .iter()
+            .any(|r| r.unconstrained.is_some())
+            .then(|| {
+                let pts = self.of(|r| r.unconstrained.as_ref().map_or(headline(&r.optimum), &u));
+                Series::line(UNCONSTRAINED, pts, SPAMD)
+                    .stroked(Stroke::Dashed)
+                    .widened(1)
+            })
     }
 
     /// A horizontal reference line across the sweep.
@@ -205,8 +262,10 @@ fn fig12(s: &Sweep<'_>, name: &str, note: &str) -> Figure {
         SPAMD,
     )
     .with_markers()];
-    let e = s.both(|o| o.tether_length_m);
+    let mut e = s.both(|o| o.tether_length_m);
+    e.extend(s.unconstrained(|u| u.tether_length_m, |o| o.tether_length_m));
     let mut f = s.both(|o| o.evaluation.rcw);
+    f.extend(s.unconstrained(|u| u.rcw, |o| o.evaluation.rcw));
     f.push(
         Series::line(
             "limit 3/k",
@@ -245,19 +304,25 @@ fn fig12(s: &Sweep<'_>, name: &str, note: &str) -> Figure {
             ..s.panel("(c) Mode 2 eigenvector", "component (–)", shape(1))
         },
         s.panel("(d) Phase difference of Modes 1 and 2", "ψ (deg)", d),
-        Panel {
-            y_from_zero: true,
-            ..s.panel("(e) Optimal tether length", "tether length L (m)", e)
-        },
-        Panel {
-            y_from_zero: true,
-            y2_label: if has_q {
-                "q (–)".into()
-            } else {
-                String::new()
+        s.flagged(
+            Panel {
+                y_from_zero: true,
+                ..s.panel("(e) Optimal tether length", "tether length L (m)", e)
             },
-            ..s.panel("(f) Relative capture width", "RCW (–)", f)
-        },
+            |o| o.tether_length_m,
+        ),
+        s.flagged(
+            Panel {
+                y_from_zero: true,
+                y2_label: if has_q {
+                    "q (–)".into()
+                } else {
+                    String::new()
+                },
+                ..s.panel("(f) Relative capture width", "RCW (–)", f)
+            },
+            |o| o.evaluation.rcw,
+        ),
     ];
     Figure {
         title: format!("Fig. 12 — SPAMD with optimal PTO and tether length ({name}){note}"),
@@ -270,7 +335,7 @@ fn fig12(s: &Sweep<'_>, name: &str, note: &str) -> Figure {
 /// Fig. 16: the power split of the SPAMD and the velocity amplitudes.
 fn fig16(s: &Sweep<'_>, name: &str, note: &str) -> Figure {
     let kw = 1e-3;
-    let a = vec![
+    let mut a = vec![
         Series::line(
             "P heave",
             s.of(|r| r.optimum.evaluation.power_heave_w * kw),
@@ -297,32 +362,38 @@ fn fig16(s: &Sweep<'_>, name: &str, note: &str) -> Figure {
         .stroked(Stroke::Dashed)
         .widened(3),
     ];
+    a.extend(
+        s.unconstrained(|u| u.power_w * kw, |o| o.evaluation.power_w * kw)
+            .map(|u| Series {
+                color: PALETTE[7],
+                ..u
+            }),
+    );
+    let velocity = |title: &str, y: &str, f: fn(&OptimumFields) -> f64| {
+        s.flagged(
+            Panel {
+                y_from_zero: true,
+                ..s.panel(title, y, s.both(f))
+            },
+            f,
+        )
+    };
     let panels = vec![
-        s.panel("(a) Power split of the SPAMD (P27)", "mean power (kW)", a),
-        Panel {
-            y_from_zero: true,
-            ..s.panel(
-                "(b) Surge velocity",
-                "velocity amplitude (m/s)",
-                s.both(|o| o.evaluation.surge_velocity_amplitude_m_s),
-            )
-        },
-        Panel {
-            y_from_zero: true,
-            ..s.panel(
-                "(c) Heave velocity",
-                "velocity amplitude (m/s)",
-                s.both(|o| o.evaluation.heave_velocity_amplitude_m_s),
-            )
-        },
-        Panel {
-            y_from_zero: true,
-            ..s.panel(
-                "(d) Pitch velocity",
-                "angular velocity amplitude (rad/s)",
-                s.both(|o| o.evaluation.pitch_velocity_amplitude_rad_s),
-            )
-        },
+        s.flagged(
+            s.panel("(a) Power split of the SPAMD (P27)", "mean power (kW)", a),
+            |o| o.evaluation.power_w * kw,
+        ),
+        velocity("(b) Surge velocity", "velocity amplitude (m/s)", |o| {
+            o.evaluation.surge_velocity_amplitude_m_s
+        }),
+        velocity("(c) Heave velocity", "velocity amplitude (m/s)", |o| {
+            o.evaluation.heave_velocity_amplitude_m_s
+        }),
+        velocity(
+            "(d) Pitch velocity",
+            "angular velocity amplitude (rad/s)",
+            |o| o.evaluation.pitch_velocity_amplitude_rad_s,
+        ),
     ];
     Figure {
         title: format!("Fig. 16 — power analysis and velocity amplitudes ({name}){note}"),
@@ -334,23 +405,31 @@ fn fig16(s: &Sweep<'_>, name: &str, note: &str) -> Figure {
 
 /// Fig. 17: the optimal PTO stiffness and damping.
 fn fig17(s: &Sweep<'_>, name: &str, note: &str) -> Figure {
+    let pto =
+        |title: &str, y: &str, f: fn(&OptimumFields) -> f64, u: fn(&UnconstrainedFields) -> f64| {
+            let mut series = s.both(f);
+            series.extend(s.unconstrained(u, f));
+            s.flagged(
+                Panel {
+                    y_from_zero: true,
+                    ..s.panel(title, y, series)
+                },
+                f,
+            )
+        };
     let panels = vec![
-        Panel {
-            y_from_zero: true,
-            ..s.panel(
-                "(a) Optimal PTO stiffness",
-                "K_pto (kN/m)",
-                s.both(|o| o.pto_stiffness_n_m * 1e-3),
-            )
-        },
-        Panel {
-            y_from_zero: true,
-            ..s.panel(
-                "(b) Optimal PTO damping",
-                "B_pto (kN s/m)",
-                s.both(|o| o.pto_damping_n_s_m * 1e-3),
-            )
-        },
+        pto(
+            "(a) Optimal PTO stiffness",
+            "K_pto (kN/m)",
+            |o| o.pto_stiffness_n_m * 1e-3,
+            |u| u.pto_stiffness_n_m * 1e-3,
+        ),
+        pto(
+            "(b) Optimal PTO damping",
+            "B_pto (kN s/m)",
+            |o| o.pto_damping_n_s_m * 1e-3,
+            |u| u.pto_damping_n_s_m * 1e-3,
+        ),
     ];
     Figure {
         title: format!("Fig. 17 — optimal PTO of the SPAMD and the generic buoy ({name}){note}"),
@@ -367,22 +446,31 @@ fn fig18(s: &Sweep<'_>, name: &str, note: &str) -> Figure {
     let mut pitch = s.both(|o| o.evaluation.pitch_amplitude_deg);
     pitch.extend(s.level("10 deg", 10.0));
     let panels = vec![
-        Panel {
-            y_from_zero: true,
-            ..s.panel(
-                "(a) Surge",
-                "surge amplitude (m)",
-                s.both(|o| o.evaluation.surge_amplitude_m),
-            )
-        },
-        Panel {
-            y_from_zero: true,
-            ..s.panel("(b) Heave", "heave amplitude (m)", heave)
-        },
-        Panel {
-            y_from_zero: true,
-            ..s.panel("(c) Pitch", "pitch amplitude (deg)", pitch)
-        },
+        s.flagged(
+            Panel {
+                y_from_zero: true,
+                ..s.panel(
+                    "(a) Surge",
+                    "surge amplitude (m)",
+                    s.both(|o| o.evaluation.surge_amplitude_m),
+                )
+            },
+            |o| o.evaluation.surge_amplitude_m,
+        ),
+        s.flagged(
+            Panel {
+                y_from_zero: true,
+                ..s.panel("(b) Heave", "heave amplitude (m)", heave)
+            },
+            |o| o.evaluation.heave_amplitude_m,
+        ),
+        s.flagged(
+            Panel {
+                y_from_zero: true,
+                ..s.panel("(c) Pitch", "pitch amplitude (deg)", pitch)
+            },
+            |o| o.evaluation.pitch_amplitude_deg,
+        ),
     ];
     Figure {
         title: format!("Fig. 18 — motion amplitudes with optimal PTO ({name}){note}"),

@@ -9,8 +9,13 @@ use plotters::style::RGBColor;
 
 use crate::engine::Record;
 use crate::error::StudyError;
-use crate::figure::axes::{Figure, Panel, Series, Stroke, GENERIC, PALETTE, REFERENCE, SPAMD};
-use crate::figure::{has_data, tag, variant_bodies, variant_tag, xy, Figures};
+use crate::figure::axes::{
+    Figure, MarkerShape, Marks, Panel, Series, Stroke, GENERIC, INADMISSIBLE, PALETTE, REFERENCE,
+    SPAMD,
+};
+use crate::figure::{
+    has_data, inadmissible_label, tag, variant_bodies, variant_tag, xy, Figures, UNCONSTRAINED,
+};
 use crate::kinds::frequency_sweep::OptimumBody;
 use crate::records::OptimumFields;
 use crate::study::Common;
@@ -207,6 +212,19 @@ fn figure(
                 .widened(3),
         );
     }
+    if recs.iter().any(|b| b.unconstrained.is_some()) {
+        let u = xy(recs, l_over_r, |b| {
+            b.unconstrained
+                .as_ref()
+                .map_or(b.optimum.evaluation.rcw, |u| u.rcw)
+        });
+        d.push(
+            Series::line(UNCONSTRAINED, u, SPAMD)
+                .stroked(Stroke::Dashed)
+                .widened(1),
+        );
+    }
+    let d_marks = inadmissible_marks(recs, l_over_r);
     let panel = |title: &str, y: &str, series: Vec<Series>| Panel {
         title: title.into(),
         x_label: L_OVER_R.into(),
@@ -236,6 +254,7 @@ fn figure(
         },
         Panel {
             y_from_zero: true,
+            marks: d_marks,
             ..panel("(d) Relative capture width", "RCW (–)", d)
         },
     ];
@@ -248,4 +267,30 @@ fn figure(
         cols: 2,
         panel_px: (760, 520),
     }
+}
+
+/// Red crosses over the RCW of the optima that miss a limit (the SPAMD's
+/// and the generic buoy's), at x = `x(record)`; none when all are admissible.
+fn inadmissible_marks(recs: &[&OptimumBody], x: impl Fn(&OptimumBody) -> f64) -> Vec<Marks> {
+    let mut points = Vec::new();
+    let mut names = Vec::new();
+    for b in recs {
+        if !b.admissible {
+            points.push((x(b), b.optimum.evaluation.rcw));
+            names.extend(b.violated.iter());
+        }
+        if let (Some(g), Some(false)) = (&b.generic, b.generic_admissible) {
+            points.push((x(b), g.evaluation.rcw));
+        }
+    }
+    if points.is_empty() {
+        return Vec::new();
+    }
+    vec![Marks::new(
+        inadmissible_label(names),
+        points,
+        MarkerShape::Cross,
+        INADMISSIBLE,
+    )
+    .sized(7)]
 }

@@ -1,18 +1,23 @@
 //! Power matrices of a `sea_states` study: mean absorbed power (kW) over
 //! the (Hs, T) grid as a heatmap with each cell's value written in it, the
 //! annual energy in the panel title, the buoy beside its generic
-//! counterpart on one colour scale. Drawn through [`crate::figure::axes`]
-//! like every other figure.
+//! counterpart on one colour scale. Cells whose design misses a limit are
+//! hatched red, cells capped at the rated power outlined orange, with a
+//! note under the matrix (and the unconstrained optimum's annual energy
+//! where limits bind). Drawn through [`crate::figure::axes`] like every
+//! other figure.
 
 use spamd_model::sea::PeriodKind;
 
+use super::record::{SeaBody, SeaOptimumFields};
 use super::section::SeaStudy;
 use super::summary::SeaSummary;
 use super::summary::{Matrices, Matrix, SeaDigest};
 use crate::engine::summary::VariantSummary;
+use crate::engine::Record;
 use crate::error::StudyError;
-use crate::figure::axes::{heatmap_panel_px, Figure, Heatmap, Panel};
-use crate::figure::{slug, Figures};
+use crate::figure::axes::{heatmap_panel_px, note_px, CellFlags, Figure, Heatmap, Panel};
+use crate::figure::{inadmissible_label, slug, variant_bodies, Figures, UNCONSTRAINED};
 
 /// Smallest heatmap cell, px (room for a four-digit value).
 const CELL_PX: (u32, u32) = (66, 50);
@@ -64,15 +69,97 @@ fn panel_title(letter: char, who: &str, m: &Matrices) -> String {
     }
 }
 
-/// The figure of one variant: its power matrix and the generic one.
-fn figure(v: &VariantSummary<SeaDigest>) -> Figure {
+/// The cells of one buoy (the variant's own or its generic counterpart)
+/// by (row, column).
+type Cells<'a> = Vec<(usize, usize, &'a SeaOptimumFields)>;
+
+/// The flags of a matrix: capped where the mean power reaches `rated`,
+/// inadmissible where the cell's setting misses a limit.
+fn flags(d: &SeaDigest, m: &Matrix, cells: &Cells<'_>) -> Vec<Vec<CellFlags>> {
+    let mut out: Vec<Vec<CellFlags>> = m
+        .iter()
+        .map(|row| {
+            row.iter()
+                .map(|c| CellFlags {
+                    capped: matches!((c, d.rated_power_w), (Some(p), Some(r)) if *p >= r),
+                    inadmissible: false,
+                })
+                .collect()
+        })
+        .collect();
+    for &(i, j, o) in cells {
+        if let Some(f) = out.get_mut(i).and_then(|row| row.get_mut(j)) {
+            f.inadmissible = !o.admissible;
+        }
+    }
+    out
+}
+
+/// The note under a matrix: what its hatched and outlined cells mean, and
+/// how many cells the limits bind with the unconstrained optimum's annual
+/// energy (the unconstrained power in those cells).
+fn note(sea: &SeaStudy, d: &SeaDigest, flags: &[Vec<CellFlags>], cells: &Cells<'_>) -> String {
+    let mut lines = Vec::new();
+    let bad: Vec<_> = cells
+        .iter()
+        .filter(|c| !c.2.admissible)
+        .flat_map(|c| c.2.violated.iter())
+        .collect();
+    if cells.iter().any(|c| !c.2.admissible) {
+        lines.push(format!("red hatch: {}", inadmissible_label(bad)));
+    }
+    if flags.iter().flatten().any(|f| f.capped) {
+        let rated = d.rated_power_w.unwrap_or(f64::NAN) / 1e3;
+        lines.push(format!(
+            "orange outline: capped at the rated power ({rated:.0} kW) in the annual energy"
+        ));
+    }
+    let bound: Vec<_> = cells
+        .iter()
+        .filter(|c| c.2.unconstrained_power_w.is_some())
+        .collect();
+    if !bound.is_empty() {
+        let mut line = format!(
+            "{} of {} sea states held to the limits",
+            bound.len(),
+            cells.len()
+        );
+        if let Some(diagram) = &sea.diagram {
+            let mut m: Matrix = vec![vec![None; d.periods_s.len()]; d.hs_m.len()];
+            for &(i, j, o) in cells {
+                if let Some(c) = m.get_mut(i).and_then(|row| row.get_mut(j)) {
+                    *c = Some(o.unconstrained_power_w.unwrap_or(o.power_w));
+                }
+            }
+            let e = spamd_model::sea::annual_energy(&m, diagram, sea.rated_power_w);
+            line.push_str(&format!(
+                "; {UNCONSTRAINED}: {:.0} MWh/yr",
+                e.annual_energy_mwh
+            ));
+        }
+        lines.push(line);
+    }
+    lines.join("\n")
+}
+
+/// The figure of one variant: its power matrix and the generic one, with
+/// the cells of `bodies` (the variant's records) flagged.
+fn figure(sea: &SeaStudy, v: &VariantSummary<SeaDigest>, bodies: &[&SeaBody]) -> Figure {
     let d = &v.digest;
     let buoy = &v.header.buoy;
-    let mut matrices = vec![(buoy.as_str(), &d.matrices)];
+    let own: Cells<'_> = bodies
+        .iter()
+        .map(|b| (b.row, b.column, &b.optimum))
+        .collect();
+    let mut matrices = vec![(buoy.as_str(), &d.matrices, own)];
     if let Some(g) = &d.generic {
-        matrices.push(("generic", g));
+        let cells: Cells<'_> = bodies
+            .iter()
+            .filter_map(|b| Some((b.row, b.column, b.generic.as_ref()?)))
+            .collect();
+        matrices.push(("generic", g, cells));
     }
-    let top = largest(matrices.iter().map(|(_, m)| &m.power_matrix_w))
+    let top = largest(matrices.iter().map(|(_, m, _)| &m.power_matrix_w))
         .map(|w| w / 1e3)
         .filter(|kw| *kw > 0.0)
         .unwrap_or(1.0);
@@ -83,21 +170,33 @@ fn figure(v: &VariantSummary<SeaDigest>) -> Figure {
     let panels = matrices
         .iter()
         .zip('a'..)
-        .map(|((who, m), letter)| Panel {
-            title: panel_title(letter, who, m),
-            x_label: x_label.into(),
-            y_label: "significant wave height Hs (m)".into(),
-            heatmap: Some(Heatmap {
-                x_ticks: d.periods_s.iter().map(|&t| short(t)).collect(),
-                y_ticks: d.hs_m.iter().map(|&h| short(h)).collect(),
-                values: kilowatts(&m.power_matrix_w),
-                range: Some((0.0, top)),
-                decimals: cell_decimals(top),
-                bar_label: "mean power (kW)".into(),
-            }),
-            ..Panel::default()
+        .map(|((who, m, cells), letter)| {
+            let flags = flags(d, &m.power_matrix_w, cells);
+            let note = note(sea, d, &flags, cells);
+            Panel {
+                title: panel_title(letter, who, m),
+                x_label: x_label.into(),
+                y_label: "significant wave height Hs (m)".into(),
+                heatmap: Some(Heatmap {
+                    x_ticks: d.periods_s.iter().map(|&t| short(t)).collect(),
+                    y_ticks: d.hs_m.iter().map(|&h| short(h)).collect(),
+                    values: kilowatts(&m.power_matrix_w),
+                    range: Some((0.0, top)),
+                    decimals: cell_decimals(top),
+                    bar_label: "mean power (kW)".into(),
+                    flags,
+                    note,
+                }),
+                ..Panel::default()
+            }
         })
         .collect::<Vec<_>>();
+    let notes = panels
+        .iter()
+        .filter_map(|p| p.heatmap.as_ref())
+        .map(|h| note_px(&h.note))
+        .max()
+        .unwrap_or(0);
     let (w, h) = heatmap_panel_px(d.periods_s.len(), d.hs_m.len(), CELL_PX);
     let mut title = format!("Power matrix — mean absorbed power per sea state (kW), {buoy}");
     for (name, x) in &v.header.parameters {
@@ -110,14 +209,15 @@ fn figure(v: &VariantSummary<SeaDigest>) -> Figure {
         title,
         cols: panels.len(),
         panels,
-        panel_px: (w.max(MIN_PANEL_PX.0), h.max(MIN_PANEL_PX.1)),
+        panel_px: (w.max(MIN_PANEL_PX.0), h.max(MIN_PANEL_PX.1) + notes),
     }
 }
 
 /// Renders `power-matrix-v{v}-{buoy}.svg` for every variant of `summary`
-/// with a non-empty (Hs, T) grid.
+/// with a non-empty (Hs, T) grid, its cells flagged from `records`.
 pub(crate) fn render(
-    _sea: &SeaStudy,
+    sea: &SeaStudy,
+    records: &[Record<SeaBody>],
     summary: &SeaSummary,
     figures: &mut Figures,
 ) -> Result<(), StudyError> {
@@ -130,7 +230,8 @@ pub(crate) fn render(
             v.header.variant,
             slug(&v.header.buoy)
         );
-        figures.emit(&figure(v), &name)?;
+        let bodies = variant_bodies(records, v.header.variant);
+        figures.emit(&figure(sea, v, &bodies), &name)?;
     }
     Ok(())
 }

@@ -93,10 +93,10 @@ impl Kind for SeaStates {
     fn figures(
         &self,
         _common: &Common,
-        _records: &[Record<SeaBody>],
+        records: &[Record<SeaBody>],
         summary: &SeaSummary,
         figures: &mut Figures,
     ) -> Result<(), StudyError> {
-        figures::render(&self.sea, summary, figures)
+        figures::render(&self.sea, records, summary, figures)
     }
 }

@@ -6,18 +6,30 @@
 //! (Figs. 12, 16-18 and trajectories) of every design of a small sweep or
 //! of the 8 best of a large one. Objective `annual_energy`: the annual energy of every design
 //! (ranked, and vs the first swept parameter), maps over pairs of swept
-//! parameters and the sea-state power matrix of the best design.
+//! parameters and the sea-state power matrix of the best design. Designs
+//! with an optimum (or a sea state) that misses a limit are marked with red
+//! crosses (maps: a red hatch), from the records the figures have (every
+//! design of a small sweep, the best of a large one). A sweep of a
+//! `limits.*` parameter also draws the power against the limit
+//! ([`limit`]).
 
-use super::record::{frequency_body, select, DesignBody, DesignSummary, DesignSweep, Objective};
+mod limit;
+
+use spamd_model::LimitName;
+
+use super::record::{
+    frequency_body, sea_body, select, DesignBody, DesignSummary, DesignSweep, Objective,
+};
 use crate::engine::summary::VariantSummary;
 use crate::engine::Record;
 use crate::error::StudyError;
 use crate::figure::axes::{
-    heatmap_panel_px, Figure, Heatmap, MarkerShape, Marks, Panel, Series, PALETTE, SPAMD,
+    heatmap_panel_px, note_px, CellFlags, Figure, Heatmap, MarkerShape, Marks, Panel, Series,
+    Stroke, INADMISSIBLE, PALETTE, REFERENCE, SPAMD,
 };
-use crate::figure::{variant_bodies, Figures};
+use crate::figure::{inadmissible_label, variant_bodies, Figures, UNCONSTRAINED};
 use crate::kinds::frequency_sweep::{FrequencyDigest, FrequencySummary, OptimumBody};
-use crate::kinds::sea_states::{SeaStudy, SeaSummary};
+use crate::kinds::sea_states::{SeaBody, SeaStudy, SeaSummary};
 use crate::study::{Common, Variant};
 
 /// Most lines that get a legend entry.
@@ -34,7 +46,11 @@ pub(crate) fn render(
     match (&kind.objective, summary) {
         (Objective::Rcw { .. }, DesignSummary::Rcw { variants, .. }) => {
             let recs = select(records, frequency_body);
-            rcw_figures(common, &recs, variants, figures)?;
+            let bad = Admissibility::of(common, &recs, |b: &OptimumBody| {
+                (b.admissible, b.violated.as_slice())
+            });
+            rcw_figures(common, &recs, variants, &bad, figures)?;
+            limit::rcw(common, &recs, variants, &bad, figures)?;
             let summary = FrequencySummary {
                 variants: variants.clone(),
             };
@@ -42,10 +58,76 @@ pub(crate) fn render(
             crate::kinds::frequency_sweep::trajectory::render(common, &recs, figures)
         }
         (Objective::AnnualEnergy(sea), DesignSummary::AnnualEnergy(summary)) => {
-            energy_figures(common, sea, summary, figures)
+            let recs = select(records, sea_body);
+            let bad = Admissibility::of(common, &recs, |b: &SeaBody| {
+                (b.optimum.admissible, b.optimum.violated.as_slice())
+            });
+            energy_figures(common, sea, &recs, summary, &bad, figures)?;
+            limit::energy(common, sea, &recs, summary, &bad, figures)
         }
         // A summary of the other objective cannot come from this study.
         _ => Ok(()),
+    }
+}
+
+/// Whether each design meets the limits, from the records the figures
+/// have: a design is inadmissible when one of its optima (frequencies or
+/// sea states) misses a limit; unknown without records.
+pub(super) struct Admissibility {
+    /// Per variant: `Some(true)` inadmissible, `Some(false)` admissible,
+    /// `None` no records.
+    bad: Vec<Option<bool>>,
+    /// The limits the inadmissible designs miss, first seen first.
+    names: Vec<LimitName>,
+}
+
+impl Admissibility {
+    /// The designs' admissibility from `records`; `of` gives a body's
+    /// admissibility and the limits it misses.
+    fn of<B>(
+        common: &Common,
+        records: &[Record<B>],
+        of: impl Fn(&B) -> (bool, &[LimitName]),
+    ) -> Self {
+        let mut bad = vec![None; common.variants.len()];
+        let mut names = Vec::new();
+        for r in records {
+            let (Some(b), Some(slot)) = (r.body(), bad.get_mut(r.header.variant)) else {
+                continue;
+            };
+            let (ok, violated) = of(b);
+            *slot = Some(slot.unwrap_or(false) || !ok);
+            for n in violated {
+                if !names.contains(n) {
+                    names.push(*n);
+                }
+            }
+        }
+        Self { bad, names }
+    }
+
+    /// True if variant `v` is known to be inadmissible.
+    fn is_bad(&self, v: usize) -> bool {
+        self.bad.get(v).copied().flatten().unwrap_or(false)
+    }
+
+    /// The legend text of the inadmissible designs.
+    fn label(&self) -> String {
+        inadmissible_label(&self.names)
+    }
+
+    /// Red crosses at the points `(x, y, variant)` of inadmissible designs;
+    /// none when every design there is admissible.
+    fn marks(&self, points: impl IntoIterator<Item = (f64, f64, usize)>) -> Vec<Marks> {
+        let pts: Vec<(f64, f64)> = points
+            .into_iter()
+            .filter(|p| self.is_bad(p.2))
+            .map(|p| (p.0, p.1))
+            .collect();
+        if pts.is_empty() {
+            return Vec::new();
+        }
+        vec![Marks::new(self.label(), pts, MarkerShape::Cross, INADMISSIBLE).sized(7)]
     }
 }
 
@@ -90,6 +172,7 @@ fn rcw_figures(
     common: &Common,
     records: &[Record<OptimumBody>],
     digests: &[VariantSummary<FrequencyDigest>],
+    bad: &Admissibility,
     figures: &mut Figures,
 ) -> Result<(), StudyError> {
     let variants = &common.variants;
@@ -98,10 +181,11 @@ fn rcw_figures(
     };
     let x_name = first.0.clone();
     let several_buoys = several_buoys(variants);
-    // Lines keyed by buoy and the other parameters, in first-seen order.
+    // Lines keyed by buoy and the other parameters, in first-seen order;
+    // points (x, y, variant).
     let mut keys: Vec<String> = Vec::new();
-    let mut rcw: Vec<Vec<(f64, f64)>> = Vec::new();
-    let mut q: Vec<Vec<(f64, f64)>> = Vec::new();
+    let mut rcw: Vec<Vec<(f64, f64, usize)>> = Vec::new();
+    let mut q: Vec<Vec<(f64, f64, usize)>> = Vec::new();
     for v in variants {
         let x = v.parameters.first().map_or(f64::NAN, |p| p.1);
         let mut key: Vec<String> = Vec::new();
@@ -126,18 +210,19 @@ fn rcw_figures(
             .find(|s| s.header.variant == v.index)
             .map(|s| &s.digest);
         let get = |f: fn(&FrequencyDigest) -> Option<f64>| d.and_then(f).unwrap_or(f64::NAN);
-        rcw[i].push((x, get(|d| d.band_mean_rcw)));
-        q[i].push((x, get(|d| d.band_mean_q)));
+        rcw[i].push((x, get(|d| d.band_mean_rcw), v.index));
+        q[i].push((x, get(|d| d.band_mean_q), v.index));
     }
-    let lines = |data: &[Vec<(f64, f64)>]| -> Vec<Series> {
+    let lines = |data: &[Vec<(f64, f64, usize)>]| -> (Vec<Series>, Vec<Marks>) {
         if data.len() > MAX_LEGEND {
-            return envelope(data);
+            return envelope(data, bad);
         }
-        data.iter()
+        let series = data
+            .iter()
             .zip(&keys)
             .enumerate()
             .map(|(i, (pts, k))| {
-                let mut pts = pts.clone();
+                let mut pts: Vec<(f64, f64)> = pts.iter().map(|p| (p.0, p.1)).collect();
                 pts.sort_by(|a, b| a.0.total_cmp(&b.0));
                 let label = if keys.len() <= MAX_LEGEND {
                     k.clone()
@@ -146,14 +231,17 @@ fn rcw_figures(
                 };
                 Series::line(label, pts, PALETTE[i % PALETTE.len()]).with_markers()
             })
-            .collect()
+            .collect();
+        (series, bad.marks(data.iter().flatten().copied()))
     };
+    let ((rcw_lines, rcw_marks), (q_lines, q_marks)) = (lines(&rcw), lines(&q));
     let panels = vec![
         Panel {
             title: "(a) Band-mean RCW".into(),
             x_label: x_name.clone(),
             y_label: "band-mean RCW (–)".into(),
-            series: lines(&rcw),
+            series: rcw_lines,
+            marks: rcw_marks,
             y_from_zero: true,
             ..Panel::default()
         },
@@ -161,7 +249,8 @@ fn rcw_figures(
             title: "(b) Band-mean q".into(),
             x_label: x_name,
             y_label: "band-mean q = RCW / RCW generic (–)".into(),
-            series: lines(&q),
+            series: q_lines,
+            marks: q_marks,
             y_from_zero: true,
             ..Panel::default()
         },
@@ -179,7 +268,7 @@ fn rcw_figures(
             .find(|s| s.header.variant == v)
             .and_then(|s| s.digest.band_mean_rcw)
     };
-    pair_maps(common, &score, "band-mean RCW", figures)?;
+    pair_maps(common, &score, bad, "band-mean RCW", figures)?;
     // RCW vs omega, one line per design.
     // The designs whose records the figures have: all of a small sweep,
     // the best by band-mean RCW of a large one.
@@ -187,19 +276,63 @@ fn rcw_figures(
         .iter()
         .filter(|v| !variant_bodies(records, v.index).is_empty())
         .collect();
-    let series: Vec<Series> = drawn
-        .iter()
-        .enumerate()
-        .map(|(i, v)| {
-            let label = design_label(v, several_buoys);
-            let mut pts: Vec<(f64, f64)> = variant_bodies(records, v.index)
+    let mut series: Vec<Series> = Vec::new();
+    let mut unconstrained: Vec<Series> = Vec::new();
+    let mut crosses: Vec<(f64, f64)> = Vec::new();
+    let mut names: Vec<LimitName> = Vec::new();
+    for (i, v) in drawn.iter().enumerate() {
+        let label = design_label(v, several_buoys);
+        let mut bodies = variant_bodies(records, v.index);
+        bodies.sort_by(|a, b| {
+            a.optimum
+                .evaluation
+                .omega_rad_s
+                .total_cmp(&b.optimum.evaluation.omega_rad_s)
+        });
+        let w = |b: &OptimumBody| b.optimum.evaluation.omega_rad_s;
+        let pts: Vec<(f64, f64)> = bodies
+            .iter()
+            .map(|b| (w(b), b.optimum.evaluation.rcw))
+            .collect();
+        series.push(Series::line(label, pts, PALETTE[i % PALETTE.len()]).with_markers());
+        for b in bodies.iter().filter(|b| !b.admissible) {
+            crosses.push((w(b), b.optimum.evaluation.rcw));
+            names.extend(b.violated.iter().copied());
+        }
+        if bodies.iter().any(|b| b.unconstrained.is_some()) {
+            // Thin grey dashes: the unconstrained optimum where the limits
+            // bind, the headline elsewhere.
+            let pts: Vec<(f64, f64)> = bodies
                 .iter()
-                .map(|b| (b.optimum.evaluation.omega_rad_s, b.optimum.evaluation.rcw))
+                .map(|b| {
+                    let u = b.unconstrained.as_ref();
+                    (w(b), u.map_or(b.optimum.evaluation.rcw, |u| u.rcw))
+                })
                 .collect();
-            pts.sort_by(|a, b| a.0.total_cmp(&b.0));
-            Series::line(label, pts, PALETTE[i % PALETTE.len()]).with_markers()
-        })
-        .collect();
+            let label = if unconstrained.is_empty() {
+                UNCONSTRAINED
+            } else {
+                ""
+            };
+            unconstrained.push(
+                Series::line(label, pts, REFERENCE)
+                    .stroked(Stroke::Dashed)
+                    .widened(1),
+            );
+        }
+    }
+    series.extend(unconstrained);
+    let marks = if crosses.is_empty() {
+        Vec::new()
+    } else {
+        vec![Marks::new(
+            inadmissible_label(&names),
+            crosses,
+            MarkerShape::Cross,
+            INADMISSIBLE,
+        )
+        .sized(7)]
+    };
     let fig = Figure {
         title: if drawn.len() < variants.len() {
             format!(
@@ -216,6 +349,7 @@ fn rcw_figures(
             x_label: "wave frequency ω (rad/s)".into(),
             y_label: "RCW (–)".into(),
             series,
+            marks,
             y_from_zero: true,
             ..Panel::default()
         }],
@@ -226,35 +360,43 @@ fn rcw_figures(
 }
 
 /// For more lines than a legend can name: per value of the first swept
-/// parameter, the best, the median and the worst over the other parameters.
-fn envelope(data: &[Vec<(f64, f64)>]) -> Vec<Series> {
-    let mut by_x: Vec<(f64, Vec<f64>)> = Vec::new();
-    for &(x, y) in data.iter().flatten() {
+/// parameter, the best, the median and the worst over the other parameters
+/// (points `(x, y, variant)`), with red crosses where the design picked is
+/// inadmissible.
+fn envelope(data: &[Vec<(f64, f64, usize)>], bad: &Admissibility) -> (Vec<Series>, Vec<Marks>) {
+    let mut by_x: Vec<(f64, Vec<(f64, usize)>)> = Vec::new();
+    for &(x, y, v) in data.iter().flatten() {
         if !(x.is_finite() && y.is_finite()) {
             continue;
         }
         match by_x.iter_mut().find(|(bx, _)| bx.to_bits() == x.to_bits()) {
-            Some((_, ys)) => ys.push(y),
-            None => by_x.push((x, vec![y])),
+            Some((_, ys)) => ys.push((y, v)),
+            None => by_x.push((x, vec![(y, v)])),
         }
     }
     by_x.sort_by(|a, b| a.0.total_cmp(&b.0));
     for (_, ys) in &mut by_x {
-        ys.sort_by(f64::total_cmp);
+        ys.sort_by(|a, b| a.0.total_cmp(&b.0));
     }
-    let pick = |f: fn(&[f64]) -> f64| -> Vec<(f64, f64)> {
-        by_x.iter().map(|(x, ys)| (*x, f(ys))).collect()
+    let pick = |f: fn(&[(f64, usize)]) -> (f64, usize)| -> Vec<(f64, f64, usize)> {
+        by_x.iter()
+            .map(|(x, ys)| {
+                let (y, v) = f(ys);
+                (*x, y, v)
+            })
+            .collect()
     };
-    vec![
-        Series::line(
-            "best over the other parameters",
-            pick(|ys| ys[ys.len() - 1]),
-            PALETTE[0],
-        )
-        .with_markers(),
-        Series::line("median", pick(|ys| ys[ys.len() / 2]), PALETTE[1]).with_markers(),
-        Series::line("worst", pick(|ys| ys[0]), PALETTE[2]).with_markers(),
-    ]
+    let best = pick(|ys| ys[ys.len() - 1]);
+    let median = pick(|ys| ys[ys.len() / 2]);
+    let worst = pick(|ys| ys[0]);
+    let xy = |p: &[(f64, f64, usize)]| p.iter().map(|p| (p.0, p.1)).collect::<Vec<_>>();
+    let series = vec![
+        Series::line("best over the other parameters", xy(&best), PALETTE[0]).with_markers(),
+        Series::line("median", xy(&median), PALETTE[1]).with_markers(),
+        Series::line("worst", xy(&worst), PALETTE[2]).with_markers(),
+    ];
+    let marks = bad.marks(best.into_iter().chain(median).chain(worst));
+    (series, marks)
 }
 
 /// Most parameter-pair maps drawn (pairs of the first swept parameters).
@@ -266,6 +408,7 @@ const MAX_MAPS: usize = 6;
 fn pair_maps(
     common: &Common,
     score: &dyn Fn(usize) -> Option<f64>,
+    bad: &Admissibility,
     what: &str,
     figures: &mut Figures,
 ) -> Result<(), StudyError> {
@@ -290,6 +433,8 @@ fn pair_maps(
             continue; // too fine a grid to read as cells
         }
         let mut cells: Vec<Vec<Option<f64>>> = vec![vec![None; xs.len()]; ys.len()];
+        // The design of each cell's best value.
+        let mut best: Vec<Vec<Option<usize>>> = vec![vec![None; xs.len()]; ys.len()];
         for v in variants {
             let (Some(c), Some(r)) = (
                 xs.iter()
@@ -301,9 +446,28 @@ fn pair_maps(
             };
             if let Some(val) = score(v.index).filter(|x| x.is_finite()) {
                 let cell = &mut cells[r][c];
-                *cell = Some(cell.map_or(val, |o: f64| o.max(val)));
+                if cell.is_none_or(|o| val > o) {
+                    *cell = Some(val);
+                    best[r][c] = Some(v.index);
+                }
             }
         }
+        let flags: Vec<Vec<CellFlags>> = best
+            .iter()
+            .map(|row| {
+                row.iter()
+                    .map(|b| CellFlags {
+                        capped: false,
+                        inadmissible: b.is_some_and(|v| bad.is_bad(v)),
+                    })
+                    .collect()
+            })
+            .collect();
+        let note = if flags.iter().flatten().any(|f| f.inadmissible) {
+            format!("red hatch: the best design is {}", bad.label())
+        } else {
+            String::new()
+        };
         let top = cells
             .iter()
             .flatten()
@@ -339,6 +503,8 @@ fn pair_maps(
                 range: (lo < hi).then_some((lo, hi)),
                 decimals,
                 bar_label: what.to_string(),
+                flags,
+                note: note.clone(),
             }),
             ..Panel::default()
         };
@@ -347,7 +513,7 @@ fn pair_maps(
             title: format!("Design sweep {} — {what}", common.name),
             panels: vec![panel],
             cols: 1,
-            panel_px: (w.max(900), h.max(420)),
+            panel_px: (w.max(900), h.max(420) + note_px(&note)),
         };
         figures.emit(&fig, &format!("design-map-{i}-{j}.svg"))?;
     }
@@ -360,7 +526,9 @@ fn pair_maps(
 fn energy_figures(
     common: &Common,
     sea: &SeaStudy,
+    records: &[Record<SeaBody>],
     summary: &SeaSummary,
+    bad: &Admissibility,
     figures: &mut Figures,
 ) -> Result<(), StudyError> {
     // Designs best first, those without an annual energy left out.
@@ -383,6 +551,12 @@ fn energy_figures(
         .enumerate()
         .map(|(i, &(_, e))| ((i + 1) as f64, e))
         .collect();
+    let rank_marks = bad.marks(
+        ranked
+            .iter()
+            .enumerate()
+            .map(|(i, &(r, e))| ((i + 1) as f64, e, r.variant)),
+    );
     // The y axes follow the data (not from zero): designs often differ by
     // a few per cent, which a zero baseline would flatten.
     let mut panels = vec![Panel {
@@ -393,19 +567,20 @@ fn energy_figures(
         // One rank of margin each side: whole-number ticks, no marker on
         // the frame.
         x_range: Some((0.0, ranked.len() as f64 + 1.0)),
+        marks: rank_marks,
         ..Panel::default()
     }];
     if let Some(first) = variants.first().and_then(|v| v.parameters.first()) {
         // Markers only: designs sharing a first-parameter value differ in
         // the other parameters, so a line through them would zigzag.
-        let by_x: Vec<(f64, f64)> = ranked
+        let by_x: Vec<(f64, f64, usize)> = ranked
             .iter()
             .map(|&(r, e)| {
                 let x = variants
                     .get(r.variant)
                     .and_then(|v| v.parameters.first())
                     .map_or(f64::NAN, |p| p.1);
-                (x, e)
+                (x, e, r.variant)
             })
             .collect();
         let (lo, hi) = by_x
@@ -420,12 +595,14 @@ fn energy_figures(
             title: format!("(b) Annual energy vs {}", first.0),
             x_label: first.0.clone(),
             y_label: "annual energy (MWh/yr)".into(),
-            marks: vec![Marks::new(
+            marks: std::iter::once(Marks::new(
                 "annual energy (MWh/yr)",
-                by_x,
+                by_x.iter().map(|p| (p.0, p.1)).collect(),
                 MarkerShape::Circle,
                 SPAMD,
-            )],
+            ))
+            .chain(bad.marks(by_x.iter().copied()))
+            .collect(),
             x_range: (lo <= hi).then_some((lo - margin, hi + margin)),
             ..Panel::default()
         });
@@ -447,7 +624,7 @@ fn energy_figures(
             .find(|s| s.header.variant == v)
             .and_then(|s| s.digest.matrices.annual.map(|a| a.annual_energy_mwh))
     };
-    pair_maps(common, &score, "annual energy (MWh/yr)", figures)?;
+    pair_maps(common, &score, bad, "annual energy (MWh/yr)", figures)?;
     // The best design's power matrix.
     let best_summary = SeaSummary {
         variants: summary
@@ -458,5 +635,5 @@ fn energy_figures(
             .collect(),
         ranked_by_annual_energy: Some(vec![best.clone()]),
     };
-    crate::kinds::sea_states::figures::render(sea, &best_summary, figures)
+    crate::kinds::sea_states::figures::render(sea, records, &best_summary, figures)
 }

@@ -1418,9 +1418,9 @@ fn draw_cell_flags(
         return Ok(());
     }
     if flags.inadmissible {
-        let st = ShapeStyle::from(&INADMISSIBLE.mix(0.75)).stroke_width(2);
-        // Lines up to the right at 45 degrees, every 9 px, clipped to the cell.
-        for c in (-h..w).step_by(9) {
+        let st = ShapeStyle::from(&INADMISSIBLE.mix(0.6)).stroke_width(2);
+        // Lines up to the right at 45 degrees, every 14 px, clipped to the cell.
+        for c in (-h..w).step_by(14) {
             let (t0, t1) = ((-c).max(0), h.min(w - c));
             if t0 < t1 {
                 root.draw(&PathElement::new(

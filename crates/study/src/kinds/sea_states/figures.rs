@@ -17,7 +17,7 @@ use crate::engine::summary::VariantSummary;
 use crate::engine::Record;
 use crate::error::StudyError;
 use crate::figure::axes::{heatmap_panel_px, note_px, CellFlags, Figure, Heatmap, Panel};
-use crate::figure::{inadmissible_label, slug, variant_bodies, Figures, UNCONSTRAINED};
+use crate::figure::{inadmissible_label, slug, variant_bodies, Figures};
 
 /// Smallest heatmap cell, px (room for a four-digit value).
 const CELL_PX: (u32, u32) = (66, 50);
@@ -111,7 +111,7 @@ fn note(sea: &SeaStudy, d: &SeaDigest, flags: &[Vec<CellFlags>], cells: &Cells<'
     if flags.iter().flatten().any(|f| f.capped) {
         let rated = d.rated_power_w.unwrap_or(f64::NAN) / 1e3;
         lines.push(format!(
-            "orange outline: capped at the rated power ({rated:.0} kW) in the annual energy"
+            "orange outline: capped at the rated power ({rated:.0} kW)"
         ));
     }
     let bound: Vec<_> = cells
@@ -133,7 +133,7 @@ fn note(sea: &SeaStudy, d: &SeaDigest, flags: &[Vec<CellFlags>], cells: &Cells<'
             }
             let e = spamd_model::sea::annual_energy(&m, diagram, sea.rated_power_w);
             line.push_str(&format!(
-                "; {UNCONSTRAINED}: {:.0} MWh/yr",
+                " (unconstrained optimum: {:.0} MWh/yr)",
                 e.annual_energy_mwh
             ));
         }
@@ -167,12 +167,26 @@ fn figure(sea: &SeaStudy, v: &VariantSummary<SeaDigest>, bodies: &[&SeaBody]) ->
         PeriodKind::Peak => "peak period Tp (s)",
         PeriodKind::Energy => "energy period Te (s)",
     };
-    let panels = matrices
+    let notes: Vec<(Vec<Vec<CellFlags>>, String)> = matrices
         .iter()
-        .zip('a'..)
-        .map(|((who, m, cells), letter)| {
+        .map(|(_, m, cells)| {
             let flags = flags(d, &m.power_matrix_w, cells);
             let note = note(sea, d, &flags, cells);
+            (flags, note)
+        })
+        .collect();
+    // Notes of as many lines side by side, so that the matrices align.
+    let lines = notes.iter().map(|n| n.1.lines().count()).max().unwrap_or(0);
+    let panels = matrices
+        .iter()
+        .zip(notes)
+        .zip('a'..)
+        .map(|(((who, m, _), (flags, mut note)), letter)| {
+            let mut have = note.lines().count();
+            while have < lines {
+                note.push_str(if note.is_empty() { " " } else { "\n " });
+                have += 1;
+            }
             Panel {
                 title: panel_title(letter, who, m),
                 x_label: x_label.into(),
@@ -197,6 +211,14 @@ fn figure(sea: &SeaStudy, v: &VariantSummary<SeaDigest>, bodies: &[&SeaBody]) ->
         .map(|h| note_px(&h.note))
         .max()
         .unwrap_or(0);
+    // Room for the longest note line (about 8.2 px a character).
+    let note_w = panels
+        .iter()
+        .filter_map(|p| p.heatmap.as_ref())
+        .flat_map(|h| h.note.lines())
+        .map(|l| (l.chars().count() as f64 * 8.2) as u32 + 40)
+        .max()
+        .unwrap_or(0);
     let (w, h) = heatmap_panel_px(d.periods_s.len(), d.hs_m.len(), CELL_PX);
     let mut title = format!("Power matrix — mean absorbed power per sea state (kW), {buoy}");
     for (name, x) in &v.header.parameters {
@@ -205,11 +227,18 @@ fn figure(sea: &SeaStudy, v: &VariantSummary<SeaDigest>, bodies: &[&SeaBody]) ->
     if let Some(r) = d.annual_energy_ratio_vs_generic {
         title.push_str(&format!("; annual energy {r:.2} × generic"));
     }
+    // Room for the figure title (about 11.6 px a character), which names
+    // the design's parameters and was cut off on narrow matrices.
+    let cols = panels.len().max(1) as u32;
+    let title_w = ((title.chars().count() as f64 * 11.6) as u32 + 40).div_ceil(cols);
     Figure {
         title,
         cols: panels.len(),
         panels,
-        panel_px: (w.max(MIN_PANEL_PX.0), h.max(MIN_PANEL_PX.1) + notes),
+        panel_px: (
+            w.max(MIN_PANEL_PX.0).max(note_w).max(title_w),
+            h.max(MIN_PANEL_PX.1) + notes,
+        ),
     }
 }
 

@@ -204,6 +204,10 @@ fn frequency_and_trajectory_figures() {
         ],
         2 + 3 + 3,
     );
+    // Every optimum of this sweep is admissible: nothing marked.
+    for f in &figs {
+        assert!(!svg(f).contains("inadmissible"), "{}", f.path.display());
+    }
     for w in ["0.4", "0.6", "0.9", "1.2"] {
         // Two panels of centre path + 3 modes + start marker.
         check(
@@ -263,6 +267,121 @@ fn design_figures() {
     assert!(figs
         .iter()
         .any(|f| f.path.ends_with("fig12-modal-v3-spamd.svg")));
+    // No limit swept: no power-vs-limit figure; every optimum admissible
+    // and no limit binding: nothing marked.
+    assert!(!figs
+        .iter()
+        .any(|f| f.path.to_string_lossy().contains("design-power-vs-")));
+    for f in &figs {
+        let text = svg(f);
+        assert!(!text.contains("inadmissible"), "{}", f.path.display());
+        assert!(!text.contains("unconstrained"), "{}", f.path.display());
+    }
+}
+
+/// The SVG colour of the inadmissible marks and hatch.
+const RED: &str = "#BE001E";
+
+/// A design sweep of the heave limit in 2.5 m waves with 2 m of the 3 m
+/// submergence kept clear: at a 0.5 m heave limit the hull cannot both
+/// stay still and follow the surface (inadmissible), at 3 m it can.
+const HEAVE_LIMIT: &str = r#"{"schema_version": 1, "name": "t-heave-limit", "kind": "design_sweep",
+  "frequencies": {"list": [0.5, 0.8]},
+  "hydro": {"source": "multipole"},
+  "wave": {"amplitude_m": 2.5},
+  "limits": {"surface_margin_m": 2.0},
+  "parameters": [{"name": "limits.max_heave_m", "values": {"list": [0.5, 3.0]}}]}"#;
+
+/// Inadmissible designs are crossed in red with a legend entry naming the
+/// limits, the unconstrained optimum is dashed beside constrained
+/// headlines, and the limit sweep gets its power-vs-limit figure.
+#[test]
+fn limit_sweep_marks_inadmissible_designs() {
+    let dir = run("heave-limit", HEAVE_LIMIT);
+    let figs = render(&dir.0).expect("renders");
+    let limit = find(&figs, "design-power-vs-max-heave-m.svg");
+    // (a) 1 line + its reference + crosses, (b) 2 lines + 2 references + crosses.
+    check(
+        limit,
+        &[
+            "heave amplitude limit, limits.max_heave_m (m)",
+            "band-mean power (kW)",
+            "unconstrained optimum (dashed)",
+            "ω = 0.5 rad/s",
+            "inadmissible (violates heave, submerged)",
+        ],
+        3 + 5,
+    );
+    for name in [
+        "design-summary.svg",
+        "design-rcw.svg",
+        "fig12-modal-v0-spamd.svg",
+        "fig16-power-v0-spamd.svg",
+        "fig18-motion-v0-spamd.svg",
+    ] {
+        let text = svg(find(&figs, name));
+        assert!(text.contains("inadmissible (violates"), "{name}: no legend");
+        assert!(text.contains(RED), "{name}: no red marks");
+    }
+    for name in [
+        "design-rcw.svg",
+        "fig12-modal-v0-spamd.svg",
+        "fig16-power-v0-spamd.svg",
+    ] {
+        let text = svg(find(&figs, name));
+        assert!(
+            text.contains("unconstrained (violates limits)"),
+            "{name}: no unconstrained comparison"
+        );
+    }
+    // The admissible design at 3 m is not crossed in its own figures.
+    let own = svg(find(&figs, "fig18-motion-v1-spamd.svg"));
+    assert!(!own.contains("inadmissible"), "an admissible design marked");
+}
+
+/// A tether sweep under the same impossible limits: Fig. 10's RCW panel
+/// crosses every length.
+#[test]
+fn tether_sweep_marks_inadmissible_lengths() {
+    let study = r#"{"schema_version": 1, "name": "t-tether-limits", "kind": "tether_sweep",
+      "frequencies": {"list": [0.6]},
+      "tether_lengths_m": {"list": [10.0, 30.0]},
+      "hydro": {"source": "multipole"},
+      "wave": {"amplitude_m": 2.5},
+      "limits": {"surface_margin_m": 2.0, "max_heave_m": 0.5}}"#;
+    let dir = run("tether-limits", study);
+    let figs = render(&dir.0).expect("renders");
+    let text = svg(find(&figs, "fig10-tether-spamd.svg"));
+    assert!(text.contains("inadmissible (violates"), "no legend");
+    assert!(text.contains(RED), "no red marks");
+}
+
+/// A sea-state matrix with an inadmissible and capped cell (Hs 4 m under
+/// a 0.6 m heave limit, rated 20 kW) and an admissible one (Hs 1 m):
+/// hatched, outlined, explained under the plot.
+#[test]
+fn sea_state_matrix_flags_cells() {
+    let study = r#"{"schema_version": 1, "name": "t-sea-limits", "kind": "sea_states",
+      "compare_generic": false,
+      "frequencies": {"range": {"from": 0.3, "to": 2.0, "count": 10, "spacing": "geometric"}},
+      "hydro": {"source": "multipole"},
+      "limits": {"surface_margin_m": 1.5, "max_heave_m": 0.6},
+      "sea_states": {"spectrum": "jonswap", "gamma": 3.3,
+        "hs_m": {"list": [1.0, 4.0]}, "periods_s": {"list": [7.0]},
+        "occurrence": {"unit": "probability", "table": [[0.5], [0.5]]},
+        "rated_power_w": 20000}}"#;
+    let dir = run("sea-limits", study);
+    let figs = render(&dir.0).expect("renders");
+    let text = svg(find(&figs, "power-matrix-v0-spamd.svg"));
+    for t in [
+        "red hatch: inadmissible (violates",
+        "orange outline: capped at the rated power (20 kW)",
+        "mean power (kW)",
+        RED,
+        "#E69F00",
+    ] {
+        assert!(text.contains(t), "no {t:?} in the power matrix");
+    }
 }
 
 /// A missing or empty folder is an input error.

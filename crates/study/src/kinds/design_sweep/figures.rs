@@ -11,9 +11,12 @@
 //! crosses (maps: a red hatch), from the records the figures have (every
 //! design of a small sweep, the best of a large one). A sweep of a
 //! `limits.*` parameter also draws the power against the limit
-//! ([`limit`]).
+//! (module `limit`).
 
+mod designs;
 mod limit;
+
+use designs::{design_label, several_buoys, short, Admissibility, MAX_LEGEND};
 
 use spamd_model::LimitName;
 
@@ -31,9 +34,6 @@ use crate::figure::{inadmissible_label, variant_bodies, Figures, UNCONSTRAINED};
 use crate::kinds::frequency_sweep::{FrequencyDigest, FrequencySummary, OptimumBody};
 use crate::kinds::sea_states::{SeaBody, SeaStudy, SeaSummary};
 use crate::study::{Common, Variant};
-
-/// Most lines that get a legend entry.
-const MAX_LEGEND: usize = 12;
 
 /// Draws the figures of a design sweep by its objective.
 pub(crate) fn render(
@@ -67,102 +67,6 @@ pub(crate) fn render(
         }
         // A summary of the other objective cannot come from this study.
         _ => Ok(()),
-    }
-}
-
-/// Whether each design meets the limits, from the records the figures
-/// have: a design is inadmissible when one of its optima (frequencies or
-/// sea states) misses a limit; unknown without records.
-pub(super) struct Admissibility {
-    /// Per variant: `Some(true)` inadmissible, `Some(false)` admissible,
-    /// `None` no records.
-    bad: Vec<Option<bool>>,
-    /// The limits the inadmissible designs miss, first seen first.
-    names: Vec<LimitName>,
-}
-
-impl Admissibility {
-    /// The designs' admissibility from `records`; `of` gives a body's
-    /// admissibility and the limits it misses.
-    fn of<B>(
-        common: &Common,
-        records: &[Record<B>],
-        of: impl Fn(&B) -> (bool, &[LimitName]),
-    ) -> Self {
-        let mut bad = vec![None; common.variants.len()];
-        let mut names = Vec::new();
-        for r in records {
-            let (Some(b), Some(slot)) = (r.body(), bad.get_mut(r.header.variant)) else {
-                continue;
-            };
-            let (ok, violated) = of(b);
-            *slot = Some(slot.unwrap_or(false) || !ok);
-            for n in violated {
-                if !names.contains(n) {
-                    names.push(*n);
-                }
-            }
-        }
-        Self { bad, names }
-    }
-
-    /// True if variant `v` is known to be inadmissible.
-    fn is_bad(&self, v: usize) -> bool {
-        self.bad.get(v).copied().flatten().unwrap_or(false)
-    }
-
-    /// The legend text of the inadmissible designs.
-    fn label(&self) -> String {
-        inadmissible_label(&self.names)
-    }
-
-    /// Red crosses at the points `(x, y, variant)` of inadmissible designs;
-    /// none when every design there is admissible.
-    fn marks(&self, points: impl IntoIterator<Item = (f64, f64, usize)>) -> Vec<Marks> {
-        let pts: Vec<(f64, f64)> = points
-            .into_iter()
-            .filter(|p| self.is_bad(p.2))
-            .map(|p| (p.0, p.1))
-            .collect();
-        if pts.is_empty() {
-            return Vec::new();
-        }
-        vec![Marks::new(self.label(), pts, MarkerShape::Cross, INADMISSIBLE).sized(7)]
-    }
-}
-
-/// A parameter value as a label shows it: four decimals at most, trailing
-/// zeros dropped (33.333333333333336 -> 33.3333).
-fn short(x: f64) -> String {
-    let t = format!("{x:.4}");
-    let t = t.trim_end_matches('0').trim_end_matches('.');
-    if t == "-0" {
-        "0".into()
-    } else {
-        t.to_string()
-    }
-}
-
-/// True if the study's designs use more than one buoy.
-fn several_buoys(variants: &[Variant]) -> bool {
-    variants
-        .iter()
-        .any(|v| v.buoy_name != variants[0].buoy_name)
-}
-
-/// A design's legend label: its parameters by short name (and its buoy
-/// when there are several).
-fn design_label(v: &Variant, several_buoys: bool) -> String {
-    let label = v
-        .parameters
-        .iter()
-        .map(|(n, x)| format!("{} = {}", n.rsplit('.').next().unwrap_or(n), short(*x)))
-        .collect::<Vec<_>>()
-        .join(", ");
-    if several_buoys {
-        format!("{}: {label}", v.buoy_name)
-    } else {
-        label
     }
 }
 
@@ -359,12 +263,15 @@ fn rcw_figures(
     figures.emit(&fig, "design-rcw.svg")
 }
 
+/// A value and the design it comes from.
+type Tagged = (f64, usize);
+
 /// For more lines than a legend can name: per value of the first swept
 /// parameter, the best, the median and the worst over the other parameters
 /// (points `(x, y, variant)`), with red crosses where the design picked is
 /// inadmissible.
 fn envelope(data: &[Vec<(f64, f64, usize)>], bad: &Admissibility) -> (Vec<Series>, Vec<Marks>) {
-    let mut by_x: Vec<(f64, Vec<(f64, usize)>)> = Vec::new();
+    let mut by_x: Vec<(f64, Vec<Tagged>)> = Vec::new();
     for &(x, y, v) in data.iter().flatten() {
         if !(x.is_finite() && y.is_finite()) {
             continue;
@@ -378,7 +285,7 @@ fn envelope(data: &[Vec<(f64, f64, usize)>], bad: &Admissibility) -> (Vec<Series
     for (_, ys) in &mut by_x {
         ys.sort_by(|a, b| a.0.total_cmp(&b.0));
     }
-    let pick = |f: fn(&[(f64, usize)]) -> (f64, usize)| -> Vec<(f64, f64, usize)> {
+    let pick = |f: fn(&[Tagged]) -> Tagged| -> Vec<(f64, f64, usize)> {
         by_x.iter()
             .map(|(x, ys)| {
                 let (y, v) = f(ys);

@@ -6,7 +6,7 @@
 //! crosses on inadmissible designs. An RCW sweep of one parameter at a few
 //! frequencies adds a panel with the power at each frequency.
 
-use super::{design_label, several_buoys, Admissibility, MAX_LEGEND};
+use super::designs::{design_label, several_buoys, Admissibility, MAX_LEGEND};
 use crate::engine::summary::VariantSummary;
 use crate::engine::Record;
 use crate::error::StudyError;

@@ -43,16 +43,27 @@ pub enum DragArg {
     Lorentz,
     /// No viscous drag.
     Off,
+    /// In a sea state (--spectrum): b = sqrt(8/pi) 1/2 rho C_D S sigma_v.
+    Stochastic,
 }
 
 impl From<DragArg> for DragModel {
+    /// The regular-wave model (stochastic, a sea-state model, maps to the
+    /// amplitude linearisation it generalises; callers refuse it first).
     fn from(d: DragArg) -> Self {
         match d {
-            DragArg::Amplitude => DragModel::Amplitude,
+            DragArg::Amplitude | DragArg::Stochastic => DragModel::Amplitude,
             DragArg::Lorentz => DragModel::Lorentz,
             DragArg::Off => DragModel::Off,
         }
     }
+}
+
+/// The default coefficient source of `buoy`'s sphere: the multipole solver
+/// (tolerance 1e-8), any frequency.
+pub fn buoy_source(buoy: &Buoy) -> Result<Multipole, CliError> {
+    Multipole::new(buoy.spec.geometry(), buoy.env, MultipoleSettings::default())
+        .map_err(CliError::input)
 }
 
 /// Hydrodynamic coefficients of `buoy`'s sphere at `omega_rad_s` from the

@@ -1,8 +1,13 @@
 //! `spamd evaluate`: one design at one frequency.
 
+use spamd_model::limits::regular_checks;
+use spamd_model::sea::converged_sea_response;
 use spamd_model::{evaluate, DragSettings, Evaluation, PtoSettings, WaveCase};
+use spamd_optimise::sea_state::{sea_checks, SeaLimits};
 
-use super::common::{buoy_hydro, omega_flag, positive_flag, BuoyPreset, DragArg};
+use super::common::{buoy_hydro, buoy_source, omega_flag, positive_flag, BuoyPreset, DragArg};
+use super::limits::LimitArgs;
+use super::sea::{SeaFlags, SeaJson, SpectrumArgs};
 use super::CliError;
 use spamd_study::EvaluationFields;
 
@@ -10,9 +15,9 @@ use spamd_study::EvaluationFields;
 #[derive(Debug, clap::Args)]
 #[command(allow_negative_numbers = true)]
 pub struct Args {
-    /// Wave frequency omega, rad/s.
-    #[arg(long)]
-    omega: f64,
+    /// Wave frequency omega, rad/s (or a sea state with --spectrum).
+    #[arg(long, required_unless_present = "spectrum")]
+    omega: Option<f64>,
     /// PTO spring stiffness K_pto, N/m.
     #[arg(long)]
     pto_stiffness: f64,
@@ -25,42 +30,158 @@ pub struct Args {
     /// Buoy preset.
     #[arg(long, value_enum, default_value = "spamd")]
     buoy: BuoyPreset,
-    /// Viscous drag linearisation.
-    #[arg(long, value_enum, default_value = "amplitude")]
-    drag: DragArg,
-    /// Incident wave amplitude, m.
-    #[arg(long, default_value_t = 0.1)]
+    /// Viscous drag linearisation [default: amplitude; stochastic in a sea
+    /// state].
+    #[arg(long, value_enum)]
+    drag: Option<DragArg>,
+    /// Incident wave amplitude, m (regular waves).
+    #[arg(long, default_value_t = 0.1, conflicts_with = "spectrum")]
     wave_amplitude: f64,
     /// Print one JSON object instead of a table.
     #[arg(long)]
     json: bool,
+    /// A sea state instead of a regular wave.
+    #[command(flatten)]
+    sea: SpectrumArgs,
+    /// Physical admissibility margins and engineering limits the design is
+    /// checked against.
+    #[command(flatten)]
+    limits: LimitArgs,
+}
+
+/// The evaluation record of `--json`: the response and the design against
+/// the limits.
+#[derive(serde::Serialize)]
+struct EvaluateJson {
+    #[serde(flatten)]
+    evaluation: EvaluationFields,
+    admissible: bool,
+    violated: Vec<spamd_model::LimitName>,
+    limit_checks: Vec<spamd_model::LimitValue>,
 }
 
 /// Runs `spamd evaluate`.
 pub fn run(args: &Args) -> Result<(), CliError> {
-    omega_flag(args.omega)?;
-    positive_flag("--wave-amplitude", args.wave_amplitude)?;
     let buoy = args.buoy.buoy()?;
-    let hydro = buoy_hydro(&buoy, args.omega)?;
     let pto = PtoSettings {
         stiffness_n_m: args.pto_stiffness,
         damping_n_s_m: args.pto_damping,
         tether_length_m: args.tether_length,
     };
+    let limits = args.limits.limits(&buoy)?;
+    if let Some(sea) = args.sea.sea(args.drag)? {
+        return run_sea(args, &buoy, &pto, &limits, &sea);
+    }
+    let omega = omega_flag(args.omega.unwrap_or(f64::NAN))?;
+    positive_flag("--wave-amplitude", args.wave_amplitude)?;
+    let hydro = buoy_hydro(&buoy, omega)?;
+    let drag = match args.drag.unwrap_or(DragArg::Amplitude) {
+        DragArg::Stochastic => {
+            return Err(CliError::Input(
+                "--drag stochastic: the sea-state linearisation; needs --spectrum".into(),
+            ))
+        }
+        other => other,
+    };
     let wave = WaveCase {
         amplitude_m: args.wave_amplitude,
-        drag: DragSettings::with_model(args.drag.into()),
+        drag: DragSettings::with_model(drag.into()),
         ..WaveCase::default()
     };
     let eval = evaluate(&buoy, &hydro, &pto, &wave).map_err(CliError::input)?;
+    let checks = regular_checks(&buoy, &limits, &eval.response, &pto);
     if args.json {
-        let fields = EvaluationFields::new(&eval, &buoy, 0);
+        let out = EvaluateJson {
+            evaluation: EvaluationFields::new(&eval, &buoy, 0),
+            admissible: checks.admissible,
+            violated: checks.violated.clone(),
+            limit_checks: checks.checks.clone(),
+        };
         say!(
             "{}",
-            serde_json::to_string(&fields).map_err(CliError::failure)?
+            serde_json::to_string(&out).map_err(CliError::failure)?
         );
     } else {
         print_table(&eval)?;
+        for c in &checks.checks {
+            say!(
+                "limit {:<14} {:.4e} of {:.4e} ({:.1} %){}",
+                c.name.as_str(),
+                c.value,
+                c.limit,
+                100.0 * c.ratio,
+                if c.met() { "" } else { "  VIOLATED" }
+            );
+        }
+        say!(
+            "{}",
+            if checks.admissible {
+                "admissible".to_string()
+            } else {
+                format!(
+                    "NOT ADMISSIBLE: violates {}",
+                    checks
+                        .violated
+                        .iter()
+                        .map(|n| n.as_str())
+                        .collect::<Vec<_>>()
+                        .join(", ")
+                )
+            }
+        );
+    }
+    Ok(())
+}
+
+/// `spamd evaluate --spectrum ...`: the design in a sea state, converged.
+fn run_sea(
+    args: &Args,
+    buoy: &spamd_model::Buoy,
+    pto: &PtoSettings,
+    limits: &spamd_model::Limits,
+    sea: &SeaFlags,
+) -> Result<(), CliError> {
+    let source = buoy_source(buoy)?;
+    let c = converged_sea_response(
+        buoy,
+        &source,
+        &sea.spectrum,
+        pto,
+        &sea.drag,
+        spamd_model::DepthFactor::GroupVelocity,
+        &sea.quadrature,
+        None,
+    )
+    .map_err(CliError::input)?;
+    let checks = sea_checks(
+        buoy,
+        &c.hydro,
+        &c.sea,
+        pto,
+        &sea.drag,
+        &SeaLimits {
+            limits: *limits,
+            statistic: sea.statistic,
+        },
+    )
+    .map_err(CliError::input)?;
+    let out = SeaJson::new(
+        sea,
+        pto,
+        &c.response,
+        &checks,
+        c.quadrature_error_rel,
+        c.components,
+    );
+    if args.json {
+        say!(
+            "{}",
+            serde_json::to_string(&out).map_err(CliError::failure)?
+        );
+    } else {
+        for line in out.lines() {
+            say!("{line}");
+        }
     }
     Ok(())
 }

@@ -27,6 +27,7 @@ pub mod hydro;
 pub mod limits;
 pub mod optimise;
 pub mod plot;
+pub mod sea;
 pub mod study;
 
 use std::fmt;

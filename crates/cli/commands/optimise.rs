@@ -7,7 +7,14 @@ use spamd_model::{Buoy, DragSettings, LimitName, WaveCase};
 use spamd_optimise::admissible::{optimise_admissible, Headline};
 use spamd_optimise::passive::{classify_regime, Method, OptimiseError, Optimum, Problem, Settings};
 
-use super::common::{buoy_hydro, omega_flag, positive_flag, wire_name, BuoyPreset, DragArg};
+use spamd_optimise::sea_state::{
+    optimise_sea_state_converged, sea_bounds, SeaLimits, SeaStateSettings, SpectralSea,
+};
+
+use super::common::{
+    buoy_hydro, buoy_source, omega_flag, positive_flag, wire_name, BuoyPreset, DragArg,
+};
+use super::sea::{SeaFlags, SeaJson, SpectrumArgs};
 use spamd_optimise::constrained::{ConstrainedError, ConstrainedSettings};
 use spamd_optimise::Tether;
 
@@ -25,9 +32,13 @@ pub enum MethodChoice {
 /// Arguments of `spamd optimise`.
 #[derive(Debug, clap::Args)]
 pub struct Args {
-    /// Wave frequency omega, rad/s.
-    #[arg(long, allow_negative_numbers = true)]
-    pub omega: f64,
+    /// Wave frequency omega, rad/s (or a sea state with --spectrum).
+    #[arg(
+        long,
+        allow_negative_numbers = true,
+        required_unless_present = "spectrum"
+    )]
+    pub omega: Option<f64>,
     /// Which buoy.
     #[arg(long, value_enum, default_value = "spamd")]
     pub buoy: BuoyPreset,
@@ -46,12 +57,24 @@ pub struct Args {
     /// Local refinement method.
     #[arg(long, value_enum, default_value = "nelder-mead")]
     pub method: MethodChoice,
-    /// Drag linearisation.
-    #[arg(long, value_enum, default_value = "amplitude")]
-    pub drag: DragArg,
-    /// Incident wave amplitude A_w, metres.
-    #[arg(long, default_value_t = 0.1, allow_negative_numbers = true)]
+    /// Drag linearisation [default: amplitude; stochastic in a sea state].
+    #[arg(long, value_enum)]
+    pub drag: Option<DragArg>,
+    /// Incident wave amplitude A_w, metres (regular waves).
+    #[arg(
+        long,
+        default_value_t = 0.1,
+        allow_negative_numbers = true,
+        conflicts_with = "spectrum"
+    )]
     pub wave_amplitude: f64,
+    /// A sea state instead of a regular wave.
+    #[command(flatten)]
+    pub sea: SpectrumArgs,
+    /// In a sea state, also the reactive and any-force bounds under the
+    /// same limits (cone programs; seconds rather than milliseconds).
+    #[arg(long, requires = "spectrum")]
+    pub bounds: bool,
     /// Print one JSON object instead of text.
     #[arg(long)]
     pub json: bool,
@@ -92,7 +115,7 @@ fn flag_error(err: OptimiseError, args: &Args) -> CliError {
                 None => "default tether range".to_string(),
             }),
             "wave_amplitude_m" => Some(format!("--wave-amplitude {}", args.wave_amplitude)),
-            "omega_rad_s" => Some(format!("--omega {}", args.omega)),
+            "omega_rad_s" => Some(format!("--omega {}", args.omega.unwrap_or(f64::NAN))),
             _ => None,
         };
         if let Some(flag) = flag {
@@ -182,21 +205,153 @@ struct OptimiseJson {
     constrained: Option<spamd_study::ConstrainedFields>,
 }
 
+/// The sea-state optimum under the limits as `--json` prints it.
+#[derive(serde::Serialize)]
+struct SeaOptimiseJson {
+    buoy: &'static str,
+    headline: Headline,
+    #[serde(flatten)]
+    design: SeaJson,
+    evaluations: usize,
+    optimiser_status: spamd_optimise::passive::Status,
+    unconstrained_power_w: f64,
+    unconstrained_violated: Vec<LimitName>,
+    #[serde(skip_serializing_if = "Option::is_none")]
+    reactive_bound_w: Option<f64>,
+    #[serde(skip_serializing_if = "Option::is_none")]
+    any_force_bound_w: Option<f64>,
+}
+
+/// `spamd optimise --spectrum ...`: one (K, B, L) for the sea state under
+/// the limits, on a converged quadrature.
+fn run_sea(args: &Args, buoy: &Buoy, problem: &Problem, sea: &SeaFlags) -> Result<(), CliError> {
+    let limits = SeaLimits {
+        limits: args.limits.limits(buoy)?,
+        statistic: sea.statistic,
+    };
+    let source = buoy_source(buoy)?;
+    let c = optimise_sea_state_converged(
+        buoy,
+        SpectralSea {
+            spectrum: &sea.spectrum,
+            source: &source,
+            range_rad_s: None,
+            quadrature: &sea.quadrature,
+        },
+        &sea.drag,
+        spamd_model::DepthFactor::GroupVelocity,
+        problem,
+        &SeaStateSettings::default(),
+        &limits,
+    )
+    .map_err(|e| flag_error(e, args))?;
+    let o = &c.optimum;
+    let bounds = if args.bounds {
+        Some(
+            sea_bounds(
+                buoy,
+                &c.hydro,
+                &c.sea,
+                &sea.drag,
+                problem.tether,
+                &limits,
+                &ConstrainedSettings::default(),
+            )
+            .map_err(|e| flag_error(e, args))?,
+        )
+    } else {
+        None
+    };
+    let (free_power, free_violated) = match &o.unconstrained {
+        Some(u) => (u.0.response.mean_power_w, u.1.violated.clone()),
+        None => (o.optimum.response.mean_power_w, Vec::new()),
+    };
+    let out = SeaOptimiseJson {
+        buoy: args.buoy.name(),
+        headline: o.headline,
+        design: SeaJson::new(
+            sea,
+            &o.optimum.pto,
+            &o.optimum.response,
+            &o.admissibility,
+            c.quadrature_error_rel,
+            c.sea.components.len(),
+        ),
+        evaluations: o.optimum.evaluations,
+        optimiser_status: o.optimum.status,
+        unconstrained_power_w: free_power,
+        unconstrained_violated: free_violated,
+        reactive_bound_w: bounds.as_ref().map(|b| b.reactive.power_w),
+        any_force_bound_w: bounds.as_ref().map(|b| b.any_force.power_w),
+    };
+    if args.json {
+        let text = serde_json::to_string_pretty(&out).map_err(CliError::failure)?;
+        say!("{text}");
+        return Ok(());
+    }
+    say!(
+        "best single setting in the sea state ({} buoy): {}",
+        args.buoy.name(),
+        match o.headline {
+            Headline::Unconstrained => "the unconstrained optimum meets every limit".to_string(),
+            Headline::Constrained => format!(
+                "constrained (the unconstrained optimum, {:.6e} W, violates {})",
+                free_power,
+                out.unconstrained_violated
+                    .iter()
+                    .map(|n| n.as_str())
+                    .collect::<Vec<_>>()
+                    .join(", ")
+            ),
+        }
+    );
+    for line in out.design.lines() {
+        say!("{line}");
+    }
+    say!(
+        "  status            {} after {} evaluations",
+        wire_name(&o.optimum.status),
+        o.optimum.evaluations
+    );
+    if let Some(b) = &bounds {
+        say!(
+            "  reactive bound    {:.6e} W (a per-frequency impedance: no single K, B realises it)",
+            b.reactive.power_w
+        );
+        say!(
+            "  any-force bound   {:.6e} W (an ideal 3-DOF actuator)",
+            b.any_force.power_w
+        );
+    }
+    Ok(())
+}
+
 /// Runs `spamd optimise`.
 pub fn run(args: &Args) -> Result<(), CliError> {
-    omega_flag(args.omega)?;
-    positive_flag("--wave-amplitude", args.wave_amplitude)?;
     let buoy: Buoy = args.buoy.buoy()?;
-    let hydro = buoy_hydro(&buoy, args.omega)?;
     let mut problem = Problem::paper(&buoy);
     if let Some(l) = args.tether_length {
         problem.tether = Tether::Fixed { length_m: l };
     } else if let Some(r) = &args.tether_range {
         problem.tether = parse_range(r)?;
     }
+    if let Some(sea) = args.sea.sea(args.drag)? {
+        return run_sea(args, &buoy, &problem, &sea);
+    }
+    let omega = omega_flag(args.omega.unwrap_or(f64::NAN))?;
+    positive_flag("--wave-amplitude", args.wave_amplitude)?;
+    let hydro = buoy_hydro(&buoy, omega)?;
+    let drag = match args.drag.unwrap_or(DragArg::Amplitude) {
+        DragArg::Stochastic => {
+            return Err(CliError::Input(
+                "--drag stochastic: the sea-state linearisation; needs --spectrum".into(),
+            ))
+        }
+        other => other,
+    };
     let wave = WaveCase {
         amplitude_m: args.wave_amplitude,
-        drag: DragSettings::with_model(args.drag.into()),
+        drag: DragSettings::with_model(drag.into()),
         ..WaveCase::default()
     };
     let method = match args.method {
@@ -226,7 +381,7 @@ pub fn run(args: &Args) -> Result<(), CliError> {
         other => CliError::input(other),
     })?;
     let opt = &best.optimum;
-    let regime = classify_regime(opt, args.omega, settings.regime_tol);
+    let regime = classify_regime(opt, omega, settings.regime_tol);
     let (free, free_checks) = match &best.unconstrained {
         Some(u) => (&u.0, &u.1),
         None => (opt, &best.admissibility),
@@ -237,10 +392,10 @@ pub fn run(args: &Args) -> Result<(), CliError> {
     let freqs = ev.modal.natural_frequencies_rad_s;
     if args.json {
         let out = OptimiseJson {
-            omega_rad_s: args.omega,
+            omega_rad_s: omega,
             buoy: args.buoy.name(),
             method,
-            drag: spamd_model::DragModel::from(args.drag),
+            drag: spamd_model::DragModel::from(drag),
             wave_amplitude_m: args.wave_amplitude,
             tether_bounds_m: match problem.tether {
                 Tether::Fixed { .. } => None,
@@ -295,13 +450,13 @@ pub fn run(args: &Args) -> Result<(), CliError> {
     };
     say!(
         "best design at omega = {} rad/s ({} buoy, {}, drag {})",
-        args.omega,
+        omega,
         args.buoy.name(),
         match method {
             Method::NelderMead => "Nelder-Mead",
             Method::Lbfgs => "L-BFGS",
         },
-        wire_name(&spamd_model::DragModel::from(args.drag))
+        wire_name(&spamd_model::DragModel::from(drag))
     );
     say!(
         "  {}",

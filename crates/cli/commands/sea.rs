@@ -5,8 +5,8 @@
 
 use spamd_model::limits::{Admissibility, SeaStatistic};
 use spamd_model::sea::{
-    ParametricSpectrum, PeriodKind, SeaDragModel, SeaDragSettings, SeaResponse,
-    SpectralQuadrature, Spectrum, SpectrumShape,
+    ParametricSpectrum, PeriodKind, SeaDragModel, SeaDragSettings, SeaResponse, SpectralQuadrature,
+    Spectrum, SpectrumShape,
 };
 use spamd_model::{LimitName, LimitValue, PtoSettings};
 
@@ -30,23 +30,49 @@ pub struct SpectrumArgs {
     #[arg(long, value_enum, conflicts_with = "omega", requires_all = ["hs", "tp"])]
     pub spectrum: Option<SpectrumChoice>,
     /// Significant wave height Hs, m.
-    #[arg(long, value_name = "M", requires = "spectrum", allow_hyphen_values = true)]
+    #[arg(
+        long,
+        value_name = "M",
+        requires = "spectrum",
+        allow_hyphen_values = true
+    )]
     pub hs: Option<f64>,
     /// Peak period Tp, s.
-    #[arg(long, value_name = "S", requires = "spectrum", allow_hyphen_values = true)]
+    #[arg(
+        long,
+        value_name = "S",
+        requires = "spectrum",
+        allow_hyphen_values = true
+    )]
     pub tp: Option<f64>,
     /// JONSWAP peak enhancement gamma, in [1, 1e4] [default: 3.3].
-    #[arg(long, value_name = "G", requires = "spectrum", allow_hyphen_values = true)]
+    #[arg(
+        long,
+        value_name = "G",
+        requires = "spectrum",
+        allow_hyphen_values = true
+    )]
     pub gamma: Option<f64>,
     /// Hold limits to the most probable maximum over this exposure, s
     /// [default: 10800, 3 hours].
-    #[arg(long, value_name = "S", requires = "spectrum", conflicts_with = "significant", allow_hyphen_values = true)]
+    #[arg(
+        long,
+        value_name = "S",
+        requires = "spectrum",
+        conflicts_with = "significant",
+        allow_hyphen_values = true
+    )]
     pub exposure: Option<f64>,
     /// Hold limits to the significant amplitude 2 sigma instead.
     #[arg(long, requires = "spectrum")]
     pub significant: bool,
     /// Target relative error of the spectral integrals [default: 1e-3].
-    #[arg(long, value_name = "E", requires = "spectrum", allow_hyphen_values = true)]
+    #[arg(
+        long,
+        value_name = "E",
+        requires = "spectrum",
+        allow_hyphen_values = true
+    )]
     pub quadrature_tol: Option<f64>,
 }
 
@@ -181,7 +207,11 @@ impl SeaJson {
     ) -> Self {
         let (hs_m, tp_s, spectrum) = match &sea.spectrum {
             Spectrum::Parametric(p) => (p.hs_m, p.tp_s, p.shape),
-            Spectrum::Table(_) => (sea.spectrum.hs_m(), f64::NAN, SpectrumShape::PiersonMoskowitz),
+            Spectrum::Table(_) => (
+                sea.spectrum.hs_m(),
+                f64::NAN,
+                SpectrumShape::PiersonMoskowitz,
+            ),
         };
         Self {
             hs_m,

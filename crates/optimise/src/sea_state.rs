@@ -145,8 +145,19 @@ struct SeaPower<'a> {
     warm: Cell<Option<[f64; 2]>>,
 }
 
+/// Whether a design is within the model's ranges (|K|, B <= 1e10): the
+/// searches' transforms are unbounded above, and a design the model would
+/// refuse must not become an optimum.
+pub(crate) fn in_range(pto: &PtoSettings) -> bool {
+    use spamd_model::error::ranges::{MAX_PTO_DAMPING_N_S_M, MAX_PTO_STIFFNESS_N_M};
+    pto.stiffness_n_m.abs() <= MAX_PTO_STIFFNESS_N_M && pto.damping_n_s_m <= MAX_PTO_DAMPING_N_S_M
+}
+
 impl Objective for SeaPower<'_> {
     fn power_w(&self, pto: &PtoSettings) -> f64 {
+        if !in_range(pto) {
+            return f64::NAN;
+        }
         let sys = SeaSystem::assemble(self.buoy, self.hydro, self.sea, pto);
         let Some(sol) = sys.solve(&self.drag, self.warm.get()) else {
             return f64::NAN;

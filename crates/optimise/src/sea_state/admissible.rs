@@ -17,7 +17,8 @@ use spamd_model::sea::{solve_sea_response, DiscreteSea, SeaDragSettings, SeaResp
 use spamd_model::{Buoy, DepthFactor, DragStatus, HydroCoefficients, ModelError, PtoSettings};
 
 use super::{
-    finish, optimise_sea_state_from, search, SeaStateOptimum, SeaStateSettings, SEARCH_DRAG_TOL,
+    finish, in_range, optimise_sea_state_from, search, SeaStateOptimum, SeaStateSettings,
+    SEARCH_DRAG_TOL,
 };
 use crate::admissible::Headline;
 use crate::error::OptimiseError;
@@ -84,6 +85,9 @@ struct Merit<'a> {
 
 impl Objective for Merit<'_> {
     fn power_w(&self, pto: &PtoSettings) -> f64 {
+        if !in_range(pto) {
+            return f64::NAN;
+        }
         let sys = SeaSystem::assemble(self.buoy, self.hydro, self.sea, pto);
         let Some(sol) = sys.solve(&self.drag, self.warm.get()) else {
             return f64::NAN;

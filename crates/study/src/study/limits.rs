@@ -6,7 +6,7 @@ use spamd_model::limits::{Limits, SeaStatistic};
 use spamd_model::{Buoy, ModelError};
 
 use super::common::GridPoint;
-use super::validate::{root, Ctx};
+use super::ctx::{root, Ctx};
 use crate::error::{JsonPath, StudyError};
 use crate::file::{LimitsWire, StatisticWire};
 

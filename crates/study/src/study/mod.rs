@@ -4,6 +4,7 @@
 //! kind-erased [`crate::kinds::Erased`]. Domain types hold no wire types.
 
 pub(crate) mod common;
+mod ctx;
 mod grid;
 mod limits;
 pub(crate) mod validate;

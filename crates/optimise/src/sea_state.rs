@@ -519,6 +519,8 @@ pub fn per_frequency_optimal(
 }
 
 mod admissible;
+#[cfg(test)]
+mod admissible_tests;
 pub mod bounds;
 #[cfg(test)]
 mod bounds_tests;

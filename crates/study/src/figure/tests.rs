@@ -363,7 +363,6 @@ fn tether_sweep_marks_inadmissible_lengths() {
 fn sea_state_matrix_flags_cells() {
     let study = r#"{"schema_version": 1, "name": "t-sea-limits", "kind": "sea_states",
       "compare_generic": false,
-      "frequencies": {"range": {"from": 0.3, "to": 2.0, "count": 10, "spacing": "geometric"}},
       "hydro": {"source": "multipole"},
       "limits": {"surface_margin_m": 1.5, "max_heave_m": 0.6},
       "sea_states": {"spectrum": "jonswap", "gamma": 3.3,

@@ -336,6 +336,17 @@ pub struct RefinedFields {
     pub feasible: bool,
 }
 
+/// A (K, B, L) design.
+#[derive(Debug, Clone, Copy, PartialEq, Serialize)]
+pub struct RefinedDesign {
+    /// PTO stiffness, N/m (negative: reactive control).
+    pub pto_stiffness_n_m: f64,
+    /// PTO damping, N s/m.
+    pub pto_damping_n_s_m: f64,
+    /// Tether length, m.
+    pub tether_length_m: f64,
+}
+
 /// One limit at the reactive optimum.
 #[derive(Debug, Clone, PartialEq, Serialize)]
 pub struct LimitValueFields {
@@ -375,6 +386,9 @@ pub struct ConstrainedFields {
     pub passive_constrained: PassiveConstrainedFields,
     /// Reactive bound, W.
     pub reactive_bound_w: f64,
+    /// The design that realises the reactive bound (evaluating it gives
+    /// `reactive_bound_w`); `None` when none does.
+    pub reactive_bound_design: Option<RefinedDesign>,
     /// Reactive bound as RCW.
     pub reactive_bound_rcw: f64,
     /// Any-force bound, W.
@@ -420,6 +434,11 @@ impl From<&ConstrainedReport> for ConstrainedFields {
                 active: p.active.iter().map(|n| n.as_str()).collect(),
             },
             reactive_bound_w: report.reactive_bound_w,
+            reactive_bound_design: report.reactive_bound_design.map(|p| RefinedDesign {
+                pto_stiffness_n_m: p.stiffness_n_m,
+                pto_damping_n_s_m: p.damping_n_s_m,
+                tether_length_m: p.tether_length_m,
+            }),
             reactive_bound_rcw: report.reactive_rcw,
             any_force_bound_w: report.any_force_bound_w,
             any_force_bound_rcw: report.any_force_rcw,

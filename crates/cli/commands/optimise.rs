@@ -293,7 +293,8 @@ fn run_sea(args: &Args, buoy: &Buoy, problem: &Problem, sea: &SeaFlags) -> Resul
         "best single setting in the sea state ({} buoy): {}",
         args.buoy.name(),
         match o.headline {
-            Headline::Unconstrained => "the unconstrained optimum meets every limit".to_string(),
+            Headline::Unconstrained | Headline::Given =>
+                "the unconstrained optimum meets every limit".to_string(),
             Headline::Constrained => format!(
                 "constrained (the unconstrained optimum, {:.6e} W, violates {})",
                 free_power,
@@ -461,7 +462,7 @@ pub fn run(args: &Args) -> Result<(), CliError> {
     say!(
         "  {}",
         match (best.headline, best.admissibility.admissible) {
-            (Headline::Unconstrained, true) =>
+            (Headline::Unconstrained | Headline::Given, true) =>
                 "the unconstrained optimum meets every limit".to_string(),
             (Headline::Constrained, true) => format!(
                 "constrained optimum (the unconstrained one violates {})",

@@ -26,6 +26,8 @@ pub enum Headline {
     /// The constrained passive search (the unconstrained optimum violates a
     /// limit).
     Constrained,
+    /// A given design, evaluated and checked, not optimised.
+    Given,
 }
 
 /// The best passive design under the limits at one frequency.

@@ -18,7 +18,7 @@ use crate::error::OptimiseError;
 use crate::passive::Problem;
 
 /// Most re-optimisations on a finer grid.
-const MAX_REGRIDS: usize = 3;
+const MAX_REGRIDS: usize = 4;
 
 /// A sea-state optimum with the quadrature it was found on.
 #[derive(Debug, Clone)]
@@ -126,8 +126,11 @@ pub fn optimise_sea_state_converged(
             quadrature,
             range_rad_s,
         )?;
-        grid = if finer.len() > grid.len() {
-            finer
+        // Keep the edges of every grid so far: the next optimum may move its
+        // resonances back towards an earlier design's.
+        let union = finer.with_edges(grid.edges_rad_s());
+        grid = if union.len() > grid.len() {
+            union
         } else {
             grid.refined()
         };

@@ -17,7 +17,7 @@ use crate::engine::{Record, RunContext};
 use crate::error::StudyError;
 use crate::figure::Figures;
 use crate::kinds::{Kind, StudyKind};
-use crate::study::{Common, Ctx, Layout, Variant};
+use crate::study::{root, Common, Ctx, Layout, Variant};
 
 pub(crate) use record::SeaBody;
 pub(crate) use section::SeaStudy;
@@ -27,6 +27,35 @@ pub(crate) use validate::{frequencies_unused, sea_study};
 use wire::SeaStatesStudyWire;
 
 /// A validated sea-state study.
+/// The `design` of a sea-state study, validated for every variant's buoy
+/// and generic counterpart.
+fn design(
+    cx: &Ctx,
+    d: &crate::file::PtoWire,
+    variants: &[Variant],
+) -> Result<spamd_model::PtoSettings, StudyError> {
+    let pto = spamd_model::PtoSettings {
+        stiffness_n_m: d.pto_stiffness_n_m,
+        damping_n_s_m: d.pto_damping_n_s_m,
+        tether_length_m: d.tether_length_m,
+    };
+    for v in variants {
+        for (buoy, what) in
+            std::iter::once((&v.buoy, "")).chain(v.generic.iter().map(|g| (g, " (generic)")))
+        {
+            pto.validate(buoy).map_err(|e| match e {
+                spamd_model::ModelError::InvalidInput { field, value, rule } => cx.err(
+                    &root().key("design").key(field),
+                    value,
+                    format!("{rule} (buoy '{}'{what})", v.buoy_name),
+                ),
+                other => cx.err(&root().key("design"), "design", other.to_string()),
+            })?;
+        }
+    }
+    Ok(pto)
+}
+
 pub(crate) struct SeaStates {
     /// The grid and site.
     pub sea: SeaStudy,
@@ -52,16 +81,18 @@ impl Kind for SeaStates {
 
     fn validate(cx: &Ctx, wire: &Self::Wire, common: &Common) -> Result<Self, StudyError> {
         let drag_tol = common.variants[0].wave.drag.rel_tol;
-        Ok(Self {
-            sea: sea_study(
-                cx,
-                &wire.sea_states,
-                false,
-                &common.frequencies_rad_s,
-                drag_tol,
-                common.hydro.range_rad_s(),
-            )?,
-        })
+        let mut sea = sea_study(
+            cx,
+            &wire.sea_states,
+            false,
+            &common.frequencies_rad_s,
+            drag_tol,
+            common.hydro.range_rad_s(),
+        )?;
+        if let Some(d) = &wire.design {
+            sea.design = Some(design(cx, d, &common.variants)?);
+        }
+        Ok(Self { sea })
     }
 
     fn warnings(&self) -> Vec<String> {

@@ -33,6 +33,8 @@ pub(crate) struct SeaStudy {
     /// What normalising the occurrence table did, when its sum is off its
     /// unit's whole by more than 1 %.
     pub occurrence_note: Option<String>,
+    /// A given design to evaluate in every sea state instead of optimising.
+    pub design: Option<spamd_model::PtoSettings>,
 }
 
 /// How the spectral integrals of a sea state are computed.

@@ -2,11 +2,15 @@
 //! state of the grid, under the variant's limits, with the spectral
 //! integrals converged (or on the study's bins, their error estimated).
 
-use spamd_model::sea::{converged_sea_response, DiscreteSea, Spectrum};
-use spamd_model::{Buoy, HydroCoefficients, HydroSource};
+use spamd_model::sea::{
+    converged_sea_response, solve_sea_response, DiscreteSea, SpectralQuadrature, Spectrum,
+};
+use spamd_model::{Buoy, HydroCoefficients, HydroSource, PtoSettings};
+use spamd_optimise::admissible::Headline;
+use spamd_optimise::passive::Status;
 use spamd_optimise::sea_state::{
-    optimise_sea_state_admissible, optimise_sea_state_converged, per_frequency_optimal,
-    AdmissibleSeaOptimum, SeaLimits, SeaStateSettings, SpectralSea,
+    optimise_sea_state_admissible, optimise_sea_state_converged, per_frequency_optimal, sea_checks,
+    AdmissibleSeaOptimum, SeaLimits, SeaStateOptimum, SeaStateSettings, SpectralSea,
 };
 
 use super::record::{SeaBody, SeaOptimumFields};
@@ -58,6 +62,9 @@ fn solve(
     let range = run.common.hydro.range_rad_s();
     let drag = &sea.drag;
     let depth = v.wave.depth_factor;
+    if let Some(pto) = &sea.design {
+        return given(run, sea, v, buoy, s, pto, &spectrum, source.as_ref());
+    }
     let (o, d, hydro, error) = match &sea.quadrature {
         SeaQuadrature::Bins(_) => {
             let d = sea
@@ -122,6 +129,75 @@ fn solve(
         m.per_frequency_not_converged = Some(r.not_converged);
     }
     Ok(m)
+}
+
+/// A given design in sea state `s`: its response and checks on the study's
+/// quadrature (converged, or the bins with their error estimated).
+#[allow(clippy::too_many_arguments)]
+fn given(
+    run: &RunContext<'_>,
+    sea: &SeaStudy,
+    v: &Variant,
+    buoy: &Buoy,
+    s: usize,
+    pto: &PtoSettings,
+    spectrum: &Spectrum,
+    source: &dyn HydroSource,
+) -> Result<SeaOptimumFields, String> {
+    let range = run.common.hydro.range_rad_s();
+    let (drag, depth) = (&sea.drag, v.wave.depth_factor);
+    let converged = |q: &SpectralQuadrature| {
+        converged_sea_response(buoy, source, spectrum, pto, drag, depth, q, range)
+            .map_err(|e| e.to_string())
+    };
+    let (d, hydro, response, error) = match &sea.quadrature {
+        SeaQuadrature::Converged(q) => {
+            let c = converged(q)?;
+            (c.sea, c.hydro, c.response, c.quadrature_error_rel)
+        }
+        SeaQuadrature::Bins(_) => {
+            let d = sea
+                .binned(s)
+                .ok_or("internal: binned quadrature without bins")?
+                .map_err(|e| e.to_string())?;
+            let hydro: Vec<HydroCoefficients> = d
+                .components
+                .iter()
+                .map(|c| run.hydro.get(buoy, c.omega_rad_s).map(|e| e.0))
+                .collect::<Result<_, _>>()
+                .map_err(|e| e.to_string())?;
+            let r = solve_sea_response(buoy, &hydro, &d, pto, drag, depth)
+                .map_err(|e| e.to_string())?;
+            let p = converged(&SpectralQuadrature::default())?
+                .response
+                .mean_power_w;
+            let error = ((r.mean_power_w - p) / p).abs();
+            (d, hydro, r, error)
+        }
+    };
+    let admissibility =
+        sea_checks(buoy, &hydro, &d, pto, drag, &limits(v)).map_err(|e| e.to_string())?;
+    let o = AdmissibleSeaOptimum {
+        optimum: SeaStateOptimum {
+            pto: *pto,
+            response,
+            evaluations: 1,
+            status: Status::Converged,
+            at_lower_tether_bound: false,
+            at_upper_tether_bound: false,
+            note: None,
+        },
+        admissibility,
+        headline: Headline::Given,
+        unconstrained: None,
+    };
+    Ok(SeaOptimumFields::new(
+        &o,
+        buoy,
+        sea.rated_power_w,
+        &d,
+        error,
+    ))
 }
 
 /// The optimum of `v` (and its generic counterpart) in sea state `s`.

@@ -55,8 +55,15 @@ pub(crate) struct Matrices {
     pub capture_width_ratio_matrix: Matrix,
     /// Optimal tether length per cell, m.
     pub tether_length_matrix_m: Matrix,
-    /// Annual energy (with an occurrence table).
+    /// Annual energy (with an occurrence table): a sea state whose setting
+    /// does not meet the limits counts as zero power (the device would be
+    /// held in survival mode there).
     pub annual: Option<EnergyFields>,
+    /// Sea states whose setting does not meet the limits.
+    pub inadmissible_cells: usize,
+    /// Their occurrence probability (with an occurrence table).
+    #[serde(skip_serializing_if = "Option::is_none")]
+    pub inadmissible_probability: Option<f64>,
 }
 
 /// One variant's digest.
@@ -97,15 +104,29 @@ fn matrices<'a>(
         out
     };
     let power = m(|o| o.power_w);
+    let admissible_power = m(|o| if o.admissible { o.power_w } else { 0.0 });
     let annual = sea
         .diagram
         .as_ref()
-        .map(|d| EnergyFields::from(&annual_energy(&power, d, sea.rated_power_w)));
+        .map(|d| EnergyFields::from(&annual_energy(&admissible_power, d, sea.rated_power_w)));
+    let inadmissible: Vec<(usize, usize)> = cells
+        .clone()
+        .filter(|(_, _, o)| !o.admissible)
+        .map(|(i, j, _)| (i, j))
+        .collect();
+    let inadmissible_probability = sea.diagram.as_ref().map(|d| {
+        inadmissible
+            .iter()
+            .filter_map(|&(i, j)| d.probability.get(i).and_then(|r| r.get(j)))
+            .sum()
+    });
     Matrices {
         capture_width_ratio_matrix: m(|o| o.capture_width_ratio),
         tether_length_matrix_m: m(|o| o.tether_length_m),
         power_matrix_w: power,
         annual,
+        inadmissible_cells: inadmissible.len(),
+        inadmissible_probability,
     }
 }
 

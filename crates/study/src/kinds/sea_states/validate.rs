@@ -213,6 +213,7 @@ pub(crate) fn sea_study(
         per_frequency_reference: s.per_frequency_reference,
         quadrature,
         occurrence_note,
+        design: None,
     };
     for k in 0..study.count() {
         let (i, j) = study.cell(k);

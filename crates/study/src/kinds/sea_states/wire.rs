@@ -10,7 +10,7 @@
 use schemars::JsonSchema;
 use serde::{Deserialize, Serialize};
 
-use crate::file::{default_true, ValuesWire};
+use crate::file::{default_true, PtoWire, ValuesWire};
 
 /// The irregular-sea grid of a `sea_states` study.
 #[derive(Debug, Clone, Serialize, Deserialize, JsonSchema)]
@@ -156,4 +156,8 @@ pub struct SeaStatesStudyWire {
     /// Also optimise each buoy's generic counterpart (default true).
     #[serde(default = "default_true")]
     pub compare_generic: bool,
+    /// Evaluate this one design in every sea state instead of optimising
+    /// (its power matrix, annual energy and statistics against the limits).
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub design: Option<PtoWire>,
 }

@@ -6,7 +6,7 @@ use std::fs;
 use std::path::PathBuf;
 use std::time::Instant;
 
-use crate::support::{assert_input_error, repo, spamd, write_json};
+use crate::support::{assert_input_error, repo, run_and_load, spamd, write_json};
 
 const EXAMPLE: &str = "studies/examples/site-annual-energy.json";
 
@@ -347,4 +347,65 @@ fn design_sweep_ranked_by_annual_energy() {
         &["check", &p.display().to_string()],
         &["sea_states", "objective"],
     );
+}
+
+#[test]
+fn xval_evaluate_spectrum_fixed_design_in_a_sea_state_study() {
+    // The example site with one given design: every cell's mean power is
+    // the converged integral `spamd evaluate --spectrum` gives for it.
+    let mut v = example();
+    v["name"] = "seas-given-design".into();
+    v["compare_generic"] = false.into();
+    v["sea_states"]["hs_m"] = serde_json::json!({"list": [2.0]});
+    v["sea_states"]["periods_s"] = serde_json::json!({"list": [10.0]});
+    v["sea_states"]["occurrence"] = serde_json::json!({"table": [[1.0]]});
+    v["sea_states"]["drag"] = "off".into();
+    v["design"] = serde_json::json!(
+        {"pto_stiffness_n_m": 127197.0, "pto_damping_n_s_m": 75414.0, "tether_length_m": 17.594}
+    );
+    let p = tmp("given.json");
+    write_json(&p, &v);
+    let dir = tmp("given-out");
+    let (records, _) = run_and_load(&p, &dir);
+    let r = &records[0];
+    assert_eq!(r["headline"], "given");
+    let out = spamd(&[
+        "evaluate",
+        "--spectrum",
+        "jonswap",
+        "--hs",
+        "2",
+        "--tp",
+        "10",
+        "--gamma",
+        "3.3",
+        "--pto-stiffness",
+        "127197",
+        "--pto-damping",
+        "75414",
+        "--tether-length",
+        "17.594",
+        "--drag",
+        "off",
+        "--json",
+    ]);
+    assert!(
+        out.status.success(),
+        "{}",
+        String::from_utf8_lossy(&out.stderr)
+    );
+    let e: serde_json::Value = serde_json::from_slice(&out.stdout).unwrap();
+    let (ps, pe) = (
+        r["power_w"].as_f64().unwrap(),
+        e["power_w"].as_f64().unwrap(),
+    );
+    assert!((ps / pe - 1.0).abs() < 1e-12, "{ps} {pe}");
+    assert_eq!(r["admissible"], e["admissible"]);
+    // The converged integral of this design: 35,380 W (a 200,000-point
+    // midpoint sum, docs/SPEC.md 10.3), to the quadrature's 1e-3 target and
+    // within 0.2 % whatever frequency list a study gives.
+    assert!((pe / 35_380.2 - 1.0).abs() < 2e-3, "{pe}");
+    assert!(e["quadrature_error_rel"].as_f64().unwrap() < 1e-3);
+    let _ = fs::remove_dir_all(&dir);
+    let _ = fs::remove_file(&p);
 }

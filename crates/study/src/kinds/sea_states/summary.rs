@@ -118,7 +118,7 @@ fn matrices<'a>(
         inadmissible
             .iter()
             .filter_map(|&(i, j)| d.probability.get(i).and_then(|r| r.get(j)))
-            .sum()
+            .fold(0.0, |a, p| a + p)
     });
     Matrices {
         capture_width_ratio_matrix: m(|o| o.capture_width_ratio),

@@ -212,6 +212,7 @@ fn simulate_case(
         .map_err(|e| e.to_string())?;
     let fd = solve_response(&v.buoy, &hydro, &pto, amp, &v.wave.drag).map_err(|e| e.to_string())?;
     let c = sim.compare(&fd);
+    let checks = spamd_model::limits::regular_checks(&v.buoy, &v.limits, &fd, &pto);
     let l = &sim.last;
     let power_ratio_vs_lorentz = if drag_on {
         let lorentz = solve_response(
@@ -266,6 +267,9 @@ fn simulate_case(
         fd_drag_status: fd.drag.status,
         td_power_w: l.power_w,
         fd_power_w: fd.power.total_w,
+        fd_admissible: checks.admissible,
+        fd_violated: checks.violated,
+        fd_limit_checks: checks.checks,
         power_ratio: c.power_ratio,
         td_surge_amplitude_m: l.amplitudes[0],
         fd_surge_amplitude_m: fd.displacement[0].norm(),

@@ -143,6 +143,13 @@ pub(crate) struct TimeDomainBody {
     /// Time-domain power over the Lorentz-linearised power (drag on).
     #[serde(default, skip_serializing_if = "Option::is_none")]
     pub power_ratio_vs_lorentz: Option<f64>,
+    /// The frequency-domain response meets the study's limits (SPEC 9.8);
+    /// `slack` and `emerged` are the time domain's own verdicts.
+    pub fd_admissible: bool,
+    /// The limits the frequency-domain response misses.
+    pub fd_violated: Vec<spamd_model::LimitName>,
+    /// Every limit at the frequency-domain response (SI units).
+    pub fd_limit_checks: Vec<spamd_model::LimitValue>,
     /// Pretension, N.
     pub pretension_n: f64,
     /// Least tension of the last period, N.

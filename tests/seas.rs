@@ -360,7 +360,7 @@ fn xval_evaluate_spectrum_fixed_design_in_a_sea_state_study() {
     v["sea_states"]["periods_s"] = serde_json::json!({"list": [10.0]});
     v["sea_states"]["occurrence"] = serde_json::json!({"table": [[1.0]]});
     v["sea_states"]["drag"] = "off".into();
-    v["design"] = serde_json::json!(
+    v["fixed_design"] = serde_json::json!(
         {"pto_stiffness_n_m": 127197.0, "pto_damping_n_s_m": 75414.0, "tether_length_m": 17.594}
     );
     let p = tmp("given.json");

@@ -86,3 +86,45 @@ pub(crate) fn study_schema_json() -> String {
     root.insert("$defs".into(), Value::Object(defs));
     serde_json::to_string_pretty(&Value::Object(root)).unwrap_or_default() + "\n"
 }
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    /// The merged schema has one sub-schema per field name: a field that
+    /// two kinds spell the same must have the same type in both (else the
+    /// schema would describe one kind's field with the other's type).
+    #[test]
+    fn prop_fields_shared_by_kinds_have_one_type() {
+        // The type, without the words and the default; an optional field
+        // (`anyOf [T, null]`) has the type T.
+        let strip = |v: &Value| {
+            let mut m = object(v.clone());
+            m.remove("description");
+            m.remove("default");
+            if let Some(Value::Array(a)) = m.get("anyOf") {
+                if let [t, n] = a.as_slice() {
+                    if n == &json!({"type": "null"}) {
+                        return t.clone();
+                    }
+                }
+            }
+            Value::Object(m)
+        };
+        let mut seen: Vec<(String, StudyKind, Value)> = Vec::new();
+        for k in StudyKind::all() {
+            let schema = object(k.dispatch(WireSchema).to_value());
+            if let Some(Value::Object(p)) = schema.get("properties") {
+                for (name, v) in p {
+                    let v = strip(v);
+                    if let Some((_, other, w)) = seen.iter().find(|(n, _, _)| n == name) {
+                        assert_eq!(&v, w, "field {name}: {k} and {other} differ");
+                    } else {
+                        seen.push((name.clone(), k, v));
+                    }
+                }
+            }
+        }
+        assert!(seen.len() > 5);
+    }
+}

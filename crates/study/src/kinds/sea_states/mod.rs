@@ -27,7 +27,7 @@ pub(crate) use validate::{frequencies_unused, sea_study};
 use wire::SeaStatesStudyWire;
 
 /// A validated sea-state study.
-/// The `design` of a sea-state study, validated for every variant's buoy
+/// The `fixed_design` of a sea-state study, validated for every variant's buoy
 /// and generic counterpart.
 fn design(
     cx: &Ctx,
@@ -45,11 +45,15 @@ fn design(
         {
             pto.validate(buoy).map_err(|e| match e {
                 spamd_model::ModelError::InvalidInput { field, value, rule } => cx.err(
-                    &root().key("design").key(field),
+                    &root().key("fixed_design").key(field),
                     value,
                     format!("{rule} (buoy '{}'{what})", v.buoy_name),
                 ),
-                other => cx.err(&root().key("design"), "design", other.to_string()),
+                other => cx.err(
+                    &root().key("fixed_design"),
+                    "fixed_design",
+                    other.to_string(),
+                ),
             })?;
         }
     }
@@ -89,7 +93,7 @@ impl Kind for SeaStates {
             drag_tol,
             common.hydro.range_rad_s(),
         )?;
-        if let Some(d) = &wire.design {
+        if let Some(d) = &wire.fixed_design {
             sea.design = Some(design(cx, d, &common.variants)?);
         }
         Ok(Self { sea })

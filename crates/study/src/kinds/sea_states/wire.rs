@@ -159,5 +159,5 @@ pub struct SeaStatesStudyWire {
     /// Evaluate this one design in every sea state instead of optimising
     /// (its power matrix, annual energy and statistics against the limits).
     #[serde(default, skip_serializing_if = "Option::is_none")]
-    pub design: Option<PtoWire>,
+    pub fixed_design: Option<PtoWire>,
 }

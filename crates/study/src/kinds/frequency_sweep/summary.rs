@@ -30,6 +30,11 @@ pub(crate) struct FrequencyDigest {
     pub regime_boundaries: Vec<RegimeBoundary>,
     /// Optima whose local refinement did not converge.
     pub not_converged: usize,
+    /// Frequencies where no design found meets the limits (the headline is
+    /// then the least-violating design).
+    pub inadmissible: usize,
+    /// Frequencies where the limits bind (a constrained headline).
+    pub constrained: usize,
     /// Failed cases.
     pub errors: usize,
 }
@@ -65,6 +70,11 @@ pub(crate) fn frequency_digest(records: &[&Record<OptimumBody>]) -> FrequencyDig
         ),
         tether_at_lower_bound_from_rad_s: done.get(from).map(|b| w(b)),
         regime_boundaries: regime_boundaries(&regimes),
+        inadmissible: done.iter().filter(|b| !b.admissible).count(),
+        constrained: done
+            .iter()
+            .filter(|b| b.headline == spamd_optimise::admissible::Headline::Constrained)
+            .count(),
         not_converged: done
             .iter()
             .filter(|b| b.optimum.optimiser_status != Status::Converged)

@@ -109,7 +109,7 @@ impl Objective for Merit<'_> {
     }
 }
 
-/// [`optimise_sea_state`] under `limits` (module docs). Errors only for
+/// [`optimise_sea_state`](super::optimise_sea_state) under `limits` (module docs). Errors only for
 /// invalid input, including limits that do not fit the buoy.
 #[allow(clippy::too_many_arguments)]
 pub fn optimise_sea_state_admissible(

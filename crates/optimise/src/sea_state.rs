@@ -42,7 +42,9 @@ use std::cell::Cell;
 
 use serde::Serialize;
 use spamd_model::response::LinearSystem;
-use spamd_model::sea::{solve_sea_response, DiscreteSea, SeaDragSettings, SeaResponse, SeaSystem};
+use spamd_model::sea::{
+    solve_sea_response, DiscreteSea, SeaDragSettings, SeaResponse, SeaSolution, SeaSystem,
+};
 use spamd_model::{Buoy, DepthFactor, DragStatus, HydroCoefficients, PtoSettings, WaveCase};
 
 use crate::error::OptimiseError;
@@ -137,7 +139,7 @@ pub struct SeaStateOptimum {
 
 /// The spectral objective: the sea-state mean power, the drag fixed point
 /// warm-started from the last evaluation whose fixed point converged.
-struct SeaPower<'a> {
+pub(crate) struct SeaPower<'a> {
     buoy: &'a Buoy,
     hydro: &'a [HydroCoefficients],
     sea: &'a DiscreteSea,
@@ -153,19 +155,47 @@ pub(crate) fn in_range(pto: &PtoSettings) -> bool {
     pto.stiffness_n_m.abs() <= MAX_PTO_STIFFNESS_N_M && pto.damping_n_s_m <= MAX_PTO_DAMPING_N_S_M
 }
 
-impl Objective for SeaPower<'_> {
-    fn power_w(&self, pto: &PtoSettings) -> f64 {
+impl<'a> SeaPower<'a> {
+    /// The spectral objective of `buoy` in `sea` (`hydro` at its
+    /// components), the drag fixed point solved to the search's tolerance.
+    pub(crate) fn new(
+        buoy: &'a Buoy,
+        hydro: &'a [HydroCoefficients],
+        sea: &'a DiscreteSea,
+        drag: &SeaDragSettings,
+    ) -> Self {
+        Self {
+            buoy,
+            hydro,
+            sea,
+            drag: SeaDragSettings {
+                rel_tol: SEARCH_DRAG_TOL.min(drag.rel_tol),
+                max_iterations: drag.max_iterations.max(200),
+                ..*drag
+            },
+            warm: Cell::new(None),
+        }
+    }
+
+    /// The system and its drag fixed point at `pto`, warm-started; `None`
+    /// out of the model's ranges or for a singular system.
+    pub(crate) fn solved(&self, pto: &PtoSettings) -> Option<(SeaSystem, SeaSolution)> {
         if !in_range(pto) {
-            return f64::NAN;
+            return None;
         }
         let sys = SeaSystem::assemble(self.buoy, self.hydro, self.sea, pto);
-        let Some(sol) = sys.solve(&self.drag, self.warm.get()) else {
-            return f64::NAN;
-        };
+        let sol = sys.solve(&self.drag, self.warm.get())?;
         if sol.drag.status != DragStatus::NotConverged {
             self.warm.set(Some(sol.rms_velocity_m_s));
         }
-        sys.mean_power_w(&sol)
+        Some((sys, sol))
+    }
+}
+
+impl Objective for SeaPower<'_> {
+    fn power_w(&self, pto: &PtoSettings) -> f64 {
+        self.solved(pto)
+            .map_or(f64::NAN, |(sys, sol)| sys.mean_power_w(&sol))
     }
 }
 
@@ -283,17 +313,7 @@ pub(crate) fn optimise_sea_state_from(
 ) -> Result<SeaStateOptimum, OptimiseError> {
     settings.validate()?;
     validate_sea(buoy, hydro, sea, drag, problem)?;
-    let tracked = Tracked::new(SeaPower {
-        buoy,
-        hydro,
-        sea,
-        drag: SeaDragSettings {
-            rel_tol: SEARCH_DRAG_TOL.min(drag.rel_tol),
-            max_iterations: drag.max_iterations.max(200),
-            ..*drag
-        },
-        warm: Cell::new(None),
-    });
+    let tracked = Tracked::new(SeaPower::new(buoy, hydro, sea, drag));
     let from = from.map(|p| (p, tracked.power(p)));
     let (status, note) = search(&tracked, buoy, hydro, sea, problem, settings, from);
     let pto = finish(&tracked, problem, status, note.as_ref())?;

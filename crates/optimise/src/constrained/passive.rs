@@ -23,7 +23,7 @@ use super::reactive::quantity;
 use super::reactive::Plant;
 use super::settings::ConstrainedSettings;
 use crate::search::nelder_mead::{self, initial_simplex};
-use crate::search::scan::scan_lengths;
+use crate::search::scan::{golden_max, scan_lengths};
 use crate::search::{Layout, Status};
 use crate::tether::Tether;
 
@@ -660,35 +660,10 @@ pub(crate) fn passive_global(
             // Golden section between the neighbouring scan lengths, keeping
             // the best length evaluated (the power may drop off a cliff
             // where the limits stop being met).
-            let (mut a, mut b) = (lengths[i.saturating_sub(1)], lengths[(i + 1).min(n - 1)]);
-            let phi = 0.5 * (5f64.sqrt() - 1.0);
-            let mut c = b - phi * (b - a);
-            let mut d = a + phi * (b - a);
-            let (mut rc, mut rd) = (at(c), at(d));
-            for _ in 0..settings.tether_refine_iterations {
-                for r in [&rc, &rd] {
-                    if power(r) > power(&best) {
-                        best = r.clone();
-                    }
-                }
-                if power(&rc) >= power(&rd) {
-                    b = d;
-                    d = c;
-                    rd = rc;
-                    c = b - phi * (b - a);
-                    rc = at(c);
-                } else {
-                    a = c;
-                    c = d;
-                    rc = rd;
-                    d = a + phi * (b - a);
-                    rd = at(d);
-                }
-            }
-            for r in [rc, rd] {
-                if power(&r) > power(&best) {
-                    best = r;
-                }
+            let bracket = (lengths[i.saturating_sub(1)], lengths[(i + 1).min(n - 1)]);
+            let r = golden_max(bracket, settings.tether_refine_iterations, &mut at, power);
+            if power(&r) > power(&best) {
+                best = r;
             }
         }
         seeds.extend(best);

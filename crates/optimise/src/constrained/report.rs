@@ -13,7 +13,7 @@ use super::passive::{passive_global, passive_unchecked, PassiveOptimum};
 use super::reactive::{reactive_unchecked, ReactiveOptimum};
 use super::settings::{validate_inputs, ConstrainedSettings};
 use super::socp::SolveStatus;
-use crate::search::scan::scan_lengths;
+use crate::search::scan::{golden_max, scan_lengths};
 use crate::tether::Tether;
 
 /// Everything the constrained sub-problems give at one frequency.
@@ -132,33 +132,13 @@ pub fn constrained_frequency(
     let mut best = scan[order[0]].clone();
     if hi > lo && score(&best).is_finite() {
         let step = (hi - lo) / (scan.len() - 1) as f64;
-        let (mut a, mut b) = (
+        let (a, b) = (
             (best.tether_length_m - step).max(lo),
             (best.tether_length_m + step).min(hi),
         );
-        let phi = 0.5 * (5f64.sqrt() - 1.0);
-        let mut c = b - phi * (b - a);
-        let mut d = a + phi * (b - a);
-        let (mut rc, mut rd) = (solve(c), solve(d));
-        for _ in 0..settings.tether_refine_iterations {
-            if score(&rc) >= score(&rd) {
-                b = d;
-                d = c;
-                rd = rc;
-                c = b - phi * (b - a);
-                rc = solve(c);
-            } else {
-                a = c;
-                c = d;
-                rc = rd;
-                d = a + phi * (b - a);
-                rd = solve(d);
-            }
-        }
-        for r in [rc, rd] {
-            if score(&r) > score(&best) {
-                best = r;
-            }
+        let r = golden_max((a, b), settings.tether_refine_iterations, solve, score);
+        if score(&r) > score(&best) {
+            best = r;
         }
     }
     let any = any_force_unchecked(buoy, hydro, wave, limits, settings);

@@ -9,17 +9,12 @@
 //! (K, B, L) refinements as the unconstrained search at the first penalty
 //! weight, then refined from the best design at each larger weight.
 
-use std::cell::Cell;
-
 use serde::Serialize;
 use spamd_model::limits::{Admissibility, Limits, SeaStatistic};
 use spamd_model::sea::{solve_sea_response, DiscreteSea, SeaDragSettings, SeaResponse, SeaSystem};
-use spamd_model::{Buoy, DepthFactor, DragStatus, HydroCoefficients, ModelError, PtoSettings};
+use spamd_model::{Buoy, DepthFactor, HydroCoefficients, ModelError, PtoSettings};
 
-use super::{
-    finish, in_range, optimise_sea_state_from, search, SeaStateOptimum, SeaStateSettings,
-    SEARCH_DRAG_TOL,
-};
+use super::{finish, optimise_sea_state_from, search, SeaPower, SeaStateOptimum, SeaStateSettings};
 use crate::admissible::Headline;
 use crate::error::OptimiseError;
 use crate::passive::Problem;
@@ -73,29 +68,23 @@ pub fn sea_checks(
 
 /// Sea-state power minus the penalty of the limits' violations.
 struct Merit<'a> {
-    buoy: &'a Buoy,
-    hydro: &'a [HydroCoefficients],
-    sea: &'a DiscreteSea,
-    drag: SeaDragSettings,
+    power: SeaPower<'a>,
     limits: &'a SeaLimits,
     scale_w: f64,
     penalty: f64,
-    warm: Cell<Option<[f64; 2]>>,
 }
 
 impl Objective for Merit<'_> {
     fn power_w(&self, pto: &PtoSettings) -> f64 {
-        if !in_range(pto) {
-            return f64::NAN;
-        }
-        let sys = SeaSystem::assemble(self.buoy, self.hydro, self.sea, pto);
-        let Some(sol) = sys.solve(&self.drag, self.warm.get()) else {
+        let Some((sys, sol)) = self.power.solved(pto) else {
             return f64::NAN;
         };
-        if sol.drag.status != DragStatus::NotConverged {
-            self.warm.set(Some(sol.rms_velocity_m_s));
-        }
-        let checks = sys.limit_checks(self.buoy, &sol, &self.limits.limits, self.limits.statistic);
+        let checks = sys.limit_checks(
+            self.power.buoy,
+            &sol,
+            &self.limits.limits,
+            self.limits.statistic,
+        );
         let excess: f64 = checks
             .checks
             .iter()
@@ -175,18 +164,10 @@ pub(crate) fn optimise_admissible_from(
         });
     }
     let merit = |penalty: f64| Merit {
-        buoy,
-        hydro,
-        sea,
-        drag: SeaDragSettings {
-            rel_tol: SEARCH_DRAG_TOL.min(drag.rel_tol),
-            max_iterations: drag.max_iterations.max(200),
-            ..*drag
-        },
+        power: SeaPower::new(buoy, hydro, sea, drag),
         limits,
         scale_w: free.response.mean_power_w.abs().max(1.0),
         penalty,
-        warm: Cell::new(None),
     };
     let tracked = Tracked::new(merit(PENALTIES[0]));
     let start = from.map(|f| (f.optimum.pto, tracked.power(f.optimum.pto)));

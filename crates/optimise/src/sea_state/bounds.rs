@@ -90,7 +90,7 @@ use crate::constrained::limits::limit_value;
 use crate::constrained::reactive::Plant;
 use crate::constrained::{ConstrainedSettings, SolveStatus};
 use crate::error::{invalid, OptimiseError};
-use crate::search::scan::scan_lengths;
+use crate::search::scan::{golden_max, scan_lengths};
 use crate::tether::Tether;
 
 /// Relative tolerance of the statistic-factor (kappa) fixed point. The
@@ -151,6 +151,23 @@ pub struct SeaForceComponent {
     pub pto_damping_n_s_m: f64,
     /// K_i = -omega_i Im Z_i, N/m (negative: reactive).
     pub pto_stiffness_n_m: f64,
+}
+
+impl SeaForceComponent {
+    /// A component with no force and no motion.
+    fn idle(c: &spamd_model::sea::SeaComponent) -> Self {
+        let zero = Complex::new(0.0, 0.0);
+        Self {
+            omega_rad_s: c.omega_rad_s,
+            amplitude_m: c.amplitude_m,
+            force_n: zero,
+            velocity: Vector3::from_element(zero),
+            tether_velocity_m_s: zero,
+            power_w: 0.0,
+            pto_damping_n_s_m: 0.0,
+            pto_stiffness_n_m: 0.0,
+        }
+    }
 }
 
 /// The reactive bound in a sea state (module docs).
@@ -341,41 +358,23 @@ pub fn sea_reactive_bound(
     } else {
         vec![lo]
     };
-    let scan: Vec<SeaReactiveBound> = lengths.iter().map(|&l| solve(l)).collect();
-    let mut best = scan
-        .iter()
-        .max_by(|a, b| score(a).total_cmp(&score(b)))
-        .cloned()
-        .expect("at least one length");
+    // The first length, then each better one (a scan has >= 1 length).
+    let mut best = solve(lengths[0]);
+    for &l in &lengths[1..] {
+        let r = solve(l);
+        if score(&r) > score(&best) {
+            best = r;
+        }
+    }
     if hi > lo && score(&best).is_finite() {
         let step = (hi - lo) / (lengths.len() - 1) as f64;
-        let (mut a, mut b) = (
+        let (a, b) = (
             (best.tether_length_m - step).max(lo),
             (best.tether_length_m + step).min(hi),
         );
-        let phi = 0.5 * (5f64.sqrt() - 1.0);
-        let mut c = b - phi * (b - a);
-        let mut d = a + phi * (b - a);
-        let (mut rc, mut rd) = (solve(c), solve(d));
-        for _ in 0..settings.tether_refine_iterations {
-            if score(&rc) >= score(&rd) {
-                b = d;
-                d = c;
-                rd = rc;
-                c = b - phi * (b - a);
-                rc = solve(c);
-            } else {
-                a = c;
-                c = d;
-                rc = rd;
-                d = a + phi * (b - a);
-                rd = solve(d);
-            }
-        }
-        for r in [rc, rd] {
-            if score(&r) > score(&best) {
-                best = r;
-            }
+        let r = golden_max((a, b), settings.tether_refine_iterations, &mut solve, score);
+        if score(&r) > score(&best) {
+            best = r;
         }
     }
     best.length_evaluations = evaluations;
@@ -641,7 +640,6 @@ impl<'a> Ctx<'a> {
         iterations: usize,
         cone_solves: usize,
     ) -> SeaReactiveBound {
-        let zero = Complex::new(0.0, 0.0);
         SeaReactiveBound {
             power_w: 0.0,
             status: SolveStatus::Failed(why.into()),
@@ -650,16 +648,7 @@ impl<'a> Ctx<'a> {
                 .sea
                 .components
                 .iter()
-                .map(|c| SeaForceComponent {
-                    omega_rad_s: c.omega_rad_s,
-                    amplitude_m: c.amplitude_m,
-                    force_n: zero,
-                    velocity: Vector3::from_element(zero),
-                    tether_velocity_m_s: zero,
-                    power_w: 0.0,
-                    pto_damping_n_s_m: 0.0,
-                    pto_stiffness_n_m: 0.0,
-                })
+                .map(SeaForceComponent::idle)
                 .collect(),
             limits: self
                 .entries
@@ -712,21 +701,11 @@ impl<'a> Ctx<'a> {
         forces: &[Complex],
         velocities: &[Vector3<Complex>],
     ) -> Vec<SeaForceComponent> {
-        let zero = Complex::new(0.0, 0.0);
         let mut out: Vec<SeaForceComponent> = self
             .sea
             .components
             .iter()
-            .map(|c| SeaForceComponent {
-                omega_rad_s: c.omega_rad_s,
-                amplitude_m: c.amplitude_m,
-                force_n: zero,
-                velocity: Vector3::from_element(zero),
-                tether_velocity_m_s: zero,
-                power_w: 0.0,
-                pto_damping_n_s_m: 0.0,
-                pto_stiffness_n_m: 0.0,
-            })
+            .map(SeaForceComponent::idle)
             .collect();
         for (((&i, p), &f), u) in self.active.iter().zip(plants).zip(forces).zip(velocities) {
             let dl_dot = p.v0 + p.g * f;

@@ -58,3 +58,49 @@ pub(crate) fn best_refinement<R>(
     }
     best
 }
+
+/// Golden-section search for the largest `score(solve(l))` over [a, b] in
+/// `iterations` steps (the bracket shrinks by 0.618 each). Returns the best
+/// result evaluated anywhere in the search, not only in the final bracket:
+/// where the score drops off a cliff (where limits stop being met, say) the
+/// best point can be an early one.
+pub(crate) fn golden_max<R>(
+    (mut a, mut b): (f64, f64),
+    iterations: usize,
+    mut solve: impl FnMut(f64) -> R,
+    score: impl Fn(&R) -> f64,
+) -> R {
+    let phi = 0.5 * (5f64.sqrt() - 1.0);
+    let mut c = b - phi * (b - a);
+    let mut d = a + phi * (b - a);
+    let (mut rc, mut rd) = (solve(c), solve(d));
+    let mut best: Option<R> = None;
+    for _ in 0..iterations {
+        let dropped = if score(&rc) >= score(&rd) {
+            b = d;
+            d = c;
+            c = b - phi * (b - a);
+            let fresh = solve(c);
+            std::mem::replace(&mut rd, std::mem::replace(&mut rc, fresh))
+        } else {
+            a = c;
+            c = d;
+            d = a + phi * (b - a);
+            let fresh = solve(d);
+            std::mem::replace(&mut rc, std::mem::replace(&mut rd, fresh))
+        };
+        offer(&mut best, dropped, &score);
+    }
+    offer(&mut best, rd, &score);
+    match best {
+        Some(b) if score(&b) > score(&rc) => b,
+        _ => rc,
+    }
+}
+
+/// Keeps `r` in `best` if it scores higher (the first of equals).
+fn offer<R>(best: &mut Option<R>, r: R, score: &impl Fn(&R) -> f64) {
+    if best.as_ref().is_none_or(|b| score(&r) > score(b)) {
+        *best = Some(r);
+    }
+}

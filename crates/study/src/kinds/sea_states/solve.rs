@@ -18,6 +18,26 @@ use super::section::{SeaQuadrature, SeaStudy};
 use crate::engine::RunContext;
 use crate::study::Variant;
 
+/// Sea state `s` on the study's bins, with `buoy`'s coefficients there.
+fn binned(
+    run: &RunContext<'_>,
+    sea: &SeaStudy,
+    buoy: &Buoy,
+    s: usize,
+) -> Result<(DiscreteSea, Vec<HydroCoefficients>), String> {
+    let d = sea
+        .binned(s)
+        .ok_or("internal: binned quadrature without bins")?
+        .map_err(|e| e.to_string())?;
+    let hydro = d
+        .components
+        .iter()
+        .map(|c| run.hydro.get(buoy, c.omega_rad_s).map(|e| e.0))
+        .collect::<Result<_, _>>()
+        .map_err(|e| e.to_string())?;
+    Ok((d, hydro))
+}
+
 /// The optimum of `buoy` in `sea` (with `hydro` at its components).
 fn optimise_on(
     sea: &SeaStudy,
@@ -67,16 +87,7 @@ fn solve(
     }
     let (o, d, hydro, error) = match &sea.quadrature {
         SeaQuadrature::Bins(_) => {
-            let d = sea
-                .binned(s)
-                .ok_or("internal: binned quadrature without bins")?
-                .map_err(|e| e.to_string())?;
-            let hydro: Vec<HydroCoefficients> = d
-                .components
-                .iter()
-                .map(|c| run.hydro.get(buoy, c.omega_rad_s).map(|e| e.0))
-                .collect::<Result<_, _>>()
-                .map_err(|e| e.to_string())?;
+            let (d, hydro) = binned(run, sea, buoy, s)?;
             let o = optimise_on(sea, v, buoy, &d, &hydro)?;
             // The bins' error: their mean power against the converged one.
             let c = converged_sea_response(
@@ -156,16 +167,7 @@ fn given(
             (c.sea, c.hydro, c.response, c.quadrature_error_rel)
         }
         SeaQuadrature::Bins(_) => {
-            let d = sea
-                .binned(s)
-                .ok_or("internal: binned quadrature without bins")?
-                .map_err(|e| e.to_string())?;
-            let hydro: Vec<HydroCoefficients> = d
-                .components
-                .iter()
-                .map(|c| run.hydro.get(buoy, c.omega_rad_s).map(|e| e.0))
-                .collect::<Result<_, _>>()
-                .map_err(|e| e.to_string())?;
+            let (d, hydro) = binned(run, sea, buoy, s)?;
             let r = solve_sea_response(buoy, &hydro, &d, pto, drag, depth)
                 .map_err(|e| e.to_string())?;
             let p = converged(&SpectralQuadrature::default())?

@@ -110,8 +110,18 @@ impl SpectrumArgs {
                 SpectrumShape::PiersonMoskowitz
             }
         };
-        let p = ParametricSpectrum::new(shape, hs, tp, PeriodKind::Peak)
-            .map_err(|e| CliError::Input(format!("--spectrum: {e}")))?;
+        let p = ParametricSpectrum::new(shape, hs, tp, PeriodKind::Peak).map_err(|e| match e {
+            spamd_model::ModelError::InvalidInput { field, value, rule } => {
+                let flag = match field {
+                    f if f.contains("gamma") => "--gamma",
+                    f if f.contains("hs") => "--hs",
+                    f if f.contains("period") || f.contains("tp") => "--tp",
+                    _ => "--spectrum",
+                };
+                CliError::Input(format!("{flag}: {rule}, got {value}"))
+            }
+            other => CliError::Input(format!("--spectrum: {other}")),
+        })?;
         let statistic = if self.significant {
             SeaStatistic::Significant
         } else {
@@ -119,16 +129,23 @@ impl SpectrumArgs {
                 duration_s: self.exposure.unwrap_or(10800.0),
             }
         };
-        statistic
-            .validate()
-            .map_err(|e| CliError::Input(format!("--exposure: {e}")))?;
+        statistic.validate().map_err(|e| match e {
+            spamd_model::ModelError::InvalidInput { value, rule, .. } => {
+                CliError::Input(format!("--exposure: {rule}, got {value}"))
+            }
+            other => CliError::input(other),
+        })?;
         let quadrature = SpectralQuadrature {
             rel_tol: self.quadrature_tol.unwrap_or(1e-3),
             ..SpectralQuadrature::default()
         };
-        quadrature
-            .validate()
-            .map_err(|e| CliError::Input(format!("--quadrature-tol: {e}")))?;
+        // The range a study's sea_states.quadrature.rel_tol takes.
+        let tol = quadrature.rel_tol;
+        if !(tol.is_finite() && (1e-6..=0.1).contains(&tol)) {
+            return Err(CliError::Input(format!(
+                "--quadrature-tol: must be in [1e-6, 0.1], got {tol}"
+            )));
+        }
         let model = match drag {
             None | Some(DragArg::Stochastic) => SeaDragModel::Stochastic,
             Some(DragArg::Off) => SeaDragModel::Off,

@@ -72,7 +72,17 @@ pub fn optimise_admissible(
     let free = optimise_frequency(buoy, hydro, wave, problem, settings)?;
     let checks = regular_checks(buoy, limits, &free.evaluation.response, &free.pto);
     let fixed = problem.stiffness.fixed().is_some() || problem.damping.fixed().is_some();
-    if limits.is_empty() || fixed || (checks.admissible && !always_report) {
+    if fixed {
+        // K or B held: the design is checked, not searched under the limits.
+        return Ok(AdmissibleOptimum {
+            optimum: free,
+            admissibility: checks,
+            headline: Headline::Given,
+            unconstrained: None,
+            report: None,
+        });
+    }
+    if limits.is_empty() || (checks.admissible && !always_report) {
         return Ok(AdmissibleOptimum {
             optimum: free,
             admissibility: checks,
@@ -106,6 +116,10 @@ pub fn optimise_admissible(
         note: p.note.clone(),
     };
     let admissibility = regular_checks(buoy, limits, &optimum.evaluation.response, &optimum.pto);
+    let mut optimum = optimum;
+    if !admissibility.admissible {
+        optimum.note = Some(infeasible_note(&admissibility));
+    }
     Ok(AdmissibleOptimum {
         optimum,
         admissibility,
@@ -113,4 +127,14 @@ pub fn optimise_admissible(
         unconstrained: Some(Box::new((free, checks))),
         report: Some(Box::new(report)),
     })
+}
+
+/// Why an optimum is not admissible: no design found meets the limits.
+pub(crate) fn infeasible_note(a: &Admissibility) -> String {
+    let names: Vec<&str> = a.violated.iter().map(|n| n.as_str()).collect();
+    format!(
+        "no design found meets the limits ({} missed; largest excess {:.3e} of the bound): the least-violating design found",
+        names.join(", "),
+        a.violation()
+    )
 }

@@ -6,7 +6,7 @@
 //! violations from the best local maxima over L. Each evaluation is the full model response (drag fixed point of
 //! SPEC section 4). The bounds are kept by the search core's folded maps
 //! (|K|, |B|, L reflected into its box), so every evaluated design is
-//! admissible; the Nelder-Mead runs and their status are the core's too.
+//! within the K, B and L bounds; the Nelder-Mead runs and their status are the core's too.
 
 use std::cell::Cell;
 
@@ -220,7 +220,12 @@ pub(crate) fn passive_unchecked(
                 Some((_, b, bv, _, _)) => {
                     let feas = viol <= settings.feasibility_tol;
                     let bfeas = *bv <= settings.feasibility_tol;
-                    (feas && !bfeas) || (feas == bfeas && e.power_w > b.power_w)
+                    // Feasible beats infeasible; among feasible designs
+                    // the larger power, among infeasible ones the smaller
+                    // violation (the least-violating design is reported).
+                    (feas && !bfeas)
+                        || (feas && bfeas && e.power_w > b.power_w)
+                        || (!feas && !bfeas && viol < *bv)
                 }
             };
             if better {

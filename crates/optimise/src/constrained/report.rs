@@ -172,7 +172,7 @@ pub fn constrained_frequency(
         push_starts(&scan[i]);
     }
     let scale_w = best.power_w.abs().max(any.power_w.abs()).max(1.0);
-    let passive = passive_global(
+    let mut passive = passive_global(
         buoy, hydro, wave, tether, limits, &starts, scale_w, settings,
     );
     // The scan may miss a narrow peak the passive search found: solve the
@@ -202,6 +202,17 @@ pub fn constrained_frequency(
             buoy, hydro, wave, tether, limits, &starts, scale_w, true, settings,
         )
     });
+    // A feasible refined design with K >= 0 is a passive design: when it
+    // absorbs more, it is the passive optimum.
+    if let Some(r) = &reactive_refined {
+        if r.feasible && r.pto.stiffness_n_m >= 0.0 && r.power_w > passive.power_w {
+            let evaluations = passive.evaluations + r.evaluations;
+            passive = PassiveOptimum {
+                evaluations,
+                ..r.clone()
+            };
+        }
+    }
     // The reactive value and the design that realises it: the SOCP's own
     // (K, B, L), or a feasible design of the full model that beats it (the
     // drag refinement; or the passive optimum, a feasible tether force too:

@@ -174,6 +174,25 @@ pub(crate) fn optimise_admissible_from(
     let (mut status, mut note) = search(&tracked, buoy, hydro, sea, problem, settings, start);
     let mut evaluations = tracked.evaluations();
     let mut best = finish(&tracked, problem, status, note.as_ref())?;
+    // Every stage's design competes (a later stage can leave a feasible
+    // basin the earlier one found): the best feasible one, else the least
+    // violating.
+    let judge = |pto: &PtoSettings| -> Result<(f64, Admissibility), OptimiseError> {
+        let r = solve_sea_response(buoy, hydro, sea, pto, drag, depth_factor)?;
+        Ok((
+            r.mean_power_w,
+            sea_checks(buoy, hydro, sea, pto, drag, limits)?,
+        ))
+    };
+    let better =
+        |a: &(f64, Admissibility), b: &(f64, Admissibility)| match (a.1.admissible, b.1.admissible)
+        {
+            (true, false) => true,
+            (true, true) => a.0 > b.0,
+            (false, false) => a.1.violation() < b.1.violation(),
+            (false, true) => false,
+        };
+    let mut chosen = (best, judge(&best)?, status, note.clone());
     for &penalty in &PENALTIES[1..] {
         // A fresh record per weight: merits of different weights differ.
         let stage = Tracked::new(merit(penalty));
@@ -189,9 +208,16 @@ pub(crate) fn optimise_admissible_from(
         );
         evaluations += stage.evaluations();
         best = finish(&stage, problem, status, note.as_ref())?;
+        let verdict = judge(&best)?;
+        if !better(&chosen.1, &verdict) {
+            chosen = (best, verdict, status, note.clone());
+        }
+    }
+    let (best, (_, admissibility), status, mut note) = chosen;
+    if !admissibility.admissible {
+        note = Some(crate::admissible::infeasible_note(&admissibility));
     }
     let response: SeaResponse = solve_sea_response(buoy, hydro, sea, &best, drag, depth_factor)?;
-    let admissibility = sea_checks(buoy, hydro, sea, &best, drag, limits)?;
     let (lower, upper) = problem.tether.at_bounds(best.tether_length_m);
     let optimum = SeaStateOptimum {
         pto: best,

@@ -107,6 +107,13 @@ pub fn optimise_sea_state_converged(
         let pto = o.optimum.pto;
         let check = grid_error(&grid, buoy, source, spectrum, &pto, drag, depth_factor)?;
         if check.error_rel <= quadrature.rel_tol || regrids == MAX_REGRIDS {
+            let mut o = o;
+            if check.error_rel > quadrature.rel_tol && o.optimum.note.is_none() {
+                o.optimum.note = Some(format!(
+                    "estimated quadrature error {:.2e} above the target {:.0e} after {MAX_REGRIDS} re-grids",
+                    check.error_rel, quadrature.rel_tol
+                ));
+            }
             return Ok(ConvergedSeaOptimum {
                 optimum: o,
                 sea: d,

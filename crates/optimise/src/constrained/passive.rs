@@ -223,9 +223,12 @@ pub(crate) fn passive_unchecked(
                     // Feasible beats infeasible; among feasible designs
                     // the larger power, among infeasible ones the smaller
                     // violation (the least-violating design is reported).
-                    (feas && !bfeas)
-                        || (feas && bfeas && e.power_w > b.power_w)
-                        || (!feas && !bfeas && viol < *bv)
+                    match (feas, bfeas) {
+                        (true, false) => true,
+                        (true, true) => e.power_w > b.power_w,
+                        (false, false) => viol < *bv,
+                        (false, true) => false,
+                    }
                 }
             };
             if better {

@@ -248,7 +248,7 @@ fn bad_sea_state_studies_are_located_input_errors() {
             bad("margin-too-large", |v| {
                 v["limits"] = serde_json::json!({"surface_margin_m": 3.0})
             }),
-            vec!["limits.surface_margin_m", "[0, d)"],
+            vec!["limits.surface_margin_m", "[0, the submergence d"],
         ),
     ];
     for (path, needles) in cases {

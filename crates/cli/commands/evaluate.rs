@@ -55,6 +55,7 @@ pub struct Args {
 struct EvaluateJson {
     #[serde(flatten)]
     evaluation: EvaluationFields,
+    pto_force_amplitude_n: f64,
     admissible: bool,
     violated: Vec<spamd_model::LimitName>,
     limit_checks: Vec<spamd_model::LimitValue>,
@@ -93,6 +94,11 @@ pub fn run(args: &Args) -> Result<(), CliError> {
     if args.json {
         let out = EvaluateJson {
             evaluation: EvaluationFields::new(&eval, &buoy, 0),
+            pto_force_amplitude_n: (spamd_model::Complex::new(
+                pto.damping_n_s_m,
+                -pto.stiffness_n_m / omega,
+            ) * eval.response.tether_velocity_m_s)
+                .norm(),
             admissible: checks.admissible,
             violated: checks.violated.clone(),
             limit_checks: checks.checks.clone(),
@@ -115,7 +121,9 @@ pub fn run(args: &Args) -> Result<(), CliError> {
         }
         say!(
             "{}",
-            if checks.admissible {
+            if checks.checks.is_empty() {
+                "no limits checked (--no-admissibility and no engineering limit)".to_string()
+            } else if checks.admissible {
                 "admissible".to_string()
             } else {
                 format!(

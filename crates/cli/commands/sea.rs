@@ -277,7 +277,7 @@ impl SeaJson {
                 self.power_w, self.capture_width_ratio, self.quadrature_error_rel, self.components
             ),
             format!(
-                "  significant (4 sigma)  surge {:.4} m, heave {:.4} m, pitch {:.3} deg, stroke {:.4} m, PTO force {:.4e} N",
+                "  significant double amplitudes (4 sigma)  surge {:.4} m, heave {:.4} m, pitch {:.3} deg, stroke {:.4} m, PTO force {:.4e} N",
                 self.surge_significant_m,
                 self.heave_significant_m,
                 self.pitch_significant_deg,
@@ -297,7 +297,9 @@ impl SeaJson {
         }
         out.push(format!(
             "  {}",
-            if self.admissible {
+            if self.limit_checks.is_empty() {
+                "no limits checked (--no-admissibility and no engineering limit)".to_string()
+            } else if self.admissible {
                 "admissible".to_string()
             } else {
                 format!(

@@ -263,7 +263,10 @@ impl Limits {
             Some(m) if !(m.is_finite() && m >= 0.0 && m < room) => Err(ModelError::InvalidInput {
                 field,
                 value: m,
-                rule: format!("must be finite and in [0, {what}) = [0, {room:.6e})"),
+                rule: format!(
+                    "must be finite and in [0, {what} = {})",
+                    crate::error::Shown(room)
+                ),
             }),
             _ => Ok(()),
         };
@@ -271,16 +274,21 @@ impl Limits {
             "taut_margin_n",
             self.taut_margin_n,
             buoy.pretension_n,
-            "F_pre",
+            "the pretension F_pre, N",
         )?;
         margin(
             "surface_margin_m",
             self.surface_margin_m,
             buoy.spec.submergence_m,
-            "d",
+            "the submergence d of the sphere's top, m",
         )?;
         if let Some(gap) = bed_gap_m(buoy) {
-            margin("bed_margin_m", self.bed_margin_m, gap, "h - d - 2r")?;
+            margin(
+                "bed_margin_m",
+                self.bed_margin_m,
+                gap,
+                "the room under the sphere h - d - 2r, m",
+            )?;
         }
         Ok(())
     }

@@ -2,6 +2,7 @@
 //! coefficient source.
 
 use spamd_model::hydro::multipole::{Multipole, MultipoleSettings};
+use spamd_model::sea::SeaDragModel;
 use spamd_model::{Buoy, BuoySpec, DragModel, Environment, HydroCoefficients, HydroSource};
 
 use super::CliError;
@@ -47,14 +48,30 @@ pub enum DragArg {
     Stochastic,
 }
 
-impl From<DragArg> for DragModel {
-    /// The regular-wave model (stochastic, a sea-state model, maps to the
-    /// amplitude linearisation it generalises; callers refuse it first).
-    fn from(d: DragArg) -> Self {
-        match d {
-            DragArg::Amplitude | DragArg::Stochastic => DragModel::Amplitude,
-            DragArg::Lorentz => DragModel::Lorentz,
-            DragArg::Off => DragModel::Off,
+impl DragArg {
+    /// The regular-wave linearisation `--drag` asks for (default
+    /// amplitude); `stochastic` belongs to sea states.
+    pub fn regular(flag: Option<DragArg>) -> Result<DragModel, CliError> {
+        match flag.unwrap_or(DragArg::Amplitude) {
+            DragArg::Amplitude => Ok(DragModel::Amplitude),
+            DragArg::Lorentz => Ok(DragModel::Lorentz),
+            DragArg::Off => Ok(DragModel::Off),
+            DragArg::Stochastic => Err(CliError::Input(
+                "--drag stochastic: the sea-state linearisation; needs --spectrum".into(),
+            )),
+        }
+    }
+
+    /// The sea-state linearisation `--drag` asks for (default stochastic);
+    /// `amplitude` and `lorentz` belong to regular waves.
+    pub fn sea(flag: Option<DragArg>) -> Result<SeaDragModel, CliError> {
+        match flag.unwrap_or(DragArg::Stochastic) {
+            DragArg::Stochastic => Ok(SeaDragModel::Stochastic),
+            DragArg::Off => Ok(SeaDragModel::Off),
+            other => Err(CliError::Input(format!(
+                "--drag {}: a regular-wave linearisation; in a sea state use stochastic or off",
+                wire_name(&Self::regular(Some(other))?)
+            ))),
         }
     }
 }

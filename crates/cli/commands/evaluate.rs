@@ -6,7 +6,7 @@ use spamd_model::{evaluate, DragSettings, Evaluation, PtoSettings, WaveCase};
 use spamd_optimise::sea_state::{sea_checks, SeaLimits};
 
 use super::common::{buoy_hydro, buoy_source, omega_flag, positive_flag, BuoyPreset, DragArg};
-use super::limits::LimitArgs;
+use super::limits::{check_lines, verdict, LimitArgs};
 use super::sea::{SeaFlags, SeaJson, SpectrumArgs};
 use super::CliError;
 use spamd_study::EvaluationFields;
@@ -76,17 +76,9 @@ pub fn run(args: &Args) -> Result<(), CliError> {
     let omega = omega_flag(args.omega.unwrap_or(f64::NAN))?;
     positive_flag("--wave-amplitude", args.wave_amplitude)?;
     let hydro = buoy_hydro(&buoy, omega)?;
-    let drag = match args.drag.unwrap_or(DragArg::Amplitude) {
-        DragArg::Stochastic => {
-            return Err(CliError::Input(
-                "--drag stochastic: the sea-state linearisation; needs --spectrum".into(),
-            ))
-        }
-        other => other,
-    };
     let wave = WaveCase {
         amplitude_m: args.wave_amplitude,
-        drag: DragSettings::with_model(drag.into()),
+        drag: DragSettings::with_model(DragArg::regular(args.drag)?),
         ..WaveCase::default()
     };
     let eval = evaluate(&buoy, &hydro, &pto, &wave).map_err(CliError::input)?;
@@ -109,34 +101,10 @@ pub fn run(args: &Args) -> Result<(), CliError> {
         );
     } else {
         print_table(&eval)?;
-        for c in &checks.checks {
-            say!(
-                "limit {:<14} {:.4e} of {:.4e} ({:.1} %){}",
-                c.name.as_str(),
-                c.value,
-                c.limit,
-                100.0 * c.ratio,
-                if c.met() { "" } else { "  VIOLATED" }
-            );
+        for line in check_lines(&checks.checks) {
+            say!("{line}");
         }
-        say!(
-            "{}",
-            if checks.checks.is_empty() {
-                "no limits checked (--no-admissibility and no engineering limit)".to_string()
-            } else if checks.admissible {
-                "admissible".to_string()
-            } else {
-                format!(
-                    "NOT ADMISSIBLE: violates {}",
-                    checks
-                        .violated
-                        .iter()
-                        .map(|n| n.as_str())
-                        .collect::<Vec<_>>()
-                        .join(", ")
-                )
-            }
-        );
+        say!("{}", verdict(&checks.checks, &checks.violated));
     }
     Ok(())
 }

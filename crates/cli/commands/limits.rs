@@ -4,7 +4,7 @@
 //! opt-in. Flatten [`LimitArgs`] into a command's `Args` and turn it into
 //! [`Limits`] with [`LimitArgs::limits`].
 
-use spamd_model::{Buoy, Limits, ModelError};
+use spamd_model::{Buoy, LimitName, LimitValue, Limits, ModelError};
 
 use super::CliError;
 
@@ -76,5 +76,33 @@ impl LimitArgs {
             other => CliError::input(other),
         })?;
         Ok(limits)
+    }
+}
+
+/// One line per limit: its value against its bound, and VIOLATED where it
+/// is not met.
+pub fn check_lines(checks: &[LimitValue]) -> impl Iterator<Item = String> + '_ {
+    checks.iter().map(|c| {
+        format!(
+            "limit {:<11} {:.4e} of {:.4e} ({:.1} %){}",
+            c.name.as_str(),
+            c.value,
+            c.limit,
+            100.0 * c.ratio,
+            if c.met() { "" } else { "  VIOLATED" }
+        )
+    })
+}
+
+/// The verdict on a design's checks: admissible, not (naming the limits it
+/// misses), or nothing checked.
+pub fn verdict(checks: &[LimitValue], violated: &[LimitName]) -> String {
+    if checks.is_empty() {
+        "no limits checked (--no-admissibility and no engineering limit)".to_string()
+    } else if violated.is_empty() {
+        "admissible".to_string()
+    } else {
+        let names: Vec<&str> = violated.iter().map(|n| n.as_str()).collect();
+        format!("NOT ADMISSIBLE: violates {}", names.join(", "))
     }
 }

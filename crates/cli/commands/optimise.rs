@@ -14,6 +14,7 @@ use spamd_optimise::sea_state::{
 use super::common::{
     buoy_hydro, buoy_source, omega_flag, positive_flag, wire_name, BuoyPreset, DragArg,
 };
+use super::limits::check_lines;
 use super::sea::{SeaFlags, SeaJson, SpectrumArgs};
 use spamd_optimise::constrained::{ConstrainedError, ConstrainedSettings};
 use spamd_optimise::Tether;
@@ -342,17 +343,10 @@ pub fn run(args: &Args) -> Result<(), CliError> {
     let omega = omega_flag(args.omega.unwrap_or(f64::NAN))?;
     positive_flag("--wave-amplitude", args.wave_amplitude)?;
     let hydro = buoy_hydro(&buoy, omega)?;
-    let drag = match args.drag.unwrap_or(DragArg::Amplitude) {
-        DragArg::Stochastic => {
-            return Err(CliError::Input(
-                "--drag stochastic: the sea-state linearisation; needs --spectrum".into(),
-            ))
-        }
-        other => other,
-    };
+    let drag = DragArg::regular(args.drag)?;
     let wave = WaveCase {
         amplitude_m: args.wave_amplitude,
-        drag: DragSettings::with_model(drag.into()),
+        drag: DragSettings::with_model(drag),
         ..WaveCase::default()
     };
     let method = match args.method {
@@ -396,7 +390,7 @@ pub fn run(args: &Args) -> Result<(), CliError> {
             omega_rad_s: omega,
             buoy: args.buoy.name(),
             method,
-            drag: spamd_model::DragModel::from(drag),
+            drag,
             wave_amplitude_m: args.wave_amplitude,
             tether_bounds_m: match problem.tether {
                 Tether::Fixed { .. } => None,
@@ -457,7 +451,7 @@ pub fn run(args: &Args) -> Result<(), CliError> {
             Method::NelderMead => "Nelder-Mead",
             Method::Lbfgs => "L-BFGS",
         },
-        wire_name(&spamd_model::DragModel::from(drag))
+        wire_name(&drag)
     );
     say!(
         "  {}",
@@ -506,15 +500,8 @@ pub fn run(args: &Args) -> Result<(), CliError> {
         m.stroke_amplitude_m,
         m.pto_force_amplitude_n
     );
-    for c in &best.admissibility.checks {
-        say!(
-            "  limit {:<11} {:.4e} of {:.4e} ({:.1} %){}",
-            c.name.as_str(),
-            c.value,
-            c.limit,
-            100.0 * c.ratio,
-            if c.met() { "" } else { "  VIOLATED" }
-        );
+    for line in check_lines(&best.admissibility.checks) {
+        say!("  {line}");
     }
     say!(
         "  modes             {:.4}, {:.4}, {:.4} rad/s; psi {:.2} deg; regime {}",

@@ -5,12 +5,13 @@
 
 use spamd_model::limits::{Admissibility, SeaStatistic};
 use spamd_model::sea::{
-    ParametricSpectrum, PeriodKind, SeaDragModel, SeaDragSettings, SeaResponse, SpectralQuadrature,
-    Spectrum, SpectrumShape,
+    ParametricSpectrum, PeriodKind, SeaDragSettings, SeaResponse, SpectralQuadrature, Spectrum,
+    SpectrumShape,
 };
 use spamd_model::{LimitName, LimitValue, PtoSettings};
 
 use super::common::{positive_flag, DragArg};
+use super::limits::{check_lines, verdict};
 use super::CliError;
 
 /// Spectrum shapes as flag values.
@@ -146,16 +147,7 @@ impl SpectrumArgs {
                 "--quadrature-tol: must be in [1e-6, 0.1], got {tol}"
             )));
         }
-        let model = match drag {
-            None | Some(DragArg::Stochastic) => SeaDragModel::Stochastic,
-            Some(DragArg::Off) => SeaDragModel::Off,
-            Some(other) => {
-                return Err(CliError::Input(format!(
-                    "--drag {}: a regular-wave linearisation; in a sea state use stochastic or off",
-                    super::common::wire_name(&spamd_model::DragModel::from(other))
-                )))
-            }
-        };
+        let model = DragArg::sea(drag)?;
         Ok(Some(SeaFlags {
             spectrum: Spectrum::Parametric(p),
             statistic,
@@ -285,33 +277,8 @@ impl SeaJson {
                 self.pto_force_significant_n
             ),
         ];
-        for c in &self.limit_checks {
-            out.push(format!(
-                "  limit {:<11} {:.4e} of {:.4e} ({:.1} %){}",
-                c.name.as_str(),
-                c.value,
-                c.limit,
-                100.0 * c.ratio,
-                if c.met() { "" } else { "  VIOLATED" }
-            ));
-        }
-        out.push(format!(
-            "  {}",
-            if self.limit_checks.is_empty() {
-                "no limits checked (--no-admissibility and no engineering limit)".to_string()
-            } else if self.admissible {
-                "admissible".to_string()
-            } else {
-                format!(
-                    "NOT ADMISSIBLE: violates {}",
-                    self.violated
-                        .iter()
-                        .map(|n| n.as_str())
-                        .collect::<Vec<_>>()
-                        .join(", ")
-                )
-            }
-        ));
+        out.extend(check_lines(&self.limit_checks).map(|l| format!("  {l}")));
+        out.push(format!("  {}", verdict(&self.limit_checks, &self.violated)));
         out
     }
 }

@@ -63,12 +63,9 @@ pub fn optimise_admissible(
     constrained: &ConstrainedSettings,
     always_report: bool,
 ) -> Result<AdmissibleOptimum, ConstrainedError> {
-    limits.validate(buoy).map_err(|e| match e {
-        spamd_model::ModelError::InvalidInput { field, value, rule } => {
-            ConstrainedError::InvalidLimit { field, value, rule }
-        }
-        other => ConstrainedError::Model(other),
-    })?;
+    limits
+        .validate(buoy)
+        .map_err(ConstrainedError::from_limit)?;
     let free = optimise_frequency(buoy, hydro, wave, problem, settings)?;
     let checks = regular_checks(buoy, limits, &free.evaluation.response, &free.pto);
     let fixed = problem.stiffness.fixed().is_some() || problem.damping.fixed().is_some();

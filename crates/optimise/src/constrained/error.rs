@@ -35,6 +35,19 @@ pub enum ConstrainedError {
     Model(#[from] ModelError),
 }
 
+impl ConstrainedError {
+    /// An error of [`Limits::validate`](super::Limits::validate): a bad
+    /// limit, whose field names the limit.
+    pub(crate) fn from_limit(e: ModelError) -> Self {
+        match e {
+            ModelError::InvalidInput { field, value, rule } => {
+                ConstrainedError::InvalidLimit { field, value, rule }
+            }
+            other => ConstrainedError::Model(other),
+        }
+    }
+}
+
 impl From<OptimiseError> for ConstrainedError {
     /// An invalid tether range or length (the only optimiser input the
     /// constrained solves share) is an invalid setting.

@@ -2,7 +2,7 @@
 //! inputs.
 
 use serde::{Deserialize, Serialize};
-use spamd_model::{Buoy, HydroCoefficients, ModelError, WaveCase};
+use spamd_model::{Buoy, HydroCoefficients, WaveCase};
 
 use super::error::ConstrainedError;
 use super::limits::Limits;
@@ -74,12 +74,9 @@ pub(crate) fn validate_inputs(
     limits: &Limits,
     settings: &ConstrainedSettings,
 ) -> Result<(), ConstrainedError> {
-    limits.validate(buoy).map_err(|e| match e {
-        ModelError::InvalidInput { field, value, rule } => {
-            ConstrainedError::InvalidLimit { field, value, rule }
-        }
-        other => ConstrainedError::Model(other),
-    })?;
+    limits
+        .validate(buoy)
+        .map_err(ConstrainedError::from_limit)?;
     let bad = |field, value: f64, rule: &str| ConstrainedError::InvalidSetting {
         field,
         value,

@@ -11,7 +11,7 @@
 
 use serde::Serialize;
 use spamd_model::limits::{Admissibility, Limits, SeaStatistic};
-use spamd_model::sea::{solve_sea_response, DiscreteSea, SeaDragSettings, SeaResponse, SeaSystem};
+use spamd_model::sea::{DiscreteSea, SeaDragSettings, SeaResponse, SeaSolution, SeaSystem};
 use spamd_model::{Buoy, DepthFactor, HydroCoefficients, ModelError, PtoSettings};
 
 use super::{finish, optimise_sea_state_from, search, SeaPower, SeaStateOptimum, SeaStateSettings};
@@ -59,11 +59,25 @@ pub fn sea_checks(
     drag: &SeaDragSettings,
     limits: &SeaLimits,
 ) -> Result<Admissibility, ModelError> {
+    let (system, solution) = solved(buoy, hydro, sea, pto, drag)?;
+    Ok(system.limit_checks(buoy, &solution, &limits.limits, limits.statistic))
+}
+
+/// The system of `pto` in `sea` and its drag fixed point from scratch (as
+/// [`spamd_model::sea::solve_sea_response`] solves it).
+fn solved(
+    buoy: &Buoy,
+    hydro: &[HydroCoefficients],
+    sea: &DiscreteSea,
+    pto: &PtoSettings,
+    drag: &SeaDragSettings,
+) -> Result<(SeaSystem, SeaSolution), ModelError> {
+    drag.validate()?;
     let system = SeaSystem::new(buoy, hydro, sea, pto)?;
     let solution = system
         .solve(drag, None)
         .ok_or_else(|| ModelError::InvalidDesign("singular impedance matrix".into()))?;
-    Ok(system.limit_checks(buoy, &solution, &limits.limits, limits.statistic))
+    Ok((system, solution))
 }
 
 /// Sea-state power minus the penalty of the limits' violations.
@@ -177,21 +191,23 @@ pub(crate) fn optimise_admissible_from(
     // Every stage's design competes (a later stage can leave a feasible
     // basin the earlier one found): the best feasible one, else the least
     // violating.
-    let judge = |pto: &PtoSettings| -> Result<(f64, Admissibility), OptimiseError> {
-        let r = solve_sea_response(buoy, hydro, sea, pto, drag, depth_factor)?;
+    // The response and the checks from one fixed point.
+    let judge = |pto: &PtoSettings| -> Result<(SeaResponse, Admissibility), OptimiseError> {
+        let (system, solution) = solved(buoy, hydro, sea, pto, drag)?;
         Ok((
-            r.mean_power_w,
-            sea_checks(buoy, hydro, sea, pto, drag, limits)?,
+            system.statistics(buoy, &solution, depth_factor),
+            system.limit_checks(buoy, &solution, &limits.limits, limits.statistic),
         ))
     };
-    let better =
-        |a: &(f64, Admissibility), b: &(f64, Admissibility)| match (a.1.admissible, b.1.admissible)
-        {
-            (true, false) => true,
-            (true, true) => a.0 > b.0,
-            (false, false) => a.1.violation() < b.1.violation(),
-            (false, true) => false,
-        };
+    let better = |a: &(SeaResponse, Admissibility), b: &(SeaResponse, Admissibility)| match (
+        a.1.admissible,
+        b.1.admissible,
+    ) {
+        (true, false) => true,
+        (true, true) => a.0.mean_power_w > b.0.mean_power_w,
+        (false, false) => a.1.violation() < b.1.violation(),
+        (false, true) => false,
+    };
     let mut chosen = (best, judge(&best)?, status, note.clone());
     for &penalty in &PENALTIES[1..] {
         // A fresh record per weight: merits of different weights differ.
@@ -213,11 +229,10 @@ pub(crate) fn optimise_admissible_from(
             chosen = (best, verdict, status, note.clone());
         }
     }
-    let (best, (_, admissibility), status, mut note) = chosen;
+    let (best, (response, admissibility), status, mut note) = chosen;
     if !admissibility.admissible {
         note = Some(crate::admissible::infeasible_note(&admissibility));
     }
-    let response: SeaResponse = solve_sea_response(buoy, hydro, sea, &best, drag, depth_factor)?;
     let (lower, upper) = problem.tether.at_bounds(best.tether_length_m);
     let optimum = SeaStateOptimum {
         pto: best,

@@ -7,7 +7,7 @@ use std::sync::{Arc, Mutex};
 use std::time::{Duration, Instant};
 
 use indicatif::{ProgressBar, ProgressStyle};
-use spamd_study::{merge, parse_study, run_study, Progress, RunOptions, Shard, StudyError};
+use spamd_study::{merge, parse_study, Progress, RunOptions, Shard, StudyError};
 
 use super::CliError;
 
@@ -131,21 +131,15 @@ pub fn run(args: &RunArgs) -> Result<(), CliError> {
         shard: args.shard,
         threads: args.threads,
     };
-    // Warnings about how the file was read, before the run (a run fails
-    // on the same file with the same error, so a bad file stops here).
+    // Validated once: its warnings are shown before the run.
     let study = parse_study(&text, &args.study.display().to_string()).map_err(study_error)?;
     for w in study.warnings() {
         note!("warning: {w}");
     }
     let progress = TerminalProgress::new(args.quiet);
-    let report = run_study(
-        &text,
-        &args.study.display().to_string(),
-        &options,
-        &progress,
-        &cancel,
-    )
-    .map_err(study_error)?;
+    let report = study
+        .run(&options, &progress, &cancel)
+        .map_err(study_error)?;
     // Always, also with --quiet: the one line a batch job log needs.
     {
         note!(

@@ -47,14 +47,27 @@ pub fn run_study(
     progress: &dyn Progress,
     cancel: &AtomicBool,
 ) -> Result<RunReport, StudyError> {
-    let study = parse_study(text, file)?;
-    let job = engine::Job {
-        text,
-        options,
-        progress,
-        cancel,
-    };
-    study.section.run(&study.common, &job)
+    parse_study(text, file)?.run(options, progress, cancel)
+}
+
+impl Study {
+    /// Runs this study into `options.out_dir` (as [`run_study`] does with
+    /// its text, without validating it again: a caller that validated the
+    /// file first, to show its warnings, need not read its inputs twice).
+    pub fn run(
+        &self,
+        options: &RunOptions,
+        progress: &dyn Progress,
+        cancel: &AtomicBool,
+    ) -> Result<RunReport, StudyError> {
+        let job = engine::Job {
+            text: &self.text,
+            options,
+            progress,
+            cancel,
+        };
+        self.section.run(&self.common, &job)
+    }
 }
 
 /// Merges complete shard folders of one study into `out`, writing exactly

@@ -22,6 +22,8 @@ pub(crate) use validate::{common, designs, root, values, Ctx};
 
 /// A validated study, ready to plan and run.
 pub struct Study {
+    /// The file's text as validated (a run copies and hashes it).
+    pub(crate) text: String,
     pub(crate) kind: StudyKind,
     pub(crate) common: Common,
     pub(crate) section: Box<dyn Erased>,
@@ -91,6 +93,7 @@ fn parse_with(cx: Ctx<'_>) -> Result<Study, StudyError> {
     })?;
     let (common, section) = section;
     Ok(Study {
+        text: text.to_string(),
         kind,
         common,
         section,

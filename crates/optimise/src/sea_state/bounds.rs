@@ -489,9 +489,10 @@ impl<'a> Ctx<'a> {
         self.sea.components[i].amplitude_m
     }
 
-    /// The reactive bound at one tether length: the drag and kappa fixed
-    /// points around the cone program in the forces.
-    fn reactive_at(&self, l: f64) -> SeaReactiveBound {
+    /// The systems of the active components without a PTO at tether length
+    /// `l`, and the stochastic drag scale sqrt(8/pi) 1/2 rho C_D S (0 with
+    /// drag off).
+    fn systems(&self, l: f64) -> (Vec<LinearSystem>, f64) {
         let pto = PtoSettings {
             stiffness_n_m: 0.0,
             damping_n_s_m: 0.0,
@@ -502,10 +503,17 @@ impl<'a> Ctx<'a> {
             .iter()
             .map(|&i| LinearSystem::new(self.buoy, &self.hydro[i], &pto, self.amplitude(i)))
             .collect();
-        let scale = match self.drag.model {
-            SeaDragModel::Stochastic => STOCHASTIC_DRAG_FACTOR * systems[0].drag_scale_kg_m,
-            SeaDragModel::Off => 0.0,
+        let scale = match (self.drag.model, systems.first()) {
+            (SeaDragModel::Stochastic, Some(s)) => STOCHASTIC_DRAG_FACTOR * s.drag_scale_kg_m,
+            _ => 0.0,
         };
+        (systems, scale)
+    }
+
+    /// The reactive bound at one tether length: the drag and kappa fixed
+    /// points around the cone program in the forces.
+    fn reactive_at(&self, l: f64) -> SeaReactiveBound {
+        let (systems, scale) = self.systems(l);
         let omegas: Vec<f64> = self.active.iter().map(|&i| self.omega(i)).collect();
         let mut kappa = vec![self.kappa0; self.entries.len()];
         let init = self.drag.initial_velocity_m_s;
@@ -854,21 +862,9 @@ impl<'a> Ctx<'a> {
     /// the stacked 3-DOF velocities (drag exact, no damper loop).
     fn any_force(&self) -> SeaAnyForceBound {
         let lever = self.buoy.pitch_lever_m();
-        let pto = PtoSettings {
-            stiffness_n_m: 0.0,
-            damping_n_s_m: 0.0,
-            tether_length_m: self.buoy.radius_m(),
-        };
-        let systems: Vec<LinearSystem> = self
-            .active
-            .iter()
-            .map(|&i| LinearSystem::new(self.buoy, &self.hydro[i], &pto, self.amplitude(i)))
-            .collect();
+        // L does not enter the motion's power or limits; any valid L.
         // c sqrt(8/pi): the mean drag loss is drag_c sigma_v^3 per DOF.
-        let drag_c = match self.drag.model {
-            SeaDragModel::Stochastic => STOCHASTIC_DRAG_FACTOR * systems[0].drag_scale_kg_m,
-            SeaDragModel::Off => 0.0,
-        };
+        let (systems, drag_c) = self.systems(self.buoy.radius_m());
         let damping: Vec<[f64; 2]> = self
             .active
             .iter()

@@ -115,27 +115,7 @@ impl<'a> Sweep<'a> {
     /// that miss a limit and over the generic points whose optimum misses
     /// one; none when every optimum is admissible.
     fn inadmissible(&self, f: impl Fn(&OptimumFields) -> f64) -> Vec<Marks> {
-        let mut points = Vec::new();
-        let mut names = Vec::new();
-        for r in &self.recs {
-            if !r.admissible {
-                points.push((omega(r), f(&r.optimum)));
-                names.extend(r.violated.iter());
-            }
-            if let (Some(g), Some(false)) = (&r.generic, r.generic_admissible) {
-                points.push((omega(r), f(g)));
-            }
-        }
-        if points.is_empty() {
-            return Vec::new();
-        }
-        vec![Marks::new(
-            inadmissible_label(names),
-            points,
-            MarkerShape::Cross,
-            INADMISSIBLE,
-        )
-        .sized(7)]
+        inadmissible_marks(&self.recs, omega, f)
     }
 
     /// This panel with the inadmissible optima of `f` marked.
@@ -478,4 +458,35 @@ fn fig18(s: &Sweep<'_>, name: &str, note: &str) -> Figure {
         cols: 3,
         panel_px: (620, 500),
     }
+}
+
+/// Red crosses at (`x`, `f` of the optimum) over the records whose optimum
+/// misses a limit, the SPAMD's and the generic buoy's, the legend naming
+/// the limits missed; none when every optimum is admissible.
+pub(crate) fn inadmissible_marks(
+    recs: &[&OptimumBody],
+    x: impl Fn(&OptimumBody) -> f64,
+    f: impl Fn(&OptimumFields) -> f64,
+) -> Vec<Marks> {
+    let mut points = Vec::new();
+    let mut names = Vec::new();
+    for r in recs {
+        if !r.admissible {
+            points.push((x(r), f(&r.optimum)));
+            names.extend(r.violated.iter());
+        }
+        if let (Some(g), Some(false)) = (&r.generic, r.generic_admissible) {
+            points.push((x(r), f(g)));
+        }
+    }
+    if points.is_empty() {
+        return Vec::new();
+    }
+    vec![Marks::new(
+        inadmissible_label(names),
+        points,
+        MarkerShape::Cross,
+        INADMISSIBLE,
+    )
+    .sized(7)]
 }

@@ -9,13 +9,9 @@ use plotters::style::RGBColor;
 
 use crate::engine::Record;
 use crate::error::StudyError;
-use crate::figure::axes::{
-    Figure, MarkerShape, Marks, Panel, Series, Stroke, GENERIC, INADMISSIBLE, PALETTE, REFERENCE,
-    SPAMD,
-};
-use crate::figure::{
-    has_data, inadmissible_label, tag, variant_bodies, variant_tag, xy, Figures, UNCONSTRAINED,
-};
+use crate::figure::axes::{Figure, Panel, Series, Stroke, GENERIC, PALETTE, REFERENCE, SPAMD};
+use crate::figure::{has_data, tag, variant_bodies, variant_tag, xy, Figures, UNCONSTRAINED};
+use crate::kinds::frequency_sweep::figures::inadmissible_marks;
 use crate::kinds::frequency_sweep::OptimumBody;
 use crate::records::OptimumFields;
 use crate::study::Common;
@@ -224,7 +220,7 @@ fn figure(
                 .widened(1),
         );
     }
-    let d_marks = inadmissible_marks(recs, l_over_r);
+    let d_marks = inadmissible_marks(recs, l_over_r, |o| o.evaluation.rcw);
     let panel = |title: &str, y: &str, series: Vec<Series>| Panel {
         title: title.into(),
         x_label: L_OVER_R.into(),
@@ -267,30 +263,4 @@ fn figure(
         cols: 2,
         panel_px: (760, 520),
     }
-}
-
-/// Red crosses over the RCW of the optima that miss a limit (the SPAMD's
-/// and the generic buoy's), at x = `x(record)`; none when all are admissible.
-fn inadmissible_marks(recs: &[&OptimumBody], x: impl Fn(&OptimumBody) -> f64) -> Vec<Marks> {
-    let mut points = Vec::new();
-    let mut names = Vec::new();
-    for b in recs {
-        if !b.admissible {
-            points.push((x(b), b.optimum.evaluation.rcw));
-            names.extend(b.violated.iter());
-        }
-        if let (Some(g), Some(false)) = (&b.generic, b.generic_admissible) {
-            points.push((x(b), g.evaluation.rcw));
-        }
-    }
-    if points.is_empty() {
-        return Vec::new();
-    }
-    vec![Marks::new(
-        inadmissible_label(names),
-        points,
-        MarkerShape::Cross,
-        INADMISSIBLE,
-    )
-    .sized(7)]
 }

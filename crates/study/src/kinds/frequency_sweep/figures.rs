@@ -6,17 +6,15 @@
 
 use spamd_optimise::passive::Regime;
 
+use super::marks::inadmissible_marks;
 use super::record::{OptimumBody, UnconstrainedFields};
 use super::summary::FrequencySummary;
 use crate::engine::Record;
 use crate::error::StudyError;
 use crate::figure::axes::{
-    regime_bands, Band, Figure, MarkerShape, Marks, Panel, Series, Stroke, GENERIC, INADMISSIBLE,
-    PALETTE, REFERENCE, SPAMD,
+    regime_bands, Band, Figure, Marks, Panel, Series, Stroke, GENERIC, PALETTE, REFERENCE, SPAMD,
 };
-use crate::figure::{
-    has_data, inadmissible_label, variant_bodies, variant_tag, xy, Figures, UNCONSTRAINED,
-};
+use crate::figure::{has_data, variant_bodies, variant_tag, xy, Figures, UNCONSTRAINED};
 use crate::kinds::tether_sweep::figures::{COMPONENTS, COMPONENT_COLORS, MODE_COLORS};
 use crate::records::OptimumFields;
 use crate::study::Common;
@@ -458,35 +456,4 @@ fn fig18(s: &Sweep<'_>, name: &str, note: &str) -> Figure {
         cols: 3,
         panel_px: (620, 500),
     }
-}
-
-/// Red crosses at (`x`, `f` of the optimum) over the records whose optimum
-/// misses a limit, the SPAMD's and the generic buoy's, the legend naming
-/// the limits missed; none when every optimum is admissible.
-pub(crate) fn inadmissible_marks(
-    recs: &[&OptimumBody],
-    x: impl Fn(&OptimumBody) -> f64,
-    f: impl Fn(&OptimumFields) -> f64,
-) -> Vec<Marks> {
-    let mut points = Vec::new();
-    let mut names = Vec::new();
-    for r in recs {
-        if !r.admissible {
-            points.push((x(r), f(&r.optimum)));
-            names.extend(r.violated.iter());
-        }
-        if let (Some(g), Some(false)) = (&r.generic, r.generic_admissible) {
-            points.push((x(r), f(g)));
-        }
-    }
-    if points.is_empty() {
-        return Vec::new();
-    }
-    vec![Marks::new(
-        inadmissible_label(names),
-        points,
-        MarkerShape::Cross,
-        INADMISSIBLE,
-    )
-    .sized(7)]
 }

@@ -5,6 +5,7 @@
 //! also what `tether_sweep` (L fixed) and `design_sweep` run.
 
 pub(crate) mod figures;
+pub(crate) mod marks;
 mod record;
 mod solve;
 mod summary;

@@ -11,7 +11,7 @@ use crate::engine::Record;
 use crate::error::StudyError;
 use crate::figure::axes::{Figure, Panel, Series, Stroke, GENERIC, PALETTE, REFERENCE, SPAMD};
 use crate::figure::{has_data, tag, variant_bodies, variant_tag, xy, Figures, UNCONSTRAINED};
-use crate::kinds::frequency_sweep::figures::inadmissible_marks;
+use crate::kinds::frequency_sweep::marks::inadmissible_marks;
 use crate::kinds::frequency_sweep::OptimumBody;
 use crate::records::OptimumFields;
 use crate::study::Common;

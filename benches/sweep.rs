@@ -49,6 +49,7 @@ fn timed_run(text: &str, tag: &str, threads: usize) -> Duration {
     let options = RunOptions {
         out_dir: out_dir.clone(),
         resume: false,
+        force: false,
         shard: None,
         threads: Some(threads),
     };

@@ -84,9 +84,14 @@ const ABS_FLOOR: f64 = 1e-12;
 /// is looked up under its new one. Renames planned: `status` ->
 /// `drag_status` (evaluation/optimum records) and `status` ->
 /// `simulation_status` (time-domain records); `status` is not a golden
-/// field, so no mapping is needed yet.
+/// field, so no mapping is needed for it. Record layout 3 calls the
+/// sea-state RCW `rcw`, as every other record does (it was
+/// `capture_width_ratio`, and its matrix `capture_width_ratio_matrix`).
 fn lookup<'a>(record: &'a Value, key: &str) -> Option<&'a Value> {
-    const RENAMED: &[(&str, &str)] = &[];
+    const RENAMED: &[(&str, &str)] = &[
+        ("capture_width_ratio", "rcw"),
+        ("capture_width_ratio_matrix", "rcw_matrix"),
+    ];
     key.split('.').try_fold(record, |obj, seg| {
         obj.get(seg).or_else(|| {
             RENAMED

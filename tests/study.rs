@@ -422,6 +422,11 @@ fn default_tether_range_fits_the_generic_counterpart_too() {
     assert!(record["q"].as_f64().unwrap() > 1.0);
 }
 
+/// The record layout this build writes (docs/OUTPUTS.md section 2).
+fn spamd_study_record_version() -> u64 {
+    3
+}
+
 #[test]
 fn folders_of_record_version_1_are_refused_by_resume_merge_and_plot() {
     // A complete run, then its manifest made to look like one written
@@ -433,10 +438,11 @@ fn folders_of_record_version_1_are_refused_by_resume_merge_and_plot() {
     let manifest = dir.join("manifest.json");
     let mut m: serde_json::Value =
         serde_json::from_str(&fs::read_to_string(&manifest).unwrap()).unwrap();
-    assert_eq!(m["record_version"], 2);
+    assert_eq!(m["record_version"], spamd_study_record_version());
     m.as_object_mut().unwrap().remove("record_version");
     fs::write(&manifest, m.to_string()).unwrap();
-    let needles = ["layout version 1", "version 2"];
+    let current = format!("version {}", spamd_study_record_version());
+    let needles = ["layout version 1", current.as_str()];
     assert_input_error(&["run", &study, "--out", &d, "--resume"], &needles);
     let merged = tmp("record-v1-merged").display().to_string();
     assert_input_error(&["merge", &d, "--out", &merged], &needles);

@@ -29,6 +29,7 @@ pub mod optimise;
 pub mod plot;
 pub mod sea;
 pub mod study;
+pub mod table;
 
 use std::fmt;
 

@@ -177,7 +177,7 @@ pub struct SeaJson {
     /// Mean absorbed power, W.
     pub power_w: f64,
     /// Capture width ratio.
-    pub capture_width_ratio: f64,
+    pub rcw: f64,
     /// Incident power per metre of crest, W/m.
     pub incident_power_w_m: f64,
     /// 4 sigma of surge, m.
@@ -231,7 +231,7 @@ impl SeaJson {
             pto_damping_n_s_m: pto.damping_n_s_m,
             tether_length_m: pto.tether_length_m,
             power_w: response.mean_power_w,
-            capture_width_ratio: response.capture_width_ratio,
+            rcw: response.rcw,
             incident_power_w_m: response.incident_power_w_m,
             surge_significant_m: response.surge_significant_m,
             heave_significant_m: response.heave_significant_m,
@@ -266,7 +266,7 @@ impl SeaJson {
             ),
             format!(
                 "  mean power        {:.6e} W (CWR {:.6}; quadrature error {:.1e}, {} components)",
-                self.power_w, self.capture_width_ratio, self.quadrature_error_rel, self.components
+                self.power_w, self.rcw, self.quadrature_error_rel, self.components
             ),
             format!(
                 "  significant double amplitudes (4 sigma)  surge {:.4} m, heave {:.4} m, pitch {:.3} deg, stroke {:.4} m, PTO force {:.4e} N",

@@ -92,8 +92,13 @@ pub struct RunArgs {
     #[arg(long)]
     threads: Option<usize>,
     /// Continue an interrupted run in --out with only the missing cases.
-    #[arg(long)]
+    #[arg(long, conflicts_with = "force")]
     resume: bool,
+    /// Overwrite the spamd run already in --out (its records, summary and
+    /// figures are deleted first). A folder that is not a spamd run is
+    /// still refused.
+    #[arg(long)]
+    force: bool,
     /// Run shard K of N (1-based), e.g. 2/8.
     #[arg(long, value_parser = Shard::parse)]
     shard: Option<Shard>,
@@ -128,6 +133,7 @@ pub fn run(args: &RunArgs) -> Result<(), CliError> {
     let options = RunOptions {
         out_dir: out.clone(),
         resume: args.resume,
+        force: args.force,
         shard: args.shard,
         threads: args.threads,
     };
@@ -171,10 +177,34 @@ pub fn run(args: &RunArgs) -> Result<(), CliError> {
             report.failed
         )));
     }
-    if args.plots && args.shard.is_some() {
-        note!("--plots: a shard holds part of the study; merge the shards, then run spamd plot");
-    } else if args.plots {
+    if let Some(shard) = args.shard {
+        note!(
+            "shard {shard} holds part of the study: merge the shards (spamd merge) for its summary{}",
+            if args.plots { " and figures (then spamd plot)" } else { "" }
+        );
+        return Ok(());
+    }
+    if let Some(table) = &report.table {
+        say!("");
+        for line in super::table::render(table) {
+            say!("{line}");
+        }
+        say!("");
+    }
+    say!(
+        "files: {}, {}, {}",
+        out.join("summary.json").display(),
+        out.join("results.csv").display(),
+        out.join("results.jsonl").display()
+    );
+    if args.plots {
+        say!("figures:");
         super::plot::render_and_print(&out)?;
+    } else {
+        say!(
+            "figures: add --plots, or run spamd plot {}",
+            out.display()
+        );
     }
     Ok(())
 }

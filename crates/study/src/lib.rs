@@ -29,7 +29,10 @@ use std::sync::atomic::AtomicBool;
 
 use engine::output::{read_manifest, RunState, STUDY_COPY};
 
-pub use engine::{NoProgress, Progress, RunOptions, RunReport, Shard, MAX_THREADS, RECORD_VERSION};
+pub use engine::{
+    Cell, Column, NoProgress, Progress, RunOptions, RunReport, Shard, SummaryTable, MAX_TABLE_ROWS,
+    MAX_THREADS, RECORD_VERSION,
+};
 pub use error::StudyError;
 pub use figure::Rendered;
 pub use file::{MAX_STUDY_BYTES, SCHEMA_VERSION};

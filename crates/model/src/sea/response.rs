@@ -117,7 +117,7 @@ pub struct SeaResponse {
     /// Incident power per metre of crest J = sum_i rho g c_g,i a_i^2 / 2, W/m.
     pub incident_power_w_m: f64,
     /// Capture width ratio P / (J 2 r).
-    pub capture_width_ratio: f64,
+    pub rcw: f64,
     /// 4 sigma of the surge displacement, m.
     pub surge_significant_m: f64,
     /// 4 sigma of the heave displacement, m.
@@ -363,7 +363,7 @@ impl SeaSystem {
             mean_power_w: power.total_w,
             power,
             incident_power_w_m: incident,
-            capture_width_ratio: power.total_w / (incident * 2.0 * self.radius_m),
+            rcw: power.total_w / (incident * 2.0 * self.radius_m),
             surge_significant_m: sig(var[0]),
             heave_significant_m: sig(var[1]),
             pitch_significant_rad: sig(var[2]),

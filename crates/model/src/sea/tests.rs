@@ -197,7 +197,7 @@ fn analytic_single_bin_sea_is_the_regular_wave_without_drag() {
             DepthFactor::GroupVelocity,
         );
         assert!((r.incident_power_w_m / flux.power_per_metre_w_m - 1.0).abs() < 1e-12);
-        assert!((r.capture_width_ratio - flux.rcw(reg.power.total_w, 5.0)).abs() < 1e-12);
+        assert!((r.rcw - flux.rcw(reg.power.total_w, 5.0)).abs() < 1e-12);
     }
 }
 
@@ -354,7 +354,7 @@ fn analytic_power_scales_with_hs_squared_without_drag() {
         )
         .unwrap();
         assert!((r.mean_power_w / (f * f * r1.mean_power_w) - 1.0).abs() < 1e-12);
-        assert!((r.capture_width_ratio / r1.capture_width_ratio - 1.0).abs() < 1e-12);
+        assert!((r.rcw / r1.rcw - 1.0).abs() < 1e-12);
         assert!((r.stroke_significant_m / (f * r1.stroke_significant_m) - 1.0).abs() < 1e-12);
     }
     // Parametric spectra scale exactly too.

@@ -36,6 +36,9 @@ pub fn classify_regime(optimum: &Optimum, omega_rad_s: f64, tol: f64) -> Regime 
 pub struct RegimeBoundary {
     /// Midpoint between the two frequencies, rad/s.
     pub omega_rad_s: f64,
+    /// Half the spacing of the two frequencies, rad/s: the boundary lies
+    /// somewhere in `omega_rad_s` +- this (the sampling resolves no better).
+    pub half_spacing_rad_s: f64,
     /// Regime at the lower frequency.
     pub from: Regime,
     /// Regime at the higher frequency.
@@ -50,6 +53,7 @@ pub fn regime_boundaries(points: &[(f64, Regime)]) -> Vec<RegimeBoundary> {
         .filter(|w| w[0].1 != w[1].1)
         .map(|w| RegimeBoundary {
             omega_rad_s: 0.5 * (w[0].0 + w[1].0),
+            half_spacing_rad_s: 0.5 * (w[1].0 - w[0].0).abs(),
             from: w[0].1,
             to: w[1].1,
         })

@@ -55,7 +55,7 @@ fn regress_sea_state_optimum_is_a_local_maximum() {
         "sea-state optimum: {:?} P = {:.4e} W, CWR = {:.4}, {} evaluations, {:?}, {:.0} ms",
         o.pto,
         o.response.mean_power_w,
-        o.response.capture_width_ratio,
+        o.response.rcw,
         o.evaluations,
         o.status,
         t0.elapsed().as_secs_f64() * 1e3

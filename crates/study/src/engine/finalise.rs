@@ -15,6 +15,7 @@ use super::output::{flatten, write_atomic, RESULTS_CSV, RESULTS_JSONL, SUMMARY};
 use super::record::Record;
 use super::stream::{sorted_entries, Entry, Lines};
 use super::summary::{summary_text, VariantHeader, VariantSummary};
+use super::table::SummaryTable;
 use crate::error::StudyError;
 use crate::kinds::kind::Kind;
 use crate::study::common::Common;
@@ -74,6 +75,15 @@ impl<'a, K: Kind> Digester<'a, K> {
     }
 }
 
+/// What finalising a folder found: the failed cases and the summary's
+/// terminal table.
+pub(crate) struct Finalised {
+    /// Records that carry an `error`.
+    pub failed: usize,
+    /// The summary as a table.
+    pub table: SummaryTable,
+}
+
 /// Writes the final files of `kind` into `out` from the records of the
 /// results files `inputs` (one for a run, one per shard for a merge).
 pub(crate) fn write_final<K: Kind>(
@@ -81,7 +91,7 @@ pub(crate) fn write_final<K: Kind>(
     common: &Common,
     inputs: &[PathBuf],
     out: &Path,
-) -> Result<usize, StudyError> {
+) -> Result<Finalised, StudyError> {
     let entries = sorted_entries(inputs)?;
     let mut lines = Lines::open(inputs)?;
     // Pass 1: the union of the flattened columns.
@@ -137,7 +147,10 @@ pub(crate) fn write_final<K: Kind>(
     )?;
     rename(&jsonl_tmp, &out.join(RESULTS_JSONL))?;
     rename(&csv_tmp, &out.join(RESULTS_CSV))?;
-    Ok(failed)
+    Ok(Finalised {
+        failed,
+        table: kind.table(common, &summary),
+    })
 }
 
 fn finish_file(w: BufWriter<File>, path: &Path) -> Result<(), StudyError> {

@@ -166,13 +166,14 @@ pub(crate) fn merge<K: Kind>(
         record_version: RECORD_VERSION,
     };
     write_manifest(out, &manifest)?;
-    let failed = write_final(kind, common, &inputs, out)?;
+    let finalised = write_final(kind, common, &inputs, out)?;
     complete(out, manifest)?;
     Ok(RunReport {
         planned: total,
         reused: total,
         computed: 0,
-        failed,
+        failed: finalised.failed,
         interrupted: false,
+        table: Some(finalised.table),
     })
 }

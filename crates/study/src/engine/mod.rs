@@ -13,6 +13,7 @@ mod run;
 mod shard;
 mod stream;
 pub(crate) mod summary;
+pub(crate) mod table;
 
 pub(crate) use context::RunContext;
 pub(crate) use finalise::for_figures;
@@ -23,3 +24,4 @@ pub(crate) use record::{Outcome, Record};
 pub(crate) use run::{run, Job};
 pub use run::{NoProgress, Progress, RunOptions, RunReport, MAX_THREADS};
 pub use shard::Shard;
+pub use table::{Cell, Column, SummaryTable, MAX_TABLE_ROWS};

@@ -156,6 +156,29 @@ pub(crate) fn is_run_file(name: &str) -> bool {
         || [".sorting", ".writing"].iter().any(|s| name.ends_with(s))
 }
 
+/// Deletes what a run wrote into `dir` (for `--force`), leaving the lock
+/// (held by the caller) and any file a run does not write.
+pub(crate) fn clear_run(dir: &Path) -> Result<(), StudyError> {
+    let Ok(entries) = fs::read_dir(dir) else {
+        return Ok(());
+    };
+    for entry in entries {
+        let entry = entry.map_err(|e| StudyError::io(dir, e))?;
+        let name = entry.file_name().to_string_lossy().into_owned();
+        if !is_run_file(&name) || name == super::lock::LOCK {
+            continue;
+        }
+        let path = entry.path();
+        let removed = if path.is_dir() {
+            fs::remove_dir_all(&path)
+        } else {
+            fs::remove_file(&path)
+        };
+        removed.map_err(|e| StudyError::io(&path, e))?;
+    }
+    Ok(())
+}
+
 /// SHA-256 of `bytes` as hex.
 pub(crate) fn sha256_hex(bytes: &[u8]) -> String {
     Sha256::digest(bytes)

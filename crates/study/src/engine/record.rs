@@ -10,8 +10,10 @@ use crate::study::common::Variant;
 
 /// Version of the record layout this build writes. Version 2 renamed the
 /// overloaded `status` to `drag_status` (regular-wave records),
-/// `simulation_status` (time-domain records) and `error` (failed cases).
-pub const RECORD_VERSION: u32 = 2;
+/// `simulation_status` (time-domain records) and `error` (failed cases);
+/// version 3 calls the sea-state RCW `rcw` (was `capture_width_ratio`) and
+/// records every design's admissibility.
+pub const RECORD_VERSION: u32 = 3;
 
 /// Fields every record starts with.
 #[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]

@@ -17,6 +17,7 @@ use super::plan::{plan, Case};
 use super::record::{first_null, Header, Outcome, Record, RECORD_VERSION};
 use super::shard::Shard;
 use super::stream::scan;
+use super::table::SummaryTable;
 use crate::error::StudyError;
 use crate::hydro::HydroProvider;
 use crate::kinds::kind::Kind;
@@ -49,6 +50,9 @@ pub struct RunOptions {
     pub out_dir: PathBuf,
     /// Continue a run in `out_dir` instead of refusing a used folder.
     pub resume: bool,
+    /// Start again in a folder that holds a spamd run, deleting what that
+    /// run wrote (never a file a run does not write).
+    pub force: bool,
     /// Run only this shard.
     pub shard: Option<Shard>,
     /// Worker threads (default: all cores).
@@ -56,7 +60,7 @@ pub struct RunOptions {
 }
 
 /// What a run did.
-#[derive(Debug, Clone, PartialEq, Eq)]
+#[derive(Debug, Clone, PartialEq)]
 pub struct RunReport {
     /// Cases this folder holds when complete.
     pub planned: usize,
@@ -68,6 +72,9 @@ pub struct RunReport {
     pub failed: usize,
     /// True if stopped by the cancel flag before finishing.
     pub interrupted: bool,
+    /// The summary as a table, once the folder is complete (`None` for an
+    /// interrupted run). A shard's table summarises only its own cases.
+    pub table: Option<SummaryTable>,
 }
 
 /// One run request: the study text and how to run it.
@@ -168,7 +175,7 @@ pub(crate) fn run<K: Kind>(
     drop(writer);
     let computed = computed.into_inner();
     let interrupted = reused + computed < mine.len();
-    let failed = if interrupted {
+    let (failed, table) = if interrupted {
         write_manifest(
             dir,
             &Manifest {
@@ -176,11 +183,11 @@ pub(crate) fn run<K: Kind>(
                 ..manifest
             },
         )?;
-        failed_now.into_inner()
+        (failed_now.into_inner(), None)
     } else {
-        let failed = write_final(kind, common, &[results], dir)?;
+        let finalised = write_final(kind, common, &[results], dir)?;
         complete(dir, manifest)?;
-        failed
+        (finalised.failed, Some(finalised.table))
     };
     Ok(RunReport {
         planned: mine.len(),
@@ -188,6 +195,7 @@ pub(crate) fn run<K: Kind>(
         computed,
         failed,
         interrupted,
+        table,
     })
 }
 
@@ -276,6 +284,9 @@ fn prepare_dir(
         dir: dir.to_path_buf(),
         message,
     };
+    if options.force {
+        clear_run(dir)?;
+    }
     let previous = match read_manifest(dir)? {
         None => {
             let mut records = false;

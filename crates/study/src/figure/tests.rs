@@ -40,6 +40,7 @@ fn run(tag: &str, study: &str) -> TempDir {
     let options = RunOptions {
         out_dir: dir.0.clone(),
         resume: false,
+        force: false,
         shard: None,
         threads: Some(2),
     };

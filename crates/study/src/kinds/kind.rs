@@ -8,6 +8,7 @@ use serde::Serialize;
 use crate::engine::context::RunContext;
 use crate::engine::record::Record;
 use crate::engine::summary::VariantSummary;
+use crate::engine::table::SummaryTable;
 use crate::error::StudyError;
 use crate::figure::sink::Figures;
 use crate::file::StudyKind;
@@ -97,6 +98,11 @@ pub(crate) trait Kind: Sized + Send + Sync + 'static {
         common: &Common,
         variants: Vec<VariantSummary<Self::Digest>>,
     ) -> Self::Summary;
+
+    /// The few numbers of the summary a reader wants first (per buoy or
+    /// design: band means, peaks, regime changes, annual energy, the best
+    /// designs), which `spamd run` prints after a complete run.
+    fn table(&self, common: &Common, summary: &Self::Summary) -> SummaryTable;
 
     /// The variants whose records the figures draw one by one (per-design
     /// figures); every variant for a study of a few, the best few by the

@@ -8,14 +8,15 @@ mod record;
 mod wire;
 
 use crate::engine::summary::VariantSummary;
+use crate::engine::table::SummaryTable;
 use crate::engine::{Record, RunContext};
 use crate::error::StudyError;
 use crate::figure::Figures;
 use crate::kinds::frequency_sweep::{
-    frequency_digest, optimum_at, trajectory_samples, FrequencyDigest,
+    frequency_digest, frequency_table, optimum_at, trajectory_samples, FrequencyDigest,
 };
 use crate::kinds::sea_states::{
-    frequencies_unused, sea_digest, sea_state_case, sea_study, sea_summary,
+    frequencies_unused, sea_digest, sea_state_case, sea_study, sea_summary, sea_table,
 };
 use crate::kinds::{Kind, StudyKind};
 use crate::study::{parameter_grid, root, Common, Ctx, Layout, Variant};
@@ -193,6 +194,25 @@ impl Kind for DesignSweep {
                     })
                     .collect(),
             )),
+        }
+    }
+
+    fn table(&self, common: &Common, summary: &DesignSummary) -> SummaryTable {
+        let designs = common.variants.len();
+        match summary {
+            DesignSummary::Rcw {
+                variants,
+                ranked_by_band_mean_rcw,
+            } => frequency_table(
+                format!("{designs} designs, best band-mean RCW first"),
+                ranked_by_band_mean_rcw
+                    .iter()
+                    .filter_map(|r| variants.get(r.variant)),
+            ),
+            DesignSummary::AnnualEnergy(sea) => sea_table(
+                format!("{designs} designs, best annual energy first"),
+                sea,
+            ),
         }
     }
 

@@ -7,6 +7,7 @@ use spamd_model::limits::regular_checks;
 use spamd_model::{evaluate, LimitName, LimitValue, PtoSettings};
 
 use crate::engine::summary::{peak, Peak, VariantSummary};
+use crate::engine::table::{header_label, kw, peak_cells, SummaryTable};
 use crate::engine::{Record, RunContext};
 use crate::error::StudyError;
 use crate::figure::Figures;
@@ -163,6 +164,30 @@ impl Kind for Evaluate {
         variants: Vec<VariantSummary<EvaluateDigest>>,
     ) -> EvaluateSummary {
         EvaluateSummary { variants }
+    }
+
+    fn table(&self, common: &Common, summary: &EvaluateSummary) -> SummaryTable {
+        let mut table = SummaryTable::new(
+            format!(
+                "{} designs at {} frequencies",
+                self.designs.len(),
+                common.frequencies_rad_s.len()
+            ),
+            &[
+                ("design", None),
+                ("peak power", Some("kW")),
+                ("peak power at", Some("rad/s")),
+            ],
+        );
+        for v in &summary.variants {
+            let [_, at] = peak_cells(v.digest.peak_power_w);
+            table.push(vec![
+                header_label(&v.header),
+                kw(v.digest.peak_power_w.map(|p| p.value)),
+                at,
+            ]);
+        }
+        table.finish()
     }
 
     fn figures(

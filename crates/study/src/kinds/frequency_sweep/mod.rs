@@ -13,6 +13,7 @@ pub(crate) mod trajectory;
 mod wire;
 
 use crate::engine::summary::VariantSummary;
+use crate::engine::table::SummaryTable;
 use crate::engine::{Record, RunContext};
 use crate::error::StudyError;
 use crate::figure::Figures;
@@ -21,7 +22,7 @@ use crate::study::{Common, Ctx, Layout, Variant};
 
 pub(crate) use record::OptimumBody;
 pub(crate) use solve::optimum_at;
-pub(crate) use summary::{frequency_digest, FrequencyDigest, FrequencySummary};
+pub(crate) use summary::{frequency_digest, frequency_table, FrequencyDigest, FrequencySummary};
 pub(crate) use wire::{trajectory_samples, FrequencySweepWire};
 
 /// A validated frequency sweep.
@@ -90,6 +91,16 @@ impl Kind for FrequencySweep {
         variants: Vec<VariantSummary<FrequencyDigest>>,
     ) -> FrequencySummary {
         FrequencySummary { variants }
+    }
+
+    fn table(&self, common: &Common, summary: &FrequencySummary) -> SummaryTable {
+        frequency_table(
+            format!(
+                "optimum (K, B, L) over {} frequencies",
+                common.frequencies_rad_s.len()
+            ),
+            &summary.variants,
+        )
     }
 
     fn figures(

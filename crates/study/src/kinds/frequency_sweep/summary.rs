@@ -6,7 +6,8 @@ use serde::Serialize;
 use spamd_optimise::passive::{regime_boundaries, Regime, RegimeBoundary, Status};
 
 use super::record::OptimumBody;
-use crate::engine::summary::{mean, peak, Peak};
+use crate::engine::summary::{mean, peak, Peak, VariantSummary};
+use crate::engine::table::{header_label, kw, peak_cells, Cell, SummaryTable};
 use crate::engine::Record;
 
 /// Per-variant digest of optimum records over frequency.
@@ -85,3 +86,80 @@ pub(crate) fn frequency_digest(records: &[&Record<OptimumBody>]) -> FrequencyDig
 
 /// The summary: every variant's digest.
 pub(crate) type FrequencySummary = crate::engine::summary::PerVariant<FrequencyDigest>;
+
+/// The terminal table of frequency-sweep digests: one row per variant in
+/// the order given (the best first for a ranked design sweep).
+pub(crate) fn frequency_table<'a>(
+    title: impl Into<String>,
+    variants: impl IntoIterator<Item = &'a VariantSummary<FrequencyDigest>>,
+) -> SummaryTable {
+    let mut table = SummaryTable::new(
+        title,
+        &[
+            ("design", None),
+            ("RCW mean", None),
+            ("generic RCW mean", None),
+            ("RCW peak", None),
+            ("RCW peak at", Some("rad/s")),
+            ("q peak", None),
+            ("q peak at", Some("rad/s")),
+            ("mean power", Some("kW")),
+            ("regime changes", Some("rad/s")),
+            ("L on lower bound from", Some("rad/s")),
+            ("limited", Some("freqs")),
+            ("inadmissible", Some("freqs")),
+        ],
+    );
+    let mut not_converged = 0;
+    for v in variants {
+        let d = &v.digest;
+        not_converged += d.not_converged;
+        let [rcw_peak, rcw_at] = peak_cells(d.peak_rcw);
+        let [q_peak, q_at] = peak_cells(d.peak_q);
+        table.push(vec![
+            header_label(&v.header),
+            Cell::number(d.band_mean_rcw),
+            Cell::number(d.generic_band_mean_rcw),
+            rcw_peak,
+            rcw_at,
+            q_peak,
+            q_at,
+            kw(d.band_mean_power_w),
+            regime_text(&d.regime_boundaries),
+            Cell::number(d.tether_at_lower_bound_from_rad_s),
+            Cell::Count(d.constrained),
+            Cell::Count(d.inadmissible),
+        ]);
+    }
+    if not_converged > 0 {
+        table.notes.push(format!(
+            "{not_converged} optima did not converge (optimiser_status in results.jsonl)"
+        ));
+    }
+    table.notes.push(
+        "limited: frequencies where the limits bind (the headline is the constrained optimum); \
+         regime changes at the midpoint of the two sampled frequencies ± half their spacing"
+            .into(),
+    );
+    table.finish()
+}
+
+/// Regime changes as "0.50±0.01 I→II, ...", or `Missing` when the regime
+/// never changes.
+fn regime_text(boundaries: &[RegimeBoundary]) -> Cell {
+    if boundaries.is_empty() {
+        return Cell::Missing;
+    }
+    Cell::Text(
+        boundaries
+            .iter()
+            .map(|b| {
+                format!(
+                    "{:.3}±{:.3} {:?}→{:?}",
+                    b.omega_rad_s, b.half_spacing_rad_s, b.from, b.to
+                )
+            })
+            .collect::<Vec<_>>()
+            .join(", "),
+    )
+}

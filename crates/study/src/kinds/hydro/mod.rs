@@ -5,6 +5,7 @@ mod figures;
 mod record;
 
 use crate::engine::summary::VariantSummary;
+use crate::engine::table::{header_label, Cell, SummaryTable};
 use crate::engine::{Record, RunContext};
 use crate::error::StudyError;
 use crate::figure::Figures;
@@ -68,6 +69,21 @@ impl Kind for Hydro {
 
     fn summary(&self, _common: &Common, variants: Vec<VariantSummary<NoFields>>) -> HydroSummary {
         HydroSummary { variants }
+    }
+
+    fn table(&self, common: &Common, summary: &HydroSummary) -> SummaryTable {
+        let mut table = SummaryTable::new(
+            "hydrodynamic coefficients per buoy",
+            &[("buoy", None), ("frequencies", None)],
+        );
+        for v in &summary.variants {
+            table.push(vec![header_label(&v.header), Cell::Count(v.header.cases)]);
+        }
+        table.notes.push(format!(
+            "added mass, radiation damping and excitation at {} frequencies in results.csv",
+            common.frequencies_rad_s.len()
+        ));
+        table.finish()
     }
 
     fn figures(

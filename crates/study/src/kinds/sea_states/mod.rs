@@ -13,6 +13,7 @@ mod validate;
 pub(crate) mod wire;
 
 use crate::engine::summary::VariantSummary;
+use crate::engine::table::SummaryTable;
 use crate::engine::{Record, RunContext};
 use crate::error::StudyError;
 use crate::figure::Figures;
@@ -22,7 +23,7 @@ use crate::study::{root, Common, Ctx, Layout, Variant};
 pub(crate) use record::SeaBody;
 pub(crate) use section::SeaStudy;
 pub(crate) use solve::sea_state_case;
-pub(crate) use summary::{sea_digest, sea_summary, SeaDigest, SeaSummary};
+pub(crate) use summary::{sea_digest, sea_summary, sea_table, SeaDigest, SeaSummary};
 pub(crate) use validate::{frequencies_unused, sea_study};
 use wire::SeaStatesStudyWire;
 
@@ -132,6 +133,13 @@ impl Kind for SeaStates {
 
     fn summary(&self, _common: &Common, variants: Vec<VariantSummary<SeaDigest>>) -> SeaSummary {
         sea_summary(&self.sea, variants)
+    }
+
+    fn table(&self, _common: &Common, summary: &SeaSummary) -> SummaryTable {
+        sea_table(
+            format!("optimum per sea state over {} sea states", self.sea.count()),
+            summary,
+        )
     }
 
     fn figures(

@@ -25,7 +25,7 @@ pub(crate) struct SeaOptimumFields {
     /// Incident power per metre of crest, W/m.
     pub incident_power_w_m: f64,
     /// Mean power / (incident power x diameter).
-    pub capture_width_ratio: f64,
+    pub rcw: f64,
     /// PTO stiffness, N/m.
     pub pto_stiffness_n_m: f64,
     /// PTO damping, N s/m.
@@ -118,7 +118,7 @@ impl SeaOptimumFields {
             power_pitch_w: r.power.pitch_w,
             power_cross_w: r.power.cross_w,
             incident_power_w_m: r.incident_power_w_m,
-            capture_width_ratio: r.capture_width_ratio,
+            rcw: r.rcw,
             pto_stiffness_n_m: o.pto.stiffness_n_m,
             pto_damping_n_s_m: o.pto.damping_n_s_m,
             tether_length_m: o.pto.tether_length_m,

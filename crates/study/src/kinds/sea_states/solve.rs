@@ -229,7 +229,7 @@ pub(crate) fn sea_state_case(
         power_ratio_vs_generic: generic.as_ref().map(|g| mine.power_w / g.power_w),
         q: generic
             .as_ref()
-            .map(|g| mine.capture_width_ratio / g.capture_width_ratio),
+            .map(|g| mine.rcw / g.rcw),
         optimum: mine,
         generic,
     })

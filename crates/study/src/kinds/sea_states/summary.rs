@@ -14,6 +14,7 @@ use spamd_optimise::passive::Status;
 use super::record::{SeaBody, SeaOptimumFields};
 use super::section::SeaStudy;
 use crate::engine::summary::VariantSummary;
+use crate::engine::table::{header_label, kw, Cell, SummaryTable};
 use crate::engine::Record;
 
 /// Rows Hs x columns T; `None` where a cell has no result.
@@ -52,7 +53,7 @@ pub(crate) struct Matrices {
     /// Mean power per cell, W.
     pub power_matrix_w: Matrix,
     /// Capture-width ratio per cell.
-    pub capture_width_ratio_matrix: Matrix,
+    pub rcw_matrix: Matrix,
     /// Optimal tether length per cell, m.
     pub tether_length_matrix_m: Matrix,
     /// Annual energy (with an occurrence table): a sea state whose setting
@@ -121,7 +122,7 @@ fn matrices<'a>(
             .fold(0.0, |a, p| a + p)
     });
     Matrices {
-        capture_width_ratio_matrix: m(|o| o.capture_width_ratio),
+        rcw_matrix: m(|o| o.rcw),
         tether_length_matrix_m: m(|o| o.tether_length_m),
         power_matrix_w: power,
         annual,
@@ -231,4 +232,65 @@ pub(crate) fn sea_summary(sea: &SeaStudy, variants: Vec<VariantSummary<SeaDigest
         ranked_by_annual_energy,
         occurrence_note: sea.occurrence_note.clone(),
     }
+}
+
+/// The terminal table of a sea-state summary (shared with the design
+/// sweep's annual-energy objective): one row per design, best annual energy
+/// first when the study has an occurrence table.
+pub(crate) fn sea_table(title: impl Into<String>, summary: &SeaSummary) -> SummaryTable {
+    let mut table = SummaryTable::new(
+        title,
+        &[
+            ("design", None),
+            ("annual energy", Some("MWh/yr")),
+            ("generic", Some("MWh/yr")),
+            ("mean power", Some("kW")),
+            ("capacity factor", None),
+            ("best cell", Some("kW")),
+            ("inadmissible", Some("cells")),
+            ("their probability", None),
+        ],
+    );
+    let order: Vec<usize> = match &summary.ranked_by_annual_energy {
+        Some(ranked) => ranked.iter().map(|r| r.variant).collect(),
+        None => (0..summary.variants.len()).collect(),
+    };
+    let mut not_converged = 0;
+    for v in order.iter().filter_map(|&i| summary.variants.get(i)) {
+        let d = &v.digest;
+        not_converged += d.not_converged;
+        let m = &d.matrices;
+        let best_cell = m
+            .power_matrix_w
+            .iter()
+            .flatten()
+            .flatten()
+            .copied()
+            .fold(None, |a: Option<f64>, p| Some(a.map_or(p, |a| a.max(p))));
+        table.push(vec![
+            header_label(&v.header),
+            Cell::number(m.annual.map(|a| a.annual_energy_mwh)),
+            Cell::number(
+                d.generic
+                    .as_ref()
+                    .and_then(|g| g.annual)
+                    .map(|a| a.annual_energy_mwh),
+            ),
+            kw(m.annual.map(|a| a.mean_power_w)),
+            Cell::number(m.annual.and_then(|a| a.capacity_factor)),
+            kw(best_cell),
+            Cell::Count(m.inadmissible_cells),
+            Cell::number(m.inadmissible_probability),
+        ]);
+    }
+    table.notes.extend(summary.occurrence_note.iter().cloned());
+    if not_converged > 0 {
+        table.notes.push(format!(
+            "{not_converged} sea-state optima did not converge (optimiser_status in results.jsonl)"
+        ));
+    }
+    table
+        .notes
+        .push("annual energy counts inadmissible cells as producing nothing".into());
+    table.finish()
 }

@@ -8,6 +8,7 @@ use serde::{Deserialize, Serialize};
 use spamd_optimise::passive::Tether;
 
 use crate::engine::summary::VariantSummary;
+use crate::engine::table::{header_label, Cell, SummaryTable};
 use crate::engine::{Record, RunContext};
 use crate::error::StudyError;
 use crate::figure::Figures;
@@ -175,6 +176,40 @@ impl Kind for TetherSweep {
         variants: Vec<VariantSummary<TetherDigest>>,
     ) -> TetherSummary {
         TetherSummary { variants }
+    }
+
+    fn table(&self, _common: &Common, summary: &TetherSummary) -> SummaryTable {
+        let mut table = SummaryTable::new(
+            format!(
+                "best of {} tether lengths per frequency",
+                self.tether_lengths_m.len()
+            ),
+            &[
+                ("design", None),
+                ("omega", Some("rad/s")),
+                ("best RCW", None),
+                ("at L", Some("m")),
+                ("L/r", None),
+                ("q", None),
+                ("generic RCW min", None),
+                ("generic RCW max", None),
+            ],
+        );
+        for v in &summary.variants {
+            for b in &v.digest.per_frequency {
+                table.push(vec![
+                    header_label(&v.header),
+                    Cell::Number(b.omega_rad_s),
+                    Cell::number(b.best_rcw),
+                    Cell::number(b.best_tether_length_m),
+                    Cell::number(b.best_tether_length_over_radius),
+                    Cell::number(b.best_q),
+                    Cell::number(b.generic_rcw_min),
+                    Cell::number(b.generic_rcw_max),
+                ]);
+            }
+        }
+        table.finish()
     }
 
     fn figures(

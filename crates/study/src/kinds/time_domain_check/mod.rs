@@ -21,6 +21,7 @@ use spamd_model::{solve_response, DragModel, DragSettings, PtoSettings};
 use spamd_optimise::passive::optimise_frequency;
 
 use crate::engine::summary::VariantSummary;
+use crate::engine::table::SummaryTable;
 use crate::engine::{Record, RunContext};
 use crate::error::StudyError;
 use crate::figure::Figures;
@@ -29,7 +30,7 @@ use crate::kinds::{Kind, StudyKind};
 use crate::study::{designs, Common, Ctx, Variant};
 
 use record::{DesignRef, Dof, KernelFields, TdMean, TimeDomainBody, TimeDomainStudy};
-use summary::{TimeDomainDigest, TimeDomainSummary};
+use summary::{time_domain_table, TimeDomainDigest, TimeDomainSummary};
 use wire::{DesignChoiceWire, TimeDomainCheckWire};
 
 /// A validated time-domain check.
@@ -152,6 +153,10 @@ impl Kind for TimeDomainCheck {
         variants: Vec<VariantSummary<TimeDomainDigest>>,
     ) -> TimeDomainSummary {
         TimeDomainSummary { variants }
+    }
+
+    fn table(&self, _common: &Common, summary: &TimeDomainSummary) -> SummaryTable {
+        time_domain_table(summary)
     }
 
     fn figures(

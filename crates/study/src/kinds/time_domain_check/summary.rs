@@ -6,6 +6,7 @@ use serde::Serialize;
 use spamd_model::time_domain::SimulationStatus;
 
 use super::record::{DesignRef, TimeDomainBody};
+use crate::engine::table::{header_label, Cell, SummaryTable};
 use crate::engine::Record;
 
 /// One amplitude's row.
@@ -152,4 +153,52 @@ pub(crate) fn digest(rs: &[&Record<TimeDomainBody>]) -> TimeDomainDigest {
         slack: count(SimulationStatus::Slack),
         diverged: count(SimulationStatus::Diverged),
     }
+}
+
+/// The terminal table: per buoy, frequency and design, how far the
+/// time-domain power strays from the frequency-domain one and where the
+/// tether goes slack or the sphere emerges.
+pub(crate) fn time_domain_table(summary: &TimeDomainSummary) -> SummaryTable {
+    let mut table = SummaryTable::new(
+        "time-domain check per design",
+        &[
+            ("buoy", None),
+            ("omega", Some("rad/s")),
+            ("design", None),
+            ("amplitudes", None),
+            ("max |P_td/P_fd - 1|", None),
+            ("slack from", Some("m")),
+            ("emerged from", Some("m")),
+        ],
+    );
+    let mut counts = [0usize; 4];
+    for v in &summary.variants {
+        let d = &v.digest;
+        for (c, n) in counts
+            .iter_mut()
+            .zip([d.steady, d.not_steady, d.slack, d.diverged])
+        {
+            *c += n;
+        }
+        for g in &d.time_domain {
+            table.push(vec![
+                header_label(&v.header),
+                Cell::Number(g.omega_rad_s),
+                Cell::Text(match g.design {
+                    DesignRef::Index(i) => format!("design {i}"),
+                    DesignRef::Named(_) => "optimum".into(),
+                }),
+                Cell::Count(g.by_amplitude.len()),
+                Cell::number(g.max_abs_power_deviation),
+                Cell::number(g.slack_onset_amplitude_m),
+                Cell::number(g.emergence_onset_amplitude_m),
+            ]);
+        }
+    }
+    let [steady, not_steady, slack, diverged] = counts;
+    table.notes.push(format!(
+        "{steady} simulations steady, {not_steady} not steady, {slack} slack, {diverged} diverged; \
+         \"slack from\" / \"emerged from\": the least wave amplitude at which it happened"
+    ));
+    table.finish()
 }

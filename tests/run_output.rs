@@ -1,0 +1,105 @@
+//! What `spamd run` tells a user on the terminal (the summary table, the
+//! files and figures) and `--force` over a finished folder.
+
+use std::fs;
+use std::path::PathBuf;
+
+use crate::support::{assert_input_error, repo, spamd};
+
+fn tmp(name: &str) -> PathBuf {
+    let dir = std::env::temp_dir().join(format!("spamd-it-{}-out-{name}", std::process::id()));
+    let _ = fs::remove_dir_all(&dir);
+    dir
+}
+
+fn run(study: &str, out: &std::path::Path, extra: &[&str]) -> std::process::Output {
+    let study = repo().join(study).display().to_string();
+    let out = out.display().to_string();
+    let mut args = vec!["run", study.as_str(), "--out", out.as_str(), "--quiet"];
+    args.extend_from_slice(extra);
+    spamd(&args)
+}
+
+/// The printed band-mean RCW is summary.json's, to the four digits shown.
+#[test]
+fn regress_run_prints_the_summary_of_summary_json() {
+    let out = tmp("table");
+    let o = run("studies/paper/frequency-sweep.json", &out, &[]);
+    assert!(o.status.success(), "{}", String::from_utf8_lossy(&o.stderr));
+    let stdout = String::from_utf8_lossy(&o.stdout);
+    let summary: serde_json::Value =
+        serde_json::from_str(&fs::read_to_string(out.join("summary.json")).unwrap()).unwrap();
+    let rcw = summary["variants"][0]["band_mean_rcw"].as_f64().unwrap();
+    let line = stdout
+        .lines()
+        .find(|l| l.trim_start().starts_with("RCW mean"))
+        .unwrap_or_else(|| panic!("no RCW mean line in:\n{stdout}"));
+    let shown: f64 = line.split_whitespace().last().unwrap().parse().unwrap();
+    assert!(
+        (shown - rcw).abs() <= 5e-4 * rcw.abs(),
+        "shown {shown}, summary {rcw}"
+    );
+    for needle in [
+        "regime changes",
+        "I→II",
+        "summary.json",
+        "results.csv",
+        "--plots",
+    ] {
+        assert!(stdout.contains(needle), "stdout lacks {needle:?}:\n{stdout}");
+    }
+}
+
+/// `--plots` lists the figures it drew, and every one of them exists.
+#[test]
+fn prop_run_with_plots_lists_figures_that_exist() {
+    let out = tmp("plots");
+    let o = run("studies/examples/frequency-sweep.json", &out, &["--plots"]);
+    assert!(o.status.success(), "{}", String::from_utf8_lossy(&o.stderr));
+    let stdout = String::from_utf8_lossy(&o.stdout);
+    let figures: Vec<&str> = stdout
+        .lines()
+        .filter(|l| l.ends_with(".svg") || l.ends_with(".png"))
+        .collect();
+    assert!(!figures.is_empty(), "no figure listed:\n{stdout}");
+    for f in figures {
+        assert!(std::path::Path::new(f.trim()).is_file(), "{f} missing");
+    }
+}
+
+/// `--force` starts a finished run again from nothing; it never touches a
+/// folder that is not a spamd run, and does not combine with `--resume`.
+#[test]
+fn prop_force_overwrites_a_finished_run_only() {
+    let study = "studies/examples/evaluate-grid.json";
+    let out = tmp("force");
+    assert!(run(study, &out, &[]).status.success());
+    let first = fs::read_to_string(out.join("results.jsonl")).unwrap();
+    fs::write(out.join("results.jsonl"), "").unwrap();
+    let again = run(study, &out, &["--force"]);
+    assert!(
+        again.status.success(),
+        "{}",
+        String::from_utf8_lossy(&again.stderr)
+    );
+    assert_eq!(
+        fs::read_to_string(out.join("results.jsonl")).unwrap(),
+        first,
+        "a forced run writes the records again"
+    );
+    let foreign = tmp("force-foreign");
+    fs::create_dir_all(&foreign).unwrap();
+    fs::write(foreign.join("notes.txt"), "mine").unwrap();
+    let study_path = repo().join(study).display().to_string();
+    let foreign_path = foreign.display().to_string();
+    assert_input_error(
+        &["run", &study_path, "--out", &foreign_path, "--force"],
+        &["not a spamd output folder"],
+    );
+    assert_eq!(fs::read_dir(&foreign).unwrap().count(), 1, "nothing written");
+    let out_path = out.display().to_string();
+    assert_input_error(
+        &["run", &study_path, "--out", &out_path, "--force", "--resume"],
+        &["--force", "--resume"],
+    );
+}

@@ -46,7 +46,10 @@ fn regress_run_prints_the_summary_of_summary_json() {
         "results.csv",
         "--plots",
     ] {
-        assert!(stdout.contains(needle), "stdout lacks {needle:?}:\n{stdout}");
+        assert!(
+            stdout.contains(needle),
+            "stdout lacks {needle:?}:\n{stdout}"
+        );
     }
 }
 
@@ -96,10 +99,21 @@ fn prop_force_overwrites_a_finished_run_only() {
         &["run", &study_path, "--out", &foreign_path, "--force"],
         &["not a spamd output folder"],
     );
-    assert_eq!(fs::read_dir(&foreign).unwrap().count(), 1, "nothing written");
+    assert_eq!(
+        fs::read_dir(&foreign).unwrap().count(),
+        1,
+        "nothing written"
+    );
     let out_path = out.display().to_string();
     assert_input_error(
-        &["run", &study_path, "--out", &out_path, "--force", "--resume"],
+        &[
+            "run",
+            &study_path,
+            "--out",
+            &out_path,
+            "--force",
+            "--resume",
+        ],
         &["--force", "--resume"],
     );
 }

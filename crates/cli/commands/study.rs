@@ -201,10 +201,7 @@ pub fn run(args: &RunArgs) -> Result<(), CliError> {
         say!("figures:");
         super::plot::render_and_print(&out)?;
     } else {
-        say!(
-            "figures: add --plots, or run spamd plot {}",
-            out.display()
-        );
+        say!("figures: add --plots, or run spamd plot {}", out.display());
     }
     Ok(())
 }

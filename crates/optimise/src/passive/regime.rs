@@ -15,6 +15,17 @@ pub enum Regime {
     III,
 }
 
+impl Regime {
+    /// The paper's numeral: "I", "II" or "III".
+    pub fn numeral(self) -> &'static str {
+        match self {
+            Regime::I => "I",
+            Regime::II => "II",
+            Regime::III => "III",
+        }
+    }
+}
+
 /// Classifies `optimum` at wave frequency `omega_rad_s`: III when
 /// [`Optimum::at_lower_tether_bound`]; otherwise I when both Mode 1 and
 /// Mode 2 have |omega_n / omega - 1| <= `tol` (paper: 0.1); otherwise II.

@@ -209,10 +209,9 @@ impl Kind for DesignSweep {
                     .iter()
                     .filter_map(|r| variants.get(r.variant)),
             ),
-            DesignSummary::AnnualEnergy(sea) => sea_table(
-                format!("{designs} designs, best annual energy first"),
-                sea,
-            ),
+            DesignSummary::AnnualEnergy(sea) => {
+                sea_table(format!("{designs} designs, best annual energy first"), sea)
+            }
         }
     }
 

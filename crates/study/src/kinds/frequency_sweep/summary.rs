@@ -155,8 +155,11 @@ fn regime_text(boundaries: &[RegimeBoundary]) -> Cell {
             .iter()
             .map(|b| {
                 format!(
-                    "{:.3}±{:.3} {:?}→{:?}",
-                    b.omega_rad_s, b.half_spacing_rad_s, b.from, b.to
+                    "{:.3}±{:.3} {}→{}",
+                    b.omega_rad_s,
+                    b.half_spacing_rad_s,
+                    b.from.numeral(),
+                    b.to.numeral()
                 )
             })
             .collect::<Vec<_>>()

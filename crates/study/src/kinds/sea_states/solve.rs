@@ -227,9 +227,7 @@ pub(crate) fn sea_state_case(
         tp_s: p.tp_s,
         te_s: p.tp_s * p.shape.te_over_tp(),
         power_ratio_vs_generic: generic.as_ref().map(|g| mine.power_w / g.power_w),
-        q: generic
-            .as_ref()
-            .map(|g| mine.rcw / g.rcw),
+        q: generic.as_ref().map(|g| mine.rcw / g.rcw),
         optimum: mine,
         generic,
     })

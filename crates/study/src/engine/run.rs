@@ -323,7 +323,7 @@ fn prepare_dir(
         }
         Some(_) if !options.resume => {
             return Err(out_err(
-                "already holds a spamd run: pass --resume to continue it, or choose another --out"
+                "already holds a spamd run: pass --resume to continue it, --force to delete it and start again, or choose another --out"
                     .into(),
             ))
         }

@@ -137,7 +137,10 @@ impl Kind for SeaStates {
 
     fn table(&self, _common: &Common, summary: &SeaSummary) -> SummaryTable {
         sea_table(
-            format!("optimum per sea state over {} sea states", self.sea.count()),
+            format!(
+                "optimum (K, B, L) in each of {} sea states",
+                self.sea.count()
+            ),
             summary,
         )
     }

@@ -248,7 +248,7 @@ pub(crate) fn sea_table(title: impl Into<String>, summary: &SeaSummary) -> Summa
             ("capacity factor", None),
             ("best cell", Some("kW")),
             ("inadmissible", Some("cells")),
-            ("their probability", None),
+            ("inadmissible probability", None),
         ],
     );
     let order: Vec<usize> = match &summary.ranked_by_annual_energy {

@@ -184,6 +184,18 @@ pub fn run(args: &RunArgs) -> Result<(), CliError> {
         );
         return Ok(());
     }
+    print_summary(&report, &out)?;
+    if args.plots {
+        say!("figures:");
+        super::plot::render_and_print(&out)?;
+    } else {
+        say!("figures: add --plots, or run spamd plot {}", out.display());
+    }
+    Ok(())
+}
+
+/// Prints a complete folder's summary table and the paths of its files.
+fn print_summary(report: &spamd_study::RunReport, out: &std::path::Path) -> Result<(), CliError> {
     if let Some(table) = &report.table {
         say!("");
         for line in super::table::render(table) {
@@ -197,12 +209,6 @@ pub fn run(args: &RunArgs) -> Result<(), CliError> {
         out.join("results.csv").display(),
         out.join("results.jsonl").display()
     );
-    if args.plots {
-        say!("figures:");
-        super::plot::render_and_print(&out)?;
-    } else {
-        say!("figures: add --plots, or run spamd plot {}", out.display());
-    }
     Ok(())
 }
 
@@ -226,7 +232,7 @@ pub fn merge_shards(args: &MergeArgs) -> Result<(), CliError> {
         report.planned,
         args.inputs.len()
     );
-    Ok(())
+    print_summary(&report, &args.out)
 }
 
 /// An indicatif bar on a terminal; a plain line every few seconds otherwise.

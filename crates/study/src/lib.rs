@@ -35,7 +35,7 @@ pub use figure::Rendered;
 pub use file::{MAX_STUDY_BYTES, SCHEMA_VERSION};
 pub use kinds::StudyKind;
 pub use records::{ConstrainedFields, EvaluationFields, HydroFields, OptimumFields};
-pub use study::{parse_study, Study, MAX_OMEGA_RAD_S};
+pub use study::{parse_buoy, parse_study, Study, MAX_OMEGA_RAD_S};
 
 /// Validates `text` (named `file` in errors) and runs it into
 /// `options.out_dir`. Stops between cases once `cancel` is set; finished

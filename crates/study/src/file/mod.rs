@@ -156,18 +156,7 @@ pub(crate) struct SplitFile {
 /// line and column of any error. Text after the JSON value is an error.
 pub(crate) fn parse_common(text: &str, file: &str) -> Result<SplitFile, StudyError> {
     let text = text.strip_prefix('\u{feff}').unwrap_or(text);
-    let syntax = |path: String, inner: serde_json::Error| StudyError::Parse {
-        file: file.to_string(),
-        path: if path == "." { "$".into() } else { path },
-        line: inner.line(),
-        column: inner.column(),
-        message: serde_message(&inner),
-    };
-    let mut de = serde_json::Deserializer::from_str(text);
-    let strict: Strict = serde_path_to_error::deserialize(&mut de)
-        .map_err(|err| syntax(err.path().to_string(), err.into_inner()))?;
-    de.end().map_err(|e| syntax("$".into(), e))?;
-    let Value::Object(mut map) = strict.0 else {
+    let Value::Object(mut map) = parse_json(text, file)? else {
         return Err(StudyError::Parse {
             file: file.to_string(),
             path: "$".into(),
@@ -189,6 +178,31 @@ pub(crate) fn parse_common(text: &str, file: &str) -> Result<SplitFile, StudyErr
         common,
         kind_fields,
     })
+}
+
+/// Parses `text` as one JSON value, duplicate keys refused, with the JSON
+/// path, line and column of any syntax error; text after it is an error.
+fn parse_json(text: &str, file: &str) -> Result<Value, StudyError> {
+    let syntax = |path: String, inner: serde_json::Error| StudyError::Parse {
+        file: file.to_string(),
+        path: if path == "." { "$".into() } else { path },
+        line: inner.line(),
+        column: inner.column(),
+        message: serde_message(&inner),
+    };
+    let mut de = serde_json::Deserializer::from_str(text);
+    let strict: Strict = serde_path_to_error::deserialize(&mut de)
+        .map_err(|err| syntax(err.path().to_string(), err.into_inner()))?;
+    de.end().map_err(|e| syntax("$".into(), e))?;
+    Ok(strict.0)
+}
+
+/// Parses `text` (named `file` in errors) as one `T`, with the errors of a
+/// study file: syntax, duplicate and unknown keys, wrong types, each with
+/// its JSON path, line and column.
+pub(crate) fn parse_object<T: DeserializeOwned>(text: &str, file: &str) -> Result<T, StudyError> {
+    let text = text.strip_prefix('\u{feff}').unwrap_or(text);
+    from_value(parse_json(text, file)?, text, file)
 }
 
 /// A JSON value read with duplicate keys refused at any depth (serde_json's

@@ -3,6 +3,7 @@
 //! optimiser settings) and the validated section of its kind, behind the
 //! kind-erased [`crate::kinds::Erased`]. Domain types hold no wire types.
 
+mod buoy;
 pub(crate) mod common;
 mod ctx;
 mod grid;
@@ -15,6 +16,7 @@ mod tests;
 use crate::error::StudyError;
 use crate::kinds::{Erased, StudyKind};
 
+pub use buoy::parse_buoy;
 pub(crate) use common::{Common, Layout, Variant};
 pub(crate) use grid::parameter_grid;
 pub use validate::MAX_OMEGA_RAD_S;

@@ -402,7 +402,7 @@ fn variant(
 }
 
 /// The wire field a model field came from.
-fn wire_field(model_field: &str) -> &str {
+pub(crate) fn wire_field(model_field: &str) -> &str {
     match model_field {
         "offset_radius_m" | "offset_angle_rad" | "offset_x_m" | "offset_z_m" => "offset",
         other => other,
@@ -419,7 +419,7 @@ fn preset_offset(p: BuoyPresetWire) -> OffsetWire {
     }
 }
 
-fn buoy_spec(cx: &Ctx, path: &JsonPath, bw: &BuoyWire) -> Result<BuoySpec, StudyError> {
+pub(crate) fn buoy_spec(cx: &Ctx, path: &JsonPath, bw: &BuoyWire) -> Result<BuoySpec, StudyError> {
     let base = match bw.preset {
         BuoyPresetWire::Spamd => BuoySpec::paper_spamd(),
         BuoyPresetWire::Generic => BuoySpec::paper_spamd().generic(),

@@ -2,10 +2,13 @@
 
 use spamd_model::limits::regular_checks;
 use spamd_model::sea::converged_sea_response;
-use spamd_model::{evaluate, DragSettings, Evaluation, PtoSettings, WaveCase};
+use spamd_model::{evaluate, DragSettings, Evaluation, ModelError, PtoSettings, WaveCase};
 use spamd_optimise::sea_state::{sea_checks, SeaLimits};
 
-use super::common::{buoy_hydro, buoy_source, omega_flag, positive_flag, BuoyPreset, DragArg};
+use super::common::{
+    describe_buoy, human_name, stability_warning, BuoyArgs, DragArg, HydroArgs, ResolvedBuoy,
+    WaveArgs,
+};
 use super::limits::{check_lines, verdict, LimitArgs};
 use super::sea::{SeaFlags, SeaJson, SpectrumArgs};
 use super::CliError;
@@ -13,31 +16,27 @@ use spamd_study::EvaluationFields;
 
 /// Arguments of `spamd evaluate`.
 #[derive(Debug, clap::Args)]
-#[command(allow_negative_numbers = true)]
 pub struct Args {
-    /// Wave frequency omega, rad/s (or a sea state with --spectrum).
-    #[arg(long, required_unless_present = "spectrum")]
-    omega: Option<f64>,
-    /// PTO spring stiffness K_pto, N/m.
-    #[arg(long)]
+    /// The wave: frequency, amplitude, drag, depth factor.
+    #[command(flatten)]
+    wave: WaveArgs,
+    /// PTO spring stiffness K_pto, N/m (negative: a reactive spring).
+    #[arg(long, value_name = "N_M", allow_hyphen_values = true)]
     pto_stiffness: f64,
-    /// PTO damping B_pto, N s/m.
-    #[arg(long)]
+    /// PTO damping B_pto, N s/m (>= 0).
+    #[arg(long, value_name = "N_S_M", allow_hyphen_values = true)]
     pto_damping: f64,
     /// Nominal tether length L, m.
-    #[arg(long)]
+    #[arg(long, value_name = "M", allow_hyphen_values = true)]
     tether_length: f64,
-    /// Buoy preset.
-    #[arg(long, value_enum, default_value = "spamd")]
-    buoy: BuoyPreset,
-    /// Viscous drag linearisation [default: amplitude; stochastic in a sea
-    /// state].
-    #[arg(long, value_enum)]
-    drag: Option<DragArg>,
-    /// Incident wave amplitude, m (regular waves).
-    #[arg(long, default_value_t = 0.1, conflicts_with = "spectrum")]
-    wave_amplitude: f64,
-    /// Print one JSON object instead of a table.
+    /// The buoy: a preset, a study's buoy object, design flags.
+    #[command(flatten)]
+    buoy: BuoyArgs,
+    /// The hydrodynamic coefficient source.
+    #[command(flatten)]
+    hydro: HydroArgs,
+    /// Print one JSON object instead of a table (fields: docs/OUTPUTS.md
+    /// sections 4 and 10; `mode_shapes[i][j]` is DOF j of mode i+1).
     #[arg(long)]
     json: bool,
     /// A sea state instead of a regular wave.
@@ -53,6 +52,7 @@ pub struct Args {
 /// the limits.
 #[derive(serde::Serialize)]
 struct EvaluateJson {
+    buoy: String,
     #[serde(flatten)]
     evaluation: EvaluationFields,
     pto_force_amplitude_n: f64,
@@ -61,31 +61,53 @@ struct EvaluateJson {
     limit_checks: Vec<spamd_model::LimitValue>,
 }
 
-/// Runs `spamd evaluate`.
-pub fn run(args: &Args) -> Result<(), CliError> {
-    let buoy = args.buoy.buoy()?;
+/// The PTO design of the flags; errors name the flag.
+fn design(args: &Args, b: &ResolvedBuoy) -> Result<PtoSettings, CliError> {
     let pto = PtoSettings {
         stiffness_n_m: args.pto_stiffness,
         damping_n_s_m: args.pto_damping,
         tether_length_m: args.tether_length,
     };
-    let limits = args.limits.limits(&buoy)?;
-    if let Some(sea) = args.sea.sea(args.drag)? {
-        return run_sea(args, &buoy, &pto, &limits, &sea);
+    pto.validate(&b.buoy).map_err(|e| match e {
+        ModelError::InvalidInput { field, value, rule } => {
+            let flag = match field {
+                "pto_stiffness_n_m" => "--pto-stiffness",
+                "pto_damping_n_s_m" => "--pto-damping",
+                "tether_length_m" => "--tether-length",
+                other => other,
+            };
+            CliError::Input(format!(
+                "{flag}: {rule}, got {}",
+                spamd_model::error::Shown(value)
+            ))
+        }
+        other => CliError::input(other),
+    })?;
+    Ok(pto)
+}
+
+/// Runs `spamd evaluate`.
+pub fn run(args: &Args) -> Result<(), CliError> {
+    let b = args.buoy.resolve()?;
+    let buoy = &b.buoy;
+    let pto = design(args, &b)?;
+    let limits = args.limits.limits(buoy)?;
+    let hydro = args.hydro.source(buoy)?;
+    if let Some(sea) = args.sea.sea(args.wave.drag)? {
+        return run_sea(args, &b, &hydro, &pto, &limits, &sea);
     }
-    let omega = omega_flag(args.omega.unwrap_or(f64::NAN))?;
-    positive_flag("--wave-amplitude", args.wave_amplitude)?;
-    let hydro = buoy_hydro(&buoy, omega)?;
+    let omega = args.wave.omega()?;
     let wave = WaveCase {
-        amplitude_m: args.wave_amplitude,
-        drag: DragSettings::with_model(DragArg::regular(args.drag)?),
-        ..WaveCase::default()
+        amplitude_m: args.wave.amplitude_m()?,
+        drag: DragSettings::with_model(DragArg::regular(args.wave.drag)?),
+        depth_factor: args.wave.depth_factor(),
     };
-    let eval = evaluate(&buoy, &hydro, &pto, &wave).map_err(CliError::input)?;
-    let checks = regular_checks(&buoy, &limits, &eval.response, &pto);
+    let eval = evaluate(buoy, &hydro.at(omega)?, &pto, &wave).map_err(CliError::input)?;
+    let checks = regular_checks(buoy, &limits, &eval.response, &pto);
     if args.json {
         let out = EvaluateJson {
-            evaluation: EvaluationFields::new(&eval, &buoy, 0),
+            buoy: b.name.clone(),
+            evaluation: EvaluationFields::new(&eval, buoy, 0),
             pto_force_amplitude_n: (spamd_model::Complex::new(
                 pto.damping_n_s_m,
                 -pto.stiffness_n_m / omega,
@@ -100,6 +122,12 @@ pub fn run(args: &Args) -> Result<(), CliError> {
             serde_json::to_string(&out).map_err(CliError::failure)?
         );
     } else {
+        say!("{}", describe_buoy(&b.name, buoy));
+        if let Some(w) =
+            stability_warning(eval.modal.unstable, eval.modal.natural_frequencies_rad_s)
+        {
+            say!("{w}");
+        }
         print_table(&eval)?;
         for line in check_lines(&checks.checks) {
             say!("{line}");
@@ -112,21 +140,22 @@ pub fn run(args: &Args) -> Result<(), CliError> {
 /// `spamd evaluate --spectrum ...`: the design in a sea state, converged.
 fn run_sea(
     args: &Args,
-    buoy: &spamd_model::Buoy,
+    b: &ResolvedBuoy,
+    hydro: &super::common::Hydro,
     pto: &PtoSettings,
     limits: &spamd_model::Limits,
     sea: &SeaFlags,
 ) -> Result<(), CliError> {
-    let source = buoy_source(buoy)?;
+    let buoy = &b.buoy;
     let c = converged_sea_response(
         buoy,
-        &source,
+        &*hydro.source,
         &sea.spectrum,
         pto,
         &sea.drag,
-        spamd_model::DepthFactor::GroupVelocity,
+        args.wave.depth_factor(),
         &sea.quadrature,
-        None,
+        hydro.range_rad_s,
     )
     .map_err(CliError::input)?;
     let checks = sea_checks(
@@ -155,6 +184,7 @@ fn run_sea(
             serde_json::to_string(&out).map_err(CliError::failure)?
         );
     } else {
+        say!("{}", describe_buoy(&b.name, buoy));
         for line in out.lines() {
             say!("{line}");
         }
@@ -162,33 +192,53 @@ fn run_sea(
     Ok(())
 }
 
+/// The regular-wave table: each DOF's velocity and displacement phasor
+/// (amplitude with its unit, phase in degrees), power, RCW, modes, drag.
 fn print_table(e: &Evaluation) -> Result<(), CliError> {
     let r = &e.response;
     say!("omega                {:>14.6} rad/s", r.omega_rad_s);
     say!("wave amplitude       {:>14.6} m", r.wave_amplitude_m);
+    say!("phases: degrees of exp(+j omega t), relative to the wave crest over the sphere centre");
     say!();
     say!(
-        "{:<8}{:>14}{:>14}{:>14}{:>12}",
+        "{:<8}{:>22}{:>22}{:>26}{:>26}",
         "dof",
-        "|velocity|",
-        "|amplitude|",
-        "phase(deg)",
-        "unit"
+        "velocity amplitude",
+        "velocity phase (deg)",
+        "displacement amplitude",
+        "displacement phase (deg)"
     );
-    for (i, (name, unit)) in [("surge", "m"), ("heave", "m"), ("pitch", "rad")]
-        .iter()
-        .enumerate()
+    for (i, (name, velocity_unit, unit)) in [
+        ("surge", "m/s", "m"),
+        ("heave", "m/s", "m"),
+        ("pitch", "rad/s", "rad"),
+    ]
+    .iter()
+    .enumerate()
     {
         let v = r.velocity[i];
+        let x = r.displacement[i];
         say!(
-            "{:<8}{:>14.6}{:>14.6}{:>14.3}{:>12}",
+            "{:<8}{:>16.6} {:<5}{:>22.3}{:>20.6} {:<5}{:>26.3}",
             name,
             v.norm(),
-            r.displacement[i].norm(),
+            velocity_unit,
             v.arg().to_degrees(),
-            unit
+            x.norm(),
+            unit,
+            x.arg().to_degrees()
         );
     }
+    say!(
+        "{:<8}{:>16.6} {:<5}{:>22.3}{:>20.6} {:<5}{:>26.3}",
+        "stroke",
+        r.tether_velocity_m_s.norm(),
+        "m/s",
+        r.tether_velocity_m_s.arg().to_degrees(),
+        r.tether_extension_m.norm(),
+        "m",
+        r.tether_extension_m.arg().to_degrees()
+    );
     say!();
     say!("power total          {:>14.3} W", r.power.total_w);
     say!(
@@ -204,18 +254,23 @@ fn print_table(e: &Evaluation) -> Result<(), CliError> {
     );
     let f = e.modal.natural_frequencies_rad_s;
     say!(
-        "natural frequencies  {:.6}, {:.6}, {:.6} rad/s",
+        "natural frequencies  {:.6}, {:.6}, {:.6} rad/s{}",
         f[0],
         f[1],
-        f[2]
+        f[2],
+        if e.modal.unstable {
+            " (negative: unstable mode)"
+        } else {
+            ""
+        }
     );
     say!(
         "psi (mode 2 vs 1)    {:>14.3} deg",
         e.modal_response.psi_deg
     );
     say!(
-        "drag                 {:?} after {} solves",
-        r.drag.status,
+        "drag                 {} after {} solves",
+        human_name(&r.drag.status),
         r.drag.iterations
     );
     Ok(())

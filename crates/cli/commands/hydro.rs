@@ -7,61 +7,66 @@
 use std::io::Write as _;
 use std::path::PathBuf;
 
-use spamd_model::hydro::multipole::{Multipole, MultipoleResult, MultipoleSettings};
+use spamd_model::hydro::multipole::{Multipole, MultipoleResult};
 use spamd_model::hydro::wamit::write_wamit;
-use spamd_model::{Environment, ModelError, SphereGeometry, WaterDepth};
+use spamd_model::{Environment, ModelError, SphereGeometry};
 
 use spamd_study::HydroFields;
 
+use super::common::{parse_depth, HydroTolArg};
 use super::CliError;
 
 /// Arguments of `spamd hydro`.
 #[derive(Debug, clap::Args)]
 #[command(group(clap::ArgGroup::new("frequencies").required(true).multiple(false).args(["omega", "omega_range"])))]
+#[command(group(clap::ArgGroup::new("depth_of_sphere").required(true).multiple(false).args(["submergence", "centre_depth"])))]
 pub struct Args {
-    /// Sphere radius a, m.
-    #[arg(long, value_name = "M", allow_negative_numbers = true)]
+    /// Sphere radius r, m (study: `radius_m`).
+    #[arg(long, value_name = "M", allow_hyphen_values = true)]
     pub radius: f64,
-    /// Depth of the sphere centre below the free surface f, m (> radius).
-    #[arg(long = "centre-depth", value_name = "M", allow_negative_numbers = true)]
-    pub centre_depth: f64,
-    /// Water depth h in m (> centre depth + radius), or `inf` for deep water.
-    #[arg(
-        long = "water-depth",
-        value_name = "M|inf",
-        allow_negative_numbers = true
-    )]
+    /// Submergence d: depth of the top of the sphere below the free
+    /// surface, m (study: `submergence_m`); the centre is d + r deep. Or
+    /// give --centre-depth.
+    #[arg(long, value_name = "M", allow_hyphen_values = true)]
+    pub submergence: Option<f64>,
+    /// Depth of the sphere centre below the free surface f = d + r, m (>
+    /// radius): the older alternative to --submergence.
+    #[arg(long = "centre-depth", value_name = "M", allow_hyphen_values = true)]
+    pub centre_depth: Option<f64>,
+    /// Water depth h in m (> centre depth + radius), or `inf` for deep water
+    /// (study: `water_depth_m`).
+    #[arg(long = "water-depth", value_name = "M|inf", allow_hyphen_values = true)]
     pub water_depth: String,
     /// Comma-separated wave frequencies, rad/s (each > 0).
-    #[arg(long, value_name = "W1,W2,...", allow_negative_numbers = true)]
+    #[arg(long, value_name = "W1,W2,...", allow_hyphen_values = true)]
     pub omega: Option<String>,
     /// Evenly spaced frequencies FROM:TO:COUNT, rad/s, both ends included
     /// (0 < FROM <= TO, COUNT >= 1).
     #[arg(
         long = "omega-range",
         value_name = "FROM:TO:COUNT",
-        allow_negative_numbers = true
+        allow_hyphen_values = true
     )]
     pub omega_range: Option<String>,
-    /// Water density, kg/m^3.
+    /// Water density, kg/m^3 (study: `environment.rho_kg_m3`).
     #[arg(
         long,
         default_value_t = 1025.0,
         value_name = "KG_M3",
-        allow_negative_numbers = true
+        allow_hyphen_values = true
     )]
     pub rho: f64,
-    /// Gravitational acceleration, m/s^2.
+    /// Gravitational acceleration, m/s^2 (study: `environment.g_m_s2`).
     #[arg(
         long,
         default_value_t = 9.81,
         value_name = "M_S2",
-        allow_negative_numbers = true
+        allow_hyphen_values = true
     )]
     pub g: f64,
-    /// Target relative accuracy of the multipole truncation, in (0, 1).
-    #[arg(long, default_value_t = 1e-8, allow_negative_numbers = true)]
-    pub tol: f64,
+    /// The multipole tolerance.
+    #[command(flatten)]
+    pub tol: HydroTolArg,
     /// Print a JSON array (one object per frequency) instead of a table.
     #[arg(long)]
     pub json: bool,
@@ -141,26 +146,6 @@ fn parse_omega_range(text: &str) -> Result<Vec<f64>, CliError> {
         .collect())
 }
 
-/// Parses `--water-depth`: metres or `inf`.
-fn parse_depth(text: &str) -> Result<WaterDepth, CliError> {
-    let t = text.trim();
-    if matches!(
-        t.to_ascii_lowercase().as_str(),
-        "inf" | "infinite" | "infinity"
-    ) {
-        return Ok(WaterDepth::Infinite);
-    }
-    let h: f64 = t.parse().map_err(|_| {
-        CliError::Input(format!(
-            "--water-depth: `{t}` is neither a depth in metres nor `inf`"
-        ))
-    })?;
-    if h.is_infinite() && h > 0.0 {
-        return Ok(WaterDepth::Infinite);
-    }
-    Ok(WaterDepth::Finite(h))
-}
-
 /// Maps a model field name back to the flag the user typed.
 fn flag_of(field: &str) -> &str {
     match field {
@@ -169,20 +154,31 @@ fn flag_of(field: &str) -> &str {
         "water_depth_m" => "--water-depth",
         "rho_kg_m3" => "--rho",
         "g_m_s2" => "--g",
-        "rel_tol" => "--tol",
+        "rel_tol" => "--hydro-tol",
         "omega_rad_s" => "--omega",
         other => other,
     }
 }
 
-/// Turns a model error into bad-input CLI error naming the flag.
-fn input_error(err: ModelError) -> CliError {
+/// Turns a model error into bad-input CLI error naming the flag; a centre
+/// depth derived from `--submergence` is reported as the submergence.
+fn input_error(err: ModelError, args: &Args) -> CliError {
     match err {
-        ModelError::InvalidInput { field, value, rule } => CliError::Input(format!(
-            "{} = {}: {rule}",
-            flag_of(field),
-            spamd_model::error::Shown(value)
-        )),
+        ModelError::InvalidInput { field, value, rule } => {
+            let (flag, value) = match (field, args.submergence) {
+                ("centre_depth_m", Some(d)) => ("--submergence", d),
+                _ => (flag_of(field), value),
+            };
+            CliError::Input(format!(
+                "{flag} = {}: {rule}{}",
+                spamd_model::error::Shown(value),
+                if flag == "--submergence" {
+                    " (of the centre depth, submergence + radius)"
+                } else {
+                    ""
+                }
+            ))
+        }
         other => CliError::input(other),
     }
 }
@@ -201,23 +197,37 @@ fn compute(args: &Args) -> Result<(Vec<MultipoleResult>, Environment), CliError>
     for &w in &omegas {
         super::common::omega_flag(w)?;
     }
+    let centre_depth_m = match (args.submergence, args.centre_depth) {
+        (Some(d), None) => {
+            if !(d.is_finite() && d > 0.0) {
+                return Err(CliError::Input(format!(
+                    "--submergence = {}: must be finite and > 0 (the top of the sphere under the surface)",
+                    spamd_model::error::Shown(d)
+                )));
+            }
+            d + args.radius
+        }
+        (None, Some(f)) => f,
+        _ => {
+            return Err(CliError::Input(
+                "exactly one of --submergence and --centre-depth is required".into(),
+            ))
+        }
+    };
     let geometry = SphereGeometry {
         radius_m: args.radius,
-        centre_depth_m: args.centre_depth,
-        water_depth: parse_depth(&args.water_depth)?,
+        centre_depth_m,
+        water_depth: parse_depth("--water-depth", &args.water_depth)?,
     };
     let env = Environment {
         rho_kg_m3: args.rho,
         g_m_s2: args.g,
     };
-    let settings = MultipoleSettings {
-        rel_tol: args.tol,
-        ..MultipoleSettings::default()
-    };
-    let solver = Multipole::new(geometry, env, settings).map_err(input_error)?;
+    let solver =
+        Multipole::new(geometry, env, args.tol.settings()).map_err(|e| input_error(e, args))?;
     let results = omegas
         .iter()
-        .map(|&w| solver.solve(w).map_err(input_error))
+        .map(|&w| solver.solve(w).map_err(|e| input_error(e, args)))
         .collect::<Result<Vec<_>, _>>()?;
     Ok((results, env))
 }
@@ -351,17 +361,21 @@ pub fn run(args: &Args) -> Result<(), CliError> {
 #[cfg(test)]
 mod tests {
     use super::*;
+    use spamd_model::WaterDepth;
 
     fn args(omega: Option<&str>, range: Option<&str>) -> Args {
         Args {
             radius: 5.0,
-            centre_depth: 8.0,
+            submergence: None,
+            centre_depth: Some(8.0),
             water_depth: "60".into(),
             omega: omega.map(String::from),
             omega_range: range.map(String::from),
             rho: 1025.0,
             g: 9.81,
-            tol: 1e-8,
+            tol: HydroTolArg {
+                hydro_tol: Some(1e-8),
+            },
             json: true,
             wamit: None,
         }
@@ -430,15 +444,16 @@ mod tests {
                 "{bad}"
             );
         }
-        assert_eq!(parse_depth("inf").unwrap(), WaterDepth::Infinite);
-        assert_eq!(parse_depth("60").unwrap(), WaterDepth::Finite(60.0));
-        assert!(parse_depth("deep").is_err());
+        let depth = |t| parse_depth("--water-depth", t);
+        assert_eq!(depth("inf").unwrap(), WaterDepth::Infinite);
+        assert_eq!(depth("60").unwrap(), WaterDepth::Finite(60.0));
+        assert!(depth("deep").is_err());
     }
 
     #[test]
     fn bad_input_names_flag_value_and_rule() {
         let mut a = args(Some("0.5"), None);
-        a.centre_depth = 4.0;
+        a.centre_depth = Some(4.0);
         let msg = input_message(execute(&a));
         assert!(
             msg.contains("--centre-depth") && msg.contains('4') && msg.contains("must exceed"),
@@ -458,8 +473,8 @@ mod tests {
         let msg = input_message(execute(&a));
         assert!(msg.contains("--water-depth") && msg.contains("12"), "{msg}");
         let mut a = args(Some("0.5"), None);
-        a.tol = 2.0;
-        assert!(input_message(execute(&a)).contains("--tol"));
+        a.tol.hydro_tol = Some(2.0);
+        assert!(input_message(execute(&a)).contains("--hydro-tol"));
         let mut a = args(Some("0.5"), None);
         a.rho = -1.0;
         assert!(input_message(execute(&a)).contains("--rho"));

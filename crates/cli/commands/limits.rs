@@ -103,6 +103,6 @@ pub fn verdict(checks: &[LimitValue], violated: &[LimitName]) -> String {
         "admissible".to_string()
     } else {
         let names: Vec<&str> = violated.iter().map(|n| n.as_str()).collect();
-        format!("NOT ADMISSIBLE: violates {}", names.join(", "))
+        format!("WARNING: NOT ADMISSIBLE: violates {}", names.join(", "))
     }
 }

@@ -1,7 +1,6 @@
 //! `spamd optimise`: the globally optimal passive PTO (K >= 0, B >= 0) and
-//! tether length of the paper's SPAMD or generic buoy at one wave frequency.
-//!
-//! Hydrodynamic coefficients come from the multipole solver (1e-8).
+//! tether length of a buoy (a preset, a study's buoy object, design flags)
+//! at one wave frequency or in a sea state.
 
 use spamd_model::{Buoy, DragSettings, LimitName, WaveCase};
 use spamd_optimise::admissible::{optimise_admissible, Headline};
@@ -12,7 +11,8 @@ use spamd_optimise::sea_state::{
 };
 
 use super::common::{
-    buoy_hydro, buoy_source, omega_flag, positive_flag, wire_name, BuoyPreset, DragArg,
+    describe_buoy, human_name, stability_warning, wire_name, BuoyArgs, DragArg, Hydro, HydroArgs,
+    ResolvedBuoy, WaveArgs,
 };
 use super::limits::check_lines;
 use super::sea::{SeaFlags, SeaJson, SpectrumArgs};
@@ -33,22 +33,21 @@ pub enum MethodChoice {
 /// Arguments of `spamd optimise`.
 #[derive(Debug, clap::Args)]
 pub struct Args {
-    /// Wave frequency omega, rad/s (or a sea state with --spectrum).
-    #[arg(
-        long,
-        allow_negative_numbers = true,
-        required_unless_present = "spectrum"
-    )]
-    pub omega: Option<f64>,
-    /// Which buoy.
-    #[arg(long, value_enum, default_value = "spamd")]
-    pub buoy: BuoyPreset,
+    /// The wave: frequency, amplitude, drag, depth factor.
+    #[command(flatten)]
+    pub wave: WaveArgs,
+    /// The buoy: a preset, a study's buoy object, design flags.
+    #[command(flatten)]
+    pub buoy: BuoyArgs,
+    /// The hydrodynamic coefficient source.
+    #[command(flatten)]
+    pub hydro: HydroArgs,
     /// Hold the tether length fixed at L metres.
     #[arg(
         long,
         value_name = "L",
         conflicts_with = "tether_range",
-        allow_negative_numbers = true
+        allow_hyphen_values = true
     )]
     pub tether_length: Option<f64>,
     /// Search the tether length in MIN:MAX metres (default: r to 9 r,
@@ -58,17 +57,6 @@ pub struct Args {
     /// Local refinement method.
     #[arg(long, value_enum, default_value = "nelder-mead")]
     pub method: MethodChoice,
-    /// Drag linearisation [default: amplitude; stochastic in a sea state].
-    #[arg(long, value_enum)]
-    pub drag: Option<DragArg>,
-    /// Incident wave amplitude A_w, metres (regular waves).
-    #[arg(
-        long,
-        default_value_t = 0.1,
-        allow_negative_numbers = true,
-        conflicts_with = "spectrum"
-    )]
-    pub wave_amplitude: f64,
     /// A sea state instead of a regular wave.
     #[command(flatten)]
     pub sea: SpectrumArgs,
@@ -76,7 +64,8 @@ pub struct Args {
     /// same limits (cone programs; seconds rather than milliseconds).
     #[arg(long, requires = "spectrum")]
     pub bounds: bool,
-    /// Print one JSON object instead of text.
+    /// Print one JSON object instead of text (fields: docs/OUTPUTS.md
+    /// section 10).
     #[arg(long)]
     pub json: bool,
     /// Motion, force and taut-tether limits (SPEC 9).
@@ -115,8 +104,8 @@ fn flag_error(err: OptimiseError, args: &Args) -> CliError {
                 Some(r) => format!("--tether-range {r}"),
                 None => "default tether range".to_string(),
             }),
-            "wave_amplitude_m" => Some(format!("--wave-amplitude {}", args.wave_amplitude)),
-            "omega_rad_s" => Some(format!("--omega {}", args.omega.unwrap_or(f64::NAN))),
+            "wave_amplitude_m" => Some(format!("--wave-amplitude {}", args.wave.wave_amplitude)),
+            "omega_rad_s" => Some(format!("--omega {}", args.wave.omega.unwrap_or(f64::NAN))),
             _ => None,
         };
         if let Some(flag) = flag {
@@ -171,7 +160,7 @@ struct UnconstrainedJson {
 #[derive(serde::Serialize)]
 struct OptimiseJson {
     omega_rad_s: f64,
-    buoy: &'static str,
+    buoy: String,
     method: Method,
     drag: spamd_model::DragModel,
     wave_amplitude_m: f64,
@@ -195,11 +184,14 @@ struct OptimiseJson {
     regime: spamd_optimise::passive::Regime,
     at_lower_tether_bound: bool,
     natural_frequencies_rad_s: [f64; 3],
+    unstable: bool,
     power_heave_w: f64,
     power_pitch_w: f64,
     power_cross_w: f64,
     psi_deg: f64,
-    capture_limits_rcw: spamd_model::CaptureLimits,
+    rcw_limit_heave: f64,
+    rcw_limit_surge: f64,
+    rcw_limit_total: f64,
     wave_power_w_m: f64,
     unconstrained: UnconstrainedJson,
     #[serde(flatten, skip_serializing_if = "Option::is_none")]
@@ -209,7 +201,7 @@ struct OptimiseJson {
 /// The sea-state optimum under the limits as `--json` prints it.
 #[derive(serde::Serialize)]
 struct SeaOptimiseJson {
-    buoy: &'static str,
+    buoy: String,
     headline: Headline,
     #[serde(flatten)]
     design: SeaJson,
@@ -225,22 +217,28 @@ struct SeaOptimiseJson {
 
 /// `spamd optimise --spectrum ...`: one (K, B, L) for the sea state under
 /// the limits, on a converged quadrature.
-fn run_sea(args: &Args, buoy: &Buoy, problem: &Problem, sea: &SeaFlags) -> Result<(), CliError> {
+fn run_sea(
+    args: &Args,
+    b: &ResolvedBuoy,
+    hydro: &Hydro,
+    problem: &Problem,
+    sea: &SeaFlags,
+) -> Result<(), CliError> {
+    let buoy = &b.buoy;
     let limits = SeaLimits {
         limits: args.limits.limits(buoy)?,
         statistic: sea.statistic,
     };
-    let source = buoy_source(buoy)?;
     let c = optimise_sea_state_converged(
         buoy,
         SpectralSea {
             spectrum: &sea.spectrum,
-            source: &source,
-            range_rad_s: None,
+            source: &*hydro.source,
+            range_rad_s: hydro.range_rad_s,
             quadrature: &sea.quadrature,
         },
         &sea.drag,
-        spamd_model::DepthFactor::GroupVelocity,
+        args.wave.depth_factor(),
         problem,
         &SeaStateSettings::default(),
         &limits,
@@ -268,7 +266,7 @@ fn run_sea(args: &Args, buoy: &Buoy, problem: &Problem, sea: &SeaFlags) -> Resul
         None => (o.optimum.response.mean_power_w, Vec::new()),
     };
     let out = SeaOptimiseJson {
-        buoy: args.buoy.name(),
+        buoy: b.name.clone(),
         headline: o.headline,
         design: SeaJson::new(
             sea,
@@ -290,9 +288,9 @@ fn run_sea(args: &Args, buoy: &Buoy, problem: &Problem, sea: &SeaFlags) -> Resul
         say!("{text}");
         return Ok(());
     }
+    say!("{}", describe_buoy(&b.name, buoy));
     say!(
-        "best single setting in the sea state ({} buoy): {}",
-        args.buoy.name(),
+        "best single setting in the sea state: {}",
         match o.headline {
             Headline::Unconstrained | Headline::Given =>
                 "the unconstrained optimum meets every limit".to_string(),
@@ -312,7 +310,7 @@ fn run_sea(args: &Args, buoy: &Buoy, problem: &Problem, sea: &SeaFlags) -> Resul
     }
     say!(
         "  status            {} after {} evaluations",
-        wire_name(&o.optimum.status),
+        human_name(&o.optimum.status),
         o.optimum.evaluations
     );
     if let Some(b) = &bounds {
@@ -330,25 +328,26 @@ fn run_sea(args: &Args, buoy: &Buoy, problem: &Problem, sea: &SeaFlags) -> Resul
 
 /// Runs `spamd optimise`.
 pub fn run(args: &Args) -> Result<(), CliError> {
-    let buoy: Buoy = args.buoy.buoy()?;
+    let b = args.buoy.resolve()?;
+    let buoy: Buoy = b.buoy;
+    let hydro = args.hydro.source(&buoy)?;
     let mut problem = Problem::paper(&buoy);
     if let Some(l) = args.tether_length {
         problem.tether = Tether::Fixed { length_m: l };
     } else if let Some(r) = &args.tether_range {
         problem.tether = parse_range(r)?;
     }
-    if let Some(sea) = args.sea.sea(args.drag)? {
-        return run_sea(args, &buoy, &problem, &sea);
+    if let Some(sea) = args.sea.sea(args.wave.drag)? {
+        return run_sea(args, &b, &hydro, &problem, &sea);
     }
-    let omega = omega_flag(args.omega.unwrap_or(f64::NAN))?;
-    positive_flag("--wave-amplitude", args.wave_amplitude)?;
-    let hydro = buoy_hydro(&buoy, omega)?;
-    let drag = DragArg::regular(args.drag)?;
+    let omega = args.wave.omega()?;
+    let drag = DragArg::regular(args.wave.drag)?;
     let wave = WaveCase {
-        amplitude_m: args.wave_amplitude,
+        amplitude_m: args.wave.amplitude_m()?,
         drag: DragSettings::with_model(drag),
-        ..WaveCase::default()
+        depth_factor: args.wave.depth_factor(),
     };
+    let hydro = hydro.at(omega)?;
     let method = match args.method {
         MethodChoice::NelderMead => Method::NelderMead,
         MethodChoice::Lbfgs => Method::Lbfgs,
@@ -388,10 +387,10 @@ pub fn run(args: &Args) -> Result<(), CliError> {
     if args.json {
         let out = OptimiseJson {
             omega_rad_s: omega,
-            buoy: args.buoy.name(),
+            buoy: b.name.clone(),
             method,
             drag,
-            wave_amplitude_m: args.wave_amplitude,
+            wave_amplitude_m: wave.amplitude_m,
             tether_bounds_m: match problem.tether {
                 Tether::Fixed { .. } => None,
                 Tether::Range { min_m, max_m } => Some([min_m, max_m]),
@@ -414,11 +413,14 @@ pub fn run(args: &Args) -> Result<(), CliError> {
             regime,
             at_lower_tether_bound: opt.at_lower_tether_bound,
             natural_frequencies_rad_s: freqs,
+            unstable: ev.modal.unstable,
             power_heave_w: power.heave_w,
             power_pitch_w: power.pitch_w,
             power_cross_w: power.cross_w,
             psi_deg: ev.modal_response.psi_deg,
-            capture_limits_rcw: ev.limits,
+            rcw_limit_heave: ev.limits.heave_rcw,
+            rcw_limit_surge: ev.limits.surge_rcw,
+            rcw_limit_total: ev.limits.total_rcw,
             wave_power_w_m: ev.flux.power_per_metre_w_m,
             unconstrained: UnconstrainedJson {
                 tether_length_m: free.pto.tether_length_m,
@@ -443,10 +445,10 @@ pub fn run(args: &Args) -> Result<(), CliError> {
             v.iter().map(|n| n.as_str()).collect::<Vec<_>>().join(", ")
         }
     };
+    say!("{}", describe_buoy(&b.name, &buoy));
     say!(
-        "best design at omega = {} rad/s ({} buoy, {}, drag {})",
+        "best design at omega = {} rad/s ({}, drag {})",
         omega,
-        args.buoy.name(),
         match method {
             Method::NelderMead => "Nelder-Mead",
             Method::Lbfgs => "L-BFGS",
@@ -463,7 +465,7 @@ pub fn run(args: &Args) -> Result<(), CliError> {
                 names(&free_checks.violated)
             ),
             (_, false) => format!(
-                "NOT ADMISSIBLE: no design found meets {}",
+                "WARNING: NOT ADMISSIBLE: no design found meets {}",
                 names(&best.admissibility.violated)
             ),
         }
@@ -493,10 +495,13 @@ pub fn run(args: &Args) -> Result<(), CliError> {
     );
     let m = Motion::of(opt);
     say!(
-        "  amplitudes        surge {:.4} m, heave {:.4} m, pitch {:.3} deg, stroke {:.4} m, PTO force {:.4e} N",
+        "  amplitudes        surge {:.4} m, heave {:.4} m, pitch {:.3} deg",
         m.surge_amplitude_m,
         m.heave_amplitude_m,
-        m.pitch_amplitude_deg,
+        m.pitch_amplitude_deg
+    );
+    say!(
+        "  tether stroke     {:.4} m amplitude; PTO force {:.4e} N amplitude",
         m.stroke_amplitude_m,
         m.pto_force_amplitude_n
     );
@@ -509,11 +514,14 @@ pub fn run(args: &Args) -> Result<(), CliError> {
         freqs[1],
         freqs[2],
         ev.modal_response.psi_deg,
-        wire_name(&regime)
+        human_name(&regime)
     );
+    if let Some(w) = stability_warning(ev.modal.unstable, freqs) {
+        say!("  {w}");
+    }
     say!(
         "  status            {} after {} evaluations",
-        wire_name(&opt.status),
+        human_name(&opt.status),
         opt.evaluations
     );
     if best.headline == Headline::Constrained {

@@ -82,8 +82,8 @@ fn evaluate_rejects_bad_input_with_exit_code_2() {
         args[i + 1] = value;
         args
     };
-    assert_input_error(&bad("--pto-damping", "-1"), &["pto_damping", "-1"]);
-    assert_input_error(&bad("--tether-length", "80"), &["tether_length", "80"]);
+    assert_input_error(&bad("--pto-damping", "-1"), &["--pto-damping", "-1"]);
+    assert_input_error(&bad("--tether-length", "80"), &["--tether-length", "80"]);
     assert_input_error(&bad("--omega", "0"), &["--omega"]);
     assert_input_error(&bad("--omega", "nan"), &["--omega"]);
     assert_input_error(&bad("--omega", "inf"), &["--omega"]);

@@ -3,6 +3,7 @@
 
 mod support;
 
+mod cli_design;
 mod evaluate;
 mod hydro_sources;
 mod optimise;

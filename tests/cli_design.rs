@@ -286,24 +286,31 @@ fn unstable_design_is_warned_in_the_evaluate_table() {
 }
 
 #[test]
-fn inadmissible_optimum_is_warned_and_optimise_table_has_motions() {
+fn inadmissible_design_is_warned_and_optimise_table_has_motions() {
     let out = spamd(&["optimise", "--omega", "0.48", "--max-stroke", "0.01"]);
     assert!(out.status.success());
     let text = String::from_utf8(out.stdout).unwrap();
     for needle in ["amplitudes", "surge", "heave", "pitch", "tether stroke"] {
         assert!(text.contains(needle), "{needle}: {text}");
     }
-    let v = spamd_json(&[
-        "optimise",
+    let violated = spamd(&[
+        "evaluate",
         "--omega",
         "0.48",
+        "--pto-stiffness",
+        "3e5",
+        "--pto-damping",
+        "1.5e5",
+        "--tether-length",
+        "17",
         "--max-stroke",
-        "0.01",
-        "--json",
+        "0.001",
     ]);
-    if v["admissible"] == false {
-        assert!(text.contains("WARNING: NOT ADMISSIBLE"), "{text}");
-    }
+    let verdict = String::from_utf8(violated.stdout).unwrap();
+    assert!(
+        verdict.contains("WARNING: NOT ADMISSIBLE: violates stroke"),
+        "{verdict}"
+    );
     // No Rust debug names anywhere in the text.
     for debug in ["NelderMead", "Amplitude", "Some(", "Converged"] {
         assert!(!text.contains(debug), "{debug}: {text}");

@@ -27,7 +27,8 @@ pub enum SpectrumChoice {
 #[derive(Debug, Clone, Default, clap::Args)]
 pub struct SpectrumArgs {
     /// Solve in a sea state of this spectrum instead of a regular wave
-    /// (`--omega`); needs --hs and --tp.
+    /// (`--omega`); needs --hs and --tp. Its `*_significant_*` outputs are
+    /// 4 sigma, four standard deviations (docs/OUTPUTS.md section 10).
     #[arg(long, value_enum, conflicts_with = "omega", requires_all = ["hs", "tp"])]
     pub spectrum: Option<SpectrumChoice>,
     /// Significant wave height Hs, m.

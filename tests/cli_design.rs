@@ -3,6 +3,7 @@
 //! to their checks, the unstable-design warning and the JSON field names
 //! shared with the study records.
 
+use crate::evaluate::{with, DESIGN};
 use crate::support::{assert_input_error, spamd, spamd_json};
 
 /// A buoy object file in the temp folder, unique to `tag`.
@@ -177,17 +178,7 @@ fn buoy_flag_errors_name_flag_value_and_rule() {
 
 #[test]
 fn negative_and_infinite_values_reach_the_checks_of_every_numeric_flag() {
-    let design = [
-        "evaluate",
-        "--omega",
-        "0.48",
-        "--pto-stiffness",
-        "3e5",
-        "--pto-damping",
-        "1.5e5",
-        "--tether-length",
-        "17",
-    ];
+    let design = DESIGN;
     let set = |flag: &'static str, value: &'static str| {
         let mut args = design.to_vec();
         match args.iter().position(|a| *a == flag) {
@@ -261,17 +252,7 @@ fn unstable_design_is_warned_in_the_evaluate_table() {
     assert!(text.contains("WARNING: UNSTABLE"), "{text}");
     assert!(text.contains("(negative: unstable mode)"), "{text}");
     // A stable design has no warning, and the phase columns say which phasor.
-    let stable = spamd(&[
-        "evaluate",
-        "--omega",
-        "0.48",
-        "--pto-stiffness",
-        "3e5",
-        "--pto-damping",
-        "1.5e5",
-        "--tether-length",
-        "17",
-    ]);
+    let stable = spamd(&DESIGN);
     let text = String::from_utf8(stable.stdout).unwrap();
     assert!(!text.contains("WARNING"), "{text}");
     for needle in [
@@ -293,19 +274,7 @@ fn inadmissible_design_is_warned_and_optimise_table_has_motions() {
     for needle in ["amplitudes", "surge", "heave", "pitch", "tether stroke"] {
         assert!(text.contains(needle), "{needle}: {text}");
     }
-    let violated = spamd(&[
-        "evaluate",
-        "--omega",
-        "0.48",
-        "--pto-stiffness",
-        "3e5",
-        "--pto-damping",
-        "1.5e5",
-        "--tether-length",
-        "17",
-        "--max-stroke",
-        "0.001",
-    ]);
+    let violated = spamd(&with(&["--max-stroke", "0.001"]));
     let verdict = String::from_utf8(violated.stdout).unwrap();
     assert!(
         verdict.contains("WARNING: NOT ADMISSIBLE: violates stroke"),
@@ -321,18 +290,7 @@ fn inadmissible_design_is_warned_and_optimise_table_has_motions() {
 fn cli_json_uses_the_records_names_for_the_rcw_limits() {
     let v = spamd_json(&["optimise", "--omega", "0.48", "--json"]);
     assert!(v.get("capture_limits_rcw").is_none());
-    let e = spamd_json(&[
-        "evaluate",
-        "--omega",
-        "0.48",
-        "--pto-stiffness",
-        "3e5",
-        "--pto-damping",
-        "1.5e5",
-        "--tether-length",
-        "17",
-        "--json",
-    ]);
+    let e = spamd_json(&with(&["--json"]));
     for key in ["rcw_limit_heave", "rcw_limit_total", "rcw", "unstable"] {
         assert!(v.get(key).is_some(), "optimise lacks {key}");
         assert!(e.get(key).is_some(), "evaluate lacks {key}");
@@ -342,35 +300,21 @@ fn cli_json_uses_the_records_names_for_the_rcw_limits() {
 
 #[test]
 fn hydro_submergence_is_the_top_of_the_sphere() {
-    let run = |depth_flag: &str, value: &str| {
-        spamd_json(&[
-            "hydro",
-            "--radius",
-            "5",
-            depth_flag,
-            value,
-            "--water-depth",
-            "60",
-            "--omega",
-            "0.5",
-            "--json",
-        ])
+    let run = |depth: &[&'static str], json: bool| {
+        let mut args = vec!["hydro", "--radius", "5", "--water-depth", "60"];
+        args.extend_from_slice(depth);
+        args.extend(["--omega", "0.5"]);
+        if json {
+            args.push("--json");
+        }
+        args
     };
-    assert_eq!(run("--submergence", "3"), run("--centre-depth", "8"));
-    assert_input_error(
-        &[
-            "hydro",
-            "--radius",
-            "5",
-            "--submergence",
-            "3",
-            "--centre-depth",
-            "8",
-            "--water-depth",
-            "60",
-            "--omega",
-            "0.5",
-        ],
-        &["--submergence", "--centre-depth"],
+    let top = ["--submergence", "3"];
+    let centre = ["--centre-depth", "8"];
+    assert_eq!(
+        spamd_json(&run(&top, true)),
+        spamd_json(&run(&centre, true))
     );
+    let both = [top, centre].concat();
+    assert_input_error(&run(&both, false), &["--submergence", "--centre-depth"]);
 }

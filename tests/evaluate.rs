@@ -2,7 +2,8 @@
 
 use crate::support::{assert_input_error, spamd, spamd_json};
 
-const DESIGN: [&str; 9] = [
+/// The paper design of the evaluate tests (SPAMD, 0.48 rad/s).
+pub(crate) const DESIGN: [&str; 9] = [
     "evaluate",
     "--omega",
     "0.48",
@@ -14,7 +15,8 @@ const DESIGN: [&str; 9] = [
     "17",
 ];
 
-fn with(extra: &[&'static str]) -> Vec<&'static str> {
+/// [`DESIGN`] with `extra` flags after it.
+pub(crate) fn with(extra: &[&'static str]) -> Vec<&'static str> {
     DESIGN
         .iter()
         .copied()

@@ -268,10 +268,10 @@ fn non_finite_inputs_are_refused_naming_the_field() {
         a.into_iter().map(String::from).collect::<Vec<_>>()
     };
     for (args, needle) in [
-        (eval(&["--pto-stiffness", "1e308"]), "pto_stiffness_n_m"),
-        (eval(&["--pto-damping", "1e308"]), "pto_damping_n_s_m"),
-        (eval(&["--tether-length", "1e-308"]), "tether_length_m"),
-        (eval(&["--wave-amplitude", "1e308"]), "wave_amplitude_m"),
+        (eval(&["--pto-stiffness", "1e308"]), "--pto-stiffness"),
+        (eval(&["--pto-damping", "1e308"]), "--pto-damping"),
+        (eval(&["--tether-length", "1e-308"]), "--tether-length"),
+        (eval(&["--wave-amplitude", "1e308"]), "--wave-amplitude"),
     ] {
         let a: Vec<&str> = args.iter().map(String::as_str).collect();
         assert_input_error(&a, &[needle]);

@@ -61,19 +61,15 @@ struct EvaluateJson {
     limit_checks: Vec<spamd_model::LimitValue>,
 }
 
-/// The PTO design of the flags; errors name the flag.
-fn design(args: &Args, b: &ResolvedBuoy) -> Result<PtoSettings, CliError> {
-    let pto = PtoSettings {
-        stiffness_n_m: args.pto_stiffness,
-        damping_n_s_m: args.pto_damping,
-        tether_length_m: args.tether_length,
-    };
-    pto.validate(&b.buoy).map_err(|e| match e {
+/// A model error as bad input naming the flag behind its field.
+fn flag_error(e: ModelError) -> CliError {
+    match e {
         ModelError::InvalidInput { field, value, rule } => {
             let flag = match field {
                 "pto_stiffness_n_m" => "--pto-stiffness",
                 "pto_damping_n_s_m" => "--pto-damping",
                 "tether_length_m" => "--tether-length",
+                "wave_amplitude_m" => "--wave-amplitude",
                 other => other,
             };
             CliError::Input(format!(
@@ -82,7 +78,17 @@ fn design(args: &Args, b: &ResolvedBuoy) -> Result<PtoSettings, CliError> {
             ))
         }
         other => CliError::input(other),
-    })?;
+    }
+}
+
+/// The PTO design of the flags; errors name the flag.
+fn design(args: &Args, b: &ResolvedBuoy) -> Result<PtoSettings, CliError> {
+    let pto = PtoSettings {
+        stiffness_n_m: args.pto_stiffness,
+        damping_n_s_m: args.pto_damping,
+        tether_length_m: args.tether_length,
+    };
+    pto.validate(&b.buoy).map_err(flag_error)?;
     Ok(pto)
 }
 
@@ -102,7 +108,7 @@ pub fn run(args: &Args) -> Result<(), CliError> {
         drag: DragSettings::with_model(DragArg::regular(args.wave.drag)?),
         depth_factor: args.wave.depth_factor(),
     };
-    let eval = evaluate(buoy, &hydro.at(omega)?, &pto, &wave).map_err(CliError::input)?;
+    let eval = evaluate(buoy, &hydro.at(omega)?, &pto, &wave).map_err(flag_error)?;
     let checks = regular_checks(buoy, &limits, &eval.response, &pto);
     if args.json {
         let out = EvaluateJson {
@@ -133,6 +139,13 @@ pub fn run(args: &Args) -> Result<(), CliError> {
             say!("{line}");
         }
         say!("{}", verdict(&checks.checks, &checks.violated));
+        // Said again after the verdict: meeting the limits does not make
+        // an unstable design usable.
+        if let Some(w) =
+            stability_warning(eval.modal.unstable, eval.modal.natural_frequencies_rad_s)
+        {
+            say!("{w}");
+        }
     }
     Ok(())
 }

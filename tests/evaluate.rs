@@ -2,7 +2,8 @@
 
 use crate::support::{assert_input_error, spamd, spamd_json};
 
-const DESIGN: [&str; 9] = [
+/// The paper design of the evaluate tests (SPAMD, 0.48 rad/s).
+pub(crate) const DESIGN: [&str; 9] = [
     "evaluate",
     "--omega",
     "0.48",
@@ -14,7 +15,8 @@ const DESIGN: [&str; 9] = [
     "17",
 ];
 
-fn with(extra: &[&'static str]) -> Vec<&'static str> {
+/// [`DESIGN`] with `extra` flags after it.
+pub(crate) fn with(extra: &[&'static str]) -> Vec<&'static str> {
     DESIGN
         .iter()
         .copied()
@@ -82,8 +84,8 @@ fn evaluate_rejects_bad_input_with_exit_code_2() {
         args[i + 1] = value;
         args
     };
-    assert_input_error(&bad("--pto-damping", "-1"), &["pto_damping", "-1"]);
-    assert_input_error(&bad("--tether-length", "80"), &["tether_length", "80"]);
+    assert_input_error(&bad("--pto-damping", "-1"), &["--pto-damping", "-1"]);
+    assert_input_error(&bad("--tether-length", "80"), &["--tether-length", "80"]);
     assert_input_error(&bad("--omega", "0"), &["--omega"]);
     assert_input_error(&bad("--omega", "nan"), &["--omega"]);
     assert_input_error(&bad("--omega", "inf"), &["--omega"]);

@@ -11,8 +11,7 @@ use crate::study::common::Variant;
 /// Version of the record layout this build writes. Version 2 renamed the
 /// overloaded `status` to `drag_status` (regular-wave records),
 /// `simulation_status` (time-domain records) and `error` (failed cases);
-/// version 3 calls the sea-state RCW `rcw` (was `capture_width_ratio`) and
-/// records every design's admissibility.
+/// version 3 calls the sea-state RCW `rcw` (was `capture_width_ratio`).
 pub const RECORD_VERSION: u32 = 3;
 
 /// Fields every record starts with.

@@ -184,32 +184,40 @@ pub fn run(args: &RunArgs) -> Result<(), CliError> {
         );
         return Ok(());
     }
-    print_summary(&report, &out)?;
+    print_summary(&report, &out);
     if args.plots {
         say!("figures:");
         super::plot::render_and_print(&out)?;
     } else {
-        say!("figures: add --plots, or run spamd plot {}", out.display());
+        note!("figures: add --plots, or run spamd plot {}", out.display());
     }
     Ok(())
 }
 
 /// Prints a complete folder's summary table and the paths of its files.
-fn print_summary(report: &spamd_study::RunReport, out: &std::path::Path) -> Result<(), CliError> {
+/// Best effort: a closed stdout (a batch job's log gone, `| head`) must not
+/// turn a finished run into a failure, and everything printed here is in
+/// `summary.json` too.
+fn print_summary(report: &spamd_study::RunReport, out: &std::path::Path) {
+    use std::io::Write as _;
+    let mut lines = Vec::new();
     if let Some(table) = &report.table {
-        say!("");
-        for line in super::table::render(table) {
-            say!("{line}");
-        }
-        say!("");
+        lines.push(String::new());
+        lines.extend(super::table::render(table));
+        lines.push(String::new());
     }
-    say!(
+    lines.push(format!(
         "files: {}, {}, {}",
         out.join("summary.json").display(),
         out.join("results.csv").display(),
         out.join("results.jsonl").display()
-    );
-    Ok(())
+    ));
+    let mut stdout = std::io::stdout().lock();
+    for line in lines {
+        if writeln!(stdout, "{line}").is_err() {
+            return;
+        }
+    }
 }
 
 /// Arguments of `spamd merge`.
@@ -232,7 +240,8 @@ pub fn merge_shards(args: &MergeArgs) -> Result<(), CliError> {
         report.planned,
         args.inputs.len()
     );
-    print_summary(&report, &args.out)
+    print_summary(&report, &args.out);
+    Ok(())
 }
 
 /// An indicatif bar on a terminal; a plain line every few seconds otherwise.

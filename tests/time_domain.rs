@@ -64,7 +64,7 @@ fn xval_optimum_at_the_paper_operating_point() {
     assert!(digest["slack_onset_amplitude_m"].is_null());
     assert_eq!(summary["variants"][0]["steady"], 2);
 
-    let svgs: Vec<_> = spamd_study::render(&out)
+    let svgs: Vec<_> = spamd_study::render(&out, spamd_study::FigureFormat::Svg)
         .unwrap()
         .into_iter()
         .filter(|f| f.path.to_string_lossy().contains("time-domain-check"))

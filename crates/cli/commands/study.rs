@@ -174,7 +174,7 @@ pub fn run(args: &RunArgs) -> Result<(), CliError> {
     if args.plots && args.shard.is_some() {
         note!("--plots: a shard holds part of the study; merge the shards, then run spamd plot");
     } else if args.plots {
-        super::plot::render_and_print(&out)?;
+        super::plot::render_and_print(&out, spamd_study::FigureFormat::Svg)?;
     }
     Ok(())
 }

@@ -31,7 +31,7 @@ use engine::output::{read_manifest, RunState, STUDY_COPY};
 
 pub use engine::{NoProgress, Progress, RunOptions, RunReport, Shard, MAX_THREADS, RECORD_VERSION};
 pub use error::StudyError;
-pub use figure::Rendered;
+pub use figure::{FigureFormat, Rendered};
 pub use file::{MAX_STUDY_BYTES, SCHEMA_VERSION};
 pub use kinds::StudyKind;
 pub use records::{ConstrainedFields, EvaluationFields, HydroFields, OptimumFields};
@@ -86,12 +86,13 @@ pub fn merge(inputs: &[PathBuf], out: &Path) -> Result<RunReport, StudyError> {
     study.section.merge(&study.common, &job)
 }
 
-/// Renders the figures of the complete run in `dir` into `dir/figures/`.
+/// Renders the figures of the complete run in `dir` into `dir/figures/`,
+/// as SVG and, if `format` says so, also as PNG beside each SVG.
 /// A missing, foreign or incomplete folder is a [`StudyError::Output`]; a
 /// figure that cannot be drawn is a [`StudyError::Plot`].
-pub fn render(dir: &Path) -> Result<Vec<Rendered>, StudyError> {
+pub fn render(dir: &Path, format: FigureFormat) -> Result<Vec<Rendered>, StudyError> {
     let study = load_study(dir)?;
-    study.section.render(&study.common, dir)
+    study.section.render(&study.common, dir, format)
 }
 
 /// The JSON Schema of study files, as pretty JSON text with a trailing

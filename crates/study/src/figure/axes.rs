@@ -22,6 +22,24 @@ use plotters::style::text_anchor::{HPos, Pos, VPos};
 
 use crate::error::StudyError;
 
+/// The files each figure is written as.
+#[derive(Debug, Clone, Copy, Default, PartialEq, Eq)]
+pub enum FigureFormat {
+    /// SVG only (scalable, small; the default).
+    #[default]
+    Svg,
+    /// SVG and a PNG of the same drawing beside it (for viewers, slides
+    /// and documents that take no SVG).
+    SvgAndPng,
+}
+
+impl FigureFormat {
+    /// True if a PNG is written beside each SVG.
+    pub fn png(self) -> bool {
+        self == Self::SvgAndPng
+    }
+}
+
 /// Registers the embedded font with plotters once.
 pub(crate) fn ensure_font() -> Result<(), StudyError> {
     static REGISTERED: OnceLock<Result<(), String>> = OnceLock::new();
@@ -211,15 +229,22 @@ impl Series {
     }
 }
 
-/// A shaded x interval (an operating regime) with a label above the axes.
+/// A shaded x interval (an operating regime) with a label above the axes,
+/// or a hatched one (the gap between the samples of two regimes, where
+/// the boundary lies somewhere).
 #[derive(Debug, Clone)]
 pub struct Band {
     /// Left edge, data units.
     pub x0: f64,
     /// Right edge, data units.
     pub x1: f64,
-    /// Label, e.g. "I".
+    /// Label, e.g. "I" (empty: none).
     pub label: String,
+    /// The x interval the label is centred over and must fit in (a regime
+    /// sampled once has no shaded width, but half of each gap beside it).
+    pub label_span: (f64, f64),
+    /// Hatched in grey instead of shaded in the regime's colour.
+    pub hatched: bool,
 }
 
 /// Shape of a point marker, [`Marks`].
@@ -403,13 +428,22 @@ pub struct Panel {
     pub marks: Vec<Marks>,
     /// Draw this heatmap instead (series, bands and marks are then not drawn).
     pub heatmap: Option<Heatmap>,
+    /// Lines of text listed under the legend entries (what is off-scale,
+    /// left out or marked), placed with the legend clear of the data.
+    pub notes: Vec<String>,
+    /// Draw the legend right of the axes instead of in a free corner
+    /// inside (for panels whose lines leave no corner free).
+    pub legend_outside: bool,
 }
 
 /// A grid of panels in one SVG.
-#[derive(Debug, Clone)]
+#[derive(Debug, Clone, Default)]
 pub struct Figure {
     /// Title across the top.
     pub title: String,
+    /// Lines under the title that apply to every panel, split at '\n'
+    /// (empty: none).
+    pub note: String,
     /// Panels, row-major.
     pub panels: Vec<Panel>,
     /// Panels per row.
@@ -454,42 +488,150 @@ const Y_LABEL_AREA: u32 = 100;
 /// Width of the secondary y axis, px.
 const Y2_LABEL_AREA: u32 = 80;
 
-/// Renders `fig` to the SVG file `path`; returns the number of series drawn
+/// Renders `fig` to the SVG file `path` and, when `format` asks for it, to
+/// a PNG beside it (same name, `.png`); returns the number of series drawn
 /// (a series counts once however many clipped pieces it has, a set of
 /// [`Marks`] once if any of its points shows, a [`Heatmap`] by its cells
 /// with a value).
-pub fn save(fig: &Figure, path: &Path) -> Result<usize, StudyError> {
+pub fn save(fig: &Figure, path: &Path, format: FigureFormat) -> Result<usize, StudyError> {
     ensure_font()?;
+    let size = figure_px(fig);
+    let mut svg = String::new();
+    let drawn = draw_figure(
+        SVGBackend::with_string(&mut svg, size).into_drawing_area(),
+        fig,
+    )?;
+    crate::engine::output::write_atomic(path, svg.as_bytes())?;
+    if format.png() {
+        // The same drawing code on a pixel buffer: the PNG shows exactly
+        // what the SVG does, without an SVG renderer on the machine.
+        let mut rgb = vec![0u8; size.0 as usize * size.1 as usize * 3];
+        draw_figure(
+            BitMapBackend::with_buffer(&mut rgb, size).into_drawing_area(),
+            fig,
+        )?;
+        let png = encode_png(&rgb, size)?;
+        crate::engine::output::write_atomic(&path.with_extension("png"), &png)?;
+    }
+    Ok(drawn)
+}
+
+/// Height of one line of the figure title, px.
+const FIGURE_TITLE_H: u32 = 44;
+/// Height of one line of the figure note under the title, px.
+const FIGURE_NOTE_H: u32 = 24;
+
+/// `line` broken at spaces into lines no wider than `max_w` px in the
+/// figure font at nominal size `px` (a word wider than that stays whole).
+fn wrap(line: &str, px: u32, max_w: u32) -> Vec<String> {
+    let font = (FONT, px).into_font();
+    let fits = |t: &str| font.box_size(t).map_or(true, |(w, _)| w <= max_w);
+    let mut lines: Vec<String> = Vec::new();
+    let mut current = String::new();
+    for word in line.split(' ') {
+        let candidate = if current.is_empty() {
+            word.to_string()
+        } else {
+            format!("{current} {word}")
+        };
+        if fits(&candidate) || current.is_empty() {
+            current = candidate;
+        } else {
+            lines.push(std::mem::replace(&mut current, word.to_string()));
+        }
+    }
+    lines.push(current);
+    lines
+}
+
+/// The title and note lines of `fig`, each wrapped to the figure's width
+/// (a long title or note on a narrow figure would run off its edges).
+fn title_lines(fig: &Figure) -> (Vec<String>, Vec<String>) {
+    let max_w = (fig.panel_px.0 * fig.cols.max(1) as u32).saturating_sub(24);
+    let title = wrap(&fig.title, FIGURE_TITLE_PX, max_w);
+    let note = fig
+        .note
+        .lines()
+        .flat_map(|l| wrap(l, LEGEND_PX, max_w))
+        .collect();
+    (title, note)
+}
+
+/// Height of the strip above the panels: the title's and the note's lines, px.
+fn title_strip_px(fig: &Figure) -> u32 {
+    let (title, note) = title_lines(fig);
+    FIGURE_TITLE_H * title.len() as u32 - 12 * (title.len() as u32 - 1)
+        + FIGURE_NOTE_H * note.len() as u32
+}
+
+/// The size of the whole figure, px.
+fn figure_px(fig: &Figure) -> (u32, u32) {
     let cols = fig.cols.max(1);
     let rows = fig.panels.len().div_ceil(cols).max(1);
-    let title_h = 44;
-    let size = (
+    (
         fig.panel_px.0 * cols as u32,
-        fig.panel_px.1 * rows as u32 + title_h,
-    );
-    let mut svg = String::new();
+        fig.panel_px.1 * rows as u32 + title_strip_px(fig),
+    )
+}
+
+/// Draws `fig` on `root` (of [`figure_px`] size); returns the series drawn.
+fn draw_figure<DB: DrawingBackend>(
+    root: DrawingArea<DB, Shift>,
+    fig: &Figure,
+) -> Result<usize, StudyError> {
+    let cols = fig.cols.max(1);
+    let rows = fig.panels.len().div_ceil(cols).max(1);
+    let size = root.dim_in_pixel();
     let mut drawn = 0;
-    {
-        let root = SVGBackend::with_string(&mut svg, size).into_drawing_area();
-        root.fill(&WHITE).map_err(plot_err)?;
-        let (top, body) = root.split_vertically(title_h);
+    root.fill(&WHITE).map_err(plot_err)?;
+    let (top, body) = root.split_vertically(title_strip_px(fig));
+    let (title, note) = title_lines(fig);
+    // Title lines 32 px apart, the first centred in the first 44 px.
+    let title_line_h = FIGURE_TITLE_H as i32 - 12;
+    for (k, line) in title.iter().enumerate() {
         top.draw(&Text::new(
-            fig.title.clone(),
-            (size.0 as i32 / 2, title_h as i32 / 2),
+            line.clone(),
+            (
+                size.0 as i32 / 2,
+                FIGURE_TITLE_H as i32 / 2 + title_line_h * k as i32,
+            ),
             text(FIGURE_TITLE_PX).pos(Pos::new(HPos::Center, VPos::Center)),
         ))
         .map_err(plot_err)?;
-        let areas = body.split_evenly((rows, cols));
-        for (panel, area) in fig.panels.iter().zip(areas.iter()) {
-            drawn += match &panel.heatmap {
-                Some(heatmap) => draw_heatmap(&root, area, panel, heatmap)?,
-                None => draw_panel(&root, area, panel)?,
-            };
-        }
-        root.present().map_err(plot_err)?;
     }
-    crate::engine::output::write_atomic(path, svg.as_bytes())?;
+    let note_top = FIGURE_TITLE_H as i32 + title_line_h * (title.len() as i32 - 1);
+    for (k, line) in note.iter().enumerate() {
+        top.draw(&Text::new(
+            line.clone(),
+            (
+                size.0 as i32 / 2,
+                note_top + (FIGURE_NOTE_H as i32) * k as i32 + FIGURE_NOTE_H as i32 / 2 - 4,
+            ),
+            text(LEGEND_PX).pos(Pos::new(HPos::Center, VPos::Center)),
+        ))
+        .map_err(plot_err)?;
+    }
+    let areas = body.split_evenly((rows, cols));
+    for (panel, area) in fig.panels.iter().zip(areas.iter()) {
+        drawn += match &panel.heatmap {
+            Some(heatmap) => draw_heatmap(&root, area, panel, heatmap)?,
+            None => draw_panel(&root, area, panel)?,
+        };
+    }
+    root.present().map_err(plot_err)?;
     Ok(drawn)
+}
+
+/// An 8-bit RGB buffer of `size` as PNG bytes.
+fn encode_png(rgb: &[u8], size: (u32, u32)) -> Result<Vec<u8>, StudyError> {
+    let mut out = Vec::new();
+    let mut encoder = png::Encoder::new(&mut out, size.0, size.1);
+    encoder.set_color(png::ColorType::Rgb);
+    encoder.set_depth(png::BitDepth::Eight);
+    let mut writer = encoder.write_header().map_err(plot_err)?;
+    writer.write_image_data(rgb).map_err(plot_err)?;
+    writer.finish().map_err(plot_err)?;
+    Ok(out)
 }
 
 /// A padded range around `lo..hi`; a degenerate range gets a unit width.
@@ -671,11 +813,11 @@ pub fn clip_polyline(
 }
 
 /// The chart of a line panel.
-type Chart<'a, 'b> = ChartContext<'a, SVGBackend<'b>, Cartesian2d<RangedCoordf64, RangedCoordf64>>;
+type Chart<'a, DB> = ChartContext<'a, DB, Cartesian2d<RangedCoordf64, RangedCoordf64>>;
 
 /// Draws one series' clipped pieces and markers on `chart`; true if anything showed.
-fn draw_series_on(
-    chart: &mut Chart<'_, '_>,
+fn draw_series_on<DB: DrawingBackend>(
+    chart: &mut Chart<'_, DB>,
     s: &Series,
     xr: (f64, f64),
     yr: (f64, f64),
@@ -840,7 +982,13 @@ fn legend_entries(
         .filter(|m| !m.label.is_empty())
         .filter(move |m| m.finite_points().any(|p| inside(p, xr, yr)))
         .map(Entry::of_marks);
-    series.chain(marks).collect()
+    let notes = panel.notes.iter().map(|n| Entry {
+        label: n,
+        color: BLACK,
+        line: None,
+        marker: None,
+    });
+    series.chain(marks).chain(notes).collect()
 }
 
 /// True if `p` lies in the box.
@@ -873,8 +1021,8 @@ fn mark_pixels(
 }
 
 /// Draws one marker centred on the pixel `(x, y)` of `root`.
-fn draw_marker(
-    root: &DrawingArea<SVGBackend<'_>, Shift>,
+fn draw_marker<DB: DrawingBackend>(
+    root: &DrawingArea<DB, Shift>,
     shape: MarkerShape,
     (x, y): (i32, i32),
     size: u32,
@@ -901,8 +1049,8 @@ fn draw_marker(
 }
 
 /// Legend box size, px.
-fn legend_size(
-    root: &DrawingArea<SVGBackend<'_>, Shift>,
+fn legend_size<DB: DrawingBackend>(
+    root: &DrawingArea<DB, Shift>,
     entries: &[Entry<'_>],
 ) -> Result<(i32, i32), StudyError> {
     let mut text_w = 0;
@@ -960,9 +1108,9 @@ fn legend_cost(occupied: &[(i32, i32)], (x, y): (i32, i32), (w, h): (i32, i32)) 
 
 /// Draws a line panel (series, bands, marks, legend); returns the number
 /// of series and mark sets drawn.
-fn draw_panel(
-    root: &DrawingArea<SVGBackend<'_>, Shift>,
-    area: &DrawingArea<SVGBackend<'_>, Shift>,
+fn draw_panel<DB: DrawingBackend>(
+    root: &DrawingArea<DB, Shift>,
+    area: &DrawingArea<DB, Shift>,
     panel: &Panel,
 ) -> Result<usize, StudyError> {
     let has_y2 = panel.series.iter().any(|s| s.secondary);
@@ -980,7 +1128,13 @@ fn draw_panel(
     let mut yr = panel.y_range.unwrap_or_else(|| y_range_of(panel, false));
     let mut y2r = y_range_of(panel, true);
     // The plot rectangle, known before plotters lays it out.
-    let right = MARGIN_RIGHT + if has_y2 { Y2_LABEL_AREA } else { 0 };
+    let outside_w = if panel.legend_outside {
+        let wh = legend_size(root, &legend_entries(panel, xr, yr, y2r))?;
+        (wh.0 + 2 * LEGEND_INSET) as u32
+    } else {
+        0
+    };
+    let right = MARGIN_RIGHT + outside_w + if has_y2 { Y2_LABEL_AREA } else { 0 };
     let (aw, ah) = area.dim_in_pixel();
     let (ax, ay) = area.get_base_pixel();
     let plot_w = (aw as i32 - (MARGIN_LEFT + Y_LABEL_AREA + right) as i32).max(10);
@@ -994,7 +1148,7 @@ fn draw_panel(
     // Room for the legend: if every corner would hide data, raise the top
     // of the y axes until the upper corners are clear (equal-aspect panels:
     // zoom out about the centre instead, keeping the aspect).
-    if !legend.is_empty() {
+    if !legend.is_empty() && !panel.legend_outside {
         let px = (ax + (MARGIN_LEFT + Y_LABEL_AREA) as i32)
             ..(ax + (MARGIN_LEFT + Y_LABEL_AREA) as i32 + plot_w);
         let py = (ay + MARGIN_TOP as i32)..(ay + MARGIN_TOP as i32 + plot_h);
@@ -1070,17 +1224,29 @@ fn draw_panel(
     let (px_range, py_range) = plot_area.get_pixel_range();
     for band in &panel.bands {
         let (a, b) = (band.x0.max(xr.0), band.x1.min(xr.1));
-        if a >= b {
+        if a < b {
+            if band.hatched {
+                let (pa, pb) = (
+                    plot_area.map_coordinate(&(a, yr.1)),
+                    plot_area.map_coordinate(&(b, yr.0)),
+                );
+                let st = ShapeStyle::from(&RGBColor(150, 150, 150)).stroke_width(1);
+                hatch(root, (pa, pb), st, 10)?;
+            } else {
+                chart
+                    .draw_series(std::iter::once(Rectangle::new(
+                        [(a, yr.0), (b, yr.1)],
+                        band_color(&band.label).filled(),
+                    )))
+                    .map_err(plot_err)?;
+            }
+        }
+        let (la, lb) = (band.label_span.0.max(xr.0), band.label_span.1.min(xr.1));
+        if band.label.is_empty() || la >= lb {
             continue;
         }
-        chart
-            .draw_series(std::iter::once(Rectangle::new(
-                [(a, yr.0), (b, yr.1)],
-                band_color(&band.label).filled(),
-            )))
-            .map_err(plot_err)?;
-        let (xa, _) = plot_area.map_coordinate(&(a, yr.1));
-        let (xb, _) = plot_area.map_coordinate(&(b, yr.1));
+        let (xa, _) = plot_area.map_coordinate(&(la, yr.1));
+        let (xb, _) = plot_area.map_coordinate(&(lb, yr.1));
         // "Regime II" where it fits, else "II", else nothing.
         let long = format!("Regime {}", band.label);
         let mut label = None;
@@ -1147,14 +1313,25 @@ fn draw_panel(
         &mut occupied,
     );
     if !legend.is_empty() {
-        draw_legend(root, (px_range, py_range), &legend, legend_wh, &occupied)?;
+        let at = panel.legend_outside.then(|| {
+            let y2 = if has_y2 { Y2_LABEL_AREA as i32 } else { 0 };
+            (px_range.end + y2 + LEGEND_INSET, py_range.start)
+        });
+        draw_legend(
+            root,
+            (px_range, py_range),
+            &legend,
+            legend_wh,
+            &occupied,
+            at,
+        )?;
     }
     Ok(drawn)
 }
 
 /// A right-hand axis for `y2r` along the plot rectangle.
-fn draw_secondary_axis(
-    root: &DrawingArea<SVGBackend<'_>, Shift>,
+fn draw_secondary_axis<DB: DrawingBackend>(
+    root: &DrawingArea<DB, Shift>,
     px: &std::ops::Range<i32>,
     py: &std::ops::Range<i32>,
     y2r: (f64, f64),
@@ -1171,8 +1348,8 @@ fn draw_secondary_axis(
 
 /// Ticks, tick labels and the rotated axis label right of the vertical line
 /// at `x` (a secondary axis, a colour bar): `y_of` places a value.
-fn right_scale(
-    root: &DrawingArea<SVGBackend<'_>, Shift>,
+fn right_scale<DB: DrawingBackend>(
+    root: &DrawingArea<DB, Shift>,
     x: i32,
     (lo, hi): (f64, f64),
     y_of: impl Fn(f64) -> i32,
@@ -1274,9 +1451,9 @@ pub fn heatmap_panel_px(cols: usize, rows: usize, cell: (u32, u32)) -> (u32, u32
 /// Draws a heatmap panel: cells coloured by value and labelled with it,
 /// grey where there is none, the column and row labels on the axes and a
 /// colour bar on the right; returns the number of cells with a value.
-fn draw_heatmap(
-    root: &DrawingArea<SVGBackend<'_>, Shift>,
-    area: &DrawingArea<SVGBackend<'_>, Shift>,
+fn draw_heatmap<DB: DrawingBackend>(
+    root: &DrawingArea<DB, Shift>,
+    area: &DrawingArea<DB, Shift>,
     panel: &Panel,
     hm: &Heatmap,
 ) -> Result<usize, StudyError> {
@@ -1406,8 +1583,8 @@ fn draw_heatmap(
 /// Draws a cell's flags inside its pixel rectangle `a`-`b` (opposite
 /// corners): a red diagonal hatch (inadmissible), an orange inner outline
 /// (capped).
-fn draw_cell_flags(
-    root: &DrawingArea<SVGBackend<'_>, Shift>,
+fn draw_cell_flags<DB: DrawingBackend>(
+    root: &DrawingArea<DB, Shift>,
     (a, b): ((i32, i32), (i32, i32)),
     flags: CellFlags,
 ) -> Result<(), StudyError> {
@@ -1419,17 +1596,7 @@ fn draw_cell_flags(
     }
     if flags.inadmissible {
         let st = ShapeStyle::from(&INADMISSIBLE.mix(0.6)).stroke_width(2);
-        // Lines up to the right at 45 degrees, every 14 px, clipped to the cell.
-        for c in (-h..w).step_by(14) {
-            let (t0, t1) = ((-c).max(0), h.min(w - c));
-            if t0 < t1 {
-                root.draw(&PathElement::new(
-                    vec![(x0 + c + t0, y1 - t0), (x0 + c + t1, y1 - t1)],
-                    st,
-                ))
-                .map_err(plot_err)?;
-            }
-        }
+        hatch(root, ((x0, y0), (x1, y1)), st, 14)?;
     }
     if flags.capped {
         let st = ShapeStyle::from(&CAPPED).stroke_width(3);
@@ -1439,11 +1606,35 @@ fn draw_cell_flags(
     Ok(())
 }
 
+/// Lines up to the right at 45 degrees, every `step` px, clipped to the
+/// pixel rectangle with opposite corners `a` and `b`.
+fn hatch<DB: DrawingBackend>(
+    root: &DrawingArea<DB, Shift>,
+    (a, b): ((i32, i32), (i32, i32)),
+    st: ShapeStyle,
+    step: usize,
+) -> Result<(), StudyError> {
+    let (x0, x1) = (a.0.min(b.0), a.0.max(b.0));
+    let (y0, y1) = (a.1.min(b.1), a.1.max(b.1));
+    let (w, h) = (x1 - x0, y1 - y0);
+    for c in (-h..w).step_by(step) {
+        let (t0, t1) = ((-c).max(0), h.min(w - c));
+        if t0 < t1 {
+            root.draw(&PathElement::new(
+                vec![(x0 + c + t0, y1 - t0), (x0 + c + t1, y1 - t1)],
+                st,
+            ))
+            .map_err(plot_err)?;
+        }
+    }
+    Ok(())
+}
+
 /// The colour bar of a heatmap right of the plot rectangle: the scale
 /// `lo..hi` with ticks, its description, and a "no value" swatch under it
 /// when some cells are empty.
-fn draw_colour_bar(
-    root: &DrawingArea<SVGBackend<'_>, Shift>,
+fn draw_colour_bar<DB: DrawingBackend>(
+    root: &DrawingArea<DB, Shift>,
     px: &std::ops::Range<i32>,
     py: &std::ops::Range<i32>,
     (lo, hi): (f64, f64),
@@ -1515,24 +1706,27 @@ fn sample_pixels(
     }
 }
 
-/// Draws the legend in the candidate corner that covers the fewest
-/// occupied pixels.
-fn draw_legend(
-    root: &DrawingArea<SVGBackend<'_>, Shift>,
+/// Draws the legend at `at` (top left, px) or, without it, in the
+/// candidate corner that covers the fewest occupied pixels.
+fn draw_legend<DB: DrawingBackend>(
+    root: &DrawingArea<DB, Shift>,
     (px, py): (std::ops::Range<i32>, std::ops::Range<i32>),
     entries: &[Entry<'_>],
     (w, h): (i32, i32),
     occupied: &[(i32, i32)],
+    at: Option<(i32, i32)>,
 ) -> Result<(), StudyError> {
     let style = text(LEGEND_PX);
     let line_h = legend_line_h();
     let sample_w = LEGEND_SAMPLE_W;
     let candidates = legend_candidates(&px, &py, (w, h));
-    let (x, y) = candidates
-        .iter()
-        .copied()
-        .min_by_key(|&c| legend_cost(occupied, c, (w, h)))
-        .unwrap_or(candidates[0]);
+    let (x, y) = at.unwrap_or_else(|| {
+        candidates
+            .iter()
+            .copied()
+            .min_by_key(|&c| legend_cost(occupied, c, (w, h)))
+            .unwrap_or(candidates[0])
+    });
     root.draw(&Rectangle::new(
         [(x, y), (x + w, y + h)],
         WHITE.mix(0.88).filled(),
@@ -1569,41 +1763,20 @@ fn draw_legend(
         if let Some((shape, size)) = s.marker {
             draw_marker(root, shape, ((x0 + x1) / 2, cy), size, s.color)?;
         }
+        // A note has no sample: its text starts where the samples do.
+        let text_x = if s.line.is_none() && s.marker.is_none() {
+            x0
+        } else {
+            x1 + 8
+        };
         root.draw(&Text::new(
             s.label.to_string(),
-            (x1 + 8, cy),
+            (text_x, cy),
             style.clone().pos(Pos::new(HPos::Left, VPos::Center)),
         ))
         .map_err(plot_err)?;
     }
     Ok(())
-}
-
-/// Regime bands over x from `(x, regime)` pairs sorted by x: runs of equal
-/// regime, split halfway between neighbours, spanning `x_range` at the ends.
-pub fn regime_bands(points: &[(f64, String)], x_range: (f64, f64)) -> Vec<Band> {
-    let mut bands: Vec<Band> = Vec::new();
-    for (i, (x, label)) in points.iter().enumerate() {
-        let left = if i == 0 {
-            x_range.0
-        } else {
-            0.5 * (points[i - 1].0 + x)
-        };
-        match bands.last_mut() {
-            Some(b) if &b.label == label => {}
-            _ => {
-                if let Some(b) = bands.last_mut() {
-                    b.x1 = left;
-                }
-                bands.push(Band {
-                    x0: left,
-                    x1: x_range.1,
-                    label: label.clone(),
-                });
-            }
-        }
-    }
-    bands
 }
 
 #[cfg(test)]
@@ -1676,12 +1849,13 @@ mod tests {
             ..Panel::default()
         };
         let fig = Figure {
+            note: String::new(),
             title: "marks and heatmap".into(),
             panels: vec![lines, heat],
             cols: 2,
             panel_px: (640, 480),
         };
-        let drawn = save(&fig, &path).unwrap();
+        let drawn = save(&fig, &path, FigureFormat::Svg).unwrap();
         let svg = std::fs::read_to_string(&path).unwrap();
         // The line, two visible mark sets, four cells with a value.
         assert_eq!(drawn, 1 + 2 + 4);

@@ -10,6 +10,7 @@
 //! has.
 
 pub(crate) mod axes;
+pub(crate) mod continuity;
 pub(crate) mod sink;
 
 #[cfg(test)]
@@ -23,6 +24,7 @@ use crate::error::StudyError;
 use crate::kinds::kind::Kind;
 use crate::study::common::Common;
 
+pub use axes::FigureFormat;
 pub(crate) use sink::Figures;
 pub use sink::Rendered;
 
@@ -37,11 +39,12 @@ fn plot_input(dir: &Path, message: impl Into<String>) -> StudyError {
 }
 
 /// Draws the figures of `kind` from the records of the complete run in
-/// `dir` into `dir/figures/`.
+/// `dir` into `dir/figures/`, in `format`.
 pub(crate) fn render<K: Kind>(
     kind: &K,
     common: &Common,
     dir: &Path,
+    format: FigureFormat,
 ) -> Result<Vec<Rendered>, StudyError> {
     if !dir.join(RESULTS_JSONL).exists() {
         return Err(plot_input(dir, format!("{RESULTS_JSONL} is missing")));
@@ -51,7 +54,7 @@ pub(crate) fn render<K: Kind>(
     std::fs::create_dir_all(&out).map_err(|e| StudyError::io(&out, e))?;
     let mut figures = Figures::new(out);
     kind.figures(common, &input.records, &input.summary, &mut figures)?;
-    figures.finish()
+    figures.finish(format)
 }
 
 /// A file-name suffix and a title note for variant `v` when a study has
@@ -145,6 +148,23 @@ pub(crate) fn inadmissible_label<'a>(
         format!("inadmissible (violates {})", names.join(", "))
     }
 }
+
+/// True if the power of `buoy` cannot depend on its tether length: the
+/// tether runs through the centre (alpha = 0) and no offset mass sits off
+/// the vertical through it, so heave, the only motion the PTO sees,
+/// decouples from surge and pitch, the only motions L enters (the
+/// pendulum stiffness F_pre / L). Its optimal L is then wherever the
+/// optimiser stopped, and every curve that depends on that L (L itself,
+/// surge, pitch) is noise; figures leave those curves out.
+pub(crate) fn power_independent_of_tether(buoy: &spamd_model::Buoy) -> bool {
+    let scale_kg_m = buoy.mass_kg * buoy.spec.radius_m;
+    buoy.alpha_rad.abs() < 1e-9
+        && (buoy.offset_mass_kg * buoy.offset_x_m).abs() <= 1e-9 * scale_kg_m
+}
+
+/// The figure note of a generic buoy whose power does not depend on L.
+pub(crate) const GENERIC_L_FREE: &str =
+    "generic buoy: power independent of L (heave decoupled), so its L, surge and pitch are arbitrary and not drawn";
 
 /// The legend text of the unconstrained comparison lines.
 pub(crate) const UNCONSTRAINED: &str = "unconstrained (violates limits)";

@@ -2,7 +2,7 @@
 
 use std::path::PathBuf;
 
-use super::axes;
+use super::axes::{self, FigureFormat};
 use crate::error::StudyError;
 
 /// One written figure and the number of data series drawn on it.
@@ -10,6 +10,8 @@ use crate::error::StudyError;
 pub struct Rendered {
     /// The SVG file.
     pub path: PathBuf,
+    /// The PNG beside it, when one was asked for.
+    pub png_path: Option<PathBuf>,
     /// Data series drawn (lines, marker sets), over all panels.
     pub series: usize,
 }
@@ -30,16 +32,21 @@ impl Figures {
         }
     }
 
-    /// Draws every figure laid out, in parallel on the current rayon pool
-    /// (each is its own file), and returns them in the order they were
-    /// laid out.
-    pub fn finish(self) -> Result<Vec<Rendered>, StudyError> {
+    /// Draws every figure laid out in `format`, in parallel on the current
+    /// rayon pool (each is its own file), and returns them in the order
+    /// they were laid out.
+    pub fn finish(self, format: FigureFormat) -> Result<Vec<Rendered>, StudyError> {
         use rayon::prelude::*;
         self.pending
             .into_par_iter()
             .map(|(fig, path)| {
-                let series = axes::save(&fig, &path)?;
-                Ok(Rendered { path, series })
+                let series = axes::save(&fig, &path, format)?;
+                let png_path = format.png().then(|| path.with_extension("png"));
+                Ok(Rendered {
+                    path,
+                    series,
+                    png_path,
+                })
             })
             .collect()
     }

@@ -68,11 +68,12 @@ pub(crate) trait Erased: Send + Sync {
         common: &Common,
         job: &crate::engine::MergeJob<'_>,
     ) -> Result<crate::engine::RunReport, StudyError>;
-    /// Draws the figures of the complete run in `dir`.
+    /// Draws the figures of the complete run in `dir` in `format`.
     fn render(
         &self,
         common: &Common,
         dir: &Path,
+        format: crate::figure::FigureFormat,
     ) -> Result<Vec<crate::figure::Rendered>, StudyError>;
 }
 
@@ -108,8 +109,9 @@ impl<K: Kind> Erased for Typed<K> {
         &self,
         common: &Common,
         dir: &Path,
+        format: crate::figure::FigureFormat,
     ) -> Result<Vec<crate::figure::Rendered>, StudyError> {
-        crate::figure::render(&self.0, common, dir)
+        crate::figure::render(&self.0, common, dir, format)
     }
 }
 

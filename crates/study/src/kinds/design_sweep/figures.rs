@@ -160,6 +160,7 @@ fn rcw_figures(
         },
     ];
     let fig = Figure {
+        note: String::new(),
         title: format!("Design sweep — per-design summary ({})", common.name),
         panels,
         cols: 2,
@@ -238,6 +239,7 @@ fn rcw_figures(
         .sized(7)]
     };
     let fig = Figure {
+        note: String::new(),
         title: if drawn.len() < variants.len() {
             format!(
                 "Design sweep — RCW of the {} best of {} designs by band-mean RCW ({})",
@@ -417,6 +419,7 @@ fn pair_maps(
         };
         let (w, h) = heatmap_panel_px(xs.len(), ys.len(), (70, 40));
         let fig = Figure {
+            note: String::new(),
             title: format!("Design sweep {} — {what}", common.name),
             panels: vec![panel],
             cols: 1,
@@ -515,6 +518,7 @@ fn energy_figures(
         });
     }
     let fig = Figure {
+        note: String::new(),
         title: format!(
             "Design sweep — annual energy of each design ({}); best: {best_label}",
             common.name

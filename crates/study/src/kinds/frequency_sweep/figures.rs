@@ -12,11 +12,19 @@ use super::summary::FrequencySummary;
 use crate::engine::Record;
 use crate::error::StudyError;
 use crate::figure::axes::{
-    regime_bands, Band, Figure, Marks, Panel, Series, Stroke, GENERIC, PALETTE, REFERENCE, SPAMD,
+    Band, Figure, Marks, Panel, Series, Stroke, GENERIC, PALETTE, REFERENCE, SPAMD,
 };
-use crate::figure::{has_data, variant_bodies, variant_tag, xy, Figures, UNCONSTRAINED};
+use crate::figure::continuity::{
+    align_signs, boundary_note, continuous_psi_deg, regime_bands, regime_layout,
+    weak_overlap_marks, Aligned,
+};
+use crate::figure::{
+    has_data, power_independent_of_tether, variant_bodies, variant_tag, xy, Figures,
+    GENERIC_L_FREE, UNCONSTRAINED,
+};
 use crate::kinds::tether_sweep::figures::{COMPONENTS, COMPONENT_COLORS, MODE_COLORS};
 use crate::records::OptimumFields;
+use crate::study::common::Variant;
 use crate::study::Common;
 
 /// The x axis of every panel.
@@ -42,11 +50,20 @@ struct Sweep<'a> {
     x_range: Option<(f64, f64)>,
     /// The regime bands over the sweep.
     bands: Vec<Band>,
+    /// The regime boundaries with their uncertainty (empty without one).
+    regime_note: String,
+    /// The generic buoy is compared and its power does not depend on L:
+    /// its L-dependent curves are left out.
+    generic_l_free: bool,
+    /// The SPAMD's mode shapes with signs continuous along the sweep.
+    aligned: Aligned,
+    /// The SPAMD's psi continuous along the sweep, deg.
+    psi_deg: Vec<f64>,
 }
 
 impl<'a> Sweep<'a> {
-    /// The sweep of `recs` (any order).
-    fn new(mut recs: Vec<&'a OptimumBody>) -> Self {
+    /// The sweep of `recs` (any order) of `variant`.
+    fn new(mut recs: Vec<&'a OptimumBody>, variant: &Variant) -> Self {
         recs.sort_by(|a, b| omega(a).total_cmp(&omega(b)));
         let ws: Vec<f64> = recs
             .iter()
@@ -63,11 +80,65 @@ impl<'a> Sweep<'a> {
             .filter(|(w, _)| w.is_finite())
             .collect();
         let bands = x_range.map_or_else(Vec::new, |xr| regime_bands(&regimes, xr));
+        let regime_note = x_range.map_or_else(String::new, |xr| {
+            boundary_note(&regime_layout(&regimes, xr), "rad/s")
+        });
+        let generic_l_free = recs.iter().any(|r| r.generic.is_some())
+            && variant
+                .generic
+                .as_ref()
+                .is_some_and(power_independent_of_tether);
+        let shapes: Vec<[[f64; 3]; 3]> = recs
+            .iter()
+            .map(|r| r.optimum.evaluation.mode_shapes)
+            .collect();
+        let aligned = align_signs(&shapes);
+        let psi: Vec<f64> = recs.iter().map(|r| r.optimum.evaluation.psi_deg).collect();
+        let psi_deg = continuous_psi_deg(&psi, &aligned.signs);
         Self {
             recs,
             x_range,
             bands,
+            regime_note,
+            generic_l_free,
+            aligned,
+            psi_deg,
         }
+    }
+
+    /// The note under a figure's title, a line each: the regime boundaries
+    /// and, when `l_dependent` curves are left out, why the generic buoy's
+    /// are.
+    fn note(&self, l_dependent: bool) -> String {
+        let generic = (l_dependent && self.generic_l_free).then_some(GENERIC_L_FREE);
+        [Some(self.regime_note.as_str()), generic]
+            .into_iter()
+            .flatten()
+            .filter(|n| !n.is_empty())
+            .collect::<Vec<_>>()
+            .join("\n")
+    }
+
+    /// `(omega, g(k))` for each point index k.
+    fn indexed(&self, g: impl Fn(usize) -> f64) -> Vec<(f64, f64)> {
+        self.recs
+            .iter()
+            .enumerate()
+            .map(|(k, r)| (omega(r), g(k)))
+            .collect()
+    }
+
+    /// Rings over the points of `component(k)` where mode `m`'s overlap
+    /// with its previous point is weak (a jump there is no sign flip).
+    fn weak_marks(&self, modes: &[usize], component: impl Fn(usize) -> f64) -> Vec<Marks> {
+        let points: Vec<(f64, f64)> = self
+            .aligned
+            .weak
+            .iter()
+            .filter(|(_, m)| modes.contains(m))
+            .map(|&(k, _)| (omega(self.recs[k]), component(k)))
+            .collect();
+        weak_overlap_marks(points)
     }
 
     /// `(omega, f(body))`.
@@ -109,17 +180,32 @@ impl<'a> Sweep<'a> {
         out
     }
 
-    /// Red crosses over the SPAMD's headline points (`f` of the optimum)
-    /// that miss a limit and over the generic points whose optimum misses
-    /// one; none when every optimum is admissible.
-    fn inadmissible(&self, f: impl Fn(&OptimumFields) -> f64) -> Vec<Marks> {
-        inadmissible_marks(&self.recs, omega, f)
+    /// SPAMD and generic series of a quantity that depends on L: the
+    /// generic buoy's left out when its power does not depend on L.
+    fn both_l_dependent(&self, f: impl Fn(&OptimumFields) -> f64) -> Vec<Series> {
+        let mut out = self.both(f);
+        if self.generic_l_free {
+            out.truncate(1);
+        }
+        out
     }
 
-    /// This panel with the inadmissible optima of `f` marked.
+    /// This panel with the inadmissible optima of `f` marked: red crosses
+    /// over the SPAMD's headline points that miss a limit and over the
+    /// generic points whose optimum misses one (none when every optimum
+    /// is admissible).
     fn flagged(&self, panel: Panel, f: impl Fn(&OptimumFields) -> f64) -> Panel {
         Panel {
-            marks: self.inadmissible(f),
+            marks: inadmissible_marks(&self.recs, omega, f, true),
+            ..panel
+        }
+    }
+
+    /// [`Self::flagged`] for a quantity that depends on L: the generic
+    /// points left out with its curve when its power does not depend on L.
+    fn flagged_l_dependent(&self, panel: Panel, f: impl Fn(&OptimumFields) -> f64) -> Panel {
+        Panel {
+            marks: inadmissible_marks(&self.recs, omega, f, !self.generic_l_free),
             ..panel
         }
     }
@@ -164,7 +250,7 @@ pub(crate) fn render(
         if recs.is_empty() {
             continue;
         }
-        let sweep = Sweep::new(recs);
+        let sweep = Sweep::new(recs, &common.variants[v]);
         let (suffix, note) = variant_tag(common, v);
         let name = &common.name;
         figures.emit(
@@ -190,15 +276,12 @@ pub(crate) fn render(
 /// Fig. 12: natural frequencies, the eigenvectors of Modes 1 and 2, their
 /// phase difference, the optimal tether length and the RCW with q.
 fn fig12(s: &Sweep<'_>, name: &str, note: &str) -> Figure {
+    let natural = |i: usize| s.of(|r| r.optimum.evaluation.natural_frequencies_rad_s[i]);
+    // Mode 3 (pitch) sits far above the wave band; fitting it would squash
+    // Modes 1 and 2, which the reader compares with the diagonal.
+    let (a_range, a_notes) = natural_frequency_range(s, &natural(2), &[natural(0), natural(1)]);
     let mut a: Vec<Series> = (0..3)
-        .map(|i| {
-            Series::line(
-                format!("Mode {}", i + 1),
-                s.of(|r| r.optimum.evaluation.natural_frequencies_rad_s[i]),
-                MODE_COLORS[i],
-            )
-            .with_markers()
-        })
+        .map(|i| Series::line(format!("Mode {}", i + 1), natural(i), MODE_COLORS[i]).with_markers())
         .collect();
     a.push(
         Series::line(
@@ -217,30 +300,35 @@ fn fig12(s: &Sweep<'_>, name: &str, note: &str) -> Figure {
         .stroked(Stroke::Dashed),
     );
     if let Some((lo, hi)) = s.x_range {
-        a.push(
-            Series::line("ω_n = ω", vec![(lo, lo), (hi, hi)], REFERENCE).stroked(Stroke::Dotted),
-        );
+        a.push(Series::line("ωₙ = ω", vec![(lo, lo), (hi, hi)], REFERENCE).stroked(Stroke::Dotted));
     }
-    let shape = |m: usize| -> Vec<Series> {
-        COMPONENTS
+    let shape = |m: usize| -> Panel {
+        let series = COMPONENTS
             .iter()
             .map(|&(n, c)| {
                 Series::line(
                     n,
-                    s.of(|r| r.optimum.evaluation.mode_shapes[m][c]),
+                    s.indexed(|k| s.aligned.shapes[k][m][c]),
                     COMPONENT_COLORS[c],
                 )
                 .with_markers()
             })
-            .collect()
+            .collect();
+        let title = format!("({}) Mode {} eigenvector", ["b", "c"][m], m + 1);
+        Panel {
+            y_range: Some((-1.05, 1.05)),
+            // The largest component marks where the weak overlap shows.
+            marks: s.weak_marks(&[m], |k| {
+                let v = s.aligned.shapes[k][m];
+                v.into_iter()
+                    .fold(0.0f64, |acc, x| if x.abs() > acc.abs() { x } else { acc })
+            }),
+            notes: vec![SIGNS_NOTE.into()],
+            ..s.panel(&title, "component (–)", series)
+        }
     };
-    let d = vec![Series::line(
-        "ψ = arg(X₂/X₁)",
-        s.of(|r| r.optimum.evaluation.psi_deg),
-        SPAMD,
-    )
-    .with_markers()];
-    let mut e = s.both(|o| o.tether_length_m);
+    let d = vec![Series::line("ψ = arg(X₂/X₁)", s.indexed(|k| s.psi_deg[k]), SPAMD).with_markers()];
+    let mut e = s.both_l_dependent(|o| o.tether_length_m);
     e.extend(s.unconstrained(|u| u.tether_length_m, |o| o.tether_length_m));
     let mut f = s.both(|o| o.evaluation.rcw);
     f.extend(s.unconstrained(|u| u.rcw, |o| o.evaluation.rcw));
@@ -272,17 +360,19 @@ fn fig12(s: &Sweep<'_>, name: &str, note: &str) -> Figure {
         );
     }
     let panels = vec![
-        s.panel("(a) Natural frequencies", "natural frequency (rad/s)", a),
         Panel {
-            y_range: Some((-1.05, 1.05)),
-            ..s.panel("(b) Mode 1 eigenvector", "component (–)", shape(0))
+            y_range: a_range,
+            notes: a_notes,
+            ..s.panel("(a) Natural frequencies", "natural frequency ωₙ (rad/s)", a)
         },
+        shape(0),
+        shape(1),
         Panel {
-            y_range: Some((-1.05, 1.05)),
-            ..s.panel("(c) Mode 2 eigenvector", "component (–)", shape(1))
+            marks: s.weak_marks(&[0, 1], |k| s.psi_deg[k]),
+            notes: vec![SIGNS_NOTE.into()],
+            ..s.panel("(d) Phase difference of Modes 1 and 2", "ψ (deg)", d)
         },
-        s.panel("(d) Phase difference of Modes 1 and 2", "ψ (deg)", d),
-        s.flagged(
+        s.flagged_l_dependent(
             Panel {
                 y_from_zero: true,
                 ..s.panel("(e) Optimal tether length", "tether length L (m)", e)
@@ -304,6 +394,7 @@ fn fig12(s: &Sweep<'_>, name: &str, note: &str) -> Figure {
     ];
     Figure {
         title: format!("Fig. 12 — SPAMD with optimal PTO and tether length ({name}){note}"),
+        note: s.note(true),
         panels,
         cols: 3,
         panel_px: (680, 500),
@@ -347,34 +438,44 @@ fn fig16(s: &Sweep<'_>, name: &str, note: &str) -> Figure {
                 ..u
             }),
     );
-    let velocity = |title: &str, y: &str, f: fn(&OptimumFields) -> f64| {
-        s.flagged(
-            Panel {
-                y_from_zero: true,
-                ..s.panel(title, y, s.both(f))
-            },
-            f,
-        )
+    let velocity = |title: &str, y: &str, f: fn(&OptimumFields) -> f64, l_dependent: bool| {
+        let panel = |series| Panel {
+            y_from_zero: true,
+            ..s.panel(title, y, series)
+        };
+        if l_dependent {
+            s.flagged_l_dependent(panel(s.both_l_dependent(f)), f)
+        } else {
+            s.flagged(panel(s.both(f)), f)
+        }
     };
     let panels = vec![
         s.flagged(
             s.panel("(a) Power split of the SPAMD (P27)", "mean power (kW)", a),
             |o| o.evaluation.power_w * kw,
         ),
-        velocity("(b) Surge velocity", "velocity amplitude (m/s)", |o| {
-            o.evaluation.surge_velocity_amplitude_m_s
-        }),
-        velocity("(c) Heave velocity", "velocity amplitude (m/s)", |o| {
-            o.evaluation.heave_velocity_amplitude_m_s
-        }),
+        velocity(
+            "(b) Surge velocity",
+            "velocity amplitude (m/s)",
+            |o| o.evaluation.surge_velocity_amplitude_m_s,
+            true,
+        ),
+        velocity(
+            "(c) Heave velocity",
+            "velocity amplitude (m/s)",
+            |o| o.evaluation.heave_velocity_amplitude_m_s,
+            false,
+        ),
         velocity(
             "(d) Pitch velocity",
             "angular velocity amplitude (rad/s)",
             |o| o.evaluation.pitch_velocity_amplitude_rad_s,
+            true,
         ),
     ];
     Figure {
         title: format!("Fig. 16 — power analysis and velocity amplitudes ({name}){note}"),
+        note: s.note(true),
         panels,
         cols: 2,
         panel_px: (760, 500),
@@ -398,19 +499,20 @@ fn fig17(s: &Sweep<'_>, name: &str, note: &str) -> Figure {
     let panels = vec![
         pto(
             "(a) Optimal PTO stiffness",
-            "K_pto (kN/m)",
+            "PTO stiffness Kₚₜₒ (kN/m)",
             |o| o.pto_stiffness_n_m * 1e-3,
             |u| u.pto_stiffness_n_m * 1e-3,
         ),
         pto(
             "(b) Optimal PTO damping",
-            "B_pto (kN s/m)",
+            "PTO damping Bₚₜₒ (kN s/m)",
             |o| o.pto_damping_n_s_m * 1e-3,
             |u| u.pto_damping_n_s_m * 1e-3,
         ),
     ];
     Figure {
         title: format!("Fig. 17 — optimal PTO of the SPAMD and the generic buoy ({name}){note}"),
+        note: s.note(false),
         panels,
         cols: 2,
         panel_px: (760, 520),
@@ -421,16 +523,16 @@ fn fig17(s: &Sweep<'_>, name: &str, note: &str) -> Figure {
 fn fig18(s: &Sweep<'_>, name: &str, note: &str) -> Figure {
     let mut heave = s.both(|o| o.evaluation.heave_amplitude_m);
     heave.extend(s.level("3 m (stays submerged)", 3.0));
-    let mut pitch = s.both(|o| o.evaluation.pitch_amplitude_deg);
+    let mut pitch = s.both_l_dependent(|o| o.evaluation.pitch_amplitude_deg);
     pitch.extend(s.level("10 deg", 10.0));
     let panels = vec![
-        s.flagged(
+        s.flagged_l_dependent(
             Panel {
                 y_from_zero: true,
                 ..s.panel(
                     "(a) Surge",
                     "surge amplitude (m)",
-                    s.both(|o| o.evaluation.surge_amplitude_m),
+                    s.both_l_dependent(|o| o.evaluation.surge_amplitude_m),
                 )
             },
             |o| o.evaluation.surge_amplitude_m,
@@ -442,7 +544,7 @@ fn fig18(s: &Sweep<'_>, name: &str, note: &str) -> Figure {
             },
             |o| o.evaluation.heave_amplitude_m,
         ),
-        s.flagged(
+        s.flagged_l_dependent(
             Panel {
                 y_from_zero: true,
                 ..s.panel("(c) Pitch", "pitch amplitude (deg)", pitch)
@@ -452,8 +554,55 @@ fn fig18(s: &Sweep<'_>, name: &str, note: &str) -> Figure {
     ];
     Figure {
         title: format!("Fig. 18 — motion amplitudes with optimal PTO ({name}){note}"),
+        note: s.note(true),
         panels,
         cols: 3,
         panel_px: (620, 500),
     }
+}
+
+/// The panel note of the mode-shape and psi panels.
+const SIGNS_NOTE: &str = "signs kept continuous along ω";
+
+/// The y range of the natural-frequency panel: the `fitted` modes and the
+/// diagonal ωₙ = ω over the sweep, with room; and a note for each point of
+/// `mode3` above it ("Mode 3 off-scale: 3.10–5.93 rad/s").
+fn natural_frequency_range(
+    s: &Sweep<'_>,
+    mode3: &[(f64, f64)],
+    fitted: &[Vec<(f64, f64)>],
+) -> (Option<(f64, f64)>, Vec<String>) {
+    let (lo, hi) = fitted
+        .iter()
+        .flatten()
+        .map(|p| p.1)
+        .chain(s.x_range.into_iter().flat_map(|(a, b)| [a, b]))
+        .filter(|v| v.is_finite())
+        .fold((0.0f64, f64::NEG_INFINITY), |(l, h), v| {
+            (l.min(v), h.max(v))
+        });
+    if !hi.is_finite() || hi <= lo {
+        return (None, Vec::new());
+    }
+    let top = lo + 1.15 * (hi - lo);
+    let above: Vec<f64> = mode3
+        .iter()
+        .map(|p| p.1)
+        .filter(|v| v.is_finite() && *v > top)
+        .collect();
+    let mut notes = Vec::new();
+    if !above.is_empty() {
+        let (a, b) = above
+            .iter()
+            .fold((f64::INFINITY, f64::NEG_INFINITY), |(l, h), &v| {
+                (l.min(v), h.max(v))
+            });
+        let finite = mode3.iter().filter(|p| p.1.is_finite()).count();
+        notes.push(if above.len() == finite {
+            format!("Mode 3 off-scale: {a:.2}–{b:.2} rad/s")
+        } else {
+            format!("Mode 3 leaves the axes (up to {b:.2} rad/s)")
+        });
+    }
+    (Some((lo, top)), notes)
 }

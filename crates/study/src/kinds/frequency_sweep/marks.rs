@@ -7,12 +7,14 @@ use crate::figure::inadmissible_label;
 use crate::records::OptimumFields;
 
 /// Red crosses at (`x`, `f` of the optimum) over the records whose optimum
-/// misses a limit, the SPAMD's and the generic buoy's, the legend naming
-/// the limits missed; none when every optimum is admissible.
+/// misses a limit, the SPAMD's and (if `with_generic`: its curve is drawn)
+/// the generic buoy's, the legend naming the limits missed; none when
+/// every optimum is admissible.
 pub(crate) fn inadmissible_marks(
     recs: &[&OptimumBody],
     x: impl Fn(&OptimumBody) -> f64,
     f: impl Fn(&OptimumFields) -> f64,
+    with_generic: bool,
 ) -> Vec<Marks> {
     let mut points = Vec::new();
     let mut names = Vec::new();
@@ -21,7 +23,7 @@ pub(crate) fn inadmissible_marks(
             points.push((x(r), f(&r.optimum)));
             names.extend(r.violated.iter());
         }
-        if let (Some(g), Some(false)) = (&r.generic, r.generic_admissible) {
+        if let (true, Some(g), Some(false)) = (with_generic, &r.generic, r.generic_admissible) {
             points.push((x(r), f(g)));
         }
     }

@@ -232,6 +232,7 @@ fn figure(sea: &SeaStudy, v: &VariantSummary<SeaDigest>, bodies: &[&SeaBody]) ->
     let cols = panels.len().max(1) as u32;
     let title_w = ((title.chars().count() as f64 * 11.6) as u32 + 40).div_ceil(cols);
     Figure {
+        note: String::new(),
         title,
         cols: panels.len(),
         panels,

@@ -10,6 +10,7 @@ use plotters::style::RGBColor;
 use crate::engine::Record;
 use crate::error::StudyError;
 use crate::figure::axes::{Figure, Panel, Series, Stroke, GENERIC, PALETTE, REFERENCE, SPAMD};
+use crate::figure::continuity::{align_signs, continuous_psi_deg, weak_overlap_marks};
 use crate::figure::{has_data, tag, variant_bodies, variant_tag, xy, Figures, UNCONSTRAINED};
 use crate::kinds::frequency_sweep::marks::inadmissible_marks;
 use crate::kinds::frequency_sweep::OptimumBody;
@@ -162,18 +163,33 @@ fn figure(
             .stroked(Stroke::Dotted),
         );
     }
-    // (b) mode shapes.
+    // (b) mode shapes, signs continuous along L (the model's convention
+    // flips a mode wherever its largest component changes).
+    let shapes: Vec<[[f64; 3]; 3]> = own.iter().map(|o| o.evaluation.mode_shapes).collect();
+    let aligned = align_signs(&shapes);
+    let psi: Vec<f64> = own.iter().map(|o| o.evaluation.psi_deg).collect();
+    let psi = continuous_psi_deg(&psi, &aligned.signs);
+    let at = |g: &dyn Fn(usize) -> f64| -> Vec<(f64, f64)> {
+        xs.iter().enumerate().map(|(k, x)| (*x, g(k))).collect()
+    };
     let mut b = Vec::new();
     for m in 0..2 {
         for (name, c) in COMPONENTS {
             let s = Series::line(
                 format!("Mode {} {name}", m + 1),
-                along(&|o| o.evaluation.mode_shapes[m][c]),
+                at(&|k| aligned.shapes[k][m][c]),
                 COMPONENT_COLORS[c],
             );
             b.push(if m == 1 { s.stroked(Stroke::Dashed) } else { s });
         }
     }
+    let weak: Vec<(f64, f64)> = aligned
+        .weak
+        .iter()
+        .filter(|(_, m)| *m < 2)
+        .map(|&(k, m)| (xs[k], aligned.shapes[k][m][1]))
+        .collect();
+    let b_marks = weak_overlap_marks(weak);
     // (c) modal PTO velocities.
     let pto =
         |i: usize| move |o: &OptimumFields| magnitude(o.evaluation.modal_pto_velocities_m_s[i]);
@@ -186,13 +202,9 @@ fn figure(
             PALETTE[7],
         )
         .stroked(Stroke::Dashed),
-        Series::line(
-            "ψ = arg(X₂/X₁) (right)",
-            along(&|o| o.evaluation.psi_deg),
-            PALETTE[3],
-        )
-        .stroked(Stroke::Dotted)
-        .on_secondary(),
+        Series::line("ψ = arg(X₂/X₁) (right)", at(&|k| psi[k]), PALETTE[3])
+            .stroked(Stroke::Dotted)
+            .on_secondary(),
     ];
     // (d) RCW of both buoys.
     let l_over_r = |b: &OptimumBody| b.optimum.tether_length_over_radius;
@@ -220,7 +232,7 @@ fn figure(
                 .widened(1),
         );
     }
-    let d_marks = inadmissible_marks(recs, l_over_r, |o| o.evaluation.rcw);
+    let d_marks = inadmissible_marks(recs, l_over_r, |o| o.evaluation.rcw, true);
     let panel = |title: &str, y: &str, series: Vec<Series>| Panel {
         title: title.into(),
         x_label: L_OVER_R.into(),
@@ -233,6 +245,8 @@ fn figure(
         panel("(a) Natural frequencies", "natural frequency (rad/s)", a),
         Panel {
             y_range: Some((-1.05, 1.05)),
+            marks: b_marks,
+            notes: vec!["signs kept continuous along L".into()],
             ..panel(
                 "(b) Mode shapes (eigenvectors)",
                 "eigenvector component (–)",
@@ -255,6 +269,7 @@ fn figure(
         },
     ];
     Figure {
+        note: String::new(),
         title: format!(
             "{} — {} vs tether length at ω = {omega} rad/s ({}){}",
             caption.fig_no, caption.who, common.name, caption.note

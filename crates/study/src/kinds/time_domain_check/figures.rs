@@ -102,6 +102,7 @@ fn figure(common: &Common, v: usize, group: &[&TimeDomainBody]) -> Option<Figure
     };
     let (_, note) = variant_tag(common, v);
     Some(Figure {
+        note: String::new(),
         title: format!(
             "Time- over frequency-domain model at ω = {} rad/s ({}){note}",
             first.omega_rad_s, common.name
@@ -118,10 +119,12 @@ fn figure(common: &Common, v: usize, group: &[&TimeDomainBody]) -> Option<Figure
             series,
             marks,
             x_range: Some(x_range),
+            // Five ratios near 1 across the whole range leave no corner free.
+            legend_outside: true,
             ..Panel::default()
         }],
         cols: 1,
-        panel_px: (1000, 620),
+        panel_px: (1240, 620),
     })
 }
 

@@ -227,6 +227,7 @@ pub(super) fn rcw(
         }
         let field = name.strip_prefix("limits.").unwrap_or(&name);
         let fig = Figure {
+            note: String::new(),
             title: format!(
                 "Design sweep — power against the {} ({})",
                 axis_label(&name).split(',').next().unwrap_or("limit"),
@@ -361,6 +362,7 @@ pub(super) fn energy(
         let panel = objective_panel(common, (k, &name), &lines, bad, "Annual energy");
         let field = name.strip_prefix("limits.").unwrap_or(&name);
         let fig = Figure {
+            note: String::new(),
             title: format!(
                 "Design sweep — annual energy against the {} ({})",
                 axis_label(&name).split(',').next().unwrap_or("limit"),

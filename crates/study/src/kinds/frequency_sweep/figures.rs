@@ -565,8 +565,9 @@ fn fig18(s: &Sweep<'_>, name: &str, note: &str) -> Figure {
 const SIGNS_NOTE: &str = "signs kept continuous along ω";
 
 /// The y range of the natural-frequency panel: the `fitted` modes and the
-/// diagonal ωₙ = ω over the sweep, with room; and a note for each point of
-/// `mode3` above it ("Mode 3 off-scale: 3.10–5.93 rad/s").
+/// diagonal ωₙ = ω over the sweep, with room; and, when `mode3` leaves
+/// it, a note of Mode 3's range ("Mode 3: 3.10–5.93 rad/s (axes fit
+/// Modes 1, 2)").
 fn natural_frequency_range(
     s: &Sweep<'_>,
     mode3: &[(f64, f64)],
@@ -585,24 +586,20 @@ fn natural_frequency_range(
         return (None, Vec::new());
     }
     let top = lo + 1.15 * (hi - lo);
-    let above: Vec<f64> = mode3
+    let mode3: Vec<f64> = mode3
         .iter()
         .map(|p| p.1)
-        .filter(|v| v.is_finite() && *v > top)
+        .filter(|v| v.is_finite())
         .collect();
     let mut notes = Vec::new();
-    if !above.is_empty() {
-        let (a, b) = above
+    if mode3.iter().any(|&v| v > top) {
+        let (a, b) = mode3
             .iter()
             .fold((f64::INFINITY, f64::NEG_INFINITY), |(l, h), &v| {
                 (l.min(v), h.max(v))
             });
-        let finite = mode3.iter().filter(|p| p.1.is_finite()).count();
-        notes.push(if above.len() == finite {
-            format!("Mode 3 off-scale: {a:.2}–{b:.2} rad/s")
-        } else {
-            format!("Mode 3 leaves the axes (up to {b:.2} rad/s)")
-        });
+        // Said so that it holds however much room the legend adds on top.
+        notes.push(format!("Mode 3: {a:.2}–{b:.2} rad/s (axes fit Modes 1, 2)"));
     }
     (Some((lo, top)), notes)
 }

@@ -108,6 +108,9 @@ pub struct RunArgs {
     /// After a complete run, draw its figures into OUT/figures/ (as `spamd plot`).
     #[arg(long)]
     plots: bool,
+    /// The files each figure is written as (with --plots).
+    #[command(flatten)]
+    figure_format: super::plot::FigureFormatArgs,
 }
 
 /// Runs a study.
@@ -187,7 +190,7 @@ pub fn run(args: &RunArgs) -> Result<(), CliError> {
     print_summary(&report, &out);
     if args.plots {
         say!("figures:");
-        super::plot::render_and_print(&out)?;
+        super::plot::render_and_print(&out, args.figure_format.format())?;
     } else {
         note!("figures: add --plots, or run spamd plot {}", out.display());
     }

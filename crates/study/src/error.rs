@@ -38,6 +38,13 @@ pub enum StudyError {
         /// The rule it broke.
         rule: String,
     },
+    /// Several errors in one study file, in the order of the file, shown
+    /// one a line (the first [`MAX_SHOWN_ERRORS`], then how many more).
+    /// Validation lists every semantic error it finds; an error of JSON
+    /// syntax or of the file's shape (unknown field, wrong type) stops it,
+    /// so such an error is the last one listed.
+    #[error("{}", shown(.0))]
+    Many(Vec<StudyError>),
     /// The output folder cannot be used as asked (foreign, changed study, corrupt).
     #[error("{dir}: {message}")]
     Output {
@@ -70,10 +77,39 @@ pub enum StudyError {
     },
 }
 
+/// Most errors of one file [`StudyError::Many`] shows.
+pub const MAX_SHOWN_ERRORS: usize = 50;
+
+/// One error a line, the first [`MAX_SHOWN_ERRORS`] of them.
+fn shown(errors: &[StudyError]) -> String {
+    let mut lines: Vec<String> = errors
+        .iter()
+        .take(MAX_SHOWN_ERRORS)
+        .map(ToString::to_string)
+        .collect();
+    if errors.len() > MAX_SHOWN_ERRORS {
+        lines.push(format!("... and {} more", errors.len() - MAX_SHOWN_ERRORS));
+    }
+    lines.join("\n")
+}
+
 impl StudyError {
     /// True for errors caused by the user's input (exit code 2 in the CLI).
     pub fn is_input(&self) -> bool {
-        !matches!(self, StudyError::Io { .. } | StudyError::Failure(_))
+        match self {
+            StudyError::Many(errors) => errors.iter().all(StudyError::is_input),
+            StudyError::Io { .. } | StudyError::Failure(_) => false,
+            _ => true,
+        }
+    }
+
+    /// The single errors this one is made of: those of a
+    /// [`StudyError::Many`], else itself.
+    pub fn errors(&self) -> &[StudyError] {
+        match self {
+            StudyError::Many(errors) => errors,
+            one => std::slice::from_ref(one),
+        }
     }
 
     /// Wraps an I/O error with its path.

@@ -30,12 +30,12 @@ use std::sync::atomic::AtomicBool;
 use engine::output::{read_manifest, RunState, STUDY_COPY};
 
 pub use engine::{NoProgress, Progress, RunOptions, RunReport, Shard, MAX_THREADS, RECORD_VERSION};
-pub use error::StudyError;
+pub use error::{StudyError, MAX_SHOWN_ERRORS};
 pub use figure::Rendered;
-pub use file::{MAX_STUDY_BYTES, SCHEMA_VERSION};
+pub use file::{MAX_OMEGA_RAD_S, MAX_STUDY_BYTES, SCHEMA_VERSION};
 pub use kinds::StudyKind;
 pub use records::{ConstrainedFields, EvaluationFields, HydroFields, OptimumFields};
-pub use study::{parse_study, Study, MAX_OMEGA_RAD_S};
+pub use study::{parse_study, Study};
 
 /// Validates `text` (named `file` in errors) and runs it into
 /// `options.out_dir`. Stops between cases once `cancel` is set; finished

@@ -4,6 +4,8 @@
 use schemars::JsonSchema;
 use serde::{Deserialize, Serialize};
 
+use super::ranges::positive;
+
 /// Limits every reported design is held to (docs/SPEC.md section 9.8).
 /// Physical admissibility is on by default: the sphere's top stays under
 /// the incident free surface, its bottom above the bed, and the tether
@@ -20,28 +22,36 @@ pub struct LimitsWire {
     /// Least clearance between the sphere's top and the incident free
     /// surface, m (default 0; must be < the submergence).
     #[serde(default, skip_serializing_if = "Option::is_none")]
+    #[schemars(extend("minimum" = 0))]
     pub surface_margin_m: Option<f64>,
     /// Least clearance between the sphere's bottom and the sea bed, m
     /// (default 0; finite depth only).
     #[serde(default, skip_serializing_if = "Option::is_none")]
+    #[schemars(extend("minimum" = 0))]
     pub bed_margin_m: Option<f64>,
     /// Least tether tension, N: |f_pto| <= F_pre - margin (default 0).
     #[serde(default, skip_serializing_if = "Option::is_none")]
+    #[schemars(extend("minimum" = 0))]
     pub taut_margin_n: Option<f64>,
     /// Tether stroke amplitude limit, m.
     #[serde(default, skip_serializing_if = "Option::is_none")]
+    #[schemars(transform = positive)]
     pub max_stroke_m: Option<f64>,
     /// Surge amplitude limit (watch circle), m.
     #[serde(default, skip_serializing_if = "Option::is_none")]
+    #[schemars(transform = positive)]
     pub max_surge_m: Option<f64>,
     /// Heave amplitude limit, m.
     #[serde(default, skip_serializing_if = "Option::is_none")]
+    #[schemars(transform = positive)]
     pub max_heave_m: Option<f64>,
     /// Pitch amplitude limit, degrees.
     #[serde(default, skip_serializing_if = "Option::is_none")]
+    #[schemars(transform = positive)]
     pub max_pitch_deg: Option<f64>,
     /// PTO force amplitude limit, N.
     #[serde(default, skip_serializing_if = "Option::is_none")]
+    #[schemars(transform = positive)]
     pub max_pto_force_n: Option<f64>,
     /// In sea states: which statistic of each limited quantity is held to
     /// its limit (default the most probable maximum in 3 hours).
@@ -79,6 +89,7 @@ pub enum StatisticWire {
     MostProbableMaximum {
         /// Exposure, s (default 10800, 3 hours; >= 60).
         #[serde(default = "default_duration")]
+        #[schemars(extend("minimum" = 60))]
         duration_s: f64,
     },
     /// The significant amplitude 2 sigma.

@@ -9,6 +9,8 @@
 
 mod limits;
 mod locate;
+pub(crate) mod parameters;
+pub(crate) mod ranges;
 pub(crate) mod schema;
 
 use schemars::JsonSchema;
@@ -19,6 +21,8 @@ use serde_json::{Map, Value};
 use crate::error::{JsonPath, StudyError};
 pub use limits::{LimitsWire, StatisticWire};
 pub(crate) use locate::locate;
+pub use ranges::MAX_OMEGA_RAD_S;
+use ranges::{frequency_values, positive};
 
 /// The kinds of study (the `kind` field of a study file).
 #[derive(Debug, Clone, Copy, PartialEq, Eq, Serialize, Deserialize, JsonSchema)]
@@ -94,8 +98,10 @@ pub const MAX_STUDY_BYTES: u64 = 16 * 1024 * 1024;
 #[serde(deny_unknown_fields)]
 pub struct CommonFile {
     /// Must equal the version this build reads (1).
+    #[schemars(extend("const" = SCHEMA_VERSION))]
     pub schema_version: u32,
-    /// Short name, used in output files.
+    /// Short name, used in output files (not blank).
+    #[schemars(extend("pattern" = "\\S"))]
     pub name: String,
     /// Free text.
     #[serde(default)]
@@ -107,11 +113,13 @@ pub struct CommonFile {
     pub environment: EnvironmentWire,
     /// Buoys, each a preset with optional overrides (default: the paper's SPAMD).
     #[serde(default = "default_buoys")]
+    #[schemars(extend("minItems" = 1))]
     pub buoys: Vec<BuoyWire>,
     /// Wave frequencies, rad/s. Required by every kind except sea states
     /// (and annual-energy design sweeps) with the default converged
     /// quadrature, which choose their own spectral components.
     #[serde(default, skip_serializing_if = "Option::is_none")]
+    #[schemars(transform = frequency_values)]
     pub frequencies: Option<ValuesWire>,
     /// Wave amplitude, drag and depth-factor options.
     #[serde(default)]
@@ -365,10 +373,13 @@ pub struct NoFields {}
 #[serde(deny_unknown_fields)]
 pub struct PtoWire {
     /// PTO stiffness, N/m.
+    #[schemars(extend("minimum" = -spamd_model::error::ranges::MAX_PTO_STIFFNESS_N_M, "maximum" = spamd_model::error::ranges::MAX_PTO_STIFFNESS_N_M))]
     pub pto_stiffness_n_m: f64,
-    /// PTO damping, N s/m.
+    /// PTO damping, N s/m (>= 0).
+    #[schemars(extend("minimum" = 0, "maximum" = spamd_model::error::ranges::MAX_PTO_DAMPING_N_S_M))]
     pub pto_damping_n_s_m: f64,
-    /// Tether length, m.
+    /// Tether length, m (at least a millimetre, at most the room under the buoy).
+    #[schemars(extend("minimum" = spamd_model::error::ranges::MIN_TETHER_LENGTH_M))]
     pub tether_length_m: f64,
 }
 
@@ -385,8 +396,8 @@ pub(crate) fn default_true() -> bool {
 #[derive(Debug, Clone, Serialize, Deserialize, JsonSchema)]
 #[serde(rename_all = "snake_case", deny_unknown_fields)]
 pub enum ValuesWire {
-    /// Explicit values.
-    List(Vec<f64>),
+    /// Explicit values (at least one).
+    List(#[schemars(extend("minItems" = 1))] Vec<f64>),
     /// `count` values from `from` to `to` inclusive.
     Range(RangeWire),
 }
@@ -400,6 +411,7 @@ pub struct RangeWire {
     /// Last value (inclusive).
     pub to: f64,
     /// Number of values (>= 1; 1 gives `from`).
+    #[schemars(extend("minimum" = 1))]
     pub count: usize,
     /// Linear (default) or geometric spacing.
     #[serde(default)]
@@ -423,9 +435,11 @@ pub enum Spacing {
 pub struct EnvironmentWire {
     /// Water density, kg/m^3.
     #[serde(default = "default_rho")]
+    #[schemars(extend("minimum" = spamd_model::error::ranges::RHO_KG_M3.0, "maximum" = spamd_model::error::ranges::RHO_KG_M3.1))]
     pub rho_kg_m3: f64,
     /// Gravity, m/s^2.
     #[serde(default = "default_g")]
+    #[schemars(extend("minimum" = spamd_model::error::ranges::G_M_S2.0, "maximum" = spamd_model::error::ranges::G_M_S2.1))]
     pub g_m_s2: f64,
 }
 
@@ -469,24 +483,29 @@ pub struct BuoyWire {
     pub preset: BuoyPresetWire,
     /// Sphere radius, m.
     #[serde(default)]
+    #[schemars(extend("minimum" = spamd_model::error::ranges::RADIUS_M.0, "maximum" = spamd_model::error::ranges::RADIUS_M.1))]
     pub radius_m: Option<f64>,
-    /// Top of sphere to free surface, m.
+    /// Top of sphere to free surface, m (> 0).
     #[serde(default)]
+    #[schemars(transform = positive)]
     pub submergence_m: Option<f64>,
     /// Water depth, m; a number or the string "inf".
     #[serde(default)]
     pub water_depth_m: Option<DepthWire>,
     /// Weight-to-buoyancy ratio, in (0, 1).
     #[serde(default)]
+    #[schemars(extend("exclusiveMinimum" = 0, "exclusiveMaximum" = 1))]
     pub weight_to_buoyancy: Option<f64>,
     /// m1 / m2 (> 0); ignored for a uniform buoy.
     #[serde(default)]
+    #[schemars(transform = positive)]
     pub mass_ratio: Option<f64>,
     /// Offset-mass position.
     #[serde(default)]
     pub offset: Option<OffsetWire>,
     /// Morison drag coefficient (>= 0).
     #[serde(default)]
+    #[schemars(extend("minimum" = 0, "maximum" = spamd_model::error::ranges::MAX_DRAG_COEFFICIENT))]
     pub drag_coefficient: Option<f64>,
 }
 
@@ -494,10 +513,10 @@ pub struct BuoyWire {
 #[derive(Debug, Clone, Serialize, Deserialize, JsonSchema)]
 #[serde(untagged)]
 pub enum DepthWire {
-    /// Finite depth, m.
-    Metres(f64),
-    /// The string "inf".
-    Infinite(String),
+    /// Finite depth, m (> 0).
+    Metres(#[schemars(transform = positive)] f64),
+    /// The string "inf" (no other string).
+    Infinite(#[schemars(extend("const" = "inf"))] String),
 }
 
 /// Offset-mass position: uniform (no offset mass), polar (radius + angle,
@@ -509,7 +528,8 @@ pub enum OffsetWire {
     Uniform,
     /// Offset radius and angle (degrees, positive below the centre).
     Polar {
-        /// Offset radius r_gy, m.
+        /// Offset radius r_gy, m (>= 0, at most the sphere radius).
+        #[schemars(extend("minimum" = 0))]
         radius_m: f64,
         /// Offset angle phi, degrees from +x, positive below the centre.
         angle_deg: f64,
@@ -553,12 +573,14 @@ pub enum DepthFactorWire {
 pub struct WaveWire {
     /// Wave amplitude, m (default 0.1).
     #[serde(default = "default_amplitude")]
+    #[schemars(extend("exclusiveMinimum" = 0, "maximum" = spamd_model::error::ranges::MAX_WAVE_AMPLITUDE_M))]
     pub amplitude_m: f64,
     /// Drag linearisation (default amplitude).
     #[serde(default)]
     pub drag: DragWire,
-    /// Drag fixed-point relative tolerance (default 1e-8).
+    /// Drag fixed-point relative tolerance, in (0, 0.1) (default 1e-8).
     #[serde(default = "default_drag_tol")]
+    #[schemars(extend("exclusiveMinimum" = 0, "exclusiveMaximum" = 0.1))]
     pub drag_tol: f64,
     /// D(kh) option (default group_velocity).
     #[serde(default)]
@@ -618,8 +640,9 @@ pub struct HydroWire {
     /// Source (default multipole).
     #[serde(default)]
     pub source: HydroSourceWire,
-    /// Multipole relative tolerance (default 1e-8).
+    /// Multipole relative tolerance, in (0, 1e-2) (default 1e-8).
     #[serde(default = "default_hydro_tol")]
+    #[schemars(extend("exclusiveMinimum" = 0, "exclusiveMaximum" = 1e-2))]
     pub rel_tol: f64,
     /// The files of the `wamit` source.
     #[serde(default, skip_serializing_if = "Option::is_none")]
@@ -660,21 +683,25 @@ pub struct OptimiserWire {
     pub method: MethodWire,
     /// Lower tether bound, m (default: the buoy radius).
     #[serde(default)]
+    #[schemars(transform = positive)]
     pub tether_min_m: Option<f64>,
     /// Upper tether bound, m (default: 9 radii, capped by the room under the buoy).
     #[serde(default)]
+    #[schemars(transform = positive)]
     pub tether_max_m: Option<f64>,
     /// Regime tolerance on |omega_n / omega - 1| (default 0.1).
     #[serde(default)]
+    #[schemars(transform = positive)]
     pub regime_tol: Option<f64>,
 }
 
-/// One swept design parameter: a name from the design parameters
-/// (`buoy.radius_m`, ...; see `spamd schema`) and its values.
+/// One swept design parameter: the name of a design parameter (the
+/// schema lists them) and its values.
 #[derive(Debug, Clone, Serialize, Deserialize, JsonSchema)]
 #[serde(deny_unknown_fields)]
 pub struct ParameterWire {
     /// Which parameter, e.g. `buoy.radius_m`.
+    #[schemars(schema_with = "parameters::name_schema")]
     pub name: String,
     /// Its values.
     pub values: ValuesWire,

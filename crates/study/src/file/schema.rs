@@ -1,12 +1,16 @@
 //! The JSON Schema of study files, generated from the wire types: the
 //! common sections, every kind's own fields, and per kind (`if kind is K`)
-//! the fields it requires and those it does not take. A copy is committed
-//! as `studies/study.schema.json`; a test fails when it is stale.
+//! the fields it requires and those it does not take, with the kind's own
+//! rules ([`crate::kinds::Kind::schema_rules`]). Numeric ranges come from
+//! `schemars` attributes of the wire types and the transforms of
+//! `file::ranges`. A copy
+//! is committed as `studies/study.schema.json`; a test fails when it is
+//! stale.
 
 use serde_json::{json, Map, Value};
 
 use super::CommonFile;
-use crate::kinds::{StudyKind, WireSchema};
+use crate::kinds::{SchemaRules, StudyKind, WireSchema};
 
 fn object(v: Value) -> Map<String, Value> {
     match v {
@@ -73,6 +77,7 @@ pub(crate) fn study_schema_json() -> String {
                 then.insert("required".into(), req.clone());
             }
             then.insert("properties".into(), Value::Object(forbidden));
+            then.insert("allOf".into(), kind.dispatch(SchemaRules));
             json!({
                 "if": { "properties": { "kind": { "const": kind.wire_name() } }, "required": ["kind"] },
                 "then": Value::Object(then),

@@ -45,6 +45,14 @@ pub(crate) trait Kind: Sized + Send + Sync + 'static {
     /// Data built once per run and shared by every case (`()` for most).
     type Shared: Sync + Default;
 
+    /// What the schema of study files says of a study of this kind beyond
+    /// the fields it requires and forbids: a list of schemas the file must
+    /// all meet (the `allOf` of the kind's `then`). Default: the kind needs
+    /// the study's `frequencies`.
+    fn schema_rules() -> serde_json::Value {
+        serde_json::json!([{ "required": ["frequencies"] }])
+    }
+
     /// The variants the kind asks for (design grid, generic counterparts).
     fn layout(_cx: &Ctx, _wire: &Self::Wire) -> Result<Layout, StudyError> {
         Ok(Layout::single())

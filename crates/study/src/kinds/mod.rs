@@ -183,6 +183,16 @@ impl Visitor for WireSchema {
     }
 }
 
+/// The kind's own rules in the schema ([`Kind::schema_rules`]).
+pub(crate) struct SchemaRules;
+
+impl Visitor for SchemaRules {
+    type Output = serde_json::Value;
+    fn visit<K: Kind>(self) -> serde_json::Value {
+        K::schema_rules()
+    }
+}
+
 /// Adds to an unknown-field error of kind `kind` the kinds that do take the
 /// field, e.g. "objective: only a design_sweep study takes it".
 fn name_owner(e: StudyError, kind: StudyKind) -> StudyError {

@@ -1,6 +1,11 @@
 //! The validation context: the raw file (for locating errors), its name,
-//! and where the input files it names are read from.
+//! where the input files it names are read from, and the errors found so
+//! far. A check whose value others do not need records its error
+//! ([`Ctx::report`]) and validation goes on without that value; a check
+//! that later checks cannot do without returns its error, which ends
+//! validation there. [`Ctx::finish`] lists them all.
 
+use std::cell::RefCell;
 use std::path::{Path, PathBuf};
 
 use crate::engine::output::INPUTS_DIR;
@@ -12,6 +17,8 @@ pub(crate) struct Ctx<'a> {
     text: &'a str,
     file: &'a str,
     pub(super) inputs: InputBase,
+    /// Errors recorded so far, in the order found.
+    errors: RefCell<Vec<StudyError>>,
 }
 
 /// Where the input files a study names (WAMIT files) are read from.
@@ -47,6 +54,7 @@ impl<'a> Ctx<'a> {
             text,
             file,
             inputs: InputBase::StudyFolder(folder),
+            errors: RefCell::default(),
         }
     }
 
@@ -57,6 +65,7 @@ impl<'a> Ctx<'a> {
             text,
             file,
             inputs: InputBase::RunFolder(dir.to_path_buf()),
+            errors: RefCell::default(),
         }
     }
 
@@ -85,6 +94,102 @@ impl<'a> Ctx<'a> {
             column,
             value: value.to_string(),
             rule: rule.into(),
+        }
+    }
+
+    /// Records `e`; validation goes on without the value it is about.
+    pub fn report(&self, e: StudyError) {
+        self.errors.borrow_mut().push(e);
+    }
+
+    /// The value of `r`, or `None` with its error recorded.
+    pub fn ok<T>(&self, r: Result<T, StudyError>) -> Option<T> {
+        r.map_err(|e| self.report(e)).ok()
+    }
+
+    /// The valid values of `results`, every error recorded; `Err` (the last
+    /// error) when there were some and none is valid: nothing to go on with.
+    pub fn each<T>(
+        &self,
+        results: impl IntoIterator<Item = Result<T, StudyError>>,
+    ) -> Result<Vec<T>, StudyError> {
+        let mut last = None;
+        let mut out = Vec::new();
+        for r in results {
+            match r {
+                Ok(v) => out.push(v),
+                Err(e) => {
+                    if let Some(previous) = last.replace(e) {
+                        self.report(previous);
+                    }
+                }
+            }
+        }
+        match last {
+            Some(e) if out.is_empty() => Err(e),
+            Some(e) => {
+                self.report(e);
+                Ok(out)
+            }
+            None => Ok(out),
+        }
+    }
+
+    /// `Err` (the last of `errors`, the others recorded) if there are any:
+    /// for checks that look at every part of a value before giving up on it.
+    pub fn all(&self, mut errors: Vec<StudyError>) -> Result<(), StudyError> {
+        match errors.pop() {
+            None => Ok(()),
+            Some(last) => {
+                errors.into_iter().for_each(|e| self.report(e));
+                Err(last)
+            }
+        }
+    }
+
+    /// How many errors are recorded: a mark for [`Ctx::since`].
+    pub fn mark(&self) -> usize {
+        self.errors.borrow().len()
+    }
+
+    /// `Err` if errors were recorded since `mark` (the last of them, taken
+    /// back: [`Ctx::finish`] lists it with the others): for a value whose
+    /// checks go on past their errors but which cannot be used after one.
+    pub fn since(&self, mark: usize) -> Result<(), StudyError> {
+        let mut errors = self.errors.borrow_mut();
+        match errors.len() > mark {
+            true => errors.pop().map_or(Ok(()), Err),
+            false => Ok(()),
+        }
+    }
+
+    /// The outcome of validating with this context: `r` if no error was
+    /// found, else every error (recorded ones and `r`'s), each once, in the
+    /// order of the file.
+    pub fn finish<T>(self, r: Result<T, StudyError>) -> Result<T, StudyError> {
+        let mut errors = self.errors.into_inner();
+        let value = match r {
+            Ok(v) => Some(v),
+            Err(e) => {
+                errors.push(e);
+                None
+            }
+        };
+        let mut seen = std::collections::HashSet::new();
+        errors.retain(|e| seen.insert(e.to_string()));
+        // Errors without a position (line 0) go last, in the order found.
+        errors.sort_by_key(|e| match e {
+            StudyError::Invalid { line, column, .. } | StudyError::Parse { line, column, .. }
+                if *line > 0 =>
+            {
+                (*line, *column)
+            }
+            _ => (usize::MAX, 0),
+        });
+        match (value, errors.len()) {
+            (Some(v), 0) => Ok(v),
+            (_, 1) => Err(errors.remove(0)),
+            _ => Err(StudyError::Many(errors)),
         }
     }
 

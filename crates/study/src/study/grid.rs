@@ -1,25 +1,10 @@
 //! The design grid: the Cartesian product of swept design parameters.
 
 use super::common::GridPoint;
-use super::limits::SWEEPABLE_LIMITS;
 use super::validate::{root, values, Ctx};
 use crate::error::StudyError;
+use crate::file::parameters::sweepable;
 use crate::file::ParameterWire;
-
-/// Parameters a design grid may vary.
-pub(crate) const SWEEPABLE: &[&str] = &[
-    "buoy.radius_m",
-    "buoy.submergence_m",
-    "buoy.water_depth_m",
-    "buoy.weight_to_buoyancy",
-    "buoy.mass_ratio",
-    "buoy.offset_radius_m",
-    "buoy.offset_angle_deg",
-    "buoy.drag_coefficient",
-    "wave.amplitude_m",
-    "optimiser.tether_min_m",
-    "optimiser.tether_max_m",
-];
 
 /// Most points a design grid may have.
 pub(crate) const MAX_GRID_POINTS: usize = 100_000;
@@ -43,28 +28,31 @@ pub(crate) fn parameter_grid(
             format!("the grid must have <= {MAX_GRID_POINTS} points"),
         ));
     }
+    // A parameter with a bad name or bad values is left out of the grid
+    // (its error recorded), so the others are still checked.
     let mut grid: Vec<GridPoint> = vec![Vec::new()];
     for (i, p) in parameters.iter().enumerate() {
         let path = root().key("parameters").index(i);
-        if !SWEEPABLE.contains(&p.name.as_str()) && !SWEEPABLE_LIMITS.contains(&p.name.as_str()) {
-            return Err(cx.err(
+        if !sweepable().any(|s| s == p.name) {
+            let names: Vec<&str> = sweepable().collect();
+            cx.report(cx.err(
                 &path.key("name"),
                 format!("\"{}\"", p.name),
-                format!(
-                    "must be one of {}, {}",
-                    SWEEPABLE.join(", "),
-                    SWEEPABLE_LIMITS.join(", ")
-                ),
+                format!("must be one of {}", names.join(", ")),
             ));
+            continue;
         }
         if parameters[..i].iter().any(|q| q.name == p.name) {
-            return Err(cx.err(
+            cx.report(cx.err(
                 &path.key("name"),
                 format!("\"{}\"", p.name),
                 "is swept twice",
             ));
+            continue;
         }
-        let vals = values(cx, &path.key("values"), &p.values)?;
+        let Some(vals) = cx.ok(values(cx, &path.key("values"), &p.values)) else {
+            continue;
+        };
         grid = grid
             .into_iter()
             .flat_map(|point| {

@@ -8,19 +8,8 @@ use spamd_model::{Buoy, ModelError};
 use super::common::GridPoint;
 use super::ctx::{root, Ctx};
 use crate::error::{JsonPath, StudyError};
+use crate::file::parameters::SWEEPABLE_LIMITS;
 use crate::file::{LimitsWire, StatisticWire};
-
-/// The sweepable names of the `limits` section, as `limits.<field>`.
-pub(crate) const SWEEPABLE_LIMITS: &[&str] = &[
-    "limits.surface_margin_m",
-    "limits.bed_margin_m",
-    "limits.taut_margin_n",
-    "limits.max_stroke_m",
-    "limits.max_surge_m",
-    "limits.max_heave_m",
-    "limits.max_pitch_deg",
-    "limits.max_pto_force_n",
-];
 
 /// The limits of one variant and the sea-state statistic they bound.
 pub(crate) fn variant_limits(
@@ -60,6 +49,7 @@ pub(crate) fn variant_limits(
             path.key(field)
         }
     };
+    let mut errors = Vec::new();
     if !w.admissibility {
         for (field, v) in [
             ("surface_margin_m", w.surface_margin_m),
@@ -67,7 +57,7 @@ pub(crate) fn variant_limits(
             ("taut_margin_n", w.taut_margin_n),
         ] {
             if let Some(v) = v {
-                return Err(cx.err(
+                errors.push(cx.err(
                     &at(field),
                     v,
                     "has no effect with \"admissibility\": false (leave it out, or set admissibility true)",
@@ -92,7 +82,7 @@ pub(crate) fn variant_limits(
         surface_margin_m: margin(w.surface_margin_m),
         bed_margin_m: margin(w.bed_margin_m),
     };
-    limits.validate(buoy).map_err(|e| match e {
+    let checked = limits.validate(buoy).map_err(|e| match e {
         ModelError::InvalidInput { field, value, rule } => {
             let (field, value) = match field {
                 "max_pitch_rad" => ("max_pitch_deg", value.to_degrees()),
@@ -101,18 +91,21 @@ pub(crate) fn variant_limits(
             cx.err(&at(field), value, format!("{rule} (buoy '{buoy_label}')"))
         }
         other => cx.err(&path, "{...}", other.to_string()),
-    })?;
+    });
+    errors.extend(checked.err());
     let statistic = match w.statistic {
         StatisticWire::Significant => SeaStatistic::Significant,
         StatisticWire::MostProbableMaximum { duration_s } => {
             SeaStatistic::MostProbableMaximum { duration_s }
         }
     };
-    statistic.validate().map_err(|e| match e {
+    let checked = statistic.validate().map_err(|e| match e {
         ModelError::InvalidInput { value, rule, .. } => {
             cx.err(&path.key("statistic").key("duration_s"), value, rule)
         }
         other => cx.err(&path.key("statistic"), "{...}", other.to_string()),
-    })?;
+    });
+    errors.extend(checked.err());
+    cx.all(errors)?;
     Ok((limits, statistic))
 }

@@ -17,7 +17,6 @@ use crate::kinds::{Erased, StudyKind};
 
 pub(crate) use common::{Common, Layout, Variant};
 pub(crate) use grid::parameter_grid;
-pub use validate::MAX_OMEGA_RAD_S;
 pub(crate) use validate::{common, designs, root, values, Ctx};
 
 /// A validated study, ready to plan and run.
@@ -69,6 +68,10 @@ impl Study {
 
 /// Parses and validates a study file; `file` names it in errors, and the
 /// input files it names (WAMIT files) are read relative to its folder.
+/// Every semantic error found is returned (a [`StudyError::Many`] when
+/// there are several); an error of JSON syntax or of the file's shape
+/// (unknown field, wrong type, missing section) stops validation, so it is
+/// the only one, or the last.
 pub fn parse_study(text: &str, file: &str) -> Result<Study, StudyError> {
     parse_with(Ctx::new(text, file))
 }
@@ -83,6 +86,8 @@ pub(crate) fn parse_in_run_folder(
     parse_with(Ctx::in_run_folder(text, file, dir))
 }
 
+/// Every error of the file, or the study: a serde error (syntax, unknown
+/// field, wrong type) stops there; semantic errors are all listed.
 fn parse_with(cx: Ctx<'_>) -> Result<Study, StudyError> {
     let (text, file) = (cx.text(), cx.file());
     let split = crate::file::parse_common(text, file)?;
@@ -90,8 +95,8 @@ fn parse_with(cx: Ctx<'_>) -> Result<Study, StudyError> {
     let section = kind.dispatch(crate::kinds::Validate {
         cx: &cx,
         split: &split,
-    })?;
-    let (common, section) = section;
+    });
+    let (common, section) = cx.finish(section)?;
     Ok(Study {
         text: text.to_string(),
         kind,

@@ -102,8 +102,15 @@ fn check(text: &str) {
                 !study.common.variants.is_empty() && !study.common.frequencies_rad_s.is_empty()
             );
         }
-        Err(StudyError::Parse { .. } | StudyError::Invalid { .. }) => {}
-        Err(other) => panic!("unexpected error kind: {other}"),
+        Err(e) => {
+            for one in e.errors() {
+                assert!(
+                    matches!(one, StudyError::Parse { .. } | StudyError::Invalid { .. }),
+                    "unexpected error kind: {one}"
+                );
+            }
+            assert!(!e.errors().is_empty());
+        }
     }
 }
 

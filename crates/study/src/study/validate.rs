@@ -35,64 +35,126 @@ pub const MAX_CASES: usize = 10_000_000;
 /// together, so this bounds the memory of a summary.
 pub const MAX_CASES_PER_VARIANT: usize = 100_000;
 
-/// Highest wave frequency a study may ask for, rad/s: ocean waves are below
-/// about 10 rad/s; far above, the impedance becomes numerically singular.
-pub const MAX_OMEGA_RAD_S: f64 = 100.0;
-
 /// Validates the common sections of `w`, with the variants `layout` asks for.
 pub(crate) fn common(cx: &Ctx, w: &CommonFile, layout: &Layout) -> Result<Common, StudyError> {
     if w.schema_version != SCHEMA_VERSION {
-        return Err(cx.err(
+        cx.report(cx.err(
             &root().key("schema_version"),
             w.schema_version,
             format!("must be {SCHEMA_VERSION} (the version this spamd reads)"),
         ));
     }
     if w.name.trim().is_empty() {
-        return Err(cx.err(&root().key("name"), "\"\"", "must not be empty"));
+        cx.report(cx.err(&root().key("name"), "\"\"", "must not be empty"));
     }
-    let env = Environment {
-        rho_kg_m3: cx.positive(
-            &root().key("environment").key("rho_kg_m3"),
-            w.environment.rho_kg_m3,
-        )?,
-        g_m_s2: cx.positive(
-            &root().key("environment").key("g_m_s2"),
-            w.environment.g_m_s2,
-        )?,
-    };
-    env.validate().map_err(|e| match e {
-        ModelError::InvalidInput { field, value, rule } => {
-            cx.err(&root().key("environment").key(field), value, rule)
-        }
-        other => cx.err(&root().key("environment"), "{...}", other.to_string()),
-    })?;
+    let env = environment(cx, &w.environment);
     let listed = match (&w.frequencies, layout.frequencies_unused) {
         (None, None) => {
-            return Err(cx.err(
+            cx.report(cx.err(
                 &root().key("frequencies"),
                 "missing",
                 format!("is required by a {} study", w.kind),
-            ))
+            ));
+            None
         }
         (Some(_), Some(why)) => {
-            return Err(cx.err(
+            cx.report(cx.err(
                 &root().key("frequencies"),
                 "given",
                 format!("is not used here ({why}): leave it out"),
-            ))
+            ));
+            None
         }
         (Some(f), None) => Some(f),
         (None, Some(_)) => None,
     };
     let frequencies_rad_s = match listed {
-        Some(f) => values(cx, &root().key("frequencies"), f)?,
+        Some(f) => frequencies(cx, f)?,
         None => Vec::new(),
     };
-    for (i, &f) in frequencies_rad_s.iter().enumerate() {
+    if w.buoys.is_empty() {
+        return Err(cx.err(&root().key("buoys"), "[]", "must list at least one buoy"));
+    }
+    let regime_tol = w.optimiser.regime_tol.unwrap_or(0.1);
+    let regime_tol = cx
+        .ok(cx.positive(&root().key("optimiser").key("regime_tol"), regime_tol))
+        .unwrap_or(0.1);
+
+    let count = w.buoys.len().saturating_mul(layout.grid.len());
+    if count > MAX_VARIANTS {
+        return Err(cx.err(
+            &root().key("buoys"),
+            format!(
+                "{} buoys x {} grid points",
+                w.buoys.len(),
+                layout.grid.len()
+            ),
+            format!("a study may have <= {MAX_VARIANTS} variants"),
+        ));
+    }
+    // A variant that cannot be built is left out (its error recorded): the
+    // others are still checked, and so is the rest of the file (indices are
+    // those of a study without errors, the only one that runs).
+    let mut built = Vec::new();
+    for (b, buoy_wire) in w.buoys.iter().enumerate() {
+        for point in &layout.grid {
+            built.push(variant(
+                cx,
+                w,
+                layout,
+                env,
+                b,
+                buoy_wire,
+                point,
+                built.len(),
+            ));
+        }
+    }
+    let variants = cx.each(built)?;
+    let (hydro, inputs) = hydro_choice(cx, &w.hydro, &variants)?;
+    cx.ok(check_covers(&hydro, cx, &variants, &frequencies_rad_s));
+    Ok(Common {
+        name: w.name.clone(),
+        inputs,
+        variants,
+        frequencies_rad_s,
+        hydro,
+        optimiser: Settings {
+            method: match w.optimiser.method {
+                MethodWire::NelderMead => Method::NelderMead,
+                MethodWire::Lbfgs => Method::Lbfgs,
+            },
+            regime_tol,
+            ..Settings::default()
+        },
+    })
+}
+
+/// The fluid constants; on an error (recorded), the defaults, so the
+/// buoys are still checked.
+fn environment(cx: &Ctx, w: &EnvironmentWire) -> Environment {
+    let path = root().key("environment");
+    let rho = cx.ok(cx.positive(&path.key("rho_kg_m3"), w.rho_kg_m3));
+    let g = cx.ok(cx.positive(&path.key("g_m_s2"), w.g_m_s2));
+    let (Some(rho_kg_m3), Some(g_m_s2)) = (rho, g) else {
+        return Environment::default();
+    };
+    let env = Environment { rho_kg_m3, g_m_s2 };
+    let checked = env.validate().map_err(|e| match e {
+        ModelError::InvalidInput { field, value, rule } => cx.err(&path.key(field), value, rule),
+        other => cx.err(&path, "{...}", other.to_string()),
+    });
+    cx.ok(checked).map_or_else(Environment::default, |()| env)
+}
+
+/// The study's frequencies, each checked; the bad ones are left out (their
+/// errors recorded); `Err` when none is good.
+fn frequencies(cx: &Ctx, listed: &ValuesWire) -> Result<Vec<f64>, StudyError> {
+    let all = values(cx, &root().key("frequencies"), listed)?;
+    let checks = all.iter().enumerate().map(|(i, &f)| {
         let path = match listed {
-            Some(ValuesWire::Range(_)) => root().key("frequencies").key("range"),
-            _ => root().key("frequencies").key("list").index(i),
+            ValuesWire::Range(_) => root().key("frequencies").key("range"),
+            ValuesWire::List(_) => root().key("frequencies").key("list").index(i),
         };
         cx.positive(&path, f)?;
         let min = spamd_model::error::ranges::MIN_OMEGA_RAD_S;
@@ -110,49 +172,10 @@ pub(crate) fn common(cx: &Ctx, w: &CommonFile, layout: &Layout) -> Result<Common
                 format!("must be <= {MAX_OMEGA_RAD_S} rad/s (far beyond ocean waves)"),
             ));
         }
-    }
-    if w.buoys.is_empty() {
-        return Err(cx.err(&root().key("buoys"), "[]", "must list at least one buoy"));
-    }
-    let regime_tol = w.optimiser.regime_tol.unwrap_or(0.1);
-    cx.positive(&root().key("optimiser").key("regime_tol"), regime_tol)?;
-
-    let count = w.buoys.len().saturating_mul(layout.grid.len());
-    if count > MAX_VARIANTS {
-        return Err(cx.err(
-            &root().key("buoys"),
-            format!(
-                "{} buoys x {} grid points",
-                w.buoys.len(),
-                layout.grid.len()
-            ),
-            format!("a study may have <= {MAX_VARIANTS} variants"),
-        ));
-    }
-    let mut variants = Vec::new();
-    for (b, buoy_wire) in w.buoys.iter().enumerate() {
-        for point in &layout.grid {
-            let v = variant(cx, w, layout, env, b, buoy_wire, point, variants.len())?;
-            variants.push(v);
-        }
-    }
-    let (hydro, inputs) = hydro_choice(cx, &w.hydro, &variants)?;
-    check_covers(&hydro, cx, &variants, &frequencies_rad_s)?;
-    Ok(Common {
-        name: w.name.clone(),
-        inputs,
-        variants,
-        frequencies_rad_s,
-        hydro,
-        optimiser: Settings {
-            method: match w.optimiser.method {
-                MethodWire::NelderMead => Method::NelderMead,
-                MethodWire::Lbfgs => Method::Lbfgs,
-            },
-            regime_tol,
-            ..Settings::default()
-        },
-    })
+        Ok(f)
+    });
+    let checks: Vec<_> = checks.collect();
+    cx.each(checks)
 }
 
 /// Expands a list or range.
@@ -173,25 +196,26 @@ pub(crate) fn values(cx: &Ctx, path: &JsonPath, v: &ValuesWire) -> Result<Vec<f6
         }
         ValuesWire::Range(r) => {
             let p = path.key("range");
+            let mut errors = Vec::new();
             if r.count == 0 {
-                return Err(cx.err(&p.key("count"), 0, "must be >= 1 (an empty range)"));
+                errors.push(cx.err(&p.key("count"), 0, "must be >= 1 (an empty range)"));
             }
             if r.count > MAX_VALUES {
-                return Err(cx.err(&p.key("count"), r.count, format!("must be <= {MAX_VALUES}")));
+                errors.push(cx.err(&p.key("count"), r.count, format!("must be <= {MAX_VALUES}")));
             }
             if !r.from.is_finite() {
-                return Err(cx.err(&p.key("from"), r.from, "must be finite"));
+                errors.push(cx.err(&p.key("from"), r.from, "must be finite"));
+            } else if r.spacing == Spacing::Geometric && r.from <= 0.0 {
+                errors.push(cx.err(&p.key("from"), r.from, "must be > 0 for geometric spacing"));
             }
             if !r.to.is_finite() || r.to < r.from {
-                return Err(cx.err(
+                errors.push(cx.err(
                     &p.key("to"),
                     r.to,
                     format!("must be finite and >= from = {}", r.from),
                 ));
             }
-            if r.spacing == Spacing::Geometric && r.from <= 0.0 {
-                return Err(cx.err(&p.key("from"), r.from, "must be > 0 for geometric spacing"));
-            }
+            cx.all(errors)?;
             let n = r.count;
             Ok((0..n)
                 .map(|i| {
@@ -316,18 +340,20 @@ fn variant(
             None
         };
     let wpath = root().key("wave");
-    cx.positive(&where_(&wpath.key("amplitude_m")), amplitude)?;
-    let max_amplitude = spamd_model::error::ranges::MAX_WAVE_AMPLITUDE_M;
-    if amplitude > max_amplitude {
-        return Err(cx.err(
-            &where_(&wpath.key("amplitude_m")),
-            amplitude,
-            format!("must be <= {max_amplitude} m (an ocean wave)"),
-        ));
+    let at = where_(&wpath.key("amplitude_m"));
+    if cx.ok(cx.positive(&at, amplitude)).is_some() {
+        let max_amplitude = spamd_model::error::ranges::MAX_WAVE_AMPLITUDE_M;
+        if amplitude > max_amplitude {
+            cx.report(cx.err(
+                &at,
+                amplitude,
+                format!("must be <= {max_amplitude} m (an ocean wave)"),
+            ));
+        }
     }
     let drag_tol = w.wave.drag_tol;
     if !(drag_tol.is_finite() && drag_tol > 0.0 && drag_tol < 0.1) {
-        return Err(cx.err(&wpath.key("drag_tol"), drag_tol, "must be in (0, 0.1)"));
+        cx.report(cx.err(&wpath.key("drag_tol"), drag_tol, "must be in (0, 0.1)"));
     }
     let wave = WaveCase {
         amplitude_m: amplitude,
@@ -352,33 +378,33 @@ fn variant(
     let room = generic.as_ref().map_or(buoy.max_tether_length_m(), |g| {
         buoy.max_tether_length_m().min(g.max_tether_length_m())
     });
-    let lo = match tmin {
-        Some(v) => cx.positive(&where_(&opath.key("tether_min_m")), v)?,
-        None => r,
-    };
-    let hi = match tmax {
-        Some(v) => {
-            let v = cx.positive(&where_(&opath.key("tether_max_m")), v)?;
-            if v > room {
-                return Err(cx.err(
-                    &where_(&opath.key("tether_max_m")),
-                    v,
-                    format!(
-                        "must be <= {room:.6} m, the room under buoys[{b}] (h - f - r cos alpha)"
-                    ),
-                ));
-            }
-            v
+    let default_hi = (9.0 * r).min(room);
+    let lo = tmin.map_or(Some(r), |v| {
+        cx.ok(cx.positive(&where_(&opath.key("tether_min_m")), v))
+    });
+    let hi = tmax.map_or(Some(default_hi), |v| {
+        let at = where_(&opath.key("tether_max_m"));
+        let v = cx.ok(cx.positive(&at, v))?;
+        if v > room {
+            cx.report(cx.err(
+                &at,
+                v,
+                format!("must be <= {room:.6} m, the room under buoys[{b}] (h - f - r cos alpha)"),
+            ));
+            return None;
         }
-        None => (9.0 * r).min(room),
-    };
-    if lo >= hi {
-        return Err(cx.err(
-            &where_(&opath.key("tether_min_m")),
-            lo,
-            format!("must be < tether_max_m = {hi}"),
-        ));
+        Some(v)
+    });
+    if let (Some(lo), Some(hi)) = (lo, hi) {
+        if lo >= hi {
+            cx.report(cx.err(
+                &where_(&opath.key("tether_min_m")),
+                lo,
+                format!("must be < tether_max_m = {hi}"),
+            ));
+        }
     }
+    let (lo, hi) = (lo.unwrap_or(r), hi.unwrap_or(default_hi));
     let buoy_name = bw.name.clone().unwrap_or_else(|| match bw.preset {
         BuoyPresetWire::Spamd => "spamd".into(),
         BuoyPresetWire::Generic => "generic".into(),
@@ -480,6 +506,7 @@ pub(crate) fn designs(
     variants: &[Variant],
 ) -> Result<Vec<PtoSettings>, StudyError> {
     let mut out = Vec::new();
+    let mut errors = Vec::new();
     for (i, d) in list.iter().enumerate() {
         let pto = PtoSettings {
             stiffness_n_m: d.pto_stiffness_n_m,
@@ -487,7 +514,7 @@ pub(crate) fn designs(
             tether_length_m: d.tether_length_m,
         };
         for v in variants {
-            pto.validate(&v.buoy).map_err(|e| match e {
+            let checked = pto.validate(&v.buoy).map_err(|e| match e {
                 // The model names the same fields as the wire type.
                 ModelError::InvalidInput { field, value, rule } => cx.err(
                     &root().key("designs").index(i).key(field),
@@ -495,10 +522,12 @@ pub(crate) fn designs(
                     format!("{rule} (buoy '{}')", v.buoy_name),
                 ),
                 other => cx.err(&root().key("designs").index(i), "design", other.to_string()),
-            })?;
+            });
+            errors.extend(checked.err());
         }
         out.push(pto);
     }
+    cx.all(errors)?;
     Ok(out)
 }
 

@@ -15,7 +15,7 @@ use crate::kinds::frequency_sweep::{
     frequency_digest, optimum_at, trajectory_samples, FrequencyDigest,
 };
 use crate::kinds::sea_states::{
-    frequencies_unused, sea_digest, sea_state_case, sea_study, sea_summary,
+    frequencies_rule, frequencies_unused, sea_digest, sea_state_case, sea_study, sea_summary,
 };
 use crate::kinds::{Kind, StudyKind};
 use crate::study::{parameter_grid, root, Common, Ctx, Layout, Variant};
@@ -37,16 +37,37 @@ impl Kind for DesignSweep {
     type Summary = DesignSummary;
     type Shared = ();
 
+    fn schema_rules() -> serde_json::Value {
+        serde_json::json!([
+            { "properties": { "parameters": { "minItems": 1 } } },
+            {
+                "if": {
+                    "required": ["objective"],
+                    "properties": { "objective": { "const": "annual_energy" } },
+                },
+                "then": {
+                    "required": ["sea_states"],
+                    "properties": { "sea_states": { "required": ["occurrence"] } },
+                    "allOf": [frequencies_rule()],
+                },
+                "else": {
+                    "required": ["frequencies"],
+                    "properties": { "sea_states": false },
+                },
+            },
+        ])
+    }
+
     fn layout(cx: &Ctx, wire: &Self::Wire) -> Result<Layout, StudyError> {
         if wire.parameters.is_empty() {
-            return Err(cx.err(
+            cx.report(cx.err(
                 &root().key("parameters"),
                 "[]",
                 "a design_sweep needs at least one entry in parameters",
             ));
         }
         if wire.objective == ObjectiveWire::Rcw && wire.sea_states.is_some() {
-            return Err(cx.err(
+            cx.report(cx.err(
                 &root().key("sea_states"),
                 "{...}",
                 "a design_sweep takes sea_states only with \"objective\": \"annual_energy\"",

@@ -31,6 +31,7 @@ pub struct DesignSweepWire {
     pub compare_generic: bool,
     /// Samples of the trajectory per period to record (objective rcw; 0 = none).
     #[serde(default)]
+    #[schemars(extend("maximum" = crate::kinds::frequency_sweep::MAX_TRAJECTORY_SAMPLES))]
     pub trajectory_samples: usize,
     /// Score grid points by `rcw` (default) or `annual_energy` (needs
     /// `sea_states` with an occurrence table).

@@ -25,6 +25,7 @@ pub struct EvaluateWire {
     pub designs: Vec<PtoWire>,
     /// Samples of the trajectory per period to record at each case (0 = none).
     #[serde(default)]
+    #[schemars(extend("maximum" = crate::kinds::frequency_sweep::MAX_TRAJECTORY_SAMPLES))]
     pub trajectory_samples: usize,
 }
 
@@ -83,6 +84,13 @@ impl Kind for Evaluate {
     type Summary = EvaluateSummary;
     type Shared = ();
 
+    fn schema_rules() -> serde_json::Value {
+        serde_json::json!([{
+            "required": ["frequencies", "designs"],
+            "properties": { "designs": { "minItems": 1 } },
+        }])
+    }
+
     fn validate(cx: &Ctx, wire: &EvaluateWire, common: &Common) -> Result<Self, StudyError> {
         if wire.designs.is_empty() {
             return Err(cx.err(
@@ -91,9 +99,10 @@ impl Kind for Evaluate {
                 "an evaluate study needs at least one entry in designs",
             ));
         }
+        let samples = cx.ok(trajectory_samples(cx, wire.trajectory_samples));
         Ok(Self {
             designs: designs(cx, &wire.designs, &common.variants)?,
-            trajectory_samples: trajectory_samples(cx, wire.trajectory_samples)?,
+            trajectory_samples: samples.unwrap_or_default(),
         })
     }
 

@@ -22,7 +22,7 @@ use crate::study::{Common, Ctx, Layout, Variant};
 pub(crate) use record::OptimumBody;
 pub(crate) use solve::optimum_at;
 pub(crate) use summary::{frequency_digest, FrequencyDigest, FrequencySummary};
-pub(crate) use wire::{trajectory_samples, FrequencySweepWire};
+pub(crate) use wire::{trajectory_samples, FrequencySweepWire, MAX_TRAJECTORY_SAMPLES};
 
 /// A validated frequency sweep.
 pub(crate) struct FrequencySweep {

@@ -21,6 +21,7 @@ pub struct FrequencySweepWire {
     pub compare_generic: bool,
     /// Samples of the trajectory per period to record at each case (0 = none).
     #[serde(default)]
+    #[schemars(extend("maximum" = MAX_TRAJECTORY_SAMPLES))]
     pub trajectory_samples: usize,
 }
 

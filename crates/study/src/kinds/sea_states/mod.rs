@@ -23,7 +23,7 @@ pub(crate) use record::SeaBody;
 pub(crate) use section::SeaStudy;
 pub(crate) use solve::sea_state_case;
 pub(crate) use summary::{sea_digest, sea_summary, SeaDigest, SeaSummary};
-pub(crate) use validate::{frequencies_unused, sea_study};
+pub(crate) use validate::{frequencies_rule, frequencies_unused, sea_study};
 use wire::SeaStatesStudyWire;
 
 /// A validated sea-state study.
@@ -74,6 +74,10 @@ impl Kind for SeaStates {
     type Digest = SeaDigest;
     type Summary = SeaSummary;
     type Shared = ();
+
+    fn schema_rules() -> serde_json::Value {
+        serde_json::json!([frequencies_rule()])
+    }
 
     fn layout(_cx: &Ctx, wire: &Self::Wire) -> Result<Layout, StudyError> {
         let layout = Layout::comparing(wire.compare_generic);

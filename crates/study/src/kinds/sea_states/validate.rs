@@ -9,14 +9,11 @@ use spamd_model::sea::{
 use super::section::{SeaQuadrature, SeaStudy};
 use super::wire::{
     OccurrenceUnitWire, PeriodWire, QuadratureWire, SeaDragWire, SeaStatesWire, SpectrumWire,
+    MAX_OCCURRENCE,
 };
 use crate::error::{JsonPath, StudyError};
 use crate::file::ValuesWire;
 use crate::study::{root, values, Ctx};
-
-/// Largest occurrence entry accepted: far above any unit's real values,
-/// low enough that the table's sum stays finite.
-pub(crate) const MAX_OCCURRENCE: f64 = 1e12;
 
 /// Least fraction of each sea state's variance the component grid must
 /// capture (before any normalisation).
@@ -40,6 +37,26 @@ pub(crate) fn frequencies_unused(s: &SeaStatesWire) -> Option<&'static str> {
         ),
         QuadratureWire::StudyFrequencies => None,
     }
+}
+
+/// The schema's form of [`frequencies_unused`]: a file whose `sea_states`
+/// take the study frequencies as components needs `frequencies`, any other
+/// must leave them out.
+pub(crate) fn frequencies_rule() -> serde_json::Value {
+    serde_json::json!({
+        "if": {
+            "required": ["sea_states"],
+            "properties": { "sea_states": {
+                "required": ["quadrature"],
+                "properties": { "quadrature": {
+                    "required": ["kind"],
+                    "properties": { "kind": { "const": "study_frequencies" } },
+                } },
+            } },
+        },
+        "then": { "required": ["frequencies"] },
+        "else": { "properties": { "frequencies": false } },
+    })
 }
 
 /// How far an occurrence table's sum may be from its unit's whole (one
@@ -80,8 +97,9 @@ pub(crate) fn sea_study(
     hydro_range_rad_s: Option<(f64, f64)>,
 ) -> Result<SeaStudy, StudyError> {
     let path = root().key("sea_states");
+    let mark = cx.mark();
     if require_occurrence && s.occurrence.is_none() {
-        return Err(cx.err(
+        cx.report(cx.err(
             &path,
             "no occurrence",
             "an annual_energy objective needs sea_states.occurrence",
@@ -92,19 +110,24 @@ pub(crate) fn sea_study(
         SpectrumWire::Jonswap => {
             let g = s.gamma;
             if !(g.is_finite() && (1.0..=1e4).contains(&g)) {
-                return Err(cx.err(&path.key("gamma"), g, "must be finite and in [1, 1e4]"));
+                cx.report(cx.err(&path.key("gamma"), g, "must be finite and in [1, 1e4]"));
             }
             SpectrumShape::Jonswap { gamma: g }
         }
     };
-    let hs_m = values(cx, &path.key("hs_m"), &s.hs_m)?;
-    for (i, &h) in hs_m.iter().enumerate() {
-        cx.positive(&element(&path.key("hs_m"), &s.hs_m, i), h)?;
-    }
-    let periods_s = values(cx, &path.key("periods_s"), &s.periods_s)?;
-    for (i, &t) in periods_s.iter().enumerate() {
-        cx.positive(&element(&path.key("periods_s"), &s.periods_s, i), t)?;
-    }
+    let positive = |key: &str, v: &ValuesWire| {
+        let at = path.key(key);
+        let all = cx.ok(values(cx, &at, v)).unwrap_or_default();
+        for (i, &x) in all.iter().enumerate() {
+            cx.ok(cx.positive(&element(&at, v, i), x));
+        }
+        all
+    };
+    let grid_mark = cx.mark();
+    let hs_m = positive("hs_m", &s.hs_m);
+    let periods_s = positive("periods_s", &s.periods_s);
+    // The occurrence table is checked against a valid grid only.
+    let grid_ok = cx.mark() == grid_mark;
     if hs_m.len() * periods_s.len() > 100_000 {
         return Err(cx.err(
             &path,
@@ -114,6 +137,7 @@ pub(crate) fn sea_study(
     }
     let diagram = match &s.occurrence {
         None => None,
+        Some(_) if !grid_ok => None,
         Some(o) => {
             let opath = path.key("occurrence").key("table");
             if o.table.len() != hs_m.len() {
@@ -151,16 +175,16 @@ pub(crate) fn sea_study(
         }
     };
     if let Some(r) = s.rated_power_w {
-        cx.positive(&path.key("rated_power_w"), r)?;
+        cx.ok(cx.positive(&path.key("rated_power_w"), r));
     }
     let quadrature = match s.quadrature {
         QuadratureWire::Converged { rel_tol } => {
             let qpath = path.key("quadrature").key("rel_tol");
             if !(rel_tol.is_finite() && (1e-6..=0.1).contains(&rel_tol)) {
-                return Err(cx.err(&qpath, rel_tol, "must be in [1e-6, 0.1]"));
+                cx.report(cx.err(&qpath, rel_tol, "must be in [1e-6, 0.1]"));
             }
             if s.normalise_variance {
-                return Err(cx.err(
+                cx.report(cx.err(
                     &path.key("normalise_variance"),
                     true,
                     "has no effect with a converged quadrature (its variance is converged): leave it out",
@@ -183,6 +207,7 @@ pub(crate) fn sea_study(
             })?,
         ),
     };
+    cx.since(mark)?;
     let occurrence_note = s
         .occurrence
         .as_ref()

@@ -10,7 +10,12 @@
 use schemars::JsonSchema;
 use serde::{Deserialize, Serialize};
 
+use crate::file::ranges::{positive, positive_values};
 use crate::file::{default_true, PtoWire, ValuesWire};
+
+/// Largest occurrence entry accepted: far above any unit's real values,
+/// low enough that the table's sum stays finite.
+pub(crate) const MAX_OCCURRENCE: f64 = 1e12;
 
 /// The irregular-sea grid of a `sea_states` study.
 #[derive(Debug, Clone, Serialize, Deserialize, JsonSchema)]
@@ -22,13 +27,16 @@ pub struct SeaStatesWire {
     /// JONSWAP peak enhancement factor gamma, in [1, 1e4] (default 3.3;
     /// ignored for pierson_moskowitz).
     #[serde(default = "default_gamma")]
+    #[schemars(extend("minimum" = 1, "maximum" = 1e4))]
     pub gamma: f64,
     /// Whether `periods_s` are peak periods Tp (default) or energy periods Te.
     #[serde(default)]
     pub period: PeriodWire,
     /// Significant wave heights Hs, m (> 0): the rows of the grid.
+    #[schemars(transform = positive_values)]
     pub hs_m: ValuesWire,
     /// Periods (Tp or Te), s (> 0): the columns of the grid.
+    #[schemars(transform = positive_values)]
     pub periods_s: ValuesWire,
     /// Occurrence of each (Hs, T) cell; needed for the annual energy.
     #[serde(default)]
@@ -36,6 +44,7 @@ pub struct SeaStatesWire {
     /// Rated power, W (> 0): each cell's mean power is capped at it for the
     /// annual energy, and the capacity factor is reported.
     #[serde(default)]
+    #[schemars(transform = positive)]
     pub rated_power_w: Option<f64>,
     /// Scale the component amplitudes so the discrete variance is exactly
     /// Hs^2 / 16 (default false: as discretised, the ratio is recorded).
@@ -64,6 +73,7 @@ pub enum QuadratureWire {
     Converged {
         /// Target relative error, in [1e-6, 0.1] (default 1e-3).
         #[serde(default = "default_rel_tol")]
+        #[schemars(extend("minimum" = 1e-6, "maximum" = 0.1))]
         rel_tol: f64,
     },
     /// One component per study frequency (bins between midpoints); the
@@ -130,6 +140,9 @@ pub struct OccurrenceWire {
     #[serde(default)]
     pub unit: OccurrenceUnitWire,
     /// Entries (>= 0, sum > 0), rows = hs_m, columns = periods_s.
+    #[schemars(extend("items" = { "type": "array", "items": {
+        "type": "number", "minimum": 0, "maximum": MAX_OCCURRENCE,
+    } }))]
     pub table: Vec<Vec<f64>>,
 }
 

@@ -20,7 +20,8 @@ use crate::study::{root, values, Common, Ctx, Layout, Variant};
 #[derive(Debug, Clone, Serialize, Deserialize, JsonSchema)]
 #[serde(deny_unknown_fields)]
 pub struct TetherSweepWire {
-    /// Tether lengths, m.
+    /// Tether lengths, m (> 0).
+    #[schemars(transform = crate::file::ranges::positive_values)]
     pub tether_lengths_m: ValuesWire,
     /// Also optimise each buoy's generic counterpart and report
     /// q = RCW / RCW_generic (default true).
@@ -28,6 +29,7 @@ pub struct TetherSweepWire {
     pub compare_generic: bool,
     /// Samples of the trajectory per period to record at each case (0 = none).
     #[serde(default)]
+    #[schemars(extend("maximum" = crate::kinds::frequency_sweep::MAX_TRAJECTORY_SAMPLES))]
     pub trajectory_samples: usize,
 }
 
@@ -89,12 +91,17 @@ impl Kind for TetherSweep {
 
     fn validate(cx: &Ctx, wire: &TetherSweepWire, common: &Common) -> Result<Self, StudyError> {
         let path = root().key("tether_lengths_m");
+        let samples = cx.ok(trajectory_samples(cx, wire.trajectory_samples));
         let lengths = values(cx, &path, &wire.tether_lengths_m)?;
+        let mut errors = Vec::new();
         for (i, &l) in lengths.iter().enumerate() {
-            cx.positive(&path.index(i), l)?;
+            if let Err(e) = cx.positive(&path.index(i), l) {
+                errors.push(e);
+                continue;
+            }
             for var in &common.variants {
                 if l > var.buoy.max_tether_length_m() {
-                    return Err(cx.err(
+                    errors.push(cx.err(
                         &path.index(i),
                         l,
                         format!(
@@ -106,9 +113,10 @@ impl Kind for TetherSweep {
                 }
             }
         }
+        cx.all(errors)?;
         Ok(Self {
             tether_lengths_m: lengths,
-            trajectory_samples: trajectory_samples(cx, wire.trajectory_samples)?,
+            trajectory_samples: samples.unwrap_or_default(),
         })
     }
 

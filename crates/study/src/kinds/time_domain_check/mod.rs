@@ -59,16 +59,30 @@ impl Kind for TimeDomainCheck {
     /// (sampling costs about 1100 solves of the source).
     type Shared = HashMap<GeometryKey, TimeDomainModel>;
 
+    fn schema_rules() -> serde_json::Value {
+        // Either "design": "optimum" or a non-empty list of designs.
+        serde_json::json!([
+            { "required": ["frequencies"] },
+            { "oneOf": [
+                { "required": ["design"] },
+                { "required": ["designs"], "properties": { "designs": { "minItems": 1 } } },
+            ] },
+        ])
+    }
+
     fn validate(cx: &Ctx, wire: &Self::Wire, common: &Common) -> Result<Self, StudyError> {
-        let designs = designs(cx, &wire.designs, &common.variants)?;
+        let designs = cx.ok(designs(cx, &wire.designs, &common.variants));
         let td = validate::check(
             cx,
             &wire.time_domain,
             wire.design.is_some(),
-            &designs,
+            !wire.designs.is_empty(),
             &common.hydro,
         )?;
-        Ok(Self { designs, td })
+        Ok(Self {
+            designs: designs.unwrap_or_default(),
+            td,
+        })
     }
 
     fn items_per_variant(&self, common: &Common) -> usize {

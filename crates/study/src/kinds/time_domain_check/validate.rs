@@ -2,7 +2,6 @@
 //! the `design` / `designs` choice.
 
 use spamd_model::time_domain::{DragVelocity, KernelSettings, SimulationSettings, TetherModel};
-use spamd_model::PtoSettings;
 
 use super::record::TimeDomainStudy;
 use super::wire::{DragVelocityWire, TetherModelWire, TimeDomainWire};
@@ -11,24 +10,26 @@ use crate::hydro::HydroChoice;
 use crate::study::{root, Ctx};
 
 /// Validates the `time_domain` section and the choice between `designs`
-/// and `"design": "optimum"`; the hydrodynamic source must cover the
-/// frequencies the radiation kernel samples.
+/// (`has_designs`: a non-empty list) and `"design": "optimum"`; the
+/// hydrodynamic source must cover the frequencies the radiation kernel
+/// samples. Every error is listed.
 pub(super) fn check(
     cx: &Ctx,
     td: &TimeDomainWire,
     optimum: bool,
-    designs: &[PtoSettings],
+    has_designs: bool,
     hydro: &HydroChoice,
 ) -> Result<TimeDomainStudy, StudyError> {
-    if optimum && !designs.is_empty() {
-        return Err(cx.err(
+    let mut errors = Vec::new();
+    if optimum && has_designs {
+        errors.push(cx.err(
             &root().key("designs"),
             "[...]",
             "give either designs or \"design\": \"optimum\", not both",
         ));
     }
-    if !optimum && designs.is_empty() {
-        return Err(cx.err(
+    if !optimum && !has_designs {
+        errors.push(cx.err(
             &root(),
             "no designs",
             "a time_domain_check needs designs or \"design\": \"optimum\"",
@@ -36,20 +37,20 @@ pub(super) fn check(
     }
     let p = root().key("time_domain");
     if td.amplitudes_m.is_empty() {
-        return Err(cx.err(&p.key("amplitudes_m"), "[]", "must not be empty"));
+        errors.push(cx.err(&p.key("amplitudes_m"), "[]", "must not be empty"));
     }
     for (i, &a) in td.amplitudes_m.iter().enumerate() {
-        cx.positive(&p.key("amplitudes_m").index(i), a)?;
+        errors.extend(cx.positive(&p.key("amplitudes_m").index(i), a).err());
     }
     if !(16..=10_000).contains(&td.steps_per_period) {
-        return Err(cx.err(
+        errors.push(cx.err(
             &p.key("steps_per_period"),
             td.steps_per_period,
             "must be in 16..=10000",
         ));
     }
     if !(td.ramp_periods.is_finite() && (0.0..=1000.0).contains(&td.ramp_periods)) {
-        return Err(cx.err(
+        errors.push(cx.err(
             &p.key("ramp_periods"),
             td.ramp_periods,
             "must be in [0, 1000]",
@@ -57,7 +58,7 @@ pub(super) fn check(
     }
     let min_periods = 10usize.max(td.ramp_periods.ceil() as usize + 2);
     if td.max_periods < min_periods || td.max_periods > 100_000 {
-        return Err(cx.err(
+        errors.push(cx.err(
             &p.key("max_periods"),
             td.max_periods,
             format!("must be in {min_periods}..=100000 (the ramp plus two periods, at least 10)"),
@@ -65,16 +66,20 @@ pub(super) fn check(
     }
     let tol = td.steady_tol;
     if !(tol.is_finite() && tol > 0.0 && tol < 1.0) {
-        return Err(cx.err(&p.key("steady_tol"), tol, "must be in (0, 1)"));
+        errors.push(cx.err(&p.key("steady_tol"), tol, "must be in (0, 1)"));
     }
-    cx.positive(&p.key("kernel_t_max_s"), td.kernel_t_max_s)?;
+    errors.extend(
+        cx.positive(&p.key("kernel_t_max_s"), td.kernel_t_max_s)
+            .err(),
+    );
     if td.kernel_t_max_s > 1000.0 {
-        return Err(cx.err(
+        errors.push(cx.err(
             &p.key("kernel_t_max_s"),
             td.kernel_t_max_s,
             "must be <= 1000",
         ));
     }
+    cx.all(errors)?;
     // Drag is switched off per variant at run time when `wave.drag` is off.
     let settings = SimulationSettings {
         steps_per_period: td.steps_per_period,

@@ -34,19 +34,24 @@ pub enum TetherModelWire {
 #[serde(deny_unknown_fields)]
 pub struct TimeDomainWire {
     /// Wave amplitudes to simulate, m (one case per amplitude).
+    #[schemars(extend("minItems" = 1, "items" = { "type": "number", "exclusiveMinimum": 0 }))]
     pub amplitudes_m: Vec<f64>,
     /// Steps per wave period (default 200).
     #[serde(default = "default_steps")]
+    #[schemars(extend("minimum" = 16, "maximum" = 10_000))]
     pub steps_per_period: usize,
     /// Excitation ramp length, periods (default 5).
     #[serde(default = "default_ramp")]
+    #[schemars(extend("minimum" = 0, "maximum" = 1000))]
     pub ramp_periods: f64,
     /// Most periods before a case is reported not steady (default 150).
     #[serde(default = "default_max_periods")]
+    #[schemars(extend("minimum" = 10, "maximum" = 100_000))]
     pub max_periods: usize,
     /// Steady-state tolerance on the period-to-period relative change of
     /// power and amplitudes (default 1e-6).
     #[serde(default = "default_steady_tol")]
+    #[schemars(extend("exclusiveMinimum" = 0, "exclusiveMaximum" = 1))]
     pub steady_tol: f64,
     /// Drag velocity (default body).
     #[serde(default)]
@@ -56,6 +61,7 @@ pub struct TimeDomainWire {
     pub tether: TetherModelWire,
     /// Radiation kernel truncation time, s (default 50).
     #[serde(default = "default_t_max")]
+    #[schemars(extend("exclusiveMinimum" = 0, "maximum" = 1000))]
     pub kernel_t_max_s: f64,
     /// Record every n-th step of the time series in each record (0 = none, default).
     #[serde(default)]

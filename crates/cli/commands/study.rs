@@ -46,16 +46,29 @@ fn read_study(path: &PathBuf) -> Result<String, CliError> {
 /// Arguments of `spamd check`.
 #[derive(Debug, clap::Args)]
 pub struct CheckArgs {
-    /// Study files to validate.
+    /// Study files to validate (each is checked, whatever the others give).
     #[arg(required = true)]
     studies: Vec<PathBuf>,
 }
 
-/// Validates study files without running them.
+/// Validates study files without running them: every file given, and of
+/// each every semantic error (the first [`spamd_study::MAX_SHOWN_ERRORS`]
+/// shown, one a line, on stderr); an "ok" line on stdout for each good
+/// file. Fails (exit code 2, or 1 if a file could not be read for another
+/// reason than bad input) if any file has errors.
 pub fn check(args: &CheckArgs) -> Result<(), CliError> {
+    let mut bad: Vec<CliError> = Vec::new();
     for path in &args.studies {
-        let text = read_study(path)?;
-        let study = parse_study(&text, &path.display().to_string()).map_err(study_error)?;
+        let checked = read_study(path)
+            .and_then(|text| parse_study(&text, &path.display().to_string()).map_err(study_error));
+        let study = match checked {
+            Ok(study) => study,
+            Err(e) => {
+                note!("{e}");
+                bad.push(e);
+                continue;
+            }
+        };
         say!(
             "{}: ok ({}, {} variants, {} cases)",
             path.display(),
@@ -67,7 +80,18 @@ pub fn check(args: &CheckArgs) -> Result<(), CliError> {
             note!("warning: {w}");
         }
     }
-    Ok(())
+    if bad.is_empty() {
+        return Ok(());
+    }
+    let message = format!(
+        "{} of {} study files failed the check",
+        bad.len(),
+        args.studies.len()
+    );
+    Err(match bad.iter().any(|e| matches!(e, CliError::Input(_))) {
+        true => CliError::Input(message),
+        false => CliError::Failure(message),
+    })
 }
 
 /// Arguments of `spamd schema`.

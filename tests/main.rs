@@ -9,6 +9,7 @@ mod optimise;
 mod paper;
 mod regress;
 mod robust;
+mod schema;
 mod seas;
 mod study;
 mod time_domain;

@@ -5,7 +5,7 @@ use std::path::{Path, PathBuf};
 use std::process::{Command, Stdio};
 use std::time::{Duration, Instant};
 
-use crate::support::{assert_input_error, repo, spamd, write_json};
+use crate::support::{assert_input_error, example_studies, repo, spamd, write_json};
 
 fn tmp(name: &str) -> PathBuf {
     let dir = std::env::temp_dir().join(format!("spamd-it-{}-{name}", std::process::id()));
@@ -20,26 +20,6 @@ fn run_ok(args: &[&str]) {
         "spamd {args:?}: {}",
         String::from_utf8_lossy(&out.stderr)
     );
-}
-
-/// Every example study under `studies/`, recursively.
-fn example_studies() -> Vec<PathBuf> {
-    fn walk(dir: &Path, out: &mut Vec<PathBuf>) {
-        for entry in fs::read_dir(dir).unwrap() {
-            let p = entry.unwrap().path();
-            if p.is_dir() {
-                walk(&p, out);
-            } else if p.extension().is_some_and(|e| e == "json")
-                && !p.ends_with("study.schema.json")
-            {
-                out.push(p);
-            }
-        }
-    }
-    let mut v = Vec::new();
-    walk(&repo().join("studies"), &mut v);
-    v.sort();
-    v
 }
 
 /// The files a run leaves, with manifest timestamps blanked.

@@ -69,3 +69,23 @@ pub fn run_and_load(
 pub fn write_json(path: &std::path::Path, value: &serde_json::Value) {
     std::fs::write(path, serde_json::to_string_pretty(value).unwrap()).unwrap();
 }
+
+/// Every example study under `studies/`, recursively.
+pub fn example_studies() -> Vec<std::path::PathBuf> {
+    fn walk(dir: &std::path::Path, out: &mut Vec<std::path::PathBuf>) {
+        for entry in std::fs::read_dir(dir).unwrap() {
+            let p = entry.unwrap().path();
+            if p.is_dir() {
+                walk(&p, out);
+            } else if p.extension().is_some_and(|e| e == "json")
+                && !p.ends_with("study.schema.json")
+            {
+                out.push(p);
+            }
+        }
+    }
+    let mut v = Vec::new();
+    walk(&repo().join("studies"), &mut v);
+    v.sort();
+    v
+}

@@ -11,6 +11,7 @@ mod paper;
 mod regress;
 mod robust;
 mod run_output;
+mod schema;
 mod seas;
 mod study;
 mod time_domain;

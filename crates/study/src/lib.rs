@@ -33,12 +33,12 @@ pub use engine::{
     Cell, Column, NoProgress, Progress, RunOptions, RunReport, Shard, SummaryTable, MAX_TABLE_ROWS,
     MAX_THREADS, RECORD_VERSION,
 };
-pub use error::StudyError;
+pub use error::{StudyError, MAX_SHOWN_ERRORS};
 pub use figure::{FigureFormat, Rendered};
-pub use file::{MAX_STUDY_BYTES, SCHEMA_VERSION};
+pub use file::{MAX_OMEGA_RAD_S, MAX_STUDY_BYTES, SCHEMA_VERSION};
 pub use kinds::StudyKind;
 pub use records::{ConstrainedFields, EvaluationFields, HydroFields, OptimumFields};
-pub use study::{parse_buoy, parse_study, Study, MAX_OMEGA_RAD_S};
+pub use study::{parse_buoy, parse_study, Study};
 
 /// Validates `text` (named `file` in errors) and runs it into
 /// `options.out_dir`. Stops between cases once `cancel` is set; finished

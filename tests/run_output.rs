@@ -39,18 +39,18 @@ fn regress_run_prints_the_summary_of_summary_json() {
         (shown - rcw).abs() <= 5e-4 * rcw.abs(),
         "shown {shown}, summary {rcw}"
     );
-    for needle in [
-        "regime changes",
-        "I→II",
-        "summary.json",
-        "results.csv",
-        "--plots",
-    ] {
+    for needle in ["regime changes", "I→II", "summary.json", "results.csv"] {
         assert!(
             stdout.contains(needle),
             "stdout lacks {needle:?}:\n{stdout}"
         );
     }
+    // The hint is a diagnostic, not a result: on stderr.
+    let stderr = String::from_utf8_lossy(&o.stderr);
+    assert!(
+        stderr.contains("--plots"),
+        "stderr lacks the --plots hint:\n{stderr}"
+    );
 }
 
 /// `--plots` lists the figures it drew, and every one of them exists.

@@ -69,12 +69,13 @@ pub fn check(args: &CheckArgs) -> Result<(), CliError> {
                 continue;
             }
         };
+        let plural = |n: usize, one: &str| format!("{n} {one}{}", if n == 1 { "" } else { "s" });
         say!(
-            "{}: ok ({}, {} variants, {} cases)",
+            "{}: ok ({}, {}, {})",
             path.display(),
             study.kind().title(),
-            study.variant_count(),
-            study.case_count()
+            plural(study.variant_count(), "variant"),
+            plural(study.case_count(), "case")
         );
         for w in study.warnings() {
             note!("warning: {w}");
@@ -112,8 +113,8 @@ pub struct RunArgs {
     /// Output folder (default: `out/<study file stem>`).
     #[arg(long)]
     out: Option<PathBuf>,
-    /// Worker threads (default: all cores).
-    #[arg(long, allow_hyphen_values = true)]
+    /// Worker threads, 1 to 1024 (default: all cores).
+    #[arg(long, allow_hyphen_values = true, value_parser = parse_threads)]
     threads: Option<usize>,
     /// Continue an interrupted run in --out with only the missing cases.
     #[arg(long, conflicts_with = "force")]
@@ -135,6 +136,16 @@ pub struct RunArgs {
     /// The files each figure is written as (with --plots).
     #[command(flatten)]
     figure_format: super::plot::FigureFormatArgs,
+}
+
+/// `--threads`: a whole number of worker threads in 1..=MAX_THREADS, with
+/// the rule in the message (clap's own says only "invalid digit").
+fn parse_threads(text: &str) -> Result<usize, String> {
+    let max = spamd_study::MAX_THREADS;
+    match text.parse::<usize>() {
+        Ok(n) if (1..=max).contains(&n) => Ok(n),
+        _ => Err(format!("must be a whole number in 1..={max}, got {text}")),
+    }
 }
 
 /// Runs a study.

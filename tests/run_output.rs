@@ -117,3 +117,78 @@ fn prop_force_overwrites_a_finished_run_only() {
         &["--force", "--resume"],
     );
 }
+
+/// A shard holds part of a study: its figures would draw part of the band
+/// as if it were all of it, so `spamd plot` refuses it and names merge.
+#[test]
+fn prop_plot_refuses_a_shard_folder() {
+    let out = tmp("plot-shard");
+    let o = run(
+        "studies/paper/frequency-sweep.json",
+        &out,
+        &["--shard", "1/2"],
+    );
+    assert!(o.status.success(), "{}", String::from_utf8_lossy(&o.stderr));
+    assert_input_error(
+        &["plot", &out.display().to_string()],
+        &["shard 1/2", "merge"],
+    );
+    assert!(!out.join("figures").exists(), "no figure drawn");
+}
+
+/// `--png` asks for figures: it draws them (SVG and PNG) without `--plots`.
+#[test]
+fn prop_png_implies_plots() {
+    let out = tmp("png");
+    let o = run(
+        "studies/examples/hydro-deep-vs-finite.json",
+        &out,
+        &["--png"],
+    );
+    assert!(o.status.success(), "{}", String::from_utf8_lossy(&o.stderr));
+    let pngs: Vec<_> = fs::read_dir(out.join("figures"))
+        .unwrap()
+        .filter_map(Result::ok)
+        .filter(|e| e.path().extension().is_some_and(|x| x == "png"))
+        .collect();
+    assert!(!pngs.is_empty(), "no PNG drawn");
+    for p in pngs {
+        assert!(
+            p.path().with_extension("svg").is_file(),
+            "PNG without its SVG"
+        );
+    }
+}
+
+/// Meeting the limits does not make an unstable design usable: the verdict
+/// says both, in regular waves and in a sea state.
+#[test]
+fn prop_unstable_design_is_never_just_admissible() {
+    let design = [
+        "--pto-stiffness",
+        "-3e5",
+        "--pto-damping",
+        "1.5e5",
+        "--tether-length",
+        "17",
+    ];
+    for sea in [
+        &["--omega", "0.48"][..],
+        &["--spectrum", "jonswap", "--hs", "2", "--tp", "10"],
+    ] {
+        let mut args = vec!["evaluate"];
+        args.extend_from_slice(sea);
+        args.extend_from_slice(&design);
+        let o = spamd(&args);
+        assert!(o.status.success(), "{}", String::from_utf8_lossy(&o.stderr));
+        let stdout = String::from_utf8_lossy(&o.stdout);
+        assert!(
+            stdout.contains("limits met, but the design is UNSTABLE"),
+            "{args:?}:\n{stdout}"
+        );
+        assert!(
+            !stdout.lines().any(|l| l.trim() == "admissible"),
+            "{args:?} says plain admissible:\n{stdout}"
+        );
+    }
+}

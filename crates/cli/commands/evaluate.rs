@@ -134,18 +134,16 @@ pub fn run(args: &Args) -> Result<(), CliError> {
         {
             say!("{w}");
         }
+        let verdict = verdict(&checks.checks, &checks.violated, eval.modal.unstable);
+        // A broken limit is said first as well as last: the table is long.
+        if !checks.violated.is_empty() {
+            say!("{verdict}");
+        }
         print_table(&eval)?;
         for line in check_lines(&checks.checks) {
             say!("{line}");
         }
-        say!("{}", verdict(&checks.checks, &checks.violated));
-        // Said again after the verdict: meeting the limits does not make
-        // an unstable design usable.
-        if let Some(w) =
-            stability_warning(eval.modal.unstable, eval.modal.natural_frequencies_rad_s)
-        {
-            say!("{w}");
-        }
+        say!("{verdict}");
     }
     Ok(())
 }
@@ -183,6 +181,13 @@ fn run_sea(
         },
     )
     .map_err(CliError::input)?;
+    // Stability does not depend on the frequency (see SeaJson::unstable):
+    // the first component's coefficients decide it.
+    let unstable = c
+        .hydro
+        .first()
+        .and_then(|h| spamd_model::ModalAnalysis::new(buoy, h, pto))
+        .is_some_and(|m| m.unstable);
     let out = SeaJson::new(
         sea,
         pto,
@@ -190,6 +195,7 @@ fn run_sea(
         &checks,
         c.quadrature_error_rel,
         c.components,
+        unstable,
     );
     if args.json {
         say!(

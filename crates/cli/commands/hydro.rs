@@ -316,7 +316,7 @@ fn execute(args: &Args) -> Result<String, CliError> {
     if !capped.is_empty() {
         // Not an error: the coefficients are the best the cap allows.
         note!(
-            "warning: truncation capped at order {} before reaching --tol at omega = {} rad/s (sphere very close to the surface or bed)",
+            "warning: truncation capped at order {} before reaching --hydro-tol at omega = {} rad/s (sphere very close to the surface or bed)",
             results[0].truncation_order.max(1),
             capped.join(", ")
         );

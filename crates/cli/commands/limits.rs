@@ -27,7 +27,7 @@ pub struct LimitArgs {
     #[arg(long = "max-pto-force", value_name = "F", allow_hyphen_values = true)]
     pub max_pto_force_n: Option<f64>,
     /// Least tether tension: |f| <= F_pre - M, N [default: 0].
-    #[arg(long = "taut-margin", value_name = "M", allow_hyphen_values = true)]
+    #[arg(long = "taut-margin", value_name = "N", allow_hyphen_values = true)]
     pub taut_margin_n: Option<f64>,
     /// Least clearance of the sphere's top under the incident surface, m
     /// [default: 0].
@@ -79,15 +79,32 @@ impl LimitArgs {
     }
 }
 
-/// One line per limit: its value against its bound, and VIOLATED where it
-/// is not met.
+/// What a limit's value measures, the unit it is shown in and the factor
+/// from its SI value (pitch is kept in radians, shown in degrees as given).
+fn measured(name: LimitName) -> (&'static str, &'static str, f64) {
+    match name {
+        LimitName::Stroke => ("tether stroke", "m", 1.0),
+        LimitName::Surge => ("surge amplitude", "m", 1.0),
+        LimitName::Heave => ("heave amplitude", "m", 1.0),
+        LimitName::Pitch => ("pitch amplitude", "deg", 1f64.to_degrees()),
+        LimitName::PtoForce => ("PTO force amplitude", "N", 1.0),
+        LimitName::Taut => ("PTO force vs pretension - margin", "N", 1.0),
+        LimitName::Submerged => ("heave relative to the surface vs submergence", "m", 1.0),
+        LimitName::OffBed => ("heave vs clearance above the bed", "m", 1.0),
+    }
+}
+
+/// One line per limit: what it measures, its value against its bound with
+/// their unit, and VIOLATED where it is not met.
 pub fn check_lines(checks: &[LimitValue]) -> impl Iterator<Item = String> + '_ {
+    use super::table::significant;
     checks.iter().map(|c| {
+        let (what, unit, scale) = measured(c.name);
         format!(
-            "limit {:<11} {:.4e} of {:.4e} ({:.1} %){}",
+            "limit {:<10} {} {unit} of {} {unit} ({:.1} %; {what}){}",
             c.name.as_str(),
-            c.value,
-            c.limit,
+            significant(c.value * scale),
+            significant(c.limit * scale),
             100.0 * c.ratio,
             if c.met() { "" } else { "  VIOLATED" }
         )
@@ -95,10 +112,15 @@ pub fn check_lines(checks: &[LimitValue]) -> impl Iterator<Item = String> + '_ {
 }
 
 /// The verdict on a design's checks: admissible, not (naming the limits it
-/// misses), or nothing checked.
-pub fn verdict(checks: &[LimitValue], violated: &[LimitName]) -> String {
+/// misses), or nothing checked; an unstable design is never called
+/// admissible without saying so, since meeting the limits does not make its
+/// steady state physical.
+pub fn verdict(checks: &[LimitValue], violated: &[LimitName], unstable: bool) -> String {
     if checks.is_empty() {
         "no limits checked (--no-admissibility and no engineering limit)".to_string()
+    } else if violated.is_empty() && unstable {
+        "limits met, but the design is UNSTABLE: its motions are not a physical steady state"
+            .to_string()
     } else if violated.is_empty() {
         "admissible".to_string()
     } else {

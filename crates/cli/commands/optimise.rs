@@ -265,6 +265,12 @@ fn run_sea(
         Some(u) => (u.0.response.mean_power_w, u.1.violated.clone()),
         None => (o.optimum.response.mean_power_w, Vec::new()),
     };
+    // Stability does not depend on the frequency (see SeaJson::unstable).
+    let unstable = c
+        .hydro
+        .first()
+        .and_then(|h| spamd_model::ModalAnalysis::new(buoy, h, &o.optimum.pto))
+        .is_some_and(|m| m.unstable);
     let out = SeaOptimiseJson {
         buoy: b.name.clone(),
         headline: o.headline,
@@ -275,6 +281,7 @@ fn run_sea(
             &o.admissibility,
             c.quadrature_error_rel,
             c.sea.components.len(),
+            unstable,
         ),
         evaluations: o.optimum.evaluations,
         optimiser_status: o.optimum.status,

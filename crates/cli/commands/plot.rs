@@ -17,6 +17,11 @@ pub struct FigureFormatArgs {
 }
 
 impl FigureFormatArgs {
+    /// Whether `--png` was given (it asks for figures by itself).
+    pub fn png(self) -> bool {
+        self.png
+    }
+
     /// The format these flags ask for.
     pub fn format(self) -> FigureFormat {
         if self.png {

@@ -203,6 +203,11 @@ pub struct SeaJson {
     pub components: usize,
     /// The drag fixed point's status.
     pub drag_status: spamd_model::DragStatus,
+    /// True if a mode of the design is unstable (a negative stiffness
+    /// eigenvalue: the same at every frequency, since the mass matrix with
+    /// added mass is positive definite); its statistics are then not those
+    /// of a physical steady state.
+    pub unstable: bool,
 }
 
 impl SeaJson {
@@ -214,6 +219,7 @@ impl SeaJson {
         checks: &Admissibility,
         quadrature_error_rel: f64,
         components: usize,
+        unstable: bool,
     ) -> Self {
         let (hs_m, tp_s, spectrum) = match &sea.spectrum {
             Spectrum::Parametric(p) => (p.hs_m, p.tp_s, p.shape),
@@ -242,6 +248,7 @@ impl SeaJson {
             admissible: checks.admissible,
             violated: checks.violated.clone(),
             limit_checks: checks.checks.clone(),
+            unstable,
             quadrature_error_rel,
             components,
             drag_status: response.drag.status,
@@ -266,7 +273,7 @@ impl SeaJson {
                 self.pto_stiffness_n_m, self.pto_damping_n_s_m, self.tether_length_m
             ),
             format!(
-                "  mean power        {:.6e} W (CWR {:.6}; quadrature error {:.1e}, {} components)",
+                "  mean power        {:.6e} W (RCW {:.6}; quadrature error {:.1e}, {} components)",
                 self.power_w, self.rcw, self.quadrature_error_rel, self.components
             ),
             format!(
@@ -279,7 +286,10 @@ impl SeaJson {
             ),
         ];
         out.extend(check_lines(&self.limit_checks).map(|l| format!("  {l}")));
-        out.push(format!("  {}", verdict(&self.limit_checks, &self.violated)));
+        out.push(format!(
+            "  {}",
+            verdict(&self.limit_checks, &self.violated, self.unstable)
+        ));
         out
     }
 }

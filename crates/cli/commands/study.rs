@@ -133,7 +133,7 @@ pub struct RunArgs {
     /// After a complete run, draw its figures into OUT/figures/ (as `spamd plot`).
     #[arg(long)]
     plots: bool,
-    /// The files each figure is written as (with --plots).
+    /// The files each figure is written as (--png implies --plots).
     #[command(flatten)]
     figure_format: super::plot::FigureFormatArgs,
 }
@@ -223,7 +223,8 @@ pub fn run(args: &RunArgs) -> Result<(), CliError> {
         return Ok(());
     }
     print_summary(&report, &out);
-    if args.plots {
+    // --png asks for figures: it implies --plots rather than doing nothing.
+    if args.plots || args.figure_format.png() {
         say!("figures:");
         super::plot::render_and_print(&out, args.figure_format.format())?;
     } else {
@@ -273,7 +274,7 @@ pub struct MergeArgs {
 pub fn merge_shards(args: &MergeArgs) -> Result<(), CliError> {
     let report = merge(&args.inputs, &args.out).map_err(study_error)?;
     note!(
-        "{}: merged {} cases from {} folders",
+        "{}: merged {} cases from {} shard folders",
         args.out.display(),
         report.planned,
         args.inputs.len()

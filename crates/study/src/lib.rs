@@ -116,6 +116,14 @@ fn load_study(dir: &Path) -> Result<Study, StudyError> {
         )
     })?;
     manifest.check_record_version(dir)?;
+    if let Some(shard) = manifest.shard {
+        return Err(output_error(
+            dir,
+            format!(
+                "holds shard {shard} only, part of the study: merge the shards (spamd merge SHARD_DIRS --out DIR) and draw the merged folder"
+            ),
+        ));
+    }
     if manifest.state != RunState::Complete {
         return Err(output_error(
             dir,

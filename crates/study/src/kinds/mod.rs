@@ -228,9 +228,9 @@ fn name_owner(e: StudyError, kind: StudyKind) -> StudyError {
     });
     let message = match (&field, owners.is_empty()) {
         (Some(_), false) => format!(
-            "only a {} study takes it, not a {} study",
-            owners.join(" or "),
-            kind.wire_name()
+            "only {} study takes it, not {}",
+            with_article(&owners.join(" or ")),
+            with_article(&format!("{} study", kind.wire_name()))
         ),
         _ => message,
     };
@@ -241,4 +241,10 @@ fn name_owner(e: StudyError, kind: StudyKind) -> StudyError {
         column,
         message,
     }
+}
+
+/// `name` after "a" or "an", as its first letter asks ("an evaluate").
+fn with_article(name: &str) -> String {
+    let vowel = name.starts_with(['a', 'e', 'i', 'o', 'u']);
+    format!("{} {name}", if vowel { "an" } else { "a" })
 }

@@ -178,12 +178,12 @@ impl Kind for Evaluate {
     fn table(&self, common: &Common, summary: &EvaluateSummary) -> SummaryTable {
         let mut table = SummaryTable::new(
             format!(
-                "{} designs at {} frequencies",
+                "peak power of {} PTO designs over {} frequencies, per buoy",
                 self.designs.len(),
                 common.frequencies_rad_s.len()
             ),
             &[
-                ("design", None),
+                ("buoy", None),
                 ("peak power", Some("kW")),
                 ("peak power at", Some("rad/s")),
             ],

@@ -183,7 +183,7 @@ pub(crate) struct SeaBody {
     /// Power / generic power.
     #[serde(default, skip_serializing_if = "Option::is_none")]
     pub power_ratio_vs_generic: Option<f64>,
-    /// CWR / generic CWR.
+    /// RCW / generic RCW.
     #[serde(default, skip_serializing_if = "Option::is_none")]
     pub q: Option<f64>,
     /// The generic counterpart's optimum.

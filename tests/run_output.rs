@@ -192,3 +192,35 @@ fn prop_unstable_design_is_never_just_admissible() {
         );
     }
 }
+
+/// The README's heave-limited example swings its tether ~32 deg: the text
+/// says the small-angle model is stretched; a design of the paper's order
+/// (a few degrees) gets no such warning.
+#[test]
+fn analytic_large_motions_are_warned_small_ones_not() {
+    let o = spamd(&[
+        "optimise",
+        "--omega",
+        "0.45",
+        "--drag",
+        "off",
+        "--max-heave",
+        "0.5",
+    ]);
+    assert!(o.status.success(), "{}", String::from_utf8_lossy(&o.stderr));
+    let stdout = String::from_utf8_lossy(&o.stdout);
+    assert!(stdout.contains("motions beyond small angles"), "{stdout}");
+    let o = spamd(&[
+        "evaluate",
+        "--omega",
+        "0.48",
+        "--pto-stiffness",
+        "3e5",
+        "--pto-damping",
+        "1.5e5",
+        "--tether-length",
+        "17",
+    ]);
+    let stdout = String::from_utf8_lossy(&o.stdout);
+    assert!(!stdout.contains("small angles"), "{stdout}");
+}

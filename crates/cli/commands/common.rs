@@ -706,6 +706,28 @@ pub fn stability_warning(unstable: bool, natural_frequencies_rad_s: [f64; 3]) ->
     })
 }
 
+/// Largest pitch and tether angle, deg, the linear model's small-angle
+/// assumptions take without a warning (sin x = x to 1.2 % at 15 deg).
+pub const SMALL_ANGLE_DEG: f64 = 15.0;
+
+/// A warning when the motions leave the small-angle range the linearised
+/// model assumes: pitch amplitude, or the tether's swing atan(surge / L),
+/// above [`SMALL_ANGLE_DEG`]. `what` says which amplitude is meant ("", or
+/// "significant" in a sea state).
+pub fn linearity_warning(
+    surge_m: f64,
+    pitch_deg: f64,
+    tether_length_m: f64,
+    what: &str,
+) -> Option<String> {
+    let swing_deg = (surge_m / tether_length_m).atan().to_degrees();
+    (pitch_deg > SMALL_ANGLE_DEG || swing_deg > SMALL_ANGLE_DEG).then(|| {
+        format!(
+            "WARNING: motions beyond small angles: {what}pitch {pitch_deg:.1} deg, tether swing {swing_deg:.1} deg (surge {surge_m:.2} m on L = {tether_length_m:.2} m); the linear model assumes both under about {SMALL_ANGLE_DEG} deg, so treat power and motions as indicative"
+        )
+    })
+}
+
 /// A value's JSON name in words (`max_iterations` as "max iterations"),
 /// for text output: never a Rust debug name.
 pub fn human_name<T: serde::Serialize>(value: &T) -> String {

@@ -6,8 +6,8 @@ use spamd_model::{evaluate, DragSettings, Evaluation, ModelError, PtoSettings, W
 use spamd_optimise::sea_state::{sea_checks, SeaLimits};
 
 use super::common::{
-    describe_buoy, human_name, stability_warning, BuoyArgs, DragArg, HydroArgs, ResolvedBuoy,
-    WaveArgs,
+    describe_buoy, human_name, linearity_warning, stability_warning, BuoyArgs, DragArg, HydroArgs,
+    ResolvedBuoy, WaveArgs,
 };
 use super::limits::{check_lines, verdict, LimitArgs};
 use super::sea::{SeaFlags, SeaJson, SpectrumArgs};
@@ -132,6 +132,15 @@ pub fn run(args: &Args) -> Result<(), CliError> {
         if let Some(w) =
             stability_warning(eval.modal.unstable, eval.modal.natural_frequencies_rad_s)
         {
+            say!("{w}");
+        }
+        let d = &eval.response.displacement;
+        if let Some(w) = linearity_warning(
+            d[0].norm(),
+            d[2].norm().to_degrees(),
+            pto.tether_length_m,
+            "",
+        ) {
             say!("{w}");
         }
         let verdict = verdict(&checks.checks, &checks.violated, eval.modal.unstable);

@@ -11,8 +11,8 @@ use spamd_optimise::sea_state::{
 };
 
 use super::common::{
-    describe_buoy, human_name, stability_warning, wire_name, BuoyArgs, DragArg, Hydro, HydroArgs,
-    ResolvedBuoy, WaveArgs,
+    describe_buoy, human_name, linearity_warning, stability_warning, wire_name, BuoyArgs, DragArg,
+    Hydro, HydroArgs, ResolvedBuoy, WaveArgs,
 };
 use super::limits::check_lines;
 use super::sea::{SeaFlags, SeaJson, SpectrumArgs};
@@ -524,6 +524,14 @@ pub fn run(args: &Args) -> Result<(), CliError> {
         human_name(&regime)
     );
     if let Some(w) = stability_warning(ev.modal.unstable, freqs) {
+        say!("  {w}");
+    }
+    if let Some(w) = linearity_warning(
+        m.surge_amplitude_m,
+        m.pitch_amplitude_deg,
+        opt.pto.tether_length_m,
+        "",
+    ) {
         say!("  {w}");
     }
     say!(

@@ -10,7 +10,7 @@ use spamd_model::sea::{
 };
 use spamd_model::{LimitName, LimitValue, PtoSettings};
 
-use super::common::{positive_flag, DragArg};
+use super::common::{linearity_warning, positive_flag, DragArg};
 use super::limits::{check_lines, verdict};
 use super::CliError;
 
@@ -285,6 +285,17 @@ impl SeaJson {
                 self.pto_force_significant_n
             ),
         ];
+        // The significant double amplitude is 4 sigma: its half, 2 sigma,
+        // is the significant amplitude a small-angle check compares.
+        out.extend(
+            linearity_warning(
+                0.5 * self.surge_significant_m,
+                0.5 * self.pitch_significant_deg,
+                self.tether_length_m,
+                "significant amplitude (2 sigma): ",
+            )
+            .map(|w| format!("  {w}")),
+        );
         out.extend(check_lines(&self.limit_checks).map(|l| format!("  {l}")));
         out.push(format!(
             "  {}",

@@ -526,6 +526,9 @@ pub fn run(args: &Args) -> Result<(), CliError> {
     if let Some(w) = stability_warning(ev.modal.unstable, freqs) {
         say!("  {w}");
     }
+    if b.buoy.power_independent_of_tether() {
+        say!("  note: this buoy's power does not depend on L (heave decouples from surge and pitch): L, surge and pitch above are one of many equal optima");
+    }
     if let Some(w) = linearity_warning(
         m.surge_amplitude_m,
         m.pitch_amplitude_deg,

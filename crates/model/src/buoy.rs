@@ -158,6 +158,20 @@ pub struct Buoy {
 }
 
 impl Buoy {
+    /// True if the absorbed power cannot depend on the tether length: the
+    /// tether runs through the centre (alpha = 0) and no offset mass sits
+    /// off the vertical through it, so heave, the only motion the PTO sees,
+    /// decouples from surge and pitch, the only motions L enters (the
+    /// pendulum stiffness F_pre / L). The paper's generic buoy is one. Its
+    /// optimal L is then one of a continuum of equal optima, and L, surge
+    /// and pitch at it are arbitrary (they matter only through surge or
+    /// pitch limits).
+    pub fn power_independent_of_tether(&self) -> bool {
+        let scale_kg_m = self.mass_kg * self.spec.radius_m;
+        self.alpha_rad.abs() < 1e-9
+            && (self.offset_mass_kg * self.offset_x_m).abs() <= 1e-9 * scale_kg_m
+    }
+
     /// Validates `spec` and derives masses, inertia, pretension and alpha.
     ///
     /// Rejects: non-finite or non-positive lengths; a sphere that pierces the

@@ -149,17 +149,12 @@ pub(crate) fn inadmissible_label<'a>(
     }
 }
 
-/// True if the power of `buoy` cannot depend on its tether length: the
-/// tether runs through the centre (alpha = 0) and no offset mass sits off
-/// the vertical through it, so heave, the only motion the PTO sees,
-/// decouples from surge and pitch, the only motions L enters (the
-/// pendulum stiffness F_pre / L). Its optimal L is then wherever the
-/// optimiser stopped, and every curve that depends on that L (L itself,
-/// surge, pitch) is noise; figures leave those curves out.
+/// True if the power of `buoy` cannot depend on its tether length
+/// ([`spamd_model::Buoy::power_independent_of_tether`]): its optimal L is
+/// then wherever the optimiser stopped, and every curve that depends on
+/// that L (L itself, surge, pitch) is noise; figures leave those curves out.
 pub(crate) fn power_independent_of_tether(buoy: &spamd_model::Buoy) -> bool {
-    let scale_kg_m = buoy.mass_kg * buoy.spec.radius_m;
-    buoy.alpha_rad.abs() < 1e-9
-        && (buoy.offset_mass_kg * buoy.offset_x_m).abs() <= 1e-9 * scale_kg_m
+    buoy.power_independent_of_tether()
 }
 
 /// The figure note of a generic buoy whose power does not depend on L.

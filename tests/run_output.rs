@@ -45,12 +45,6 @@ fn regress_run_prints_the_summary_of_summary_json() {
             "stdout lacks {needle:?}:\n{stdout}"
         );
     }
-    // The hint is a diagnostic, not a result: on stderr.
-    let stderr = String::from_utf8_lossy(&o.stderr);
-    assert!(
-        stderr.contains("--plots"),
-        "stderr lacks the --plots hint:\n{stderr}"
-    );
 }
 
 /// `--plots` lists the figures it drew, and every one of them exists.

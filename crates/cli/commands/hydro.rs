@@ -337,6 +337,7 @@ fn execute(args: &Args) -> Result<String, CliError> {
             let path = PathBuf::from(path);
             std::fs::write(&path, text)
                 .map_err(|e| CliError::Failure(format!("cannot write {}: {e}", path.display())))?;
+            note!("wrote {}", path.display());
         }
     }
     if args.json {

@@ -227,7 +227,7 @@ pub fn run(args: &RunArgs) -> Result<(), CliError> {
     if args.plots || args.figure_format.png() {
         say!("figures:");
         super::plot::render_and_print(&out, args.figure_format.format())?;
-    } else {
+    } else if !args.quiet {
         note!("figures: add --plots, or run spamd plot {}", out.display());
     }
     Ok(())

@@ -142,7 +142,7 @@ pub(crate) fn merge<K: Kind>(
     {
         return Err(StudyError::Output {
             dir: out.to_path_buf(),
-            message: "must be empty or not exist".into(),
+            message: "(--out) must be empty or not exist".into(),
         });
     }
     write_inputs(out, &common.inputs)?;

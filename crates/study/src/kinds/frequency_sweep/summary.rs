@@ -101,12 +101,13 @@ pub(crate) fn frequency_table<'a>(
             ("generic RCW mean", None),
             ("RCW peak", None),
             ("RCW peak at", Some("rad/s")),
+            ("q mean", None),
             ("q peak", None),
             ("q peak at", Some("rad/s")),
             ("mean power", Some("kW")),
             ("regime changes", Some("rad/s")),
             ("L on lower bound from", Some("rad/s")),
-            ("limited", Some("freqs")),
+            ("constrained", Some("freqs")),
             ("inadmissible", Some("freqs")),
         ],
     );
@@ -122,6 +123,7 @@ pub(crate) fn frequency_table<'a>(
             Cell::number(d.generic_band_mean_rcw),
             rcw_peak,
             rcw_at,
+            Cell::number(d.band_mean_q),
             q_peak,
             q_at,
             kw(d.band_mean_power_w),
@@ -137,7 +139,7 @@ pub(crate) fn frequency_table<'a>(
         ));
     }
     table.notes.push(
-        "limited: frequencies where the limits bind (the headline is the constrained optimum); \
+        "constrained: frequencies where the limits bind (the headline is the constrained optimum); \
          regime changes at the midpoint of the two sampled frequencies ± half their spacing"
             .into(),
     );

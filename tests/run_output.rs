@@ -204,17 +204,7 @@ fn analytic_large_motions_are_warned_small_ones_not() {
     assert!(o.status.success(), "{}", String::from_utf8_lossy(&o.stderr));
     let stdout = String::from_utf8_lossy(&o.stdout);
     assert!(stdout.contains("motions beyond small angles"), "{stdout}");
-    let o = spamd(&[
-        "evaluate",
-        "--omega",
-        "0.48",
-        "--pto-stiffness",
-        "3e5",
-        "--pto-damping",
-        "1.5e5",
-        "--tether-length",
-        "17",
-    ]);
+    let o = spamd(&crate::evaluate::DESIGN);
     let stdout = String::from_utf8_lossy(&o.stdout);
     assert!(!stdout.contains("small angles"), "{stdout}");
 }

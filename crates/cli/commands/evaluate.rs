@@ -190,13 +190,7 @@ fn run_sea(
         },
     )
     .map_err(CliError::input)?;
-    // Stability does not depend on the frequency (see SeaJson::unstable):
-    // the first component's coefficients decide it.
-    let unstable = c
-        .hydro
-        .first()
-        .and_then(|h| spamd_model::ModalAnalysis::new(buoy, h, pto))
-        .is_some_and(|m| m.unstable);
+    let unstable = super::sea::unstable_in_sea(buoy, &c.hydro, pto);
     let out = SeaJson::new(
         sea,
         pto,

@@ -265,12 +265,7 @@ fn run_sea(
         Some(u) => (u.0.response.mean_power_w, u.1.violated.clone()),
         None => (o.optimum.response.mean_power_w, Vec::new()),
     };
-    // Stability does not depend on the frequency (see SeaJson::unstable).
-    let unstable = c
-        .hydro
-        .first()
-        .and_then(|h| spamd_model::ModalAnalysis::new(buoy, h, &o.optimum.pto))
-        .is_some_and(|m| m.unstable);
+    let unstable = super::sea::unstable_in_sea(buoy, &c.hydro, &o.optimum.pto);
     let out = SeaOptimiseJson {
         buoy: b.name.clone(),
         headline: o.headline,

@@ -8,7 +8,7 @@ use spamd_model::sea::{
     ParametricSpectrum, PeriodKind, SeaDragSettings, SeaResponse, SpectralQuadrature, Spectrum,
     SpectrumShape,
 };
-use spamd_model::{LimitName, LimitValue, PtoSettings};
+use spamd_model::{Buoy, HydroCoefficients, LimitName, LimitValue, ModalAnalysis, PtoSettings};
 
 use super::common::{linearity_warning, positive_flag, DragArg};
 use super::limits::{check_lines, verdict};
@@ -208,6 +208,16 @@ pub struct SeaJson {
     /// added mass is positive definite); its statistics are then not those
     /// of a physical steady state.
     pub unstable: bool,
+}
+
+/// Whether `pto` on `buoy` has an unstable mode, from the coefficients of
+/// any spectral component (`hydro`): stability does not depend on the
+/// frequency (see [`SeaJson::unstable`]).
+pub fn unstable_in_sea(buoy: &Buoy, hydro: &[HydroCoefficients], pto: &PtoSettings) -> bool {
+    hydro
+        .first()
+        .and_then(|h| ModalAnalysis::new(buoy, h, pto))
+        .is_some_and(|m| m.unstable)
 }
 
 impl SeaJson {

@@ -138,14 +138,16 @@ pub struct RunArgs {
     figure_format: super::plot::FigureFormatArgs,
 }
 
-/// `--threads`: a whole number of worker threads in 1..=MAX_THREADS, with
-/// the rule in the message (clap's own says only "invalid digit").
+/// `--threads` as a count, with the rule in the message (clap's own says
+/// only "invalid digit"); its range, 1..=MAX_THREADS, is the engine's one
+/// check, which names the flag too.
 fn parse_threads(text: &str) -> Result<usize, String> {
-    let max = spamd_study::MAX_THREADS;
-    match text.parse::<usize>() {
-        Ok(n) if (1..=max).contains(&n) => Ok(n),
-        _ => Err(format!("must be a whole number in 1..={max}, got {text}")),
-    }
+    text.parse::<usize>().map_err(|_| {
+        format!(
+            "must be a whole number of threads in 1..={}, got {text}",
+            spamd_study::MAX_THREADS
+        )
+    })
 }
 
 /// Runs a study.

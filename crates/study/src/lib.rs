@@ -30,8 +30,8 @@ use std::sync::atomic::AtomicBool;
 use engine::output::{read_manifest, RunState, STUDY_COPY};
 
 pub use engine::{
-    Cell, Column, NoProgress, Progress, RunOptions, RunReport, Shard, SummaryTable, MAX_TABLE_ROWS,
-    MAX_THREADS, RECORD_VERSION,
+    Cell, Column, NoProgress, Progress, RunOptions, RunReport, Shard, SummaryTable, MAX_THREADS,
+    RECORD_VERSION,
 };
 pub use error::{StudyError, MAX_SHOWN_ERRORS};
 pub use figure::{FigureFormat, Rendered};

@@ -24,4 +24,4 @@ pub(crate) use record::{Outcome, Record};
 pub(crate) use run::{run, Job};
 pub use run::{NoProgress, Progress, RunOptions, RunReport, MAX_THREADS};
 pub use shard::Shard;
-pub use table::{Cell, Column, SummaryTable, MAX_TABLE_ROWS};
+pub use table::{Cell, Column, SummaryTable};

@@ -4,13 +4,11 @@
 //! typed (numbers are numbers) so that the layout, not the kind, decides how
 //! many digits a terminal shows.
 
-use std::collections::BTreeMap;
-
 use crate::engine::summary::{Peak, VariantHeader};
 
 /// Most rows a table shows (the best first where the kind ranks them);
 /// `summary.json` holds them all.
-pub const MAX_TABLE_ROWS: usize = 12;
+pub(crate) const MAX_TABLE_ROWS: usize = 12;
 
 /// One column: its heading and unit (`None` for a ratio or a count).
 #[derive(Debug, Clone, PartialEq)]
@@ -72,8 +70,8 @@ impl SummaryTable {
         }
     }
 
-    /// Adds a row; rows past [`MAX_TABLE_ROWS`] are counted in a note
-    /// instead (call [`SummaryTable::finish`] once every row is pushed).
+    /// Adds a row (one cell per column); [`SummaryTable::finish`] cuts the
+    /// table to [`MAX_TABLE_ROWS`] once every row is pushed.
     pub(crate) fn push(&mut self, row: Vec<Cell>) {
         debug_assert_eq!(row.len(), self.columns.len(), "one cell per column");
         self.rows.push(row);
@@ -92,22 +90,17 @@ impl SummaryTable {
     }
 }
 
-/// The label of a variant in a table: its buoy, then its swept parameters
-/// (`spamd radius_m=5`), so that the rows of a design sweep say which
-/// design they are.
-pub(crate) fn variant_label(buoy: &str, parameters: &BTreeMap<String, f64>) -> Cell {
-    let mut label = buoy.to_string();
-    for (name, value) in parameters {
+/// The label of a summary's variant in a table: its buoy, then its swept
+/// parameters (`spamd radius_m=5`), so that the rows of a design sweep say
+/// which design they are.
+pub(crate) fn header_label(header: &VariantHeader) -> Cell {
+    let mut label = header.buoy.clone();
+    for (name, value) in &header.parameters {
         // "buoy." is every design parameter's prefix: it says nothing here.
         let name = name.strip_prefix("buoy.").unwrap_or(name);
         label.push_str(&format!(" {name}={value}"));
     }
     Cell::Text(label)
-}
-
-/// [`variant_label`] of a summary's variant header.
-pub(crate) fn header_label(header: &VariantHeader) -> Cell {
-    variant_label(&header.buoy, &header.parameters)
 }
 
 /// A peak as "value at omega rad/s" in two cells (value, frequency).

@@ -595,13 +595,11 @@ impl HydroArgs {
     }
 }
 
-/// The flag value of a source.
-fn wire_name_of_source(s: HydroSourceArg) -> &'static str {
-    match s {
-        HydroSourceArg::Multipole => "multipole",
-        HydroSourceArg::PaperPanel => "paper-panel",
-        HydroSourceArg::Wamit => "wamit",
-    }
+/// The flag value of a source, as clap spells it (the one list of names).
+fn wire_name_of_source(s: HydroSourceArg) -> String {
+    use clap::ValueEnum as _;
+    s.to_possible_value()
+        .map_or_else(String::new, |v| v.get_name().to_string())
 }
 
 /// A one-line description of `buoy` in words, for text output.
@@ -712,8 +710,9 @@ pub const SMALL_ANGLE_DEG: f64 = 15.0;
 
 /// A warning when the motions leave the small-angle range the linearised
 /// model assumes: pitch amplitude, or the tether's swing atan(surge / L),
-/// above [`SMALL_ANGLE_DEG`]. `what` says which amplitude is meant ("", or
-/// "significant" in a sea state).
+/// above [`SMALL_ANGLE_DEG`]. `what` prefixes the values, saying which
+/// amplitude they are ("" in a regular wave; the significant amplitude in
+/// a sea state).
 pub fn linearity_warning(
     surge_m: f64,
     pitch_deg: f64,

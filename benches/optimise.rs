@@ -14,7 +14,7 @@ fn bench(c: &mut Criterion) {
     let wave = WaveCase::default();
     let problem = Problem::paper(&buoy);
     let h = table.coefficients(0.48).expect("in range");
-    for method in [Method::NelderMead, Method::Lbfgs] {
+    for method in [Method::Newton, Method::NelderMead, Method::Lbfgs] {
         let settings = Settings::with_method(method);
         c.bench_function(&format!("optimise_frequency_0.48_{method:?}"), |b| {
             b.iter(|| {

@@ -24,6 +24,8 @@ use super::CliError;
 /// Local refinement method.
 #[derive(Debug, Clone, Copy, PartialEq, Eq, clap::ValueEnum)]
 pub enum MethodChoice {
+    /// Damped Newton on finite differences (default).
+    Newton,
     /// Nelder-Mead (derivative free).
     NelderMead,
     /// L-BFGS with More-Thuente line search and finite-difference gradients.
@@ -55,7 +57,7 @@ pub struct Args {
     #[arg(long, value_name = "MIN:MAX", allow_hyphen_values = true)]
     pub tether_range: Option<String>,
     /// Local refinement method.
-    #[arg(long, value_enum, default_value = "nelder-mead")]
+    #[arg(long, value_enum, default_value = "newton")]
     pub method: MethodChoice,
     /// A sea state instead of a regular wave.
     #[command(flatten)]
@@ -351,6 +353,7 @@ pub fn run(args: &Args) -> Result<(), CliError> {
     };
     let hydro = hydro.at(omega)?;
     let method = match args.method {
+        MethodChoice::Newton => Method::Newton,
         MethodChoice::NelderMead => Method::NelderMead,
         MethodChoice::Lbfgs => Method::Lbfgs,
     };
@@ -452,6 +455,7 @@ pub fn run(args: &Args) -> Result<(), CliError> {
         "best design at omega = {} rad/s ({}, drag {})",
         omega,
         match method {
+            Method::Newton => "Newton",
             Method::NelderMead => "Nelder-Mead",
             Method::Lbfgs => "L-BFGS",
         },

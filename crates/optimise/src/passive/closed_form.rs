@@ -36,18 +36,7 @@ impl TetherImpedance {
     /// From the impedance `z` without PTO (any frozen drag included), the
     /// force `force` and the pitch lever r sin(alpha). `None` if singular.
     pub fn new(z: &Matrix3<Complex>, force: &Vector3<Complex>, lever_m: f64) -> Option<Self> {
-        let w = z.try_inverse()?;
-        let j = Vector3::new(0.0, 1.0, lever_m).map(Complex::from);
-        let wj = w * j;
-        let g = j.dot(&wj);
-        let v0 = j.dot(&(w * force));
-        if g.norm() == 0.0 || !g.is_finite() {
-            return None;
-        }
-        Some(Self {
-            impedance_n_s_m: g.inv(),
-            free_velocity_m_s: v0,
-        })
+        thevenin(z, force, lever_m).map(|(t, _, _)| t)
     }
 
     /// Mean power of a passive PTO (K, B) on this source, W.
@@ -70,12 +59,15 @@ impl TetherImpedance {
         let (k, b) = match (stiffness, damping) {
             (Variable::Fixed(k), Variable::Fixed(b)) => (k, b),
             (Variable::Free, Variable::Fixed(b)) => ((omega_rad_s * xt).max(0.0), b),
-            (Variable::Fixed(k), Variable::Free) => (k, rt.hypot(xt - k / omega_rad_s)),
+            (Variable::Fixed(k), Variable::Free) => {
+                let x = xt - k / omega_rad_s;
+                (k, (rt * rt + x * x).sqrt())
+            }
             (Variable::Free, Variable::Free) => {
                 if xt >= 0.0 {
                     (omega_rad_s * xt, rt)
                 } else {
-                    (0.0, zt.norm())
+                    (0.0, zt.norm_sqr().sqrt())
                 }
             }
         };
@@ -101,9 +93,19 @@ pub struct PassiveMatch {
     pub stiffness_on_bound: bool,
 }
 
+/// Relative tolerance of the seed's drag amplitudes: (K, B) follow them
+/// to about this, so the seed's power is right to its square, enough to
+/// rank the lengths of the scan.
+const SEED_DRAG_TOL: f64 = 1e-4;
+
 /// Seed (K, B) at a fixed length: the closed form with the drag dampers
-/// frozen, iterated with the drag fixed point (at most 12 rounds, to 1e-6 relative in K and B: a seed, not an optimum). Returns
-/// (K, B, power in W) of the best round; `amp` carries the drag amplitudes.
+/// frozen, iterated with the drag fixed point (at most 12 rounds, to
+/// [`SEED_DRAG_TOL`] relative in the drag amplitudes: a seed, not an
+/// optimum). Each round is
+/// one 3x3 inverse: the velocities at the matched PTO follow from the
+/// Thevenin source without a drag solve; only the final (K, B) is evaluated
+/// (one full drag fixed point). Returns (K, B, power in W); `amp` carries
+/// the drag amplitudes.
 pub(crate) fn frozen_drag_seed(
     model: &PowerModel,
     sys: &LengthSystem,
@@ -114,28 +116,89 @@ pub(crate) fn frozen_drag_seed(
 ) -> Option<(f64, f64, f64)> {
     let s = model.drag_scale_kg_m();
     let omega = model.omega_rad_s();
-    let mut best: Option<(f64, f64, f64)> = None;
-    let mut prev = (f64::NAN, f64::NAN);
     let rounds = if model.drag_on() { 12 } else { 1 };
+    let mut kb = None;
+    let mut previous: Option<([f64; 2], [f64; 2])> = None;
+    let mut last = [(0.0, 0.0); 2];
     for _ in 0..rounds {
         let mut z = sys.impedance;
         if model.drag_on() {
             z[(0, 0)] += s * amp[0];
             z[(1, 1)] += s * amp[1];
         }
-        let t = TetherImpedance::new(&z, &sys.force, model.lever_m())?;
+        let (t, u0, wj) = thevenin(&z, &sys.force, model.lever_m())?;
         let m = t.passive_optimum(omega, stiffness, damping);
         let (k, b) = (m.stiffness_n_m, m.damping_n_s_m);
-        let p = model.power(sys, k, b, amp);
-        *evaluations += 1;
-        if p.is_finite() && best.is_none_or(|bp| p > bp.2) {
-            best = Some((k, b, p));
-        }
-        let close = |a: f64, c: f64| (a - c).abs() <= 1e-6 * a.abs().max(c.abs()).max(1.0);
-        if close(k, prev.0) && close(b, prev.1) {
+        kb = Some((k, b));
+        if !model.drag_on() {
             break;
         }
-        prev = (k, b);
+        // u = u0 + W J^T f with the PTO force f = -Z_p v_L.
+        let zp = Complex::new(b, -k / omega);
+        let zt = t.impedance_n_s_m;
+        let f = -zp * t.free_velocity_m_s * zt / (zt + zp);
+        // sqrt(|.|^2): cheaper than hypot, no overflow at these magnitudes.
+        let next = [
+            (u0[0] + wj[0] * f).norm_sqr().sqrt(),
+            (u0[1] + wj[1] * f).norm_sqr().sqrt(),
+        ];
+        if !(next[0].is_finite() && next[1].is_finite() && next[0] > 0.0 && next[1] > 0.0) {
+            break;
+        }
+        let close = (0..2).all(|i| (next[i] - amp[i]).abs() <= SEED_DRAG_TOL * next[i]);
+        // The plain iteration amp <- |u| oscillates (slope near -1 at
+        // resonance): a secant step per amplitude on r = |u| - amp, from
+        // the previous round, else the paper's half step.
+        for i in 0..2 {
+            let r = next[i] - amp[i];
+            let step = match previous {
+                Some((pa, pr)) if (amp[i] - pa[i]) != 0.0 => {
+                    let slope = (r - pr[i]) / (amp[i] - pa[i]);
+                    if slope < -0.2 {
+                        -r / slope
+                    } else {
+                        0.5 * r
+                    }
+                }
+                _ => 0.5 * r,
+            };
+            last[i] = (amp[i], r);
+            let candidate = amp[i] + step;
+            amp[i] = if candidate > 0.0 {
+                candidate
+            } else {
+                0.5 * amp[i]
+            };
+        }
+        previous = Some(([last[0].0, last[1].0], [last[0].1, last[1].1]));
+        if close {
+            break;
+        }
     }
-    best
+    let (k, b) = kb?;
+    *evaluations += 1;
+    let p = model.power(sys, k, b, amp);
+    p.is_finite().then_some((k, b, p))
+}
+
+/// The Thevenin source of `z` (frozen drag included) seen from the tether,
+/// with the free velocities u0 = W F and the tether column W J^T.
+fn thevenin(
+    z: &Matrix3<Complex>,
+    force: &Vector3<Complex>,
+    lever_m: f64,
+) -> Option<(TetherImpedance, Vector3<Complex>, Vector3<Complex>)> {
+    let w = z.try_inverse()?;
+    let j = Vector3::new(0.0, 1.0, lever_m).map(Complex::from);
+    let wj = w * j;
+    let u0 = w * force;
+    let g = j.dot(&wj);
+    if g.norm_sqr() == 0.0 || !g.is_finite() {
+        return None;
+    }
+    let t = TetherImpedance {
+        impedance_n_s_m: g.inv(),
+        free_velocity_m_s: j.dot(&u0),
+    };
+    Some((t, u0, wj))
 }

@@ -1,6 +1,6 @@
 //! The global per-frequency optimum: coarse scan over L with the closed-form
-//! (frozen-drag) (K, B) at each length, local refinement of the best few scan
-//! points in (K, B, L), snapping onto bounds, and the final evaluation.
+//! (frozen-drag) (K, B) at each length, local refinement from the scan's
+//! local maxima in (K, B, L), snapping onto bounds, and the final evaluation.
 
 use std::cell::Cell;
 
@@ -12,10 +12,10 @@ use super::objective::{PowerModel, WarmPower};
 use super::{Method, Optimum, Problem, Settings, Status, Tether, Variable};
 use crate::error::{invalid, OptimiseError};
 use crate::search::nelder_mead::{Plan, Progress};
-use crate::search::scan::{best_refinement, candidates, scan_lengths};
+use crate::search::scan::{best_refinement, peaks, scan_lengths};
 use crate::search::snap::{snap_length, snap_stiffness, LengthSnap};
 use crate::search::{
-    design, lbfgs, nelder_mead, LengthStep, Local, Objective, Outcome, Steps, Tracked,
+    design, lbfgs, nelder_mead, newton, LengthStep, Local, Objective, Outcome, Steps, Tracked,
 };
 use crate::tether::BOUND_TOL;
 
@@ -130,6 +130,7 @@ pub(crate) fn refine_from(
                 nelder_mead::refine(&local, x0, &plan)
             }
             Method::Lbfgs => lbfgs::refine(&local, x0, settings.rel_tol, settings.max_iterations),
+            Method::Newton => newton::refine(&local, x0, settings.rel_tol, settings.max_iterations),
         };
         (res.status, res.note)
     };
@@ -214,7 +215,7 @@ pub(crate) fn global_search(model: &PowerModel, problem: &Problem, settings: &Se
         evaluations.set(evaluations.get() + res.evaluations);
         res
     };
-    let mut found = best_refinement(&candidates(&powers), settings.refine_starts, refine, |r| {
+    let mut found = best_refinement(&peaks(&powers), settings.refine_starts, refine, |r| {
         r.best.power_w
     })
     .expect("at least one refinement start");

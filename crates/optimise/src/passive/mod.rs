@@ -18,8 +18,9 @@
 //!   transformed variable; final results within a tiny distance of a bound
 //!   are snapped onto it and re-checked.
 //! - Global over L: a coarse scan of L (seeded by the closed-form impedance
-//!   match at each length, see [`closed_form`]) followed by local refinement of
-//!   the best few scan points with Nelder-Mead or L-BFGS (argmin).
+//!   match at each length, see [`closed_form`]) followed by local refinement
+//!   from the scan's local maxima by a damped Newton method (default), or
+//!   Nelder-Mead or L-BFGS (argmin).
 //! - The transforms, the scan, the refinements with their restarts, the
 //!   snapping and the status are the crate's search core, shared with the
 //!   sea-state and constrained passive optimisers; this module gives it the

@@ -11,8 +11,12 @@ use crate::tether::Tether;
 #[derive(Debug, Clone, Copy, PartialEq, Eq, Hash, Default, Serialize, Deserialize)]
 #[serde(rename_all = "snake_case")]
 pub enum Method {
-    /// argmin Nelder-Mead (derivative free), restarted until it stops improving.
+    /// Damped Newton on central and second finite differences of the
+    /// transformed variables (quadratic convergence from the closed-form
+    /// seed; tens of evaluations).
     #[default]
+    Newton,
+    /// argmin Nelder-Mead (derivative free), restarted until it stops improving.
     NelderMead,
     /// argmin L-BFGS with the More-Thuente line search and central finite
     /// differences on the transformed variables.
@@ -107,7 +111,7 @@ impl Problem {
 #[derive(Debug, Clone, Copy, PartialEq, Serialize, Deserialize)]
 #[serde(default)]
 pub struct Settings {
-    /// Local refinement method. Default Nelder-Mead.
+    /// Local refinement method. Default Newton.
     pub method: Method,
     /// Number of uniformly spaced lengths in the coarse L scan (both bounds
     /// included; the P16 seed is added). Default 32.
@@ -127,7 +131,7 @@ pub struct Settings {
 impl Default for Settings {
     fn default() -> Self {
         Self {
-            method: Method::NelderMead,
+            method: Method::Newton,
             tether_scan_points: 32,
             refine_starts: 3,
             rel_tol: 1e-9,

@@ -12,6 +12,8 @@
 //!   ([`Local`]);
 //! - [`scan`]: the coarse scan over L and the scan points refinements start
 //!   from (local maxima first);
+//! - [`newton`]: local refinement of smooth objectives by a damped Newton
+//!   method on finite differences (the default);
 //! - [`nelder_mead`], [`lbfgs`]: local refinement with argmin, restarts;
 //! - [`snap`]: optimum snapped onto the bounds the transforms only approach;
 //! - [`status`]: argmin's termination as a [`Status`] (non-convergence is
@@ -22,6 +24,7 @@
 
 pub(crate) mod lbfgs;
 pub(crate) mod nelder_mead;
+pub(crate) mod newton;
 pub(crate) mod objective;
 pub(crate) mod scan;
 pub(crate) mod snap;

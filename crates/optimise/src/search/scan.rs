@@ -40,6 +40,22 @@ pub(crate) fn candidates(powers: &[f64]) -> Vec<usize> {
     order
 }
 
+/// The local maxima of the scan (`powers` in scan order, W), by
+/// descending power; a plateau counts once (its first point). Empty only
+/// when no power is finite.
+pub(crate) fn peaks(powers: &[f64]) -> Vec<usize> {
+    let n = powers.len();
+    let mut order: Vec<usize> = (0..n)
+        .filter(|&i| {
+            powers[i].is_finite()
+                && (i == 0 || powers[i - 1] < powers[i] || powers[i - 1].is_nan())
+                && (i + 1 == n || powers[i] >= powers[i + 1] || !powers[i + 1].is_finite())
+        })
+        .collect();
+    order.sort_by(|&a, &b| powers[b].total_cmp(&powers[a]));
+    order
+}
+
 /// Refines from the first `starts` of `order` and keeps the refinement of
 /// the highest `power` (the first of equals); `None` when nothing was
 /// refined.

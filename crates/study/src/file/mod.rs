@@ -681,8 +681,10 @@ impl Default for HydroWire {
 #[derive(Debug, Clone, Copy, Default, PartialEq, Eq, Serialize, Deserialize, JsonSchema)]
 #[serde(rename_all = "snake_case")]
 pub enum MethodWire {
-    /// Nelder-Mead (default).
+    /// Damped Newton on finite differences (default).
     #[default]
+    Newton,
+    /// Nelder-Mead.
     NelderMead,
     /// L-BFGS.
     Lbfgs,

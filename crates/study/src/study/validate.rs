@@ -121,6 +121,7 @@ pub(crate) fn common(cx: &Ctx, w: &CommonFile, layout: &Layout) -> Result<Common
         hydro,
         optimiser: Settings {
             method: match w.optimiser.method {
+                MethodWire::Newton => Method::Newton,
                 MethodWire::NelderMead => Method::NelderMead,
                 MethodWire::Lbfgs => Method::Lbfgs,
             },

@@ -39,7 +39,7 @@ fn analytic_closed_form_impedance_match_is_the_drag_free_optimum() {
         let m = t.passive_optimum(w, Variable::Free, Variable::Free);
         assert_eq!(m.stiffness_on_bound, on_bound, "omega {w} L {l}");
         let problem = Problem::paper(&buoy).with_fixed_tether(l);
-        for method in [Method::NelderMead, Method::Lbfgs] {
+        for method in [Method::Newton, Method::NelderMead, Method::Lbfgs] {
             let o = optimise_frequency(&buoy, &h, &wave, &problem, &Settings::with_method(method))
                 .unwrap();
             let k_scale = (buoy.mass_kg + h.added_mass_heave_kg) * w * w;

@@ -81,30 +81,31 @@ fn xval_brute_force_grid_never_beats_the_global_optimum() {
 }
 
 #[test]
-fn regress_nelder_mead_and_lbfgs_agree_on_the_optimal_power() {
+fn regress_newton_nelder_mead_and_lbfgs_agree_on_the_optimal_power() {
     let buoy = spamd();
     let wave = WaveCase::default();
     let problem = Problem::paper(&buoy);
     for w in FREQS {
         let h = hydro(w);
-        let nm = optimise_frequency(&buoy, &h, &wave, &problem, &Settings::default()).unwrap();
-        let lb = optimise_frequency(
-            &buoy,
-            &h,
-            &wave,
-            &problem,
-            &Settings::with_method(Method::Lbfgs),
-        )
-        .unwrap();
-        let d = rel(nm.power_w, lb.power_w);
-        println!(
-            "omega {w}: NM {:.12e} W ({} evals), L-BFGS {:.12e} W ({} evals), rel {d:.1e}",
-            nm.power_w, nm.evaluations, lb.power_w, lb.evaluations
+        let run = |method| {
+            optimise_frequency(&buoy, &h, &wave, &problem, &Settings::with_method(method)).unwrap()
+        };
+        let (nt, nm, lb) = (
+            run(Method::Newton),
+            run(Method::NelderMead),
+            run(Method::Lbfgs),
         );
-        assert!(d < 1e-6, "omega {w}: {d:e}");
-        assert_eq!(nm.status, Status::Converged, "{:?}", nm.note);
-        assert_eq!(lb.status, Status::Converged, "{:?}", lb.note);
-        assert!(rel(nm.pto.tether_length_m, lb.pto.tether_length_m) < 1e-3);
+        println!(
+            "omega {w}: Newton {:.12e} W ({} evals), NM {:.12e} W ({} evals), L-BFGS {:.12e} W ({} evals)",
+            nt.power_w, nt.evaluations, nm.power_w, nm.evaluations, lb.power_w, lb.evaluations
+        );
+        for other in [&nm, &lb] {
+            let d = rel(nt.power_w, other.power_w);
+            assert!(d < 1e-6, "omega {w}: {d:e}");
+            assert_eq!(other.status, Status::Converged, "{:?}", other.note);
+            assert!(rel(nt.pto.tether_length_m, other.pto.tether_length_m) < 1e-3);
+        }
+        assert_eq!(nt.status, Status::Converged, "{:?}", nt.note);
     }
 }
 
@@ -121,7 +122,7 @@ fn analytic_first_order_conditions_hold_in_k_and_b_at_fixed_length() {
     for (w, l) in [(0.4, 30.0), (0.48, 17.5), (0.6, 10.0), (1.3, 5.0)] {
         let h = hydro(w);
         let problem = Problem::paper(&buoy).with_fixed_tether(l);
-        for method in [Method::NelderMead, Method::Lbfgs] {
+        for method in [Method::Newton, Method::NelderMead, Method::Lbfgs] {
             let o = optimise_frequency(&buoy, &h, &wave, &problem, &Settings::with_method(method))
                 .unwrap();
             let model = PowerModel::new(&buoy, &h, &wave);

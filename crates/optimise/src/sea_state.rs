@@ -38,7 +38,7 @@
 //! Annual energy and the scatter diagram are post-processing of a power
 //! matrix and live with the sea model ([`spamd_model::sea::annual`]).
 
-use std::cell::Cell;
+use std::cell::{Cell, RefCell};
 
 use serde::Serialize;
 use spamd_model::response::LinearSystem;
@@ -51,13 +51,17 @@ use crate::error::OptimiseError;
 use crate::passive::closed_form::TetherImpedance;
 use crate::passive::{optimise_frequency, Problem, Settings, Status};
 use crate::search::nelder_mead::{self, Plan, Progress};
-use crate::search::scan::{best_refinement, candidates, scan_lengths};
+use crate::search::scan::{best_refinement, candidates, peaks, scan_lengths};
 use crate::search::snap::{snap_length, LengthSnap};
-use crate::search::{design, LengthStep, Local, Objective, Outcome, Steps, Tracked};
+use crate::search::{design, newton, LengthStep, Local, Objective, Outcome, Steps, Tracked};
 use crate::tether::{Tether, BOUND_TOL};
+use fast::{SeaLength, SeaModel, Work};
 
 /// Relative tolerance of the drag fixed point inside the search.
 pub(crate) const SEARCH_DRAG_TOL: f64 = 1e-12;
+
+/// Newton iterations at each scanned length.
+const SCAN_NEWTON_ITERATIONS: usize = 3;
 
 /// Most restarts of a full refinement after its first run.
 const MAX_RESTARTS: usize = 4;
@@ -145,7 +149,15 @@ pub(crate) struct SeaPower<'a> {
     sea: &'a DiscreteSea,
     drag: SeaDragSettings,
     warm: Cell<Option<[f64; 2]>>,
+    fast: SeaModel<'a>,
+    /// The last few lengths' assembled components (finite differences in
+    /// L alternate between neighbouring lengths).
+    lengths: RefCell<Vec<SeaLength>>,
+    work: RefCell<Work>,
 }
+
+/// Lengths whose components [`SeaPower`] keeps assembled.
+const LENGTH_CACHE: usize = 4;
 
 /// Whether a design is within the model's ranges (|K|, B <= 1e10): the
 /// searches' transforms are unbounded above, and a design the model would
@@ -164,17 +176,56 @@ impl<'a> SeaPower<'a> {
         sea: &'a DiscreteSea,
         drag: &SeaDragSettings,
     ) -> Self {
+        let drag = SeaDragSettings {
+            rel_tol: SEARCH_DRAG_TOL.min(drag.rel_tol),
+            max_iterations: drag.max_iterations.max(200),
+            ..*drag
+        };
         Self {
             buoy,
             hydro,
             sea,
-            drag: SeaDragSettings {
-                rel_tol: SEARCH_DRAG_TOL.min(drag.rel_tol),
-                max_iterations: drag.max_iterations.max(200),
-                ..*drag
-            },
+            drag,
             warm: Cell::new(None),
+            fast: SeaModel::new(buoy, hydro, sea, &drag),
+            lengths: RefCell::new(Vec::with_capacity(LENGTH_CACHE)),
+            work: RefCell::new(Vec::with_capacity(hydro.len())),
         }
+    }
+
+    /// The power by the fast objective ([`fast`]); `None` where it defers
+    /// to the model's solve (a small pitch pivot, a singular system).
+    fn fast_power(&self, pto: &PtoSettings) -> Option<f64> {
+        let l = pto.tether_length_m;
+        let mut lengths = self.lengths.borrow_mut();
+        let at = match lengths
+            .iter()
+            .position(|s| s.tether_length_m.to_bits() == l.to_bits())
+        {
+            Some(i) => i,
+            None => {
+                if lengths.len() == LENGTH_CACHE {
+                    lengths.remove(0);
+                }
+                lengths.push(self.fast.at_length(l));
+                lengths.len() - 1
+            }
+        };
+        let mut warm = self
+            .warm
+            .get()
+            .unwrap_or([self.drag.initial_velocity_m_s; 2]);
+        let (p, converged) = self.fast.power(
+            &lengths[at],
+            pto.stiffness_n_m,
+            pto.damping_n_s_m,
+            &mut warm,
+            &mut self.work.borrow_mut(),
+        )?;
+        if converged {
+            self.warm.set(Some(warm));
+        }
+        p.is_finite().then_some(p)
     }
 
     /// The system and its drag fixed point at `pto`, warm-started; `None`
@@ -194,8 +245,13 @@ impl<'a> SeaPower<'a> {
 
 impl Objective for SeaPower<'_> {
     fn power_w(&self, pto: &PtoSettings) -> f64 {
-        self.solved(pto)
-            .map_or(f64::NAN, |(sys, sol)| sys.mean_power_w(&sol))
+        if !in_range(pto) {
+            return f64::NAN;
+        }
+        self.fast_power(pto).unwrap_or_else(|| {
+            self.solved(pto)
+                .map_or(f64::NAN, |(sys, sol)| sys.mean_power_w(&sol))
+        })
     }
 }
 
@@ -315,7 +371,16 @@ pub(crate) fn optimise_sea_state_from(
     validate_sea(buoy, hydro, sea, drag, problem)?;
     let tracked = Tracked::new(SeaPower::new(buoy, hydro, sea, drag));
     let from = from.map(|p| (p, tracked.power(p)));
-    let (status, note) = search(&tracked, buoy, hydro, sea, problem, settings, from);
+    let (status, note) = search(
+        &tracked,
+        buoy,
+        hydro,
+        sea,
+        problem,
+        settings,
+        from,
+        Refiner::Newton,
+    );
     let pto = finish(&tracked, problem, status, note.as_ref())?;
     let response = solve_sea_response(buoy, hydro, sea, &pto, drag, depth_factor)?;
     let (lower, upper) = problem.tether.at_bounds(pto.tether_length_m);
@@ -365,10 +430,20 @@ pub(crate) fn finish<O: Objective>(
     Ok(found.best.pto)
 }
 
+/// The local method of a sea-state search.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub(crate) enum Refiner {
+    /// Damped Newton ([`newton`]): for the smooth mean power.
+    Newton,
+    /// Restarted Nelder-Mead: for penalised merits, whose penalty has kinks.
+    NelderMead,
+}
+
 /// The scan over L and the (K, B, L) refinements of the module docs on any
 /// objective (the sea-state power, or a penalised merit under limits); with
 /// `from` only a full refinement from that design. Returns how the last
 /// refinement ended; the best design is in `tracked`.
+#[allow(clippy::too_many_arguments)]
 pub(crate) fn search<O: Objective>(
     tracked: &Tracked<O>,
     buoy: &Buoy,
@@ -377,23 +452,29 @@ pub(crate) fn search<O: Objective>(
     problem: &Problem,
     settings: &SeaStateSettings,
     from: Option<(PtoSettings, f64)>,
+    refiner: Refiner,
 ) -> (Status, Option<String>) {
     let tether = problem.tether;
     let (lmin, lmax) = tether.range_m();
     let length_free = tether.is_free();
-    // Nelder-Mead from `start` with (tolerance, iteration cap, restarts).
+    // The refiner from `start` with (tolerance, iteration cap, restarts).
     let refine = |local: &Local<'_, O>,
                   start: &PtoSettings,
                   (rel_tol, max_iterations, restarts): (f64, usize, usize)| {
         let x0 = local.layout().encode(start);
-        let plan = Plan {
-            steps: local.layout().steps(&x0, STEPS),
-            rel_tol,
-            max_iterations,
-            restarts,
-            progress: Progress::BestCost,
+        let res = match refiner {
+            Refiner::Newton => newton::refine(local, x0, rel_tol, max_iterations),
+            Refiner::NelderMead => {
+                let plan = Plan {
+                    steps: local.layout().steps(&x0, STEPS),
+                    rel_tol,
+                    max_iterations,
+                    restarts,
+                    progress: Progress::BestCost,
+                };
+                nelder_mead::refine(local, x0, &plan)
+            }
         };
-        let res = nelder_mead::refine(local, x0, &plan);
         (
             local.layout().decode(&res.x),
             -res.cost * local.p_ref_w(),
@@ -419,15 +500,30 @@ pub(crate) fn search<O: Objective>(
     let mut note = None;
     for &l in &lengths {
         let (k0, b0, k_scale) = seed(buoy, hydro, sea, problem, l);
-        let start = design(k0, b0, l);
-        let layout = problem.layout(k_scale, b0, Tether::Fixed { length_m: l });
-        let p0 = tracked.power(start);
+        let mut start = design(k0, b0, l);
+        let mut p0 = tracked.power(start);
+        // Newton continues from the previous length's (K, B) when that
+        // is better: the optimum moves smoothly with L.
+        if let (Refiner::Newton, Some(&(prev, _))) = (refiner, scan.last()) {
+            let cont = design(prev.stiffness_n_m, prev.damping_n_s_m, l);
+            let pc = tracked.power(cont);
+            if pc > p0 {
+                (start, p0) = (cont, pc);
+            }
+        }
+        let layout = problem.layout(k_scale, start.damping_n_s_m, Tether::Fixed { length_m: l });
         if layout.dim == 0 {
             scan.push((start, p0));
             continue;
         }
         let local = Local::new(tracked, layout, p0);
-        let runs = if length_free { (1e-6, 300, 0) } else { full };
+        // The scan only ranks lengths: a few Newton steps rank them as well
+        // as a converged search, which the full refinement then gives.
+        let scan_runs = match refiner {
+            Refiner::Newton => (1e-6, SCAN_NEWTON_ITERATIONS, 0),
+            Refiner::NelderMead => (1e-6, 300, 0),
+        };
+        let runs = if length_free { scan_runs } else { full };
         let (found, p, res) = refine(&local, &start, runs);
         if !length_free {
             status = res.status;
@@ -446,12 +542,14 @@ pub(crate) fn search<O: Objective>(
             (p, res.status, res.note)
         };
         let powers: Vec<f64> = scan.iter().map(|s| s.1).collect();
-        let best = best_refinement(
-            &candidates(&powers),
-            settings.refine_starts,
-            from_scan,
-            |r| r.0,
-        );
+        // A Newton refinement climbs the slope it starts on, so only the
+        // scan's local maxima need one; the penalised merits' plateaus
+        // and kinks keep the wider choice.
+        let order = match refiner {
+            Refiner::Newton => peaks(&powers),
+            Refiner::NelderMead => candidates(&powers),
+        };
+        let best = best_refinement(&order, settings.refine_starts, from_scan, |r| r.0);
         if let Some((_, st, nt)) = best {
             status = st;
             note = nt;
@@ -546,6 +644,7 @@ pub mod bounds;
 mod bounds_tests;
 mod cone;
 mod converged;
+mod fast;
 #[cfg(test)]
 mod tests;
 

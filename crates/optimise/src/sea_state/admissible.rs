@@ -14,7 +14,9 @@ use spamd_model::limits::{Admissibility, Limits, SeaStatistic};
 use spamd_model::sea::{DiscreteSea, SeaDragSettings, SeaResponse, SeaSolution, SeaSystem};
 use spamd_model::{Buoy, DepthFactor, HydroCoefficients, ModelError, PtoSettings};
 
-use super::{finish, optimise_sea_state_from, search, SeaPower, SeaStateOptimum, SeaStateSettings};
+use super::{
+    finish, optimise_sea_state_from, search, Refiner, SeaPower, SeaStateOptimum, SeaStateSettings,
+};
 use crate::admissible::Headline;
 use crate::error::OptimiseError;
 use crate::passive::Problem;
@@ -185,7 +187,16 @@ pub(crate) fn optimise_admissible_from(
     };
     let tracked = Tracked::new(merit(PENALTIES[0]));
     let start = from.map(|f| (f.optimum.pto, tracked.power(f.optimum.pto)));
-    let (mut status, mut note) = search(&tracked, buoy, hydro, sea, problem, settings, start);
+    let (mut status, mut note) = search(
+        &tracked,
+        buoy,
+        hydro,
+        sea,
+        problem,
+        settings,
+        start,
+        Refiner::NelderMead,
+    );
     let mut evaluations = tracked.evaluations();
     let mut best = finish(&tracked, problem, status, note.as_ref())?;
     // Every stage's design competes (a later stage can leave a feasible
@@ -221,6 +232,7 @@ pub(crate) fn optimise_admissible_from(
             problem,
             settings,
             Some((best, p0)),
+            Refiner::NelderMead,
         );
         evaluations += stage.evaluations();
         best = finish(&stage, problem, status, note.as_ref())?;

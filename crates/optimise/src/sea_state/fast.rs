@@ -1,0 +1,317 @@
+//! The fast sea-state objective: the mean absorbed power of one (K, B, L)
+//! in a discretised sea with the stochastic drag, as
+//! [`spamd_model::sea::SeaSystem::solve`] computes it, at a fraction of the
+//! cost:
+//!
+//! - the impedances without PTO, Z0_i(L), are assembled once per tether
+//!   length ([`SeaModel::at_length`]); a design adds
+//!   (B - j K / omega_i) J^T J to each;
+//! - the shared drag dampers act on surge and heave only, so pitch is
+//!   eliminated once per component and design (a Schur complement on the
+//!   pitch pivot) and each drag iteration solves 2x2 systems;
+//! - the fixed point sigma = sigma(u(c sigma)) (SPEC 10.3) is solved by
+//!   Newton's method with the analytic Jacobian
+//!   d sigma_i / d sigma_k = -c sum_n Re{conj(u_in) W_n,ik u_kn} / (2 sigma_i),
+//!   W_n the reduced inverse of component n, warm-started from the last
+//!   evaluation; a step that would leave sigma > 0 falls back to the
+//!   half step.
+//!
+//! `None` where a pitch pivot is too small to eliminate safely: the caller
+//! then uses the model's own solve. Nothing here allocates after the first
+//! evaluation.
+
+use nalgebra::{Matrix2, Vector2};
+use spamd_model::response::LinearSystem;
+use spamd_model::sea::{DiscreteSea, SeaDragModel, SeaDragSettings, STOCHASTIC_DRAG_FACTOR};
+use spamd_model::{Buoy, Complex, HydroCoefficients, PtoSettings};
+
+/// Threshold pivoting of the pitch elimination (as the regular-wave
+/// objective): |Z_pp| >= 0.1 max |Z_ap|.
+const PITCH_PIVOT_RATIO: f64 = 0.1;
+
+/// Everything about a buoy in a sea that does not depend on the design.
+pub(crate) struct SeaModel<'a> {
+    buoy: &'a Buoy,
+    hydro: &'a [HydroCoefficients],
+    amplitudes_m: Vec<f64>,
+    /// Shared drag damper per unit RMS velocity, kg/m (0: drag off).
+    drag_scale_kg_m: f64,
+    lever_m: f64,
+    rel_tol: f64,
+    max_iterations: usize,
+}
+
+/// The components at one tether length, no PTO, no drag.
+pub(crate) struct SeaLength {
+    /// Nominal tether length, m.
+    pub tether_length_m: f64,
+    systems: Vec<LinearSystem>,
+}
+
+/// One component reduced to (surge, heave) for one design.
+#[derive(Debug, Clone, Copy)]
+pub(crate) struct Reduced {
+    r: [Complex; 4],
+    f: [Complex; 2],
+    /// Pitch from (surge, heave): u_p = (f_p - z_p0 u_0 - z_p1 u_1) / z_pp.
+    inv_pp: Complex,
+    z_p: [Complex; 2],
+    f_p: Complex,
+}
+
+impl<'a> SeaModel<'a> {
+    /// The objective of `buoy` in `sea` (`hydro[i]` at component i), the
+    /// drag fixed point solved to `drag.rel_tol` (capped at
+    /// `drag.max_iterations` Newton steps). Inputs are assumed validated.
+    pub fn new(
+        buoy: &'a Buoy,
+        hydro: &'a [HydroCoefficients],
+        sea: &DiscreteSea,
+        drag: &SeaDragSettings,
+    ) -> Self {
+        let r = buoy.radius_m();
+        let scale = match drag.model {
+            SeaDragModel::Stochastic => {
+                STOCHASTIC_DRAG_FACTOR
+                    * 0.5
+                    * buoy.env.rho_kg_m3
+                    * buoy.spec.drag_coefficient
+                    * std::f64::consts::PI
+                    * r
+                    * r
+            }
+            SeaDragModel::Off => 0.0,
+        };
+        Self {
+            buoy,
+            hydro,
+            amplitudes_m: sea.components.iter().map(|c| c.amplitude_m).collect(),
+            drag_scale_kg_m: scale,
+            lever_m: buoy.pitch_lever_m(),
+            rel_tol: drag.rel_tol,
+            max_iterations: drag.max_iterations,
+        }
+    }
+
+    /// Assembles Z0_i(L) and F_i for every component.
+    pub fn at_length(&self, tether_length_m: f64) -> SeaLength {
+        let pto = PtoSettings {
+            stiffness_n_m: 0.0,
+            damping_n_s_m: 0.0,
+            tether_length_m,
+        };
+        SeaLength {
+            tether_length_m,
+            systems: self
+                .hydro
+                .iter()
+                .zip(&self.amplitudes_m)
+                .map(|(h, &a)| LinearSystem::new(self.buoy, h, &pto, a))
+                .collect(),
+        }
+    }
+
+    /// Mean power of (K, B) at the length of `sys`, W, and whether the drag
+    /// fixed point converged; `warm` holds (sigma_x, sigma_z), m/s, the
+    /// warm start, updated. `work` is scratch space. `None` where a pitch
+    /// pivot is too small (use the model's solve) or a system is singular
+    /// (`Some(NaN)` is never returned).
+    pub fn power(
+        &self,
+        sys: &SeaLength,
+        k_n_m: f64,
+        b_n_s_m: f64,
+        warm: &mut [f64; 2],
+        work: &mut Vec<Reduced>,
+    ) -> Option<(f64, bool)> {
+        self.reduce(sys, k_n_m, b_n_s_m, work)?;
+        let s = self.drag_scale_kg_m;
+        let mut x = if warm.iter().all(|v| v.is_finite() && *v > 0.0) {
+            *warm
+        } else {
+            [0.5, 0.5]
+        };
+        if s <= 0.0 {
+            let (p, _, _) = self.sweep(work, [0.0, 0.0], b_n_s_m)?;
+            return Some((p, true));
+        }
+        for _ in 0..self.max_iterations.max(1) {
+            let (p, sigma, jac) = self.sweep(work, [s * x[0], s * x[1]], b_n_s_m)?;
+            let r = Vector2::new(sigma[0] - x[0], sigma[1] - x[1]);
+            let done = (0..2).all(|i| r[i].abs() <= self.rel_tol * sigma[i].max(x[i]));
+            if done || sigma.iter().all(|&v| v == 0.0) {
+                *warm = sigma;
+                return Some((p, true));
+            }
+            if !(sigma[0].is_finite() && sigma[1].is_finite()) {
+                return None;
+            }
+            // Newton on F(x) = sigma(x) - x: x += (I - J)^-1 r.
+            let a = Matrix2::identity() - jac * s;
+            let step = a.try_inverse().map(|ai| ai * r);
+            let cand = step.map(|d| [x[0] + d[0], x[1] + d[1]]);
+            x = match cand {
+                Some(c) if c.iter().all(|v| v.is_finite() && *v > 0.0) => c,
+                _ => [
+                    (0.5 * (x[0] + sigma[0])).max(1e-300),
+                    (0.5 * (x[1] + sigma[1])).max(1e-300),
+                ],
+            };
+        }
+        let (p, sigma, _) = self.sweep(work, [s * x[0], s * x[1]], b_n_s_m)?;
+        *warm = sigma;
+        Some((p, false))
+    }
+
+    /// Adds the PTO to every component and eliminates pitch into `work`.
+    fn reduce(&self, sys: &SeaLength, k: f64, b: f64, work: &mut Vec<Reduced>) -> Option<()> {
+        work.clear();
+        let l = self.lever_m;
+        for s in &sys.systems {
+            let zp = Complex::new(b, -k / s.omega_rad_s);
+            let mut z = s.impedance;
+            z[(1, 1)] += zp;
+            z[(1, 2)] += zp * l;
+            z[(2, 1)] += zp * l;
+            z[(2, 2)] += zp * (l * l);
+            let zpp = z[(2, 2)];
+            let coupling = z[(0, 2)].norm_sqr().max(z[(1, 2)].norm_sqr()).sqrt();
+            let pivot = zpp.norm_sqr().sqrt();
+            if !(pivot >= PITCH_PIVOT_RATIO * coupling && pivot > 0.0) {
+                return None;
+            }
+            let inv_pp = zpp.inv();
+            let (c0, c1) = (z[(0, 2)] * inv_pp, z[(1, 2)] * inv_pp);
+            let f = s.force;
+            work.push(Reduced {
+                r: [
+                    z[(0, 0)] - c0 * z[(2, 0)],
+                    z[(0, 1)] - c0 * z[(2, 1)],
+                    z[(1, 0)] - c1 * z[(2, 0)],
+                    z[(1, 1)] - c1 * z[(2, 1)],
+                ],
+                f: [f[0] - c0 * f[2], f[1] - c1 * f[2]],
+                inv_pp,
+                z_p: [z[(2, 0)], z[(2, 1)]],
+                f_p: f[2],
+            });
+        }
+        Some(())
+    }
+
+    /// One pass over the components at the dampers `d` (surge, heave):
+    /// the mean power, (sigma_x, sigma_z) and d sigma_i / d d_k.
+    fn sweep(
+        &self,
+        work: &[Reduced],
+        d: [f64; 2],
+        b: f64,
+    ) -> Option<(f64, [f64; 2], Matrix2<f64>)> {
+        let (mut p, mut v) = (0.0, [0.0f64; 2]);
+        let mut dv = Matrix2::zeros();
+        for c in work {
+            let a = c.r[0] + d[0];
+            let e = c.r[3] + d[1];
+            let det = a * e - c.r[1] * c.r[2];
+            if det.norm_sqr() == 0.0 {
+                return None;
+            }
+            let inv_det = det.inv();
+            let w = [
+                [e * inv_det, -c.r[1] * inv_det],
+                [-c.r[2] * inv_det, a * inv_det],
+            ];
+            let u = [
+                w[0][0] * c.f[0] + w[0][1] * c.f[1],
+                w[1][0] * c.f[0] + w[1][1] * c.f[1],
+            ];
+            let up = (c.f_p - c.z_p[0] * u[0] - c.z_p[1] * u[1]) * c.inv_pp;
+            p += 0.5 * b * (u[1] + up * self.lever_m).norm_sqr();
+            for i in 0..2 {
+                v[i] += 0.5 * u[i].norm_sqr();
+                // d(|u_i|^2 / 2) / d d_k = Re{conj(u_i) du_i/dd_k},
+                // du/dd_k = -W[:, k] u_k.
+                for k in 0..2 {
+                    dv[(i, k)] -= (u[i].conj() * w[i][k] * u[k]).re;
+                }
+            }
+        }
+        let sigma = [v[0].sqrt(), v[1].sqrt()];
+        for i in 0..2 {
+            let inv = if sigma[i] > 0.0 { 0.5 / sigma[i] } else { 0.0 };
+            for k in 0..2 {
+                dv[(i, k)] *= inv;
+            }
+        }
+        Some((p, sigma, dv))
+    }
+}
+
+/// Scratch space of [`SeaModel::power`].
+pub(crate) type Work = Vec<Reduced>;
+
+#[cfg(test)]
+mod tests {
+    use proptest::prelude::*;
+    use spamd_model::sea::{
+        discretise, FrequencyGrid, Normalisation, ParametricSpectrum, PeriodKind, SeaDragSettings,
+        SeaSystem, Spectrum, SpectrumShape,
+    };
+    use spamd_model::{BuoySpec, Environment, HydroSource, HydroTable};
+
+    use super::*;
+
+    fn setup(generic: bool) -> (Buoy, DiscreteSea, Vec<HydroCoefficients>) {
+        let spec = BuoySpec::paper_spamd();
+        let spec = if generic { spec.generic() } else { spec };
+        let buoy = Buoy::new(spec, Environment::default()).unwrap();
+        let s = Spectrum::Parametric(
+            ParametricSpectrum::new(
+                SpectrumShape::Jonswap { gamma: 3.3 },
+                2.0,
+                10.0,
+                PeriodKind::Peak,
+            )
+            .unwrap(),
+        );
+        let grid = FrequencyGrid::uniform(0.3, 1.9, 24).unwrap();
+        let sea = discretise(&s, &grid, Normalisation::AsIs).unwrap();
+        let t = HydroTable::paper_panel();
+        let h = sea
+            .omegas_rad_s()
+            .iter()
+            .map(|&w| t.coefficients(w).unwrap())
+            .collect();
+        (buoy, sea, h)
+    }
+
+    proptest! {
+        #![proptest_config(ProptestConfig::with_cases(200))]
+
+        /// The fast objective reaches the model's own sea-state fixed point:
+        /// the same mean power to 1e-9 relative, drag on or off.
+        #[test]
+        fn prop_fast_sea_power_matches_the_model_solve(generic in any::<bool>(), drag_on in any::<bool>(),
+                                                       k in 0.0f64..2e6, b in 1e3f64..2e6, l in 5.0f64..45.0) {
+            let (buoy, sea, h) = setup(generic);
+            let drag = SeaDragSettings {
+                model: if drag_on { SeaDragModel::Stochastic } else { SeaDragModel::Off },
+                rel_tol: 1e-13,
+                ..SeaDragSettings::default()
+            };
+            let l = l.min(buoy.max_tether_length_m());
+            let model = SeaModel::new(&buoy, &h, &sea, &drag);
+            let sys = model.at_length(l);
+            let mut work = Vec::new();
+            let got = model.power(&sys, k, b, &mut [0.5, 0.5], &mut work);
+            let pto = PtoSettings { stiffness_n_m: k, damping_n_s_m: b, tether_length_m: l };
+            let reference = SeaSystem::new(&buoy, &h, &sea, &pto).unwrap();
+            let sol = reference.solve(&drag, None).unwrap();
+            let want = reference.mean_power_w(&sol);
+            if let Some((p, converged)) = got {
+                prop_assert!(converged);
+                prop_assert!((p - want).abs() <= 1e-9 * want.abs().max(1e-300), "{p} vs {want}");
+            }
+        }
+    }
+}

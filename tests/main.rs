@@ -9,6 +9,7 @@ mod hydro_sources;
 mod optimise;
 mod paper;
 mod regress;
+mod regress_optimum;
 mod robust;
 mod run_output;
 mod schema;

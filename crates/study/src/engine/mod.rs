@@ -5,6 +5,7 @@
 pub(crate) mod context;
 mod finalise;
 mod lock;
+pub(crate) mod memo;
 mod merge;
 pub(crate) mod output;
 mod plan;
@@ -17,8 +18,9 @@ pub(crate) mod table;
 
 pub(crate) use context::RunContext;
 pub(crate) use finalise::for_figures;
+pub(crate) use memo::{Memo, MemoKey};
 pub(crate) use merge::{merge, shard_manifests, MergeJob};
-pub(crate) use plan::plan;
+pub(crate) use plan::{plan, Case};
 pub use record::RECORD_VERSION;
 pub(crate) use record::{Outcome, Record};
 pub(crate) use run::{run, Job};

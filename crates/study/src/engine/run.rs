@@ -146,7 +146,7 @@ pub(crate) fn run<K: Kind>(
             common,
             hydro: &hydro,
         };
-        let shared = kind.prepare(&context)?;
+        let shared = kind.prepare(&context, &pending)?;
         pending.par_iter().for_each(|case| {
             if cancel.load(Ordering::SeqCst) {
                 return;

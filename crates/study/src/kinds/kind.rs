@@ -9,6 +9,7 @@ use crate::engine::context::RunContext;
 use crate::engine::record::Record;
 use crate::engine::summary::VariantSummary;
 use crate::engine::table::SummaryTable;
+use crate::engine::Case;
 use crate::error::StudyError;
 use crate::figure::sink::Figures;
 use crate::file::StudyKind;
@@ -76,8 +77,14 @@ pub(crate) trait Kind: Sized + Send + Sync + 'static {
         Vec::new()
     }
 
-    /// Builds the per-run shared data (default: none).
-    fn prepare(&self, _run: &RunContext<'_>) -> Result<Self::Shared, StudyError> {
+    /// Builds the per-run shared data from the cases this run computes
+    /// (`cases`: the pending cases of its shard, in plan order; default:
+    /// none). Called on the run's rayon pool.
+    fn prepare(
+        &self,
+        _run: &RunContext<'_>,
+        _cases: &[&Case<Self::Item>],
+    ) -> Result<Self::Shared, StudyError> {
         Ok(Self::Shared::default())
     }
 

@@ -9,15 +9,16 @@ mod wire;
 
 use crate::engine::summary::VariantSummary;
 use crate::engine::table::SummaryTable;
-use crate::engine::{Record, RunContext};
+use crate::engine::{Case, Record, RunContext};
 use crate::error::StudyError;
 use crate::figure::Figures;
 use crate::kinds::frequency_sweep::{
-    frequency_digest, frequency_table, optimum_at, trajectory_samples, FrequencyDigest,
+    frequency_digest, frequency_table, generic_memo, optimum_at, trajectory_samples,
+    FrequencyDigest,
 };
 use crate::kinds::sea_states::{
-    frequencies_rule, frequencies_unused, sea_digest, sea_state_case, sea_study, sea_summary,
-    sea_table,
+    frequencies_rule, frequencies_unused, sea_digest, sea_generic_memo, sea_state_case, sea_study,
+    sea_summary, sea_table,
 };
 use crate::kinds::{Kind, StudyKind};
 use crate::study::{parameter_grid, root, Common, Ctx, Layout, Variant};
@@ -25,7 +26,7 @@ use crate::study::{parameter_grid, root, Common, Ctx, Layout, Variant};
 pub(crate) use record::DesignSweep;
 use record::{
     frequency_body, rank_by_rcw, sea_body, select, DesignBody, DesignDigest, DesignItem,
-    DesignSummary, Objective,
+    DesignShared, DesignSummary, Objective,
 };
 use wire::{DesignSweepWire, ObjectiveWire};
 
@@ -37,7 +38,7 @@ impl Kind for DesignSweep {
     type Body = DesignBody;
     type Digest = DesignDigest;
     type Summary = DesignSummary;
-    type Shared = ();
+    type Shared = DesignShared;
 
     fn schema_rules() -> serde_json::Value {
         serde_json::json!([
@@ -144,20 +145,63 @@ impl Kind for DesignSweep {
         }
     }
 
+    fn prepare(
+        &self,
+        run: &RunContext<'_>,
+        cases: &[&Case<DesignItem>],
+    ) -> Result<DesignShared, StudyError> {
+        let variant = |c: &Case<DesignItem>| &run.common.variants[c.variant];
+        Ok(match &self.objective {
+            Objective::Rcw { trajectory_samples } => {
+                let cases: Vec<_> = cases
+                    .iter()
+                    .filter_map(|c| match c.item {
+                        DesignItem::Frequency(w) => Some((variant(c), w, None)),
+                        DesignItem::SeaState(_) => None,
+                    })
+                    .collect();
+                DesignShared {
+                    frequency: generic_memo(run, &cases, *trajectory_samples),
+                    ..DesignShared::default()
+                }
+            }
+            Objective::AnnualEnergy(_) => {
+                let cases: Vec<_> = cases
+                    .iter()
+                    .filter_map(|c| match c.item {
+                        DesignItem::SeaState(s) => Some((variant(c), s)),
+                        DesignItem::Frequency(_) => None,
+                    })
+                    .collect();
+                DesignShared {
+                    sea: sea_generic_memo(run, &cases),
+                    ..DesignShared::default()
+                }
+            }
+        })
+    }
+
     fn run(
         &self,
         run: &RunContext<'_>,
-        _shared: &(),
+        shared: &DesignShared,
         variant: &Variant,
         item: &DesignItem,
     ) -> Result<DesignBody, String> {
         match (&self.objective, item) {
-            (Objective::Rcw { trajectory_samples }, DesignItem::Frequency(w)) => {
-                optimum_at(run, variant, *w, None, true, *trajectory_samples)
-                    .map(|b| DesignBody::Frequency(Box::new(b)))
-            }
+            (Objective::Rcw { trajectory_samples }, DesignItem::Frequency(w)) => optimum_at(
+                run,
+                &shared.frequency,
+                variant,
+                *w,
+                None,
+                true,
+                *trajectory_samples,
+            )
+            .map(|b| DesignBody::Frequency(Box::new(b))),
             (Objective::AnnualEnergy(sea), DesignItem::SeaState(s)) => {
-                sea_state_case(run, sea, variant, *s).map(|b| DesignBody::Sea(Box::new(b)))
+                sea_state_case(run, &shared.sea, sea, variant, *s)
+                    .map(|b| DesignBody::Sea(Box::new(b)))
             }
             _ => Err("internal: an item of the other objective".into()),
         }

@@ -4,8 +4,8 @@ use serde::{Deserialize, Serialize};
 
 use crate::engine::summary::VariantSummary;
 use crate::engine::Record;
-use crate::kinds::frequency_sweep::{FrequencyDigest, OptimumBody};
-use crate::kinds::sea_states::{SeaBody, SeaDigest, SeaStudy, SeaSummary};
+use crate::kinds::frequency_sweep::{FrequencyDigest, GenericMemo, OptimumBody};
+use crate::kinds::sea_states::{SeaBody, SeaDigest, SeaGenericMemo, SeaStudy, SeaSummary};
 
 /// How a validated design sweep scores its designs.
 pub(crate) enum Objective {
@@ -22,6 +22,16 @@ pub(crate) enum Objective {
 pub(crate) struct DesignSweep {
     /// The objective.
     pub objective: Objective,
+}
+
+/// What the designs of a run share: the generic counterparts' optima of the
+/// objective's cases (the other memo stays empty).
+#[derive(Default)]
+pub(crate) struct DesignShared {
+    /// Per frequency (RCW objective).
+    pub frequency: GenericMemo,
+    /// Per sea state (annual-energy objective).
+    pub sea: SeaGenericMemo,
 }
 
 /// One case: a frequency or a sea state of a design.

@@ -14,14 +14,14 @@ mod wire;
 
 use crate::engine::summary::VariantSummary;
 use crate::engine::table::SummaryTable;
-use crate::engine::{Record, RunContext};
+use crate::engine::{Case, Record, RunContext};
 use crate::error::StudyError;
 use crate::figure::Figures;
 use crate::kinds::{Kind, StudyKind};
 use crate::study::{Common, Ctx, Layout, Variant};
 
 pub(crate) use record::OptimumBody;
-pub(crate) use solve::optimum_at;
+pub(crate) use solve::{generic_memo, optimum_at, GenericMemo};
 pub(crate) use summary::{frequency_digest, frequency_table, FrequencyDigest, FrequencySummary};
 pub(crate) use wire::{trajectory_samples, FrequencySweepWire, MAX_TRAJECTORY_SAMPLES};
 
@@ -39,7 +39,7 @@ impl Kind for FrequencySweep {
     type Body = OptimumBody;
     type Digest = FrequencyDigest;
     type Summary = FrequencySummary;
-    type Shared = ();
+    type Shared = GenericMemo;
 
     fn layout(_cx: &Ctx, wire: &Self::Wire) -> Result<Layout, StudyError> {
         Ok(Layout::comparing(wire.compare_generic))
@@ -59,15 +59,28 @@ impl Kind for FrequencySweep {
         common.frequencies_rad_s.clone()
     }
 
+    fn prepare(
+        &self,
+        run: &RunContext<'_>,
+        cases: &[&Case<f64>],
+    ) -> Result<GenericMemo, StudyError> {
+        let cases: Vec<_> = cases
+            .iter()
+            .map(|c| (&run.common.variants[c.variant], c.item, None))
+            .collect();
+        Ok(generic_memo(run, &cases, self.trajectory_samples))
+    }
+
     fn run(
         &self,
         run: &RunContext<'_>,
-        _shared: &(),
+        generics: &GenericMemo,
         variant: &Variant,
         omega_rad_s: &f64,
     ) -> Result<OptimumBody, String> {
         optimum_at(
             run,
+            generics,
             variant,
             *omega_rad_s,
             None,

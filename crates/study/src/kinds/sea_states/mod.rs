@@ -14,7 +14,7 @@ pub(crate) mod wire;
 
 use crate::engine::summary::VariantSummary;
 use crate::engine::table::SummaryTable;
-use crate::engine::{Record, RunContext};
+use crate::engine::{Case, Record, RunContext};
 use crate::error::StudyError;
 use crate::figure::Figures;
 use crate::kinds::{Kind, StudyKind};
@@ -22,7 +22,7 @@ use crate::study::{root, Common, Ctx, Layout, Variant};
 
 pub(crate) use record::SeaBody;
 pub(crate) use section::SeaStudy;
-pub(crate) use solve::sea_state_case;
+pub(crate) use solve::{sea_generic_memo, sea_state_case, SeaGenericMemo};
 pub(crate) use summary::{sea_digest, sea_summary, sea_table, SeaDigest, SeaSummary};
 pub(crate) use validate::{frequencies_rule, frequencies_unused, sea_study};
 use wire::SeaStatesStudyWire;
@@ -74,7 +74,7 @@ impl Kind for SeaStates {
     type Body = SeaBody;
     type Digest = SeaDigest;
     type Summary = SeaSummary;
-    type Shared = ();
+    type Shared = SeaGenericMemo;
 
     fn schema_rules() -> serde_json::Value {
         serde_json::json!([frequencies_rule()])
@@ -116,14 +116,26 @@ impl Kind for SeaStates {
         (0..self.sea.count()).collect()
     }
 
+    fn prepare(
+        &self,
+        run: &RunContext<'_>,
+        cases: &[&Case<usize>],
+    ) -> Result<SeaGenericMemo, StudyError> {
+        let cases: Vec<_> = cases
+            .iter()
+            .map(|c| (&run.common.variants[c.variant], c.item))
+            .collect();
+        Ok(sea_generic_memo(run, &cases))
+    }
+
     fn run(
         &self,
         run: &RunContext<'_>,
-        _shared: &(),
+        generics: &SeaGenericMemo,
         variant: &Variant,
         s: &usize,
     ) -> Result<SeaBody, String> {
-        sea_state_case(run, &self.sea, variant, *s)
+        sea_state_case(run, generics, &self.sea, variant, *s)
     }
 
     fn digest(

@@ -1,6 +1,9 @@
 //! The optimum of one variant (and its generic counterpart) in one sea
 //! state of the grid, under the variant's limits, with the spectral
 //! integrals converged (or on the study's bins, their error estimated).
+//! The generic counterpart's optimum depends on none of what makes designs
+//! differ but the generic buoy sees: a run computes it once per distinct
+//! input ([`SeaGenericMemo`]) and every case with those inputs shares it.
 
 use spamd_model::sea::{
     converged_sea_response, solve_sea_response, DiscreteSea, SpectralQuadrature, Spectrum,
@@ -15,7 +18,7 @@ use spamd_optimise::sea_state::{
 
 use super::record::{SeaBody, SeaOptimumFields};
 use super::section::{SeaQuadrature, SeaStudy};
-use crate::engine::RunContext;
+use crate::engine::{Memo, MemoKey, RunContext};
 use crate::study::Variant;
 
 /// Sea state `s` on the study's bins, with `buoy`'s coefficients there.
@@ -202,9 +205,42 @@ fn given(
     ))
 }
 
-/// The optimum of `v` (and its generic counterpart) in sea state `s`.
+/// The generic counterparts' optima of a run, shared by the cases with the
+/// same inputs (an `Err` is the case's message).
+pub(crate) type SeaGenericMemo = Memo<Result<SeaOptimumFields, String>>;
+
+/// Every input of [`solve`] for the generic buoy `g` of `v` in sea state
+/// `s` but the run's own (the sea-state study, the hydrodynamics choice):
+/// what it reads of the variant.
+fn generic_key(run: &RunContext<'_>, v: &Variant, g: &Buoy, s: usize) -> MemoKey {
+    MemoKey::of((
+        g,
+        s,
+        &v.wave,
+        v.free_problem(),
+        &v.limits,
+        &v.statistic,
+        &run.common.optimiser,
+    ))
+}
+
+/// The memo of the generic optima that `cases` (variant, sea state) need.
+pub(crate) fn sea_generic_memo(
+    run: &RunContext<'_>,
+    cases: &[(&Variant, usize)],
+) -> SeaGenericMemo {
+    Memo::expecting(
+        cases
+            .iter()
+            .filter_map(|(v, s)| Some(generic_key(run, v, v.generic.as_ref()?, *s))),
+    )
+}
+
+/// The optimum of `v` (and its generic counterpart, from `generics` when
+/// another case shares it) in sea state `s`.
 pub(crate) fn sea_state_case(
     run: &RunContext<'_>,
+    generics: &SeaGenericMemo,
     sea: &SeaStudy,
     v: &Variant,
     s: usize,
@@ -213,7 +249,9 @@ pub(crate) fn sea_state_case(
     let p = sea.spectrum(s).map_err(|e| e.to_string())?;
     let mine = solve(run, sea, v, &v.buoy, s)?;
     let generic = match &v.generic {
-        Some(g) => Some(solve(run, sea, v, g, s).map_err(|e| format!("generic: {e}"))?),
+        Some(g) => Some(generics.get(generic_key(run, v, g, s), || {
+            solve(run, sea, v, g, s).map_err(|e| format!("generic: {e}"))
+        })?),
         None => None,
     };
     Ok(SeaBody {

@@ -9,11 +9,13 @@ use spamd_optimise::passive::Tether;
 
 use crate::engine::summary::VariantSummary;
 use crate::engine::table::{header_label, Cell, SummaryTable};
-use crate::engine::{Record, RunContext};
+use crate::engine::{Case, Record, RunContext};
 use crate::error::StudyError;
 use crate::figure::Figures;
 use crate::file::{default_true, ValuesWire};
-use crate::kinds::frequency_sweep::{optimum_at, trajectory_samples, OptimumBody};
+use crate::kinds::frequency_sweep::{
+    generic_memo, optimum_at, trajectory_samples, GenericMemo, OptimumBody,
+};
 use crate::kinds::{Kind, StudyKind};
 use crate::study::{root, values, Common, Ctx, Layout, Variant};
 
@@ -45,6 +47,18 @@ pub(crate) struct TetherSweep {
 pub(crate) struct TetherItem {
     omega_rad_s: f64,
     tether_length_m: f64,
+}
+
+impl TetherItem {
+    /// Its frequency, rad/s, and fixed tether.
+    fn problem(&self) -> (f64, Tether) {
+        (
+            self.omega_rad_s,
+            Tether::Fixed {
+                length_m: self.tether_length_m,
+            },
+        )
+    }
 }
 
 /// The best tether length at one frequency.
@@ -84,7 +98,7 @@ impl Kind for TetherSweep {
     type Body = OptimumBody;
     type Digest = TetherDigest;
     type Summary = TetherSummary;
-    type Shared = ();
+    type Shared = GenericMemo;
 
     fn layout(_cx: &Ctx, wire: &Self::Wire) -> Result<Layout, StudyError> {
         Ok(Layout::comparing(wire.compare_generic))
@@ -143,20 +157,35 @@ impl Kind for TetherSweep {
             .collect()
     }
 
+    fn prepare(
+        &self,
+        run: &RunContext<'_>,
+        cases: &[&Case<TetherItem>],
+    ) -> Result<GenericMemo, StudyError> {
+        let cases: Vec<_> = cases
+            .iter()
+            .map(|c| {
+                let (omega_rad_s, tether) = c.item.problem();
+                (&run.common.variants[c.variant], omega_rad_s, Some(tether))
+            })
+            .collect();
+        Ok(generic_memo(run, &cases, self.trajectory_samples))
+    }
+
     fn run(
         &self,
         run: &RunContext<'_>,
-        _shared: &(),
+        generics: &GenericMemo,
         variant: &Variant,
         item: &TetherItem,
     ) -> Result<OptimumBody, String> {
+        let (omega_rad_s, tether) = item.problem();
         optimum_at(
             run,
+            generics,
             variant,
-            item.omega_rad_s,
-            Some(Tether::Fixed {
-                length_m: item.tether_length_m,
-            }),
+            omega_rad_s,
+            Some(tether),
             false,
             self.trajectory_samples,
         )

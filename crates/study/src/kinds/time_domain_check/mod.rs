@@ -22,7 +22,7 @@ use spamd_optimise::passive::optimise_frequency;
 
 use crate::engine::summary::VariantSummary;
 use crate::engine::table::SummaryTable;
-use crate::engine::{Record, RunContext};
+use crate::engine::{Case, Record, RunContext};
 use crate::error::StudyError;
 use crate::figure::Figures;
 use crate::hydro::{geometry_key, GeometryKey};
@@ -120,7 +120,11 @@ impl Kind for TimeDomainCheck {
         items
     }
 
-    fn prepare(&self, run: &RunContext<'_>) -> Result<Self::Shared, StudyError> {
+    fn prepare(
+        &self,
+        run: &RunContext<'_>,
+        _cases: &[&Case<TimeDomainItem>],
+    ) -> Result<Self::Shared, StudyError> {
         let mut buoys = Vec::new();
         let mut seen = std::collections::HashSet::new();
         for v in &run.common.variants {

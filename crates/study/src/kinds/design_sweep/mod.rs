@@ -5,6 +5,8 @@
 
 mod figures;
 mod record;
+#[cfg(test)]
+mod tests;
 mod wire;
 
 use crate::engine::summary::VariantSummary;

@@ -54,6 +54,36 @@ const L_ABS_M: f64 = 1e-2;
 /// case, field, why). Empty: no case of the current version needs one.
 const FLAT: &[(&str, u64, &str, &str)] = &[];
 
+/// Cases whose optimum moved by more than the power tolerance in the
+/// issue-16 rewrite of the optimisers, reviewed: (golden file stem, case,
+/// the range its powers may move in, relative, and why). Their designs are
+/// not compared (they moved with the power).
+const MOVED: &[(&str, u64, (f64, f64), &str)] = &[
+    (
+        "examples-design-sweep-1000",
+        27602,
+        (0.0, 2.5e-2),
+        "better (+2.27 %): Newton from the scan point where the seed changes branch \
+         reaches a basin (L = 20.4 m) that Nelder-Mead from the three best scan \
+         points did not",
+    ),
+    (
+        "examples-site-annual-energy",
+        15,
+        (0.0, 5e-6),
+        "better (+2.95e-6, generic buoy): the converged Newton refinement",
+    ),
+    (
+        "examples-design-annual-energy",
+        5,
+        (-2e-5, 0.0),
+        "worse (-9.7e-6): the limits bind; the constrained sea-state optimum \
+         comes from the penalised Nelder-Mead search (unchanged), which starts \
+         from the unconstrained optimum; that start moved within its flatness, \
+         and the penalised search resolves the constrained optimum to ~1e-5 only",
+    ),
+];
+
 /// Shipped studies without a golden file, and why.
 const NOT_COVERED: &[(&str, &str)] = &[
     (
@@ -172,9 +202,30 @@ fn compare(
             out.push(format!("{what} {i}: missing from the new run"));
             continue;
         };
+        let moved = MOVED
+            .iter()
+            .find(|(s, case, _, _)| *s == stem && *case == *i)
+            .map(|m| m.2);
         let mut powers_agree = true;
         let mut design = Vec::new();
         for (field, &old) in fields {
+            if let Some((lo, hi)) = moved {
+                compared += 1;
+                let new = at(entry, field);
+                if class(field) == Class::Power {
+                    let rel = new.map(|n| (n - old) / old.abs());
+                    if !rel.is_some_and(|r| {
+                        (lo..=hi).contains(&r)
+                            || judge(Class::Power, old, new.unwrap(), scale[field])
+                                == std::cmp::Ordering::Equal
+                    }) {
+                        out.push(format!(
+                            "{what} {i} {field}: reviewed move [{lo:e}, {hi:e}] exceeded: old {old}, new {new:?}"
+                        ));
+                    }
+                }
+                continue;
+            }
             compared += 1;
             let Some(new) = at(entry, field) else {
                 out.push(format!("{what} {i} {field}: old {old}, new <missing>"));

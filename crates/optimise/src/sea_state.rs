@@ -10,14 +10,17 @@
 //! - bounds by the same smooth transforms as the passive optimiser:
 //!   K = s_K x^2, B = s_B e^y, L = L_min + (L_max - L_min) sin^2 z;
 //! - globally over L: a coarse scan of [`SeaStateSettings::tether_scan_points`]
-//!   lengths (both bounds included), at each length a Nelder-Mead search over
-//!   (K, B) seeded by the closed-form regular-wave match at the component of
-//!   largest amplitude; then full (K, B, L) Nelder-Mead refinements (argmin,
-//!   restarted with a halved simplex until a restart stops improving) from the
-//!   best [`SeaStateSettings::refine_starts`] scan points (local maxima of the
-//!   scan first);
+//!   lengths (both bounds included) and their midpoints, at each length one
+//!   Newton step over
+//!   (K, B) from the better of the closed-form regular-wave match at the
+//!   component of largest amplitude and the previous length's (K, B); then
+//!   full (K, B, L) Newton refinements ([`crate::search::newton`]) from the
+//!   best [`SeaStateSettings::refine_starts`] scan points (local maxima of
+//!   the scan first);
 //! - inside the search the spectral drag fixed point is warm-started from the
-//!   previous evaluation and solved to 1e-12 relative; the reported
+//!   previous evaluation and solved to 1e-12 relative by the fast objective
+//!   of `fast.rs` (components assembled once per length, pitch eliminated,
+//!   Newton on the fixed point); the reported
 //!   [`SeaStateOptimum::response`] is recomputed from scratch with the
 //!   caller's drag settings.
 //! - Non-convergence is a [`Status`]; `Err` is for invalid input only.
@@ -51,7 +54,7 @@ use crate::error::OptimiseError;
 use crate::passive::closed_form::TetherImpedance;
 use crate::passive::{optimise_frequency, Problem, Settings, Status};
 use crate::search::nelder_mead::{self, Plan, Progress};
-use crate::search::scan::{best_refinement, candidates, peaks, scan_lengths};
+use crate::search::scan::{best_refinement, candidates, scan_lengths};
 use crate::search::snap::{snap_length, LengthSnap};
 use crate::search::{design, newton, LengthStep, Local, Objective, Outcome, Steps, Tracked};
 use crate::tether::{Tether, BOUND_TOL};
@@ -61,7 +64,7 @@ use fast::{SeaLength, SeaModel, Work};
 pub(crate) const SEARCH_DRAG_TOL: f64 = 1e-12;
 
 /// Newton iterations at each scanned length.
-const SCAN_NEWTON_ITERATIONS: usize = 3;
+const SCAN_NEWTON_ITERATIONS: usize = 1;
 
 /// Most restarts of a full refinement after its first run.
 const MAX_RESTARTS: usize = 4;
@@ -70,7 +73,9 @@ const MAX_RESTARTS: usize = 4;
 #[derive(Debug, Clone, Copy, PartialEq, Serialize, serde::Deserialize)]
 #[serde(default)]
 pub struct SeaStateSettings {
-    /// Lengths in the coarse L scan (both bounds included). Default 9.
+    /// Lengths in the coarse L scan (both bounds included; the Newton
+    /// search adds the midpoints, each scanned with one Newton step).
+    /// Default 9.
     pub tether_scan_points: usize,
     /// Scan points refined in (K, B, L). Default 2.
     pub refine_starts: usize,
@@ -491,7 +496,13 @@ pub(crate) fn search<O: Objective>(
     }
     // Coarse scan of L, (K, B) searched at each length.
     let lengths = if length_free {
-        scan_lengths(lmin, lmax, settings.tether_scan_points, None)
+        // Newton's one-step scan points are cheap: it also scans the
+        // midpoints, where a second maximum can hide.
+        let n = match refiner {
+            Refiner::Newton => 2 * settings.tether_scan_points - 1,
+            Refiner::NelderMead => settings.tether_scan_points,
+        };
+        scan_lengths(lmin, lmax, n, None)
     } else {
         vec![lmin]
     };
@@ -542,13 +553,10 @@ pub(crate) fn search<O: Objective>(
             (p, res.status, res.note)
         };
         let powers: Vec<f64> = scan.iter().map(|s| s.1).collect();
-        // A Newton refinement climbs the slope it starts on, so only the
-        // scan's local maxima need one; the penalised merits' plateaus
-        // and kinks keep the wider choice.
-        let order = match refiner {
-            Refiner::Newton => peaks(&powers),
-            Refiner::NelderMead => candidates(&powers),
-        };
+        // The scan is coarse (a few lengths): two maxima of the power can
+        // share one scan peak, so the next best scan points are refined
+        // too, whatever the refiner.
+        let order = candidates(&powers);
         let best = best_refinement(&order, settings.refine_starts, from_scan, |r| r.0);
         if let Some((_, st, nt)) = best {
             status = st;

@@ -12,7 +12,7 @@ use super::objective::{PowerModel, WarmPower};
 use super::{Method, Optimum, Problem, Settings, Status, Tether, Variable};
 use crate::error::{invalid, OptimiseError};
 use crate::search::nelder_mead::{Plan, Progress};
-use crate::search::scan::{best_refinement, peaks, scan_lengths};
+use crate::search::scan::{best_refinement, candidates, newton_starts, scan_lengths};
 use crate::search::snap::{snap_length, snap_stiffness, LengthSnap};
 use crate::search::{
     design, lbfgs, nelder_mead, newton, LengthStep, Local, Objective, Outcome, Steps, Tracked,
@@ -204,6 +204,13 @@ pub(crate) fn global_search(model: &PowerModel, problem: &Problem, settings: &Se
         .collect();
     evaluations.set(n);
     let powers: Vec<f64> = scan.iter().map(|s| s.1).collect();
+    // A Newton refinement climbs the basin it starts in: the scan's peaks,
+    // and points where the seed changes branch (K = 0 or not), need one.
+    let branch: Vec<bool> = scan.iter().map(|s| s.0.stiffness_n_m == 0.0).collect();
+    let starts = match settings.method {
+        Method::Newton => newton_starts(&powers, &branch),
+        Method::NelderMead | Method::Lbfgs => candidates(&powers),
+    };
     let l_step_m = if tether.is_free() {
         0.5 * (max - min) / (settings.tether_scan_points - 1) as f64
     } else {
@@ -215,10 +222,8 @@ pub(crate) fn global_search(model: &PowerModel, problem: &Problem, settings: &Se
         evaluations.set(evaluations.get() + res.evaluations);
         res
     };
-    let mut found = best_refinement(&peaks(&powers), settings.refine_starts, refine, |r| {
-        r.best.power_w
-    })
-    .expect("at least one refinement start");
+    let mut found = best_refinement(&starts, settings.refine_starts, refine, |r| r.best.power_w)
+        .expect("at least one refinement start");
     // Snap onto bounds that the transforms approach only asymptotically;
     // a design put on a bound is evaluated from a cold drag start.
     let fresh = |pto: PtoSettings| {

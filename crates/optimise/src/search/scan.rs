@@ -56,6 +56,30 @@ pub(crate) fn peaks(powers: &[f64]) -> Vec<usize> {
     order
 }
 
+/// Where Newton refinements start: the scan's [`peaks`], then the points
+/// on the slope of a peak of another branch (`branch[i]` labels the seed's
+/// closed-form branch, e.g. K on its bound or not: a slope point whose
+/// uphill neighbour is of another branch can belong to a basin whose top
+/// lies between two scan points), each group by descending power.
+pub(crate) fn newton_starts(powers: &[f64], branch: &[bool]) -> Vec<usize> {
+    let n = powers.len();
+    let mut order = peaks(powers);
+    let mut edges: Vec<usize> = (0..n)
+        .filter(|i| !order.contains(i) && powers[*i].is_finite())
+        .filter(|&i| {
+            let up = [i.checked_sub(1), (i + 1 < n).then_some(i + 1)]
+                .into_iter()
+                .flatten()
+                .filter(|&j| powers[j] > powers[i])
+                .max_by(|&a, &b| powers[a].total_cmp(&powers[b]));
+            up.is_some_and(|j| branch[j] != branch[i])
+        })
+        .collect();
+    edges.sort_by(|&a, &b| powers[b].total_cmp(&powers[a]));
+    order.extend(edges);
+    order
+}
+
 /// Refines from the first `starts` of `order` and keeps the refinement of
 /// the highest `power` (the first of equals); `None` when nothing was
 /// refined.

@@ -2,8 +2,12 @@
 """Writes the golden files of tests/regress.rs from a baseline run.
 
 The files in this folder were made by this script from a baseline run of
-commit fd159326e119be5d9aa683e15670766e6e1b2108: every shipped study run with
-that commit's binary as `spamd run STUDY --out BASELINE/<paper|examples>-<name>`.
+commit 0eb4127 (the issue-16 optimisers; the previous baseline, fd15932, put
+optima that are flat in L or K elsewhere within their flatness, see
+tests/regress_optimum.rs for the 1e-6 check against the optimisers before
+the rewrite): every shipped study, with the settings of `previous_settings`
+in tests/regress.rs, run with that commit's binary as
+`spamd run STUDY --out BASELINE/<paper|examples>-<name>`.
 
     python3 tests/data/regress/extract.py [BASELINE]   # default /tmp/bl
 
@@ -18,8 +22,8 @@ import json
 import pathlib
 import sys
 
-COMMIT = "fd159326e119be5d9aa683e15670766e6e1b2108"
-SKIP = {"examples-design-sweep-1000"}
+COMMIT = "0eb4127"
+SKIP = {"examples-design-sweep-1000", "examples-power-vs-heave-limit", "examples-site-annual-energy-limits"}
 
 CASE_FIELDS = [
     "power_w", "rcw", "q", "regime",
@@ -28,7 +32,7 @@ CASE_FIELDS = [
     "excitation_surge_n_m", "excitation_heave_n_m",
     "natural_frequencies_rad_s",
     # sea-state records
-    "capture_width_ratio", "power_ratio_vs_generic",
+    "capture_width_ratio", "rcw", "power_ratio_vs_generic",
     # time_domain_check records
     "td_power_w", "fd_power_w", "power_ratio",
 ]

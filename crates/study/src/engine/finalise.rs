@@ -1,17 +1,20 @@
 //! The final files of a complete run (or of merged shards), written by
 //! streaming the records in case order: sorted `results.jsonl`,
-//! `results.csv` and `summary.json`. Only one variant's records are held
-//! at a time (the kind digests them), so memory does not grow with the
-//! number of cases beyond the index of byte offsets.
+//! `results.csv` and `summary.json`. The lines are read a chunk at a time
+//! and parsed in parallel (the run's pool), then written and digested in
+//! case order; only one chunk and one variant's records are held at a time,
+//! so memory does not grow with the number of cases beyond the index of
+//! byte offsets.
 
 use std::collections::BTreeSet;
 use std::fs::File;
 use std::io::{BufWriter, Write};
 use std::path::{Path, PathBuf};
 
+use rayon::prelude::*;
 use serde_json::Value;
 
-use super::output::{flatten, write_atomic, RESULTS_CSV, RESULTS_JSONL, SUMMARY};
+use super::output::{flatten, flatten_keys, write_atomic, RESULTS_CSV, RESULTS_JSONL, SUMMARY};
 use super::record::Record;
 use super::stream::{sorted_entries, Entry, Lines};
 use super::summary::{summary_text, VariantHeader, VariantSummary};
@@ -84,6 +87,17 @@ pub(crate) struct Finalised {
     pub table: SummaryTable,
 }
 
+/// Lines parsed in parallel at a time by [`write_final`].
+const FINAL_CHUNK: usize = 4096;
+
+/// The lines of `chunk`, copied out of `lines`.
+fn read_chunk(lines: &mut Lines, chunk: &[Entry]) -> Result<Vec<Vec<u8>>, StudyError> {
+    chunk
+        .iter()
+        .map(|e| lines.get(e).map(<[u8]>::to_vec))
+        .collect()
+}
+
 /// Writes the final files of `kind` into `out` from the records of the
 /// results files `inputs` (one for a run, one per shard for a merge).
 pub(crate) fn write_final<K: Kind>(
@@ -94,13 +108,23 @@ pub(crate) fn write_final<K: Kind>(
 ) -> Result<Finalised, StudyError> {
     let entries = sorted_entries(inputs)?;
     let mut lines = Lines::open(inputs)?;
-    // Pass 1: the union of the flattened columns.
+    // Pass 1: the union of the flattened columns, parsed in parallel a
+    // chunk of lines at a time (memory stays bounded by the chunk).
     let mut columns: BTreeSet<String> = BTreeSet::new();
-    for e in &entries {
-        let v: Value = serde_json::from_slice(lines.get(e)?).map_err(bad_record)?;
-        let mut cells = Vec::new();
-        flatten("", &v, &mut cells);
-        columns.extend(cells.into_iter().map(|(k, _)| k));
+    for chunk in entries.chunks(FINAL_CHUNK) {
+        let texts = read_chunk(&mut lines, chunk)?;
+        let keys = texts
+            .par_iter()
+            .try_fold(BTreeSet::new, |mut acc, line| {
+                let v: Value = serde_json::from_slice(line).map_err(bad_record)?;
+                flatten_keys("", &v, &mut acc);
+                Ok::<_, StudyError>(acc)
+            })
+            .try_reduce(BTreeSet::new, |mut a, b| {
+                a.extend(b);
+                Ok(a)
+            })?;
+        columns.extend(keys);
     }
     columns.remove("case");
     let columns: Vec<String> = std::iter::once("case".to_string()).chain(columns).collect();
@@ -115,24 +139,33 @@ pub(crate) fn write_final<K: Kind>(
     csv.write_record(&columns).map_err(csv_err)?;
     let mut digester = Digester::new(kind, common);
     let mut failed = 0;
-    for e in &entries {
-        let line = lines.get(e)?;
-        jsonl.write_all(line).map_err(|err| io(&jsonl_tmp, err))?;
-        jsonl.write_all(b"\n").map_err(|err| io(&jsonl_tmp, err))?;
-        let v: Value = serde_json::from_slice(line).map_err(bad_record)?;
-        let mut cells = Vec::new();
-        flatten("", &v, &mut cells);
-        let row: std::collections::HashMap<&str, String> =
-            cells.iter().map(|(k, x)| (k.as_str(), x.clone())).collect();
-        csv.write_record(
-            columns
-                .iter()
-                .map(|c| row.get(c.as_str()).cloned().unwrap_or_default()),
-        )
-        .map_err(csv_err)?;
-        let record: Record<K::Body> = serde_json::from_value(v).map_err(bad_record)?;
-        failed += usize::from(record.failed());
-        digester.push(record);
+    for chunk in entries.chunks(FINAL_CHUNK) {
+        let texts = read_chunk(&mut lines, chunk)?;
+        // Parse and lay out in parallel; write and digest in case order.
+        let parsed = texts
+            .par_iter()
+            .map(|line| {
+                let v: Value = serde_json::from_slice(line).map_err(bad_record)?;
+                let mut cells = Vec::new();
+                flatten("", &v, &mut cells);
+                let mut row: std::collections::HashMap<String, String> =
+                    cells.into_iter().collect();
+                let row: Vec<String> = columns
+                    .iter()
+                    .map(|c| row.remove(c.as_str()).unwrap_or_default())
+                    .collect();
+                // Typed from the text: from the value would clone it first.
+                let record: Record<K::Body> = serde_json::from_slice(line).map_err(bad_record)?;
+                Ok((row, record))
+            })
+            .collect::<Result<Vec<_>, StudyError>>()?;
+        for (line, (row, record)) in texts.iter().zip(parsed) {
+            jsonl.write_all(line).map_err(|err| io(&jsonl_tmp, err))?;
+            jsonl.write_all(b"\n").map_err(|err| io(&jsonl_tmp, err))?;
+            csv.write_record(&row).map_err(csv_err)?;
+            failed += usize::from(record.failed());
+            digester.push(record);
+        }
     }
     finish_file(jsonl, &jsonl_tmp)?;
     let csv_file = csv

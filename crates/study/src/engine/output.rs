@@ -4,6 +4,7 @@
 //! Final files are sorted by case index, so their content does not depend on
 //! thread count, scheduling, interruptions or sharding.
 
+use std::collections::BTreeSet;
 use std::fs::{self, File, OpenOptions};
 use std::io::{BufWriter, Write};
 use std::path::{Path, PathBuf};
@@ -287,6 +288,38 @@ fn neutralise(s: &str) -> String {
     match s.chars().next() {
         Some('=' | '+' | '-' | '@' | '\t' | '\r') => format!("'{s}"),
         _ => s.to_string(),
+    }
+}
+
+/// The column names [`flatten`] gives `v`, added to `out` (no cells: the
+/// first pass of the final files only needs the union of the names).
+pub(crate) fn flatten_keys(prefix: &str, v: &Value, out: &mut BTreeSet<String>) {
+    let mut key = |k: String| {
+        if !out.contains(&k) {
+            out.insert(k);
+        }
+    };
+    match v {
+        Value::Object(m) => {
+            for (k, x) in m {
+                if prefix.is_empty() {
+                    flatten_keys(k, x, out);
+                } else {
+                    flatten_keys(&format!("{prefix}.{k}"), x, out);
+                }
+            }
+        }
+        Value::Array(a) if a.len() == 2 && a.iter().all(Value::is_number) => {
+            key(format!("{prefix}.re"));
+            key(format!("{prefix}.im"));
+        }
+        Value::Array(a) if a.len() <= 16 => {
+            for (i, x) in a.iter().enumerate() {
+                flatten_keys(&format!("{prefix}.{i}"), x, out);
+            }
+        }
+        Value::Array(_) => {}
+        _ => key(prefix.to_string()),
     }
 }
 

@@ -185,7 +185,7 @@ pub(crate) fn run<K: Kind>(
         )?;
         (failed_now.into_inner(), None)
     } else {
-        let finalised = write_final(kind, common, &[results], dir)?;
+        let finalised = pool.install(|| write_final(kind, common, &[results], dir))?;
         complete(dir, manifest)?;
         (finalised.failed, Some(finalised.table))
     };
@@ -212,10 +212,19 @@ fn run_case<K: Kind>(
     let outcome = match kind.run(context, shared, variant, &case.item) {
         Err(error) => Outcome::Failed { error },
         Ok(body) => {
-            let value = serde_json::to_value(&body).map_err(|e| {
-                StudyError::Failure(format!("internal: a record does not serialise: {e}"))
-            })?;
-            match first_null(&value, "") {
+            // serde_json writes a non-finite number as null, and bodies hold
+            // no other null; the text check is the cheap test, the walk
+            // over a value names the field (a string holding "null" passes).
+            let text = to_line(&body)?;
+            let bad = if text.contains("null") {
+                let value = serde_json::to_value(&body).map_err(|e| {
+                    StudyError::Failure(format!("internal: a record does not serialise: {e}"))
+                })?;
+                first_null(&value, "")
+            } else {
+                None
+            };
+            match bad {
                 Some(field) => Outcome::Failed {
                     error: format!("the result is not finite: {field} (NaN or infinite)"),
                 },

@@ -14,7 +14,9 @@ use serde_json::Value;
 use super::output::{flatten, write_atomic, RESULTS_CSV, RESULTS_JSONL, SUMMARY};
 use super::record::Record;
 use super::stream::{sorted_entries, Entry, Lines};
-use super::summary::{summary_text, VariantHeader, VariantSummary};
+use super::summary::{
+    summary_text, InfeasibleDesign, InfeasibleDesigns, VariantHeader, VariantSummary,
+};
 use super::table::SummaryTable;
 use crate::error::StudyError;
 use crate::kinds::kind::Kind;
@@ -25,13 +27,15 @@ fn bad_record(e: serde_json::Error) -> StudyError {
 }
 
 /// Feeds sorted records one variant at a time to the kind's digest; returns
-/// every variant's summary (variants without records included).
+/// every feasible variant's summary (variants without records included)
+/// and the infeasible designs.
 pub(crate) struct Digester<'a, K: Kind> {
     kind: &'a K,
     common: &'a Common,
     next_variant: usize,
     group: Vec<Record<K::Body>>,
     done: Vec<VariantSummary<K::Digest>>,
+    infeasible: Vec<InfeasibleDesign>,
 }
 
 impl<'a, K: Kind> Digester<'a, K> {
@@ -43,17 +47,22 @@ impl<'a, K: Kind> Digester<'a, K> {
             next_variant: 0,
             group: Vec::new(),
             done: Vec::new(),
+            infeasible: Vec::new(),
         }
     }
 
     fn flush_through(&mut self, variant: usize) {
-        while self.next_variant <= variant && self.next_variant < self.common.variants.len() {
-            let v = &self.common.variants[self.next_variant];
+        while self.next_variant <= variant && self.next_variant < self.common.variant_count() {
+            let index = self.next_variant;
             let records = std::mem::take(&mut self.group);
-            self.done.push(VariantSummary {
-                header: VariantHeader::of(v, records.len()),
-                digest: self.kind.digest(self.common, v, &records),
-            });
+            if let Some(v) = self.common.variant(index) {
+                self.done.push(VariantSummary {
+                    header: VariantHeader::of(v, records.len()),
+                    digest: self.kind.digest(self.common, v, &records),
+                });
+            } else if let Some(v) = self.common.infeasible_variant(index) {
+                self.infeasible.push(InfeasibleDesign::of(v, records.len()));
+            }
             self.next_variant += 1;
         }
     }
@@ -68,10 +77,10 @@ impl<'a, K: Kind> Digester<'a, K> {
         self.group.push(record);
     }
 
-    /// Every variant's summary.
-    pub fn finish(mut self) -> Vec<VariantSummary<K::Digest>> {
-        self.flush_through(self.common.variants.len());
-        self.done
+    /// Every feasible variant's summary, and the infeasible designs.
+    pub fn finish(mut self) -> (Vec<VariantSummary<K::Digest>>, Vec<InfeasibleDesign>) {
+        self.flush_through(self.common.variant_count());
+        (self.done, self.infeasible)
     }
 }
 
@@ -139,18 +148,26 @@ pub(crate) fn write_final<K: Kind>(
         .into_inner()
         .map_err(|e| StudyError::Request(format!("csv: {e}")))?;
     finish_file(csv_file, &csv_tmp)?;
-    let variants = digester.finish();
+    let (variants, infeasible) = digester.finish();
     let summary = kind.summary(common, variants);
+    let infeasible = InfeasibleDesigns::of(common, infeasible);
     write_atomic(
         &out.join(SUMMARY),
-        summary_text(K::KIND, common, entries.len(), failed, &summary)?.as_bytes(),
+        summary_text(
+            K::KIND,
+            common,
+            entries.len(),
+            failed,
+            &infeasible,
+            &summary,
+        )?
+        .as_bytes(),
     )?;
     rename(&jsonl_tmp, &out.join(RESULTS_JSONL))?;
     rename(&csv_tmp, &out.join(RESULTS_CSV))?;
-    Ok(Finalised {
-        failed,
-        table: kind.table(common, &summary),
-    })
+    let mut table = kind.table(common, &summary);
+    table.notes.extend(infeasible.and_then(|i| i.note()));
+    Ok(Finalised { failed, table })
 }
 
 fn finish_file(w: BufWriter<File>, path: &Path) -> Result<(), StudyError> {
@@ -186,7 +203,7 @@ pub(crate) fn for_figures<K: Kind>(
     for e in &entries {
         digester.push(serde_json::from_slice(lines.get(e)?).map_err(bad_record)?);
     }
-    let summary = kind.summary(common, digester.finish());
+    let summary = kind.summary(common, digester.finish().0);
     let chosen: BTreeSet<usize> = kind.figure_variants(common, &summary).into_iter().collect();
     // Only the chosen variants' records are parsed in full.
     #[derive(serde::Deserialize)]
@@ -201,7 +218,8 @@ pub(crate) fn for_figures<K: Kind>(
             continue;
         }
         let r: Record<K::Body> = serde_json::from_slice(line).map_err(bad_record)?;
-        if !r.failed() {
+        // Failed cases and infeasible designs have nothing to draw.
+        if r.body().is_some() {
             records.push(r);
         }
     }

@@ -17,17 +17,62 @@ pub(crate) struct Case<I> {
     pub item: I,
 }
 
-/// All cases of `kind` over the variants of `common`.
-pub(crate) fn plan<K: Kind>(kind: &K, common: &Common) -> Vec<Case<K::Item>> {
-    let mut cases = Vec::new();
-    for v in &common.variants {
-        for item in kind.items(common, v) {
-            cases.push(Case {
-                index: cases.len(),
-                variant: v.index,
-                item,
-            });
+/// A case of an infeasible design: recorded, not computed.
+#[derive(Debug, Clone, PartialEq)]
+pub(crate) struct InfeasibleCase {
+    /// Position in the plan.
+    pub index: usize,
+    /// Index of the infeasible variant.
+    pub variant: usize,
+    /// What its record says of which case it is ([`Kind::infeasible_cases`]).
+    pub at: serde_json::Map<String, serde_json::Value>,
+}
+
+/// Every case of a study: those to compute and those of infeasible
+/// designs, their indices together 0, 1, ... in plan order.
+#[derive(Debug, Clone)]
+pub(crate) struct Plan<I> {
+    /// The cases of feasible variants, in plan order.
+    pub cases: Vec<Case<I>>,
+    /// The cases of infeasible variants, in plan order.
+    pub infeasible: Vec<InfeasibleCase>,
+}
+
+impl<I> Plan<I> {
+    /// Number of cases.
+    pub fn len(&self) -> usize {
+        self.cases.len() + self.infeasible.len()
+    }
+}
+
+/// All cases of `kind` over the variants of `common` (feasible or not), in
+/// variant order.
+pub(crate) fn plan<K: Kind>(kind: &K, common: &Common) -> Plan<K::Item> {
+    let mut out = Plan {
+        cases: Vec::new(),
+        infeasible: Vec::new(),
+    };
+    let mut next = 0;
+    for index in 0..common.variant_count() {
+        if let Some(v) = common.variant(index) {
+            for item in kind.items(common, v) {
+                out.cases.push(Case {
+                    index: next,
+                    variant: index,
+                    item,
+                });
+                next += 1;
+            }
+        } else {
+            for at in kind.infeasible_cases(common) {
+                out.infeasible.push(InfeasibleCase {
+                    index: next,
+                    variant: index,
+                    at,
+                });
+                next += 1;
+            }
         }
     }
-    cases
+    out
 }

@@ -6,7 +6,7 @@ use std::collections::BTreeMap;
 
 use serde::{Deserialize, Serialize};
 
-use crate::study::common::Variant;
+use crate::study::common::{Infeasibility, InfeasibleVariant, Variant};
 
 /// Version of the record layout this build writes. Version 2 renamed the
 /// overloaded `status` to `drag_status` (regular-wave records),
@@ -39,6 +39,18 @@ impl Header {
     }
 }
 
+impl Header {
+    /// The header of case `case` of the infeasible variant `variant`.
+    pub fn infeasible(case: usize, variant: &InfeasibleVariant) -> Self {
+        Self {
+            case,
+            variant: variant.index,
+            buoy: variant.buoy_name.clone(),
+            parameters: variant.parameters.iter().cloned().collect(),
+        }
+    }
+}
+
 /// One case's record.
 #[derive(Debug, Clone, Serialize, Deserialize)]
 pub(crate) struct Record<B> {
@@ -59,16 +71,48 @@ pub(crate) enum Outcome<B> {
         /// What went wrong.
         error: String,
     },
+    /// The case's design is infeasible (a design-grid point that breaks a
+    /// rule of the model): nothing was computed.
+    Infeasible {
+        /// Always `false`.
+        feasible: NotFeasible,
+        /// The rule the design breaks.
+        infeasible: Infeasibility,
+        /// What says which case of the variant this is (its frequency or
+        /// sea state), as the kind's records name it.
+        #[serde(flatten)]
+        at: serde_json::Map<String, serde_json::Value>,
+    },
     /// The kind's result fields.
     Done(B),
 }
 
+/// The `feasible` field of an infeasible design's record: written `false`,
+/// and only `false` is read.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub(crate) struct NotFeasible;
+
+impl Serialize for NotFeasible {
+    fn serialize<S: serde::Serializer>(&self, s: S) -> Result<S::Ok, S::Error> {
+        s.serialize_bool(false)
+    }
+}
+
+impl<'de> Deserialize<'de> for NotFeasible {
+    fn deserialize<D: serde::Deserializer<'de>>(d: D) -> Result<Self, D::Error> {
+        match bool::deserialize(d)? {
+            false => Ok(NotFeasible),
+            true => Err(serde::de::Error::custom("expected false")),
+        }
+    }
+}
+
 impl<B> Record<B> {
-    /// The body, unless the case failed.
+    /// The body, unless the case failed or its design is infeasible.
     pub fn body(&self) -> Option<&B> {
         match &self.outcome {
             Outcome::Done(b) => Some(b),
-            Outcome::Failed { .. } => None,
+            Outcome::Failed { .. } | Outcome::Infeasible { .. } => None,
         }
     }
 

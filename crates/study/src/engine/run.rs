@@ -13,8 +13,8 @@ use super::context::RunContext;
 use super::finalise::write_final;
 use super::lock::acquire;
 use super::output::*;
-use super::plan::{plan, Case};
-use super::record::{first_null, Header, Outcome, Record, RECORD_VERSION};
+use super::plan::{plan, Case, InfeasibleCase};
+use super::record::{first_null, Header, NotFeasible, Outcome, Record, RECORD_VERSION};
 use super::shard::Shard;
 use super::stream::scan;
 use super::table::SummaryTable;
@@ -97,17 +97,22 @@ pub(crate) fn run<K: Kind>(
 ) -> Result<RunReport, StudyError> {
     let options = job.options;
     let all = plan(kind, common);
-    let mine: Vec<&Case<K::Item>> = all
-        .iter()
-        .filter(|c| options.shard.is_none_or(|s| s.owns(c.index)))
-        .collect();
+    let owns = |index: usize| options.shard.is_none_or(|s| s.owns(index));
+    let mine: Vec<&Case<K::Item>> = all.cases.iter().filter(|c| owns(c.index)).collect();
+    let mine_infeasible: Vec<&InfeasibleCase> =
+        all.infeasible.iter().filter(|c| owns(c.index)).collect();
+    let mine_count = mine.len() + mine_infeasible.len();
     let pool = thread_pool(options.threads)?;
     let dir = &options.out_dir;
     refuse_foreign(dir)?;
     let _lock = acquire(dir)?;
-    let manifest = prepare_dir(dir, job.text, common, all.len(), mine.len(), options)?;
+    let manifest = prepare_dir(dir, job.text, common, all.len(), mine_count, options)?;
     let results = dir.join(RESULTS_JSONL);
-    let owned: std::collections::HashSet<usize> = mine.iter().map(|c| c.index).collect();
+    let owned: std::collections::HashSet<usize> = mine
+        .iter()
+        .map(|c| c.index)
+        .chain(mine_infeasible.iter().map(|c| c.index))
+        .collect();
     let mut done: std::collections::HashSet<usize> = std::collections::HashSet::new();
     for e in scan(&results, 0, true)? {
         if !owned.contains(&e.case) || !done.insert(e.case) {
@@ -127,12 +132,32 @@ pub(crate) fn run<K: Kind>(
         .filter(|c| !done.contains(&c.index))
         .collect();
 
-    job.progress.start(mine.len(), pending.len());
+    let pending_infeasible: Vec<&InfeasibleCase> = mine_infeasible
+        .iter()
+        .copied()
+        .filter(|c| !done.contains(&c.index))
+        .collect();
+
+    job.progress
+        .start(mine_count, pending.len() + pending_infeasible.len());
     let writer = Mutex::new(RecordWriter::open(dir)?);
     let write_error: Mutex<Option<StudyError>> = Mutex::new(None);
     let computed = AtomicUsize::new(0);
     let failed_now = AtomicUsize::new(0);
     let cancel = job.cancel;
+    // The cases of infeasible designs: their records say why, at once.
+    for case in &pending_infeasible {
+        if cancel.load(Ordering::SeqCst) {
+            break;
+        }
+        let line = infeasible_line(common, case)?;
+        writer
+            .lock()
+            .unwrap_or_else(|e| e.into_inner())
+            .append(&line)?;
+        computed.fetch_add(1, Ordering::SeqCst);
+        job.progress.advance();
+    }
     let built = pool.install(|| -> Result<(), StudyError> {
         if pending.is_empty() {
             return Ok(());
@@ -174,7 +199,7 @@ pub(crate) fn run<K: Kind>(
     }
     drop(writer);
     let computed = computed.into_inner();
-    let interrupted = reused + computed < mine.len();
+    let interrupted = reused + computed < mine_count;
     let (failed, table) = if interrupted {
         write_manifest(
             dir,
@@ -190,7 +215,7 @@ pub(crate) fn run<K: Kind>(
         (finalised.failed, Some(finalised.table))
     };
     Ok(RunReport {
-        planned: mine.len(),
+        planned: mine_count,
         reused,
         computed,
         failed,
@@ -207,7 +232,12 @@ fn run_case<K: Kind>(
     shared: &K::Shared,
     case: &Case<K::Item>,
 ) -> Result<(bool, String), StudyError> {
-    let variant = &context.common.variants[case.variant];
+    let variant = context.common.variant(case.variant).ok_or_else(|| {
+        StudyError::Failure(format!(
+            "internal: case {} has no feasible variant {}",
+            case.index, case.variant
+        ))
+    })?;
     let header = Header::new(case.index, variant);
     let outcome = match kind.run(context, shared, variant, &case.item) {
         Err(error) => Outcome::Failed { error },
@@ -225,6 +255,26 @@ fn run_case<K: Kind>(
     };
     let record = Record { header, outcome };
     Ok((record.failed(), to_line(&record)?))
+}
+
+/// The JSON line of an infeasible design's case: the header, `feasible`
+/// false, the rule, and which case it is.
+fn infeasible_line(common: &Common, case: &InfeasibleCase) -> Result<String, StudyError> {
+    let variant = common.infeasible_variant(case.variant).ok_or_else(|| {
+        StudyError::Failure(format!(
+            "internal: case {} has no infeasible variant {}",
+            case.index, case.variant
+        ))
+    })?;
+    let record: Record<()> = Record {
+        header: Header::infeasible(case.index, variant),
+        outcome: Outcome::Infeasible {
+            feasible: NotFeasible,
+            infeasible: variant.reason.clone(),
+            at: case.at.clone(),
+        },
+    };
+    to_line(&record)
 }
 
 /// Most worker threads a run may ask for: far above any machine's cores,

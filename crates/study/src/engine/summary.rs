@@ -7,7 +7,7 @@ use serde::Serialize;
 
 use crate::error::StudyError;
 use crate::file::StudyKind;
-use crate::study::common::{Common, Variant};
+use crate::study::common::{Common, Infeasibility, InfeasibleVariant, Variant};
 
 /// The whole `summary.json`.
 #[derive(Serialize)]
@@ -16,16 +16,20 @@ struct SummaryFile<'a, S> {
     kind: StudyKind,
     case_count: usize,
     errors: usize,
+    #[serde(skip_serializing_if = "Option::is_none")]
+    infeasible_designs: &'a Option<InfeasibleDesigns>,
     #[serde(flatten)]
     body: &'a S,
 }
 
-/// The text of `summary.json`: the shared header, then the kind's summary.
+/// The text of `summary.json`: the shared header (with the infeasible
+/// designs of a design grid, when it has some), then the kind's summary.
 pub(crate) fn summary_text<S: Serialize>(
     kind: StudyKind,
     common: &Common,
     case_count: usize,
     errors: usize,
+    infeasible: &Option<InfeasibleDesigns>,
     summary: &S,
 ) -> Result<String, StudyError> {
     let file = SummaryFile {
@@ -33,11 +37,82 @@ pub(crate) fn summary_text<S: Serialize>(
         kind,
         case_count,
         errors,
+        infeasible_designs: infeasible,
         body: summary,
     };
     Ok(serde_json::to_string_pretty(&file).map_err(|e| {
         StudyError::Failure(format!("internal: the summary does not serialise: {e}"))
     })? + "\n")
+}
+
+/// The infeasible designs of a study's grid in `summary.json`: how many of
+/// all, and each with its rule (none of them is ranked or digested).
+#[derive(Debug, Clone, Serialize)]
+pub(crate) struct InfeasibleDesigns {
+    /// How many designs are infeasible.
+    pub count: usize,
+    /// How many designs (variants) the study has.
+    pub of: usize,
+    /// Each infeasible design, in variant order.
+    pub designs: Vec<InfeasibleDesign>,
+}
+
+impl InfeasibleDesigns {
+    /// The infeasible designs of `common` (`None` when it has none), as the
+    /// digester found them.
+    pub fn of(common: &Common, designs: Vec<InfeasibleDesign>) -> Option<Self> {
+        (!common.infeasible.is_empty()).then(|| Self {
+            count: common.infeasible.len(),
+            of: common.variant_count(),
+            designs,
+        })
+    }
+
+    /// The line under the terminal table: the count and the first rule.
+    pub fn note(&self) -> Option<String> {
+        let first = self.designs.first()?;
+        let at: Vec<String> = first
+            .parameters
+            .iter()
+            .map(|(n, v)| format!("{n} = {v}"))
+            .collect();
+        Some(format!(
+            "infeasible designs: {} of {} (recorded with their rule, not run or ranked); the first, {} at {}: {}",
+            self.count,
+            self.of,
+            first.buoy,
+            at.join(", "),
+            first.infeasible
+        ))
+    }
+}
+
+/// One infeasible design.
+#[derive(Debug, Clone, Serialize)]
+pub(crate) struct InfeasibleDesign {
+    /// Index of the variant.
+    pub variant: usize,
+    /// Its buoy's label.
+    pub buoy: String,
+    /// Its swept parameters.
+    pub parameters: BTreeMap<String, f64>,
+    /// Records of the variant.
+    pub cases: usize,
+    /// The rule it breaks.
+    pub infeasible: Infeasibility,
+}
+
+impl InfeasibleDesign {
+    /// The entry of `v` with `cases` records.
+    pub fn of(v: &InfeasibleVariant, cases: usize) -> Self {
+        Self {
+            variant: v.index,
+            buoy: v.buoy_name.clone(),
+            parameters: v.parameters.iter().cloned().collect(),
+            cases,
+            infeasible: v.reason.clone(),
+        }
+    }
 }
 
 /// A kind's summary that is just every variant's digest.

@@ -60,10 +60,9 @@ pub(crate) fn render<K: Kind>(
 /// A file-name suffix and a title note for variant `v` when a study has
 /// several (buoys or design points); empty for a single variant.
 pub(crate) fn variant_tag(common: &Common, v: usize) -> (String, String) {
-    if common.variants.len() <= 1 {
+    let Some(var) = common.variant(v).filter(|_| common.variant_count() > 1) else {
         return (String::new(), String::new());
-    }
-    let var = &common.variants[v];
+    };
     let mut note = var.buoy_name.clone();
     for (n, x) in &var.parameters {
         note.push_str(&format!(", {n} = {x}"));
@@ -82,7 +81,10 @@ pub(crate) fn by_variant<'r, B>(
 ) -> Vec<(&'r crate::study::common::Variant, Vec<&'r Record<B>>)> {
     let mut groups: Vec<Vec<&Record<B>>> = vec![Vec::new(); common.variants.len()];
     for r in records {
-        if let Some(g) = groups.get_mut(r.header.variant) {
+        let at = common
+            .variants
+            .binary_search_by_key(&r.header.variant, |v| v.index);
+        if let Some(g) = at.ok().and_then(|i| groups.get_mut(i)) {
             g.push(r);
         }
     }

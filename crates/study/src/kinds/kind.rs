@@ -70,6 +70,16 @@ pub(crate) trait Kind: Sized + Send + Sync + 'static {
     /// The items of one variant, in plan order.
     fn items(&self, common: &Common, variant: &Variant) -> Vec<Self::Item>;
 
+    /// The cases of a variant whose design is infeasible (a design-grid
+    /// point that breaks a rule of the model), as many as a feasible
+    /// variant has, in plan order: per case, the fields its record gives to
+    /// say which case it is (a frequency, a sea state), named as the kind's
+    /// records name them. Default: [`Kind::items_per_variant`] cases with
+    /// no such field.
+    fn infeasible_cases(&self, common: &Common) -> Vec<serde_json::Map<String, serde_json::Value>> {
+        vec![serde_json::Map::new(); self.items_per_variant(common)]
+    }
+
     /// What a user should know about how the study file was read (a
     /// normalised table, say); printed by the CLI, kept in the summary where
     /// the kind has one. Default: nothing.

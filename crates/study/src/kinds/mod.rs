@@ -149,7 +149,7 @@ impl Visitor for Validate<'_> {
                 ),
             ));
         }
-        let cases = common.variants.len().saturating_mul(per_variant);
+        let cases = common.variant_count().saturating_mul(per_variant);
         if cases > crate::study::validate::MAX_CASES {
             return Err(self.cx.err(
                 &crate::study::validate::root(),
@@ -157,7 +157,7 @@ impl Visitor for Validate<'_> {
                 format!(
                     "a study may plan <= {} cases ({} variants x {} per variant here): split it into several studies or shards of the grid",
                     crate::study::validate::MAX_CASES,
-                    common.variants.len(),
+                    common.variant_count(),
                     section.items_per_variant(&common)
                 ),
             ));

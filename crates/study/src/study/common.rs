@@ -27,15 +27,93 @@ pub(crate) struct Common {
     pub name: String,
     /// Files the study reads (a `wamit` source's), in the order read.
     pub inputs: Vec<InputFile>,
-    /// Buoy / wave / bound combinations, in file order (design sweeps: buoy
-    /// major, then the parameter grid in row-major order).
+    /// The feasible buoy / wave / bound combinations, in file order (design
+    /// sweeps: buoy major, then the parameter grid in row-major order). A
+    /// variant's [`Variant::index`] counts the infeasible ones too: look a
+    /// variant up by index with [`Common::variant`], not by position.
     pub variants: Vec<Variant>,
+    /// The design-grid points whose design breaks a rule of the model
+    /// (docs/SPEC.md section 12.4), in index order: their cases are
+    /// recorded as infeasible, not run. Empty for a kind without a grid.
+    pub infeasible: Vec<InfeasibleVariant>,
     /// Wave frequencies, rad/s, in file order.
     pub frequencies_rad_s: Vec<f64>,
     /// Coefficient source.
     pub hydro: HydroChoice,
     /// Optimiser settings (method, regime tolerance).
     pub optimiser: Settings,
+}
+
+impl Common {
+    /// Every variant, feasible or not (the plan's variant count).
+    pub fn variant_count(&self) -> usize {
+        self.variants.len() + self.infeasible.len()
+    }
+
+    /// The feasible variant of index `index`, if it is one.
+    pub fn variant(&self, index: usize) -> Option<&Variant> {
+        self.variants
+            .binary_search_by_key(&index, |v| v.index)
+            .ok()
+            .map(|i| &self.variants[i])
+    }
+
+    /// The infeasible variant of index `index`, if it is one.
+    pub fn infeasible_variant(&self, index: usize) -> Option<&InfeasibleVariant> {
+        self.infeasible
+            .binary_search_by_key(&index, |v| v.index)
+            .ok()
+            .map(|i| &self.infeasible[i])
+    }
+}
+
+/// The rule of the model a design breaks, as the model states it: the
+/// field and value when the rule is about one (`buoy.offset_radius_m`,
+/// 4.5), and the rule's text.
+#[derive(Debug, Clone, PartialEq, serde::Serialize, serde::Deserialize)]
+pub(crate) struct Infeasibility {
+    /// The study name of the field the rule is about, e.g.
+    /// `buoy.water_depth_m` (absent for a rule of the whole design, such
+    /// as the static moment balance).
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub field: Option<String>,
+    /// Its value, in the field's unit.
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub value: Option<f64>,
+    /// The rule, e.g. `must be <= radius_m = 3 (the offset mass sits
+    /// inside the hull)`.
+    pub rule: String,
+}
+
+impl std::fmt::Display for Infeasibility {
+    fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
+        match (&self.field, self.value) {
+            (Some(field), Some(v)) => {
+                write!(
+                    f,
+                    "{field} = {}: {}",
+                    spamd_model::error::Shown(v),
+                    self.rule
+                )
+            }
+            (Some(field), None) => write!(f, "{field}: {}", self.rule),
+            _ => f.write_str(&self.rule),
+        }
+    }
+}
+
+/// A design-grid point whose design is infeasible: what its records say
+/// instead of results.
+#[derive(Debug, Clone, PartialEq)]
+pub(crate) struct InfeasibleVariant {
+    /// Its variant index (as a feasible variant's).
+    pub index: usize,
+    /// Label of the buoy in outputs.
+    pub buoy_name: String,
+    /// Swept parameter values of this grid point (name, value).
+    pub parameters: Vec<(String, f64)>,
+    /// The rule it breaks (the first found).
+    pub reason: Infeasibility,
 }
 
 /// One buoy with its wave and tether bounds (one grid point of a design sweep).

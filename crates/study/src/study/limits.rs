@@ -5,19 +5,24 @@
 use spamd_model::limits::{Limits, SeaStatistic};
 use spamd_model::{Buoy, ModelError};
 
-use super::common::GridPoint;
+use super::common::{GridPoint, Infeasibility};
 use super::ctx::{root, Ctx};
+use super::feasible::limits_rule;
 use crate::error::{JsonPath, StudyError};
 use crate::file::parameters::SWEEPABLE_LIMITS;
 use crate::file::{LimitsWire, StatisticWire};
 
-/// The limits of one variant and the sea-state statistic they bound.
+/// The limits of one variant and the sea-state statistic they bound. At a
+/// design-grid point, a margin the buoy has no room for makes the design
+/// infeasible: its rule goes into `broken` (if none is there yet), not into
+/// the errors, and the limits returned are not to be used.
 pub(crate) fn variant_limits(
     cx: &Ctx,
     w: &LimitsWire,
     point: &GridPoint,
     buoy: &Buoy,
     buoy_label: &str,
+    broken: &mut Option<Infeasibility>,
 ) -> Result<(Limits, SeaStatistic), StudyError> {
     let path = root().key("limits");
     let mut w = w.clone();
@@ -82,7 +87,17 @@ pub(crate) fn variant_limits(
         surface_margin_m: margin(w.surface_margin_m),
         bed_margin_m: margin(w.bed_margin_m),
     };
-    let checked = limits.validate(buoy).map_err(|e| match e {
+    let checked = match limits.validate(buoy) {
+        Err(e) if !point.is_empty() => match limits_rule(&e) {
+            Some(reason) => {
+                broken.get_or_insert(reason);
+                Ok(())
+            }
+            None => Err(e),
+        },
+        other => other,
+    };
+    let checked = checked.map_err(|e| match e {
         ModelError::InvalidInput { field, value, rule } => {
             let (field, value) = match field {
                 "max_pitch_rad" => ("max_pitch_deg", value.to_degrees()),

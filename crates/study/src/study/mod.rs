@@ -6,6 +6,7 @@
 mod buoy;
 pub(crate) mod common;
 mod ctx;
+mod feasible;
 mod grid;
 mod limits;
 pub(crate) mod validate;
@@ -51,9 +52,16 @@ impl Study {
         self.kind
     }
 
-    /// Number of variants (buoys times design-grid points).
+    /// Number of variants (buoys times design-grid points), infeasible
+    /// designs included.
     pub fn variant_count(&self) -> usize {
-        self.common.variants.len()
+        self.common.variant_count()
+    }
+
+    /// Number of variants whose design is infeasible (design-grid points
+    /// that break a rule of the model: their cases are recorded, not run).
+    pub fn infeasible_count(&self) -> usize {
+        self.common.infeasible.len()
     }
 
     /// Number of cases the study plans.
@@ -64,7 +72,18 @@ impl Study {
     /// What a user should know about how the file was read (e.g. an
     /// occurrence table normalised from a sum that is not a whole year).
     pub fn warnings(&self) -> Vec<String> {
-        self.section.warnings()
+        let mut out = self.section.warnings();
+        if let Some(first) = self.common.infeasible.first() {
+            out.push(format!(
+                "{} of {} design-grid points are infeasible designs (their cases are recorded with the rule, not run); the first, {} at {}: {}",
+                self.common.infeasible.len(),
+                self.common.variant_count(),
+                first.buoy_name,
+                validate::point_text(&first.parameters),
+                first.reason
+            ));
+        }
+        out
     }
 }
 

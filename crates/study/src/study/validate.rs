@@ -13,8 +13,11 @@ use std::path::Path;
 use spamd_model::hydro::wamit::read_wamit;
 use spamd_model::HydroTable;
 
-use super::common::{Common, GridPoint, InputFile, Layout, Variant};
+use super::common::{
+    Common, GridPoint, Infeasibility, InfeasibleVariant, InputFile, Layout, Variant,
+};
 pub(crate) use super::ctx::{root, Ctx};
+use super::feasible::{buoy_rule, Built};
 use super::limits::variant_limits;
 use crate::error::{JsonPath, StudyError};
 use crate::file::*;
@@ -97,6 +100,7 @@ pub(crate) fn common(cx: &Ctx, w: &CommonFile, layout: &Layout) -> Result<Common
     // those of a study without errors, the only one that runs).
     let mut built = Vec::new();
     for (b, buoy_wire) in w.buoys.iter().enumerate() {
+        let first = built.len();
         for point in &layout.grid {
             built.push(variant(
                 cx,
@@ -109,14 +113,47 @@ pub(crate) fn common(cx: &Ctx, w: &CommonFile, layout: &Layout) -> Result<Common
                 built.len(),
             ));
         }
+        // A buoy none of whose grid points is a feasible design is an error
+        // of the file (nothing of it could run), named by its first rule.
+        let all_infeasible = built[first..]
+            .iter()
+            .all(|r| matches!(r, Ok(Built::Infeasible(_))));
+        if let Some(Ok(Built::Infeasible(v))) = built.get(first).filter(|_| all_infeasible) {
+            let e = cx.err(
+                &root().key("parameters"),
+                format!("buoys[{b}]"),
+                format!(
+                    "{} (at {}): no point of the grid is a feasible design",
+                    v.reason,
+                    point_text(&v.parameters)
+                ),
+            );
+            built[first] = Err(e);
+        }
     }
-    let variants = cx.each(built)?;
+    let (mut variants, mut infeasible) = (Vec::new(), Vec::new());
+    for b in cx.each(built)? {
+        match b {
+            Built::Feasible(v) => variants.push(*v),
+            Built::Infeasible(v) => infeasible.push(v),
+        }
+    }
+    if variants.is_empty() {
+        // Every buoy's points are infeasible: its error is recorded.
+        cx.since(0)?;
+        return Err(cx.err(
+            &root().key("parameters"),
+            "[...]",
+            "no point of the grid is a feasible design",
+        ));
+    }
     let (hydro, inputs) = hydro_choice(cx, &w.hydro, &variants)?;
     cx.ok(check_covers(&hydro, cx, &variants, &frequencies_rad_s));
     Ok(Common {
         name: w.name.clone(),
         inputs,
         variants,
+        infeasible,
         frequencies_rad_s,
         hydro,
         optimiser: Settings {
@@ -245,7 +282,7 @@ fn variant(
     bw: &BuoyWire,
     point: &GridPoint,
     index: usize,
-) -> Result<Variant, StudyError> {
+) -> Result<Built, StudyError> {
     let bpath = root().key("buoys").index(b);
     let mut bw = bw.clone();
     let mut amplitude = w.wave.amplitude_m;
@@ -310,27 +347,30 @@ fn variant(
             root().key("parameters")
         }
     };
+    let parameters: Vec<(String, f64)> = point.iter().map(|(_, n, v)| (n.clone(), *v)).collect();
+    let buoy_name = bw.name.clone().unwrap_or_else(|| match bw.preset {
+        BuoyPresetWire::Spamd => "spamd".into(),
+        BuoyPresetWire::Generic => "generic".into(),
+    });
+    // A grid point that breaks a rule relating its values is an infeasible
+    // design (module `feasible`); without a grid, the buoy is in error.
+    let infeasible = |reason: Infeasibility| {
+        Built::Infeasible(InfeasibleVariant {
+            index,
+            buoy_name: buoy_name.clone(),
+            parameters: parameters.clone(),
+            reason,
+        })
+    };
     let spec = buoy_spec(cx, &bpath, &bw)?;
-    let buoy = Buoy::new(spec, env).map_err(|e| {
-        let desc: Vec<String> = point.iter().map(|(_, n, v)| format!("{n} = {v}")).collect();
-        let (field, value, rule) = match e {
-            ModelError::InvalidInput { field, value, rule } => {
-                (Some(field), value.to_string(), rule)
-            }
-            other => (None, format!("buoys[{b}]"), other.to_string()),
-        };
-        if desc.is_empty() {
-            let at = field.map_or(bpath.clone(), |f| bpath.key(wire_field(f)));
-            cx.err(&at, value, rule)
-        } else {
-            let rule = format!(
-                "{}{rule} (at {})",
-                field.map_or(String::new(), |f| format!("{f}: ")),
-                desc.join(", ")
-            );
-            cx.err(&root().key("parameters"), format!("buoys[{b}]"), rule)
-        }
-    })?;
+    let buoy = match Buoy::new(spec, env) {
+        Ok(buoy) => buoy,
+        Err(e) => match buoy_rule(&e).filter(|_| !point.is_empty()) {
+            Some(reason) => return Ok(infeasible(reason)),
+            None => return Err(buoy_error(cx, &bpath, b, point, e)),
+        },
+    };
+    let mut broken: Option<Infeasibility> = None;
     let generic =
         if layout.compare_generic && matches!(buoy.spec.mass, MassDistribution::Offset { .. }) {
             Some(
@@ -387,34 +427,45 @@ fn variant(
         let at = where_(&opath.key("tether_max_m"));
         let v = cx.ok(cx.positive(&at, v))?;
         if v > room {
-            cx.report(cx.err(
-                &at,
-                v,
-                format!("must be <= {room:.6} m, the room under buoys[{b}] (h - f - r cos alpha)"),
-            ));
+            let rule =
+                format!("must be <= {room:.6} m, the room under buoys[{b}] (h - f - r cos alpha)");
+            if point.is_empty() {
+                cx.report(cx.err(&at, v, rule));
+            } else {
+                broken.get_or_insert(Infeasibility {
+                    field: Some("optimiser.tether_max_m".into()),
+                    value: Some(v),
+                    rule,
+                });
+            }
             return None;
         }
         Some(v)
     });
     if let (Some(lo), Some(hi)) = (lo, hi) {
         if lo >= hi {
-            cx.report(cx.err(
-                &where_(&opath.key("tether_min_m")),
-                lo,
-                format!("must be < tether_max_m = {hi}"),
-            ));
+            let rule = format!("must be < tether_max_m = {hi}");
+            if point.is_empty() {
+                cx.report(cx.err(&where_(&opath.key("tether_min_m")), lo, rule));
+            } else {
+                broken.get_or_insert(Infeasibility {
+                    field: Some("optimiser.tether_min_m".into()),
+                    value: Some(lo),
+                    rule: format!("{rule} (the tether range is empty)"),
+                });
+            }
         }
     }
     let (lo, hi) = (lo.unwrap_or(r), hi.unwrap_or(default_hi));
-    let buoy_name = bw.name.clone().unwrap_or_else(|| match bw.preset {
-        BuoyPresetWire::Spamd => "spamd".into(),
-        BuoyPresetWire::Generic => "generic".into(),
-    });
-    let (limits, statistic) = variant_limits(cx, &w.limits, point, &buoy, &buoy_name)?;
+    let (limits, statistic) = variant_limits(cx, &w.limits, point, &buoy, &buoy_name, &mut broken)?;
     if let Some(g) = &generic {
-        variant_limits(cx, &w.limits, point, g, &format!("{buoy_name} (generic)"))?;
+        let label = format!("{buoy_name} (generic)");
+        variant_limits(cx, &w.limits, point, g, &label, &mut broken)?;
     }
-    Ok(Variant {
+    if let Some(reason) = broken {
+        return Ok(infeasible(reason));
+    }
+    Ok(Built::Feasible(Box::new(Variant {
         index,
         buoy_name,
         buoy,
@@ -422,10 +473,47 @@ fn variant(
         wave,
         tether_min_m: lo,
         tether_max_m: hi,
-        parameters: point.iter().map(|(_, n, v)| (n.clone(), *v)).collect(),
+        parameters,
         limits,
         statistic,
-    })
+    })))
+}
+
+/// The error of a buoy the model refuses: at its field without a grid, at
+/// `parameters` (naming the grid point) with one.
+fn buoy_error(
+    cx: &Ctx,
+    bpath: &JsonPath,
+    b: usize,
+    point: &GridPoint,
+    e: ModelError,
+) -> StudyError {
+    let (field, value, rule) = match e {
+        ModelError::InvalidInput { field, value, rule } => (Some(field), value.to_string(), rule),
+        other => (None, format!("buoys[{b}]"), other.to_string()),
+    };
+    if point.is_empty() {
+        let at = field.map_or(bpath.clone(), |f| bpath.key(wire_field(f)));
+        cx.err(&at, value, rule)
+    } else {
+        let parameters: Vec<(String, f64)> =
+            point.iter().map(|(_, n, v)| (n.clone(), *v)).collect();
+        let rule = format!(
+            "{}{rule} (at {})",
+            field.map_or(String::new(), |f| format!("{f}: ")),
+            point_text(&parameters)
+        );
+        cx.err(&root().key("parameters"), format!("buoys[{b}]"), rule)
+    }
+}
+
+/// A grid point as errors and warnings name it: `name = value, ...`.
+pub(crate) fn point_text(parameters: &[(String, f64)]) -> String {
+    parameters
+        .iter()
+        .map(|(n, v)| format!("{n} = {v}"))
+        .collect::<Vec<_>>()
+        .join(", ")
 }
 
 /// The wire field a model field came from.

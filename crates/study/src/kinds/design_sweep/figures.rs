@@ -453,8 +453,8 @@ fn energy_figures(
     };
     let variants = &common.variants;
     let several_buoys = several_buoys(variants);
-    let best_label = variants
-        .get(best.variant)
+    let best_label = common
+        .variant(best.variant)
         .map_or_else(|| best.buoy.clone(), |v| design_label(v, several_buoys));
     let by_rank: Vec<(f64, f64)> = ranked
         .iter()
@@ -486,8 +486,8 @@ fn energy_figures(
         let by_x: Vec<(f64, f64, usize)> = ranked
             .iter()
             .map(|&(r, e)| {
-                let x = variants
-                    .get(r.variant)
+                let x = common
+                    .variant(r.variant)
                     .and_then(|v| v.parameters.first())
                     .map_or(f64::NAN, |p| p.1);
                 (x, e, r.variant)

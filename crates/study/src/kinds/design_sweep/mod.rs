@@ -147,18 +147,47 @@ impl Kind for DesignSweep {
         }
     }
 
+    fn infeasible_cases(&self, common: &Common) -> Vec<serde_json::Map<String, serde_json::Value>> {
+        let one = |fields: Vec<(&str, serde_json::Value)>| {
+            fields
+                .into_iter()
+                .map(|(k, v)| (k.to_string(), v))
+                .collect::<serde_json::Map<_, _>>()
+        };
+        match &self.objective {
+            Objective::Rcw { .. } => common
+                .frequencies_rad_s
+                .iter()
+                .map(|&w| one(vec![("omega_rad_s", w.into())]))
+                .collect(),
+            Objective::AnnualEnergy(sea) => (0..sea.count())
+                .map(|s| {
+                    let (i, j) = sea.cell(s);
+                    one(vec![
+                        ("sea_state", s.into()),
+                        ("row", i.into()),
+                        ("column", j.into()),
+                        ("hs_m", sea.hs_m[i].into()),
+                        ("period_s", sea.periods_s[j].into()),
+                    ])
+                })
+                .collect(),
+        }
+    }
+
     fn prepare(
         &self,
         run: &RunContext<'_>,
         cases: &[&Case<DesignItem>],
     ) -> Result<DesignShared, StudyError> {
-        let variant = |c: &Case<DesignItem>| &run.common.variants[c.variant];
+        // Only feasible variants' cases are run.
+        let variant = |c: &Case<DesignItem>| run.common.variant(c.variant);
         Ok(match &self.objective {
             Objective::Rcw { trajectory_samples } => {
                 let cases: Vec<_> = cases
                     .iter()
                     .filter_map(|c| match c.item {
-                        DesignItem::Frequency(w) => Some((variant(c), w, None)),
+                        DesignItem::Frequency(w) => Some((variant(c)?, w, None)),
                         DesignItem::SeaState(_) => None,
                     })
                     .collect();
@@ -171,7 +200,7 @@ impl Kind for DesignSweep {
                 let cases: Vec<_> = cases
                     .iter()
                     .filter_map(|c| match c.item {
-                        DesignItem::SeaState(s) => Some((variant(c), s)),
+                        DesignItem::SeaState(s) => Some((variant(c)?, s)),
                         DesignItem::Frequency(_) => None,
                     })
                     .collect();
@@ -266,19 +295,25 @@ impl Kind for DesignSweep {
     }
 
     fn table(&self, common: &Common, summary: &DesignSummary) -> SummaryTable {
-        let designs = common.variants.len();
+        let designs = match common.infeasible.len() {
+            0 => format!("{} designs", common.variant_count()),
+            n => format!(
+                "{} designs ({n} infeasible, not ranked)",
+                common.variant_count()
+            ),
+        };
         match summary {
             DesignSummary::Rcw {
                 variants,
                 ranked_by_band_mean_rcw,
             } => frequency_table(
-                format!("{designs} designs, best band-mean RCW first"),
+                format!("{designs}, best band-mean RCW first"),
                 ranked_by_band_mean_rcw
                     .iter()
-                    .filter_map(|r| variants.get(r.variant)),
+                    .filter_map(|r| variants.iter().find(|v| v.header.variant == r.variant)),
             ),
             DesignSummary::AnnualEnergy(sea) => {
-                sea_table(format!("{designs} designs, best annual energy first"), sea)
+                sea_table(format!("{designs}, best annual energy first"), sea)
             }
         }
     }

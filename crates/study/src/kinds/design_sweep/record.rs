@@ -134,6 +134,15 @@ pub(crate) fn select<T: Clone>(
                 Outcome::Failed { error } => Outcome::Failed {
                     error: error.clone(),
                 },
+                Outcome::Infeasible {
+                    feasible,
+                    infeasible,
+                    at,
+                } => Outcome::Infeasible {
+                    feasible: *feasible,
+                    infeasible: infeasible.clone(),
+                    at: at.clone(),
+                },
                 Outcome::Done(b) => Outcome::Done(pick(b)?.clone()),
             };
             Some(Record {

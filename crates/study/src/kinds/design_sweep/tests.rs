@@ -95,7 +95,7 @@ fn check(text: &str) {
         common,
         hydro: &hydro,
     };
-    let all = plan(&kind, common);
+    let all = plan(&kind, common).cases;
     assert_eq!(all.len(), 12);
     let unshared = DesignShared::default();
     let alone = bodies(&kind, &run, &unshared, &all.iter().collect::<Vec<_>>());

@@ -245,12 +245,13 @@ pub(crate) fn render(
     _summary: &FrequencySummary,
     figures: &mut Figures,
 ) -> Result<(), StudyError> {
-    for v in 0..common.variants.len() {
+    for var in &common.variants {
+        let v = var.index;
         let recs = variant_bodies(records, v);
         if recs.is_empty() {
             continue;
         }
-        let sweep = Sweep::new(recs, &common.variants[v]);
+        let sweep = Sweep::new(recs, var);
         let (suffix, note) = variant_tag(common, v);
         let name = &common.name;
         figures.emit(

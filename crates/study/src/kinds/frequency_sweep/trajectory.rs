@@ -158,7 +158,8 @@ pub(crate) fn render(
     records: &[Record<OptimumBody>],
     figures: &mut Figures,
 ) -> Result<(), StudyError> {
-    for v in 0..common.variants.len() {
+    for var in &common.variants {
+        let v = var.index;
         let (suffix, note) = variant_tag(common, v);
         let mut recs = variant_bodies(records, v);
         recs.sort_by(|a, b| {
@@ -177,7 +178,7 @@ pub(crate) fn render(
                 .generic
                 .as_ref()
                 .filter(|g| g.evaluation.trajectory_t_x_z_theta.is_some());
-            let radius_m = common.variants[v].buoy.spec.radius_m;
+            let radius_m = var.buoy.spec.radius_m;
             let motion = 1.35 * g.map_or(0.0, reach).max(reach(spamd)).max(1e-6);
             // The hull to scale where the motion stays readable beside it
             // (a path under a quarter of the radius would be a dot):
@@ -196,7 +197,7 @@ pub(crate) fn render(
                 p.notes.extend(hull_note.clone());
                 // Its heave decouples: the surge drawn belongs to whatever
                 // L the optimiser stopped at.
-                if common.variants[v]
+                if var
                     .generic
                     .as_ref()
                     .is_some_and(power_independent_of_tether)

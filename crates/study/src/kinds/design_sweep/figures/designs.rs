@@ -30,7 +30,8 @@ impl Admissibility {
         records: &[Record<B>],
         of: impl Fn(&B) -> (bool, &[LimitName]),
     ) -> Self {
-        let mut bad = vec![None; common.variants.len()];
+        // By variant index (infeasible designs, never drawn, included).
+        let mut bad = vec![None; common.variant_count()];
         let mut names = Vec::new();
         for r in records {
             let (Some(b), Some(slot)) = (r.body(), bad.get_mut(r.header.variant)) else {

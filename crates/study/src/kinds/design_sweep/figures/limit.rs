@@ -113,9 +113,9 @@ fn objective_panel(
         let mut pts: Vec<(f64, f64)> = vs
             .iter()
             .map(|&v| {
-                let x = common.variants[v]
-                    .parameters
-                    .get(k)
+                let x = common
+                    .variant(v)
+                    .and_then(|var| var.parameters.get(k))
                     .map_or(f64::NAN, |p| p.1);
                 let y = (lines.y)(v).unwrap_or(f64::NAN);
                 crosses.push((x, y, v));

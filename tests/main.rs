@@ -6,6 +6,7 @@ mod support;
 mod cli_design;
 mod evaluate;
 mod hydro_sources;
+mod infeasible;
 mod optimise;
 mod paper;
 mod regress;

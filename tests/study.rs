@@ -7,13 +7,13 @@ use std::time::{Duration, Instant};
 
 use crate::support::{assert_input_error, example_studies, repo, spamd, write_json};
 
-fn tmp(name: &str) -> PathBuf {
+pub(crate) fn tmp(name: &str) -> PathBuf {
     let dir = std::env::temp_dir().join(format!("spamd-it-{}-{name}", std::process::id()));
     let _ = fs::remove_dir_all(&dir);
     dir
 }
 
-fn run_ok(args: &[&str]) {
+pub(crate) fn run_ok(args: &[&str]) {
     let out = spamd(args);
     assert!(
         out.status.success(),
@@ -23,7 +23,7 @@ fn run_ok(args: &[&str]) {
 }
 
 /// The files a run leaves, with manifest timestamps blanked.
-fn snapshot(dir: &Path) -> Vec<(String, String)> {
+pub(crate) fn snapshot(dir: &Path) -> Vec<(String, String)> {
     let mut files: Vec<(String, String)> = fs::read_dir(dir)
         .unwrap()
         .map(|e| e.unwrap().path())
@@ -404,7 +404,7 @@ fn default_tether_range_fits_the_generic_counterpart_too() {
 
 /// The record layout this build writes (docs/OUTPUTS.md section 2).
 fn spamd_study_record_version() -> u64 {
-    3
+    4
 }
 
 #[test]

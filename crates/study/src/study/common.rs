@@ -33,7 +33,7 @@ pub(crate) struct Common {
     /// variant up by index with [`Common::variant`], not by position.
     pub variants: Vec<Variant>,
     /// The design-grid points whose design breaks a rule of the model
-    /// (docs/SPEC.md section 12.4), in index order: their cases are
+    /// (docs/SPEC.md section 8.6), in index order: their cases are
     /// recorded as infeasible, not run. Empty for a kind without a grid.
     pub infeasible: Vec<InfeasibleVariant>,
     /// Wave frequencies, rad/s, in file order.

@@ -1,5 +1,5 @@
 //! Which broken rules make a design-grid point an infeasible design rather
-//! than an error of the study file (docs/SPEC.md section 12.4).
+//! than an error of the study file (docs/SPEC.md section 8.6).
 //!
 //! A value outside its own range (non-finite, <= 0, a weight-to-buoyancy
 //! ratio >= 1, ...) is wrong whatever the other values are: an input error.

@@ -102,6 +102,15 @@ impl std::fmt::Display for Infeasibility {
     }
 }
 
+/// A grid point as errors and warnings name it: `name = value, ...`.
+pub(crate) fn point_text(parameters: &[(String, f64)]) -> String {
+    parameters
+        .iter()
+        .map(|(n, v)| format!("{n} = {v}"))
+        .collect::<Vec<_>>()
+        .join(", ")
+}
+
 /// A design-grid point whose design is infeasible: what its records say
 /// instead of results.
 #[derive(Debug, Clone, PartialEq)]

@@ -7,7 +7,7 @@ use spamd_model::{Buoy, ModelError};
 
 use super::common::{GridPoint, Infeasibility};
 use super::ctx::{root, Ctx};
-use super::feasible::limits_rule;
+use super::design_rules::limits_rule;
 use crate::error::{JsonPath, StudyError};
 use crate::file::parameters::SWEEPABLE_LIMITS;
 use crate::file::{LimitsWire, StatisticWire};

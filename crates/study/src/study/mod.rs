@@ -6,7 +6,7 @@
 mod buoy;
 pub(crate) mod common;
 mod ctx;
-mod feasible;
+mod design_rules;
 mod grid;
 mod limits;
 pub(crate) mod validate;
@@ -18,6 +18,7 @@ use crate::error::StudyError;
 use crate::kinds::{Erased, StudyKind};
 
 pub use buoy::parse_buoy;
+use common::point_text;
 pub(crate) use common::{Common, Layout, Variant};
 pub(crate) use grid::parameter_grid;
 pub(crate) use validate::{common, designs, root, values, Ctx};
@@ -79,7 +80,7 @@ impl Study {
                 self.common.infeasible.len(),
                 self.common.variant_count(),
                 first.buoy_name,
-                validate::point_text(&first.parameters),
+                point_text(&first.parameters),
                 first.reason
             ));
         }

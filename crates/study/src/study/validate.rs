@@ -14,10 +14,10 @@ use spamd_model::hydro::wamit::read_wamit;
 use spamd_model::HydroTable;
 
 use super::common::{
-    Common, GridPoint, Infeasibility, InfeasibleVariant, InputFile, Layout, Variant,
+    point_text, Common, GridPoint, Infeasibility, InfeasibleVariant, InputFile, Layout, Variant,
 };
 pub(crate) use super::ctx::{root, Ctx};
-use super::feasible::{buoy_rule, Built};
+use super::design_rules::{buoy_rule, Built};
 use super::limits::variant_limits;
 use crate::error::{JsonPath, StudyError};
 use crate::file::*;
@@ -353,7 +353,7 @@ fn variant(
         BuoyPresetWire::Generic => "generic".into(),
     });
     // A grid point that breaks a rule relating its values is an infeasible
-    // design (module `feasible`); without a grid, the buoy is in error.
+    // design (module `design_rules`); without a grid, the buoy is in error.
     let infeasible = |reason: Infeasibility| {
         Built::Infeasible(InfeasibleVariant {
             index,
@@ -505,15 +505,6 @@ fn buoy_error(
         );
         cx.err(&root().key("parameters"), format!("buoys[{b}]"), rule)
     }
-}
-
-/// A grid point as errors and warnings name it: `name = value, ...`.
-pub(crate) fn point_text(parameters: &[(String, f64)]) -> String {
-    parameters
-        .iter()
-        .map(|(n, v)| format!("{n} = {v}"))
-        .collect::<Vec<_>>()
-        .join(", ")
 }
 
 /// The wire field a model field came from.

@@ -372,11 +372,19 @@ fn pair_maps(
                     .collect()
             })
             .collect();
-        let note = if flags.iter().flatten().any(|f| f.inadmissible) {
-            format!("red hatch: the best design is {}", bad.label())
-        } else {
-            String::new()
-        };
+        let mut notes = Vec::new();
+        if flags.iter().flatten().any(|f| f.inadmissible) {
+            notes.push(format!("red hatch: the best design is {}", bad.label()));
+        }
+        if cells.iter().flatten().any(Option::is_none) && !common.infeasible.is_empty() {
+            // Infeasible designs have no value: their cells stay blank.
+            notes.push(format!(
+                "blank: no feasible design ({} of {} designs are infeasible)",
+                common.infeasible.len(),
+                common.variant_count()
+            ));
+        }
+        let note = notes.join("; ");
         let top = cells
             .iter()
             .flatten()

@@ -11,8 +11,10 @@ use crate::study::common::{Infeasibility, InfeasibleVariant, Variant};
 /// Version of the record layout this build writes. Version 2 renamed the
 /// overloaded `status` to `drag_status` (regular-wave records),
 /// `simulation_status` (time-domain records) and `error` (failed cases);
-/// version 3 calls the sea-state RCW `rcw` (was `capture_width_ratio`).
-pub const RECORD_VERSION: u32 = 3;
+/// version 3 calls the sea-state RCW `rcw` (was `capture_width_ratio`);
+/// version 4 adds the records of infeasible designs (`"feasible": false`
+/// and the rule in `infeasible`), which older builds cannot read.
+pub const RECORD_VERSION: u32 = 4;
 
 /// Fields every record starts with.
 #[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]

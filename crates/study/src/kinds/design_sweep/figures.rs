@@ -372,11 +372,19 @@ fn pair_maps(
                     .collect()
             })
             .collect();
-        let note = if flags.iter().flatten().any(|f| f.inadmissible) {
-            format!("red hatch: the best design is {}", bad.label())
-        } else {
-            String::new()
-        };
+        let mut notes = Vec::new();
+        if flags.iter().flatten().any(|f| f.inadmissible) {
+            notes.push(format!("red hatch: the best design is {}", bad.label()));
+        }
+        if cells.iter().flatten().any(Option::is_none) && !common.infeasible.is_empty() {
+            // Infeasible designs have no value: their cells stay blank.
+            notes.push(format!(
+                "blank: no feasible design ({} of {} designs are infeasible)",
+                common.infeasible.len(),
+                common.variant_count()
+            ));
+        }
+        let note = notes.join("; ");
         let top = cells
             .iter()
             .flatten()
@@ -453,8 +461,8 @@ fn energy_figures(
     };
     let variants = &common.variants;
     let several_buoys = several_buoys(variants);
-    let best_label = variants
-        .get(best.variant)
+    let best_label = common
+        .variant(best.variant)
         .map_or_else(|| best.buoy.clone(), |v| design_label(v, several_buoys));
     let by_rank: Vec<(f64, f64)> = ranked
         .iter()
@@ -486,8 +494,8 @@ fn energy_figures(
         let by_x: Vec<(f64, f64, usize)> = ranked
             .iter()
             .map(|&(r, e)| {
-                let x = variants
-                    .get(r.variant)
+                let x = common
+                    .variant(r.variant)
                     .and_then(|v| v.parameters.first())
                     .map_or(f64::NAN, |p| p.1);
                 (x, e, r.variant)

@@ -14,7 +14,7 @@
 //!   Newton step over
 //!   (K, B) from the better of the closed-form regular-wave match at the
 //!   component of largest amplitude and the previous length's (K, B); then
-//!   full (K, B, L) Newton refinements ([`crate::search::newton`]) from the
+//!   full (K, B, L) Newton refinements (the search core's damped Newton) from the
 //!   best [`SeaStateSettings::refine_starts`] scan points (local maxima of
 //!   the scan first);
 //! - inside the search the spectral drag fixed point is warm-started from the

@@ -2,6 +2,7 @@
 //! resume, shards and merge, and `summary.json`'s shared header. It is
 //! generic over [`crate::kinds::Kind`] and names no kind.
 
+mod case;
 pub(crate) mod context;
 mod finalise;
 mod lock;
@@ -16,11 +17,12 @@ mod stream;
 pub(crate) mod summary;
 pub(crate) mod table;
 
+pub(crate) use case::Case;
 pub(crate) use context::RunContext;
 pub(crate) use finalise::for_figures;
 pub(crate) use memo::{Memo, MemoKey};
 pub(crate) use merge::{merge, shard_manifests, MergeJob};
-pub(crate) use plan::{plan, Case};
+pub(crate) use plan::plan;
 pub use record::RECORD_VERSION;
 pub(crate) use record::{Outcome, Record};
 pub(crate) use run::{run, Job};

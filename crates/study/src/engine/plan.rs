@@ -3,19 +3,9 @@
 //! one thread and is the same on every machine, so case indices identify
 //! work across runs, resumes and shards.
 
+pub(crate) use super::case::Case;
 use crate::kinds::kind::Kind;
 use crate::study::common::Common;
-
-/// One unit of work.
-#[derive(Debug, Clone, Copy, PartialEq)]
-pub(crate) struct Case<I> {
-    /// Position in the plan: the identity of the case.
-    pub index: usize,
-    /// Index into [`Common::variants`].
-    pub variant: usize,
-    /// What to compute.
-    pub item: I,
-}
 
 /// A case of an infeasible design: recorded, not computed.
 #[derive(Debug, Clone, PartialEq)]

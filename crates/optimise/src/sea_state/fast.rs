@@ -253,11 +253,8 @@ pub(crate) type Work = Vec<Reduced>;
 #[cfg(test)]
 mod tests {
     use proptest::prelude::*;
-    use spamd_model::sea::{
-        discretise, FrequencyGrid, Normalisation, ParametricSpectrum, PeriodKind, SeaDragSettings,
-        SeaSystem, Spectrum, SpectrumShape,
-    };
-    use spamd_model::{BuoySpec, Environment, HydroSource, HydroTable};
+    use spamd_model::sea::{SeaDragSettings, SeaSystem};
+    use spamd_model::{BuoySpec, Environment};
 
     use super::*;
 
@@ -265,23 +262,7 @@ mod tests {
         let spec = BuoySpec::paper_spamd();
         let spec = if generic { spec.generic() } else { spec };
         let buoy = Buoy::new(spec, Environment::default()).unwrap();
-        let s = Spectrum::Parametric(
-            ParametricSpectrum::new(
-                SpectrumShape::Jonswap { gamma: 3.3 },
-                2.0,
-                10.0,
-                PeriodKind::Peak,
-            )
-            .unwrap(),
-        );
-        let grid = FrequencyGrid::uniform(0.3, 1.9, 24).unwrap();
-        let sea = discretise(&s, &grid, Normalisation::AsIs).unwrap();
-        let t = HydroTable::paper_panel();
-        let h = sea
-            .omegas_rad_s()
-            .iter()
-            .map(|&w| t.coefficients(w).unwrap())
-            .collect();
+        let (sea, h) = crate::sea_state::tests::sea(2.0, 10.0, 24);
         (buoy, sea, h)
     }
 

@@ -13,7 +13,9 @@ fn generic() -> Buoy {
     Buoy::new(BuoySpec::paper_spamd().generic(), Environment::default()).unwrap()
 }
 
-fn sea(hs: f64, tp: f64, n: usize) -> (DiscreteSea, Vec<HydroCoefficients>) {
+/// JONSWAP (gamma 3.3) on `n` equal bins over 0.3-2 rad/s with the paper
+/// panel table's coefficients (shared by the sea-state unit tests).
+pub(crate) fn sea(hs: f64, tp: f64, n: usize) -> (DiscreteSea, Vec<HydroCoefficients>) {
     let s = Spectrum::Parametric(
         ParametricSpectrum::new(
             SpectrumShape::Jonswap { gamma: 3.3 },

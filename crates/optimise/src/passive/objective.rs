@@ -133,13 +133,12 @@ impl PowerModel {
 
     /// The impedance with PTO (K, B) added, drag excluded.
     pub fn with_pto(&self, sys: &LengthSystem, k_n_m: f64, b_n_s_m: f64) -> Matrix3<Complex> {
-        let zp = Complex::new(b_n_s_m, -k_n_m / self.hydro.omega_rad_s);
-        let l = self.lever_m;
         let mut z = sys.impedance;
-        z[(1, 1)] += zp;
-        z[(1, 2)] += zp * l;
-        z[(2, 1)] += zp * l;
-        z[(2, 2)] += zp * (l * l);
+        add_pto(
+            &mut z,
+            Complex::new(b_n_s_m, -k_n_m / self.hydro.omega_rad_s),
+            self.lever_m,
+        );
         z
     }
 
@@ -204,25 +203,12 @@ impl PowerModel {
         if !(amp[0] > 0.0 && amp[0].is_finite() && amp[1] > 0.0 && amp[1].is_finite()) {
             *amp = [1.0, 1.0];
         }
-        let zpp = z[(2, 2)];
-        let coupling = z[(0, 2)].norm().max(z[(1, 2)].norm());
-        if !(zpp.norm() >= PITCH_PIVOT_RATIO * coupling && zpp.norm() > 0.0) {
+        let Some(red) = PitchEliminated::new(z, force) else {
             return self.drag_solve_full(z, force, amp);
-        }
-        // Z_r = Z_aa - Z_ap Z_pp^-1 Z_pa, F_r = F_a - Z_ap Z_pp^-1 F_p.
-        let inv_pp = zpp.inv();
-        let (c0, c1) = (z[(0, 2)] * inv_pp, z[(1, 2)] * inv_pp);
-        let r00 = z[(0, 0)] - c0 * z[(2, 0)];
-        let r01 = z[(0, 1)] - c0 * z[(2, 1)];
-        let r10 = z[(1, 0)] - c1 * z[(2, 0)];
-        let r11 = z[(1, 1)] - c1 * z[(2, 1)];
-        let f0 = force[0] - c0 * force[2];
-        let f1 = force[1] - c1 * force[2];
-        // Velocity of the full system from the reduced (surge, heave) one.
-        let full = |u0: Complex, u1: Complex| {
-            let u2 = (force[2] - z[(2, 0)] * u0 - z[(2, 1)] * u1) * inv_pp;
-            Vector3::new(u0, u1, u2)
         };
+        let ([r00, r01, r10, r11], [f0, f1]) = (red.r, red.f);
+        // Velocity of the full system from the reduced (surge, heave) one.
+        let full = |u0: Complex, u1: Complex| Vector3::new(u0, u1, red.pitch(u0, u1));
         for _ in 0..DRAG_MAX_ITER {
             let a = r00 + s * amp[0];
             let d = r11 + s * amp[1];
@@ -344,9 +330,70 @@ impl Objective for WarmPower<'_> {
     }
 }
 
+/// Adds a PTO of impedance `zp` = B - j K / omega on the tether
+/// coordinate (Jacobian (0, 1, `lever_m`)) to the impedance `z`.
+#[inline]
+pub(crate) fn add_pto(z: &mut Matrix3<Complex>, zp: Complex, lever_m: f64) {
+    let l = lever_m;
+    z[(1, 1)] += zp;
+    z[(1, 2)] += zp * l;
+    z[(2, 1)] += zp * l;
+    z[(2, 2)] += zp * (l * l);
+}
+
+/// A 3x3 impedance with pitch eliminated (a Schur complement on the pitch
+/// pivot): drag acts on surge and heave only, so the drag fixed points
+/// solve 2x2 systems.
+#[derive(Debug, Clone, Copy)]
+pub(crate) struct PitchEliminated {
+    /// Z_r = Z_aa - Z_ap Z_pp^-1 Z_pa, row-major (00, 01, 10, 11).
+    pub r: [Complex; 4],
+    /// F_r = F_a - Z_ap Z_pp^-1 F_p.
+    pub f: [Complex; 2],
+    inv_pp: Complex,
+    z_p: [Complex; 2],
+    f_p: Complex,
+}
+
+impl PitchEliminated {
+    /// `None` when the pitch pivot is too small for stable elimination
+    /// (threshold pivoting: |Z_pp| < 0.1 max |Z_ap|, or Z_pp = 0).
+    #[inline]
+    pub fn new(z: &Matrix3<Complex>, force: &Vector3<Complex>) -> Option<Self> {
+        let zpp = z[(2, 2)];
+        let coupling = z[(0, 2)].norm_sqr().max(z[(1, 2)].norm_sqr());
+        let pivot = zpp.norm_sqr();
+        if !(pivot >= PITCH_PIVOT_RATIO * PITCH_PIVOT_RATIO * coupling && pivot > 0.0) {
+            return None;
+        }
+        let inv_pp = zpp.inv();
+        let (c0, c1) = (z[(0, 2)] * inv_pp, z[(1, 2)] * inv_pp);
+        Some(Self {
+            r: [
+                z[(0, 0)] - c0 * z[(2, 0)],
+                z[(0, 1)] - c0 * z[(2, 1)],
+                z[(1, 0)] - c1 * z[(2, 0)],
+                z[(1, 1)] - c1 * z[(2, 1)],
+            ],
+            f: [force[0] - c0 * force[2], force[1] - c1 * force[2]],
+            inv_pp,
+            z_p: [z[(2, 0)], z[(2, 1)]],
+            f_p: force[2],
+        })
+    }
+
+    /// The pitch velocity of the surge and heave velocities `u0`, `u1`:
+    /// (F_p - Z_p0 u0 - Z_p1 u1) / Z_pp.
+    #[inline]
+    pub fn pitch(&self, u0: Complex, u1: Complex) -> Complex {
+        (self.f_p - self.z_p[0] * u0 - self.z_p[1] * u1) * self.inv_pp
+    }
+}
+
 /// The Newton step U += (I - J)^-1 r on F(U) = |u(b(U))| - U, or the
 /// paper's under-relaxed step if it would leave U > 0 (or is singular).
-fn newton_or_relax(jac: Matrix2<f64>, r: Vector2<f64>, g: [f64; 2], amp: &mut [f64; 2]) {
+#[inline]
+pub(crate) fn newton_or_relax(jac: Matrix2<f64>, r: Vector2<f64>, g: [f64; 2], amp: &mut [f64; 2]) {
     let a = Matrix2::identity() - jac;
     if let Some(d) = a.try_inverse().map(|ai| ai * r) {
         let cand = [amp[0] + d[0], amp[1] + d[1]];

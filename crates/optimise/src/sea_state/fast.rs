@@ -21,13 +21,11 @@
 //! evaluation.
 
 use nalgebra::{Matrix2, Vector2};
+
+use crate::passive::objective::{add_pto, newton_or_relax, PitchEliminated};
 use spamd_model::response::LinearSystem;
 use spamd_model::sea::{DiscreteSea, SeaDragModel, SeaDragSettings, STOCHASTIC_DRAG_FACTOR};
 use spamd_model::{Buoy, Complex, HydroCoefficients, PtoSettings};
-
-/// Threshold pivoting of the pitch elimination (as the regular-wave
-/// objective): |Z_pp| >= 0.1 max |Z_ap|.
-const PITCH_PIVOT_RATIO: f64 = 0.1;
 
 /// Everything about a buoy in a sea that does not depend on the design.
 pub(crate) struct SeaModel<'a> {
@@ -46,17 +44,6 @@ pub(crate) struct SeaLength {
     /// Nominal tether length, m.
     pub tether_length_m: f64,
     systems: Vec<LinearSystem>,
-}
-
-/// One component reduced to (surge, heave) for one design.
-#[derive(Debug, Clone, Copy)]
-pub(crate) struct Reduced {
-    r: [Complex; 4],
-    f: [Complex; 2],
-    /// Pitch from (surge, heave): u_p = (f_p - z_p0 u_0 - z_p1 u_1) / z_pp.
-    inv_pp: Complex,
-    z_p: [Complex; 2],
-    f_p: Complex,
 }
 
 impl<'a> SeaModel<'a> {
@@ -122,7 +109,7 @@ impl<'a> SeaModel<'a> {
         k_n_m: f64,
         b_n_s_m: f64,
         warm: &mut [f64; 2],
-        work: &mut Vec<Reduced>,
+        work: &mut Work,
     ) -> Option<(f64, bool)> {
         self.reduce(sys, k_n_m, b_n_s_m, work)?;
         let s = self.drag_scale_kg_m;
@@ -146,17 +133,8 @@ impl<'a> SeaModel<'a> {
             if !(sigma[0].is_finite() && sigma[1].is_finite()) {
                 return None;
             }
-            // Newton on F(x) = sigma(x) - x: x += (I - J)^-1 r.
-            let a = Matrix2::identity() - jac * s;
-            let step = a.try_inverse().map(|ai| ai * r);
-            let cand = step.map(|d| [x[0] + d[0], x[1] + d[1]]);
-            x = match cand {
-                Some(c) if c.iter().all(|v| v.is_finite() && *v > 0.0) => c,
-                _ => [
-                    (0.5 * (x[0] + sigma[0])).max(1e-300),
-                    (0.5 * (x[1] + sigma[1])).max(1e-300),
-                ],
-            };
+            // Newton on F(x) = sigma(x) - x, d sigma / dx = s d sigma / dd.
+            newton_or_relax(jac * s, r, sigma, &mut x);
         }
         let (p, sigma, _) = self.sweep(work, [s * x[0], s * x[1]], b_n_s_m)?;
         *warm = sigma;
@@ -164,37 +142,12 @@ impl<'a> SeaModel<'a> {
     }
 
     /// Adds the PTO to every component and eliminates pitch into `work`.
-    fn reduce(&self, sys: &SeaLength, k: f64, b: f64, work: &mut Vec<Reduced>) -> Option<()> {
+    fn reduce(&self, sys: &SeaLength, k: f64, b: f64, work: &mut Work) -> Option<()> {
         work.clear();
-        let l = self.lever_m;
         for s in &sys.systems {
-            let zp = Complex::new(b, -k / s.omega_rad_s);
             let mut z = s.impedance;
-            z[(1, 1)] += zp;
-            z[(1, 2)] += zp * l;
-            z[(2, 1)] += zp * l;
-            z[(2, 2)] += zp * (l * l);
-            let zpp = z[(2, 2)];
-            let coupling = z[(0, 2)].norm_sqr().max(z[(1, 2)].norm_sqr()).sqrt();
-            let pivot = zpp.norm_sqr().sqrt();
-            if !(pivot >= PITCH_PIVOT_RATIO * coupling && pivot > 0.0) {
-                return None;
-            }
-            let inv_pp = zpp.inv();
-            let (c0, c1) = (z[(0, 2)] * inv_pp, z[(1, 2)] * inv_pp);
-            let f = s.force;
-            work.push(Reduced {
-                r: [
-                    z[(0, 0)] - c0 * z[(2, 0)],
-                    z[(0, 1)] - c0 * z[(2, 1)],
-                    z[(1, 0)] - c1 * z[(2, 0)],
-                    z[(1, 1)] - c1 * z[(2, 1)],
-                ],
-                f: [f[0] - c0 * f[2], f[1] - c1 * f[2]],
-                inv_pp,
-                z_p: [z[(2, 0)], z[(2, 1)]],
-                f_p: f[2],
-            });
+            add_pto(&mut z, Complex::new(b, -k / s.omega_rad_s), self.lever_m);
+            work.push(PitchEliminated::new(&z, &s.force)?);
         }
         Some(())
     }
@@ -203,7 +156,7 @@ impl<'a> SeaModel<'a> {
     /// the mean power, (sigma_x, sigma_z) and d sigma_i / d d_k.
     fn sweep(
         &self,
-        work: &[Reduced],
+        work: &[PitchEliminated],
         d: [f64; 2],
         b: f64,
     ) -> Option<(f64, [f64; 2], Matrix2<f64>)> {
@@ -225,7 +178,7 @@ impl<'a> SeaModel<'a> {
                 w[0][0] * c.f[0] + w[0][1] * c.f[1],
                 w[1][0] * c.f[0] + w[1][1] * c.f[1],
             ];
-            let up = (c.f_p - c.z_p[0] * u[0] - c.z_p[1] * u[1]) * c.inv_pp;
+            let up = c.pitch(u[0], u[1]);
             p += 0.5 * b * (u[1] + up * self.lever_m).norm_sqr();
             for i in 0..2 {
                 v[i] += 0.5 * u[i].norm_sqr();
@@ -248,7 +201,7 @@ impl<'a> SeaModel<'a> {
 }
 
 /// Scratch space of [`SeaModel::power`].
-pub(crate) type Work = Vec<Reduced>;
+pub(crate) type Work = Vec<PitchEliminated>;
 
 #[cfg(test)]
 mod tests {

@@ -118,8 +118,8 @@ pub(crate) fn frozen_drag_seed(
     let omega = model.omega_rad_s();
     let rounds = if model.drag_on() { 12 } else { 1 };
     let mut kb = None;
+    // (amplitudes, residuals |u| - amp) of the previous round.
     let mut previous: Option<([f64; 2], [f64; 2])> = None;
-    let mut last = [(0.0, 0.0); 2];
     for _ in 0..rounds {
         let mut z = sys.impedance;
         if model.drag_on() {
@@ -149,20 +149,20 @@ pub(crate) fn frozen_drag_seed(
         // The plain iteration amp <- |u| oscillates (slope near -1 at
         // resonance): a secant step per amplitude on r = |u| - amp, from
         // the previous round, else the paper's half step.
+        let before = *amp;
+        let r = [next[0] - amp[0], next[1] - amp[1]];
         for i in 0..2 {
-            let r = next[i] - amp[i];
             let step = match previous {
                 Some((pa, pr)) if (amp[i] - pa[i]) != 0.0 => {
-                    let slope = (r - pr[i]) / (amp[i] - pa[i]);
+                    let slope = (r[i] - pr[i]) / (amp[i] - pa[i]);
                     if slope < -0.2 {
-                        -r / slope
+                        -r[i] / slope
                     } else {
-                        0.5 * r
+                        0.5 * r[i]
                     }
                 }
-                _ => 0.5 * r,
+                _ => 0.5 * r[i],
             };
-            last[i] = (amp[i], r);
             let candidate = amp[i] + step;
             amp[i] = if candidate > 0.0 {
                 candidate
@@ -170,7 +170,7 @@ pub(crate) fn frozen_drag_seed(
                 0.5 * amp[i]
             };
         }
-        previous = Some(([last[0].0, last[1].0], [last[0].1, last[1].1]));
+        previous = Some((before, r));
         if close {
             break;
         }

@@ -294,61 +294,47 @@ fn neutralise(s: &str) -> String {
 /// The column names [`flatten`] gives `v`, added to `out` (no cells: the
 /// first pass of the final files only needs the union of the names).
 pub(crate) fn flatten_keys(prefix: &str, v: &Value, out: &mut BTreeSet<String>) {
-    let mut key = |k: String| {
-        if !out.contains(&k) {
-            out.insert(k);
-        }
-    };
-    match v {
-        Value::Object(m) => {
-            for (k, x) in m {
-                if prefix.is_empty() {
-                    flatten_keys(k, x, out);
-                } else {
-                    flatten_keys(&format!("{prefix}.{k}"), x, out);
-                }
-            }
-        }
-        Value::Array(a) if a.len() == 2 && a.iter().all(Value::is_number) => {
-            key(format!("{prefix}.re"));
-            key(format!("{prefix}.im"));
-        }
-        Value::Array(a) if a.len() <= 16 => {
-            for (i, x) in a.iter().enumerate() {
-                flatten_keys(&format!("{prefix}.{i}"), x, out);
-            }
-        }
-        Value::Array(_) => {}
-        _ => key(prefix.to_string()),
-    }
+    leaves(prefix, v, &mut |key, _| {
+        out.insert(key);
+    });
 }
 
 /// Flattens scalars of a record into dotted columns; two-number arrays
 /// are the `[re, im]` phasors of every record and become `.re`/`.im`; arrays longer than 16 (trajectories) are left out.
 pub(crate) fn flatten(prefix: &str, v: &Value, out: &mut Vec<(String, String)>) {
+    leaves(prefix, v, &mut |key, leaf| {
+        let cell = match leaf {
+            Value::String(s) => neutralise(s),
+            Value::Null => String::new(),
+            other => other.to_string(),
+        };
+        out.push((key, cell));
+    });
+}
+
+/// The traversal of [`flatten`] and [`flatten_keys`]: every scalar leaf of
+/// `v` with its dotted column name.
+fn leaves(prefix: &str, v: &Value, visit: &mut impl FnMut(String, &Value)) {
     match v {
         Value::Object(m) => {
             for (k, x) in m {
-                let key = if prefix.is_empty() {
-                    k.clone()
+                if prefix.is_empty() {
+                    leaves(k, x, visit);
                 } else {
-                    format!("{prefix}.{k}")
-                };
-                flatten(&key, x, out);
+                    leaves(&format!("{prefix}.{k}"), x, visit);
+                }
             }
         }
         Value::Array(a) if a.len() == 2 && a.iter().all(Value::is_number) => {
-            out.push((format!("{prefix}.re"), a[0].to_string()));
-            out.push((format!("{prefix}.im"), a[1].to_string()));
+            visit(format!("{prefix}.re"), &a[0]);
+            visit(format!("{prefix}.im"), &a[1]);
         }
         Value::Array(a) if a.len() <= 16 => {
             for (i, x) in a.iter().enumerate() {
-                flatten(&format!("{prefix}.{i}"), x, out);
+                leaves(&format!("{prefix}.{i}"), x, visit);
             }
         }
         Value::Array(_) => {}
-        Value::String(s) => out.push((prefix.to_string(), neutralise(s))),
-        Value::Null => out.push((prefix.to_string(), String::new())),
-        other => out.push((prefix.to_string(), other.to_string())),
+        leaf => visit(prefix.to_string(), leaf),
     }
 }

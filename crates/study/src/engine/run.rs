@@ -241,29 +241,28 @@ fn run_case<K: Kind>(
     let header = Header::new(case.index, variant);
     let outcome = match kind.run(context, shared, variant, &case.item) {
         Err(error) => Outcome::Failed { error },
-        Ok(body) => {
-            // serde_json writes a non-finite number as null, and bodies hold
-            // no other null; the text check is the cheap test, the walk
-            // over a value names the field (a string holding "null" passes).
-            let text = to_line(&body)?;
-            let bad = if text.contains("null") {
-                let value = serde_json::to_value(&body).map_err(|e| {
-                    StudyError::Failure(format!("internal: a record does not serialise: {e}"))
-                })?;
-                first_null(&value, "")
-            } else {
-                None
-            };
-            match bad {
-                Some(field) => Outcome::Failed {
-                    error: format!("the result is not finite: {field} (NaN or infinite)"),
-                },
-                None => Outcome::Done(body),
-            }
-        }
+        Ok(body) => Outcome::Done(body),
     };
     let record = Record { header, outcome };
-    Ok((record.failed(), to_line(&record)?))
+    let line = to_line(&record)?;
+    // serde_json writes a non-finite number as null, and bodies hold no
+    // other null: the text is the cheap test, a walk over the body's value
+    // names the field (a string holding "null" passes it).
+    if let (true, Outcome::Done(body)) = (line.contains("null"), &record.outcome) {
+        let value = serde_json::to_value(body).map_err(|e| {
+            StudyError::Failure(format!("internal: a record does not serialise: {e}"))
+        })?;
+        if let Some(field) = first_null(&value, "") {
+            let failed = Record::<K::Body> {
+                header: record.header,
+                outcome: Outcome::Failed {
+                    error: format!("the result is not finite: {field} (NaN or infinite)"),
+                },
+            };
+            return Ok((true, to_line(&failed)?));
+        }
+    }
+    Ok((record.failed(), line))
 }
 
 /// The JSON line of an infeasible design's case: the header, `feasible`

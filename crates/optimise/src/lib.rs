@@ -25,6 +25,7 @@
 
 pub mod admissible;
 pub mod constrained;
+pub mod design;
 mod error;
 pub mod passive;
 pub mod sea_state;

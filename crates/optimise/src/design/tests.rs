@@ -1,0 +1,114 @@
+use super::*;
+
+/// Drives lane `lane` on `f` until it is done; returns the history.
+fn drive(
+    lane: usize,
+    dims: usize,
+    s: &LaneSettings,
+    f: &dyn Fn(&[f64]) -> Option<f64>,
+    violation: &dyn Fn(&[f64]) -> f64,
+) -> Vec<Evaluated> {
+    let mut history = Vec::new();
+    while let Next::Evaluate { unit, .. } = next(lane, dims, s, &history, violation).unwrap() {
+        let objective = f(&unit);
+        history.push(Evaluated { unit, objective });
+    }
+    history
+}
+
+fn best(history: &[Evaluated]) -> &Evaluated {
+    history
+        .iter()
+        .max_by(|a, b| {
+            a.objective
+                .unwrap_or(0.0)
+                .total_cmp(&b.objective.unwrap_or(0.0))
+        })
+        .unwrap()
+}
+
+/// A smooth bowl 1 - 2 |t - c|^2: the lane finds its maximum to 10x the
+/// simplex tolerance of 1e-6 in the objective, so to sqrt(1e-5 / 2) ~
+/// 2.2e-3 of the range in position.
+#[test]
+fn analytic_lane_finds_the_maximum_of_a_bowl() {
+    let c = [0.3, 0.72, 0.55];
+    let f = |t: &[f64]| {
+        let d: f64 = t.iter().zip(&c).map(|(x, y)| (x - y).powi(2)).sum();
+        Some(1.0 - 2.0 * d)
+    };
+    let s = LaneSettings {
+        evaluations: 300,
+        ..LaneSettings::default()
+    };
+    let h = drive(0, 3, &s, &f, &|_| 0.0);
+    let b = best(&h);
+    assert!((b.objective.unwrap() - 1.0).abs() < 1e-5, "{b:?}");
+    for (x, y) in b.unit.iter().zip(&c) {
+        assert!((x - y).abs() < 3e-3, "{b:?}");
+    }
+    assert!(h.len() < 300, "did not converge: {}", h.len());
+}
+
+/// A maximum on a bound (t = 1) is reached: the transform holds it.
+#[test]
+fn analytic_lane_reaches_a_bound_maximum() {
+    let f = |t: &[f64]| Some(t[0] + 0.5 * (1.0 - (t[1] - 0.4).powi(2)));
+    let s = LaneSettings {
+        evaluations: 200,
+        ..LaneSettings::default()
+    };
+    let h = drive(1, 2, &s, &f, &|_| 0.0);
+    let b = best(&h);
+    assert!(b.unit[0] > 1.0 - 1e-4, "{b:?}");
+    assert!((b.unit[1] - 0.4).abs() < 2e-3, "{b:?}");
+}
+
+/// Resuming from any prefix of a lane's history asks for the same next
+/// design as the uninterrupted run did.
+#[test]
+fn prop_replay_from_any_prefix_follows_the_same_path() {
+    let f = |t: &[f64]| Some((3.0 * t[0]).sin() * (2.0 * t[1] + 0.3).cos() + 2.0);
+    let s = LaneSettings {
+        evaluations: 60,
+        ..LaneSettings::default()
+    };
+    let h = drive(2, 2, &s, &f, &|_| 0.0);
+    for k in 0..h.len() {
+        match next(2, 2, &s, &h[..k], &|_| 0.0).unwrap() {
+            Next::Evaluate { unit, .. } => assert!(replay::same(&unit, &h[k].unit), "at {k}"),
+            Next::Done { .. } => panic!("done early at {k}"),
+        }
+    }
+}
+
+/// A history with a design the replay does not ask for is refused.
+#[test]
+fn regress_a_tampered_history_is_an_error() {
+    let f = |t: &[f64]| Some(1.0 - (t[0] - 0.5).powi(2));
+    let s = LaneSettings::default();
+    let mut h = drive(0, 1, &s, &f, &|_| 0.0);
+    let k = s.samples + 2;
+    h[k].unit[0] += 1e-6;
+    let e = next(0, 1, &s, &h[..k + 1], &|_| 0.0).unwrap_err();
+    assert!(e.to_string().contains("history"), "{e}");
+}
+
+/// With a cap t0 <= 0.4 on an objective that grows with t0, the lane's
+/// best meets the cap and sits on it.
+#[test]
+fn analytic_constrained_lane_sits_on_its_cap() {
+    let f = |t: &[f64]| Some(t[0] + 0.1 * (1.0 - (t[1] - 0.5).powi(2)));
+    let cap = |t: &[f64]| (t[0] - 0.4).max(0.0);
+    let s = LaneSettings {
+        evaluations: 200,
+        ..LaneSettings::default()
+    };
+    let h = drive(0, 2, &s, &f, &cap);
+    let b = h
+        .iter()
+        .filter(|e| cap(&e.unit) == 0.0)
+        .max_by(|a, b| a.objective.unwrap().total_cmp(&b.objective.unwrap()))
+        .unwrap();
+    assert!((b.unit[0] - 0.4).abs() < 1e-3, "{b:?}");
+}

@@ -293,6 +293,8 @@ struct TerminalProgress {
     total: AtomicUsize,
     started: Instant,
     last_line: Mutex<Instant>,
+    /// The best score so far, for the plain lines.
+    best: Mutex<String>,
 }
 
 impl TerminalProgress {
@@ -300,8 +302,10 @@ impl TerminalProgress {
         let bar = (!quiet && std::io::stderr().is_terminal()).then(|| {
             let bar = ProgressBar::new(0);
             bar.set_style(
-                ProgressStyle::with_template("{bar:40} {pos}/{len} cases  {per_sec}  eta {eta}")
-                    .expect("valid template"),
+                ProgressStyle::with_template(
+                    "{bar:40} {pos}/{len} cases  {per_sec}  eta {eta}  {msg}",
+                )
+                .expect("valid template"),
             );
             bar
         });
@@ -312,6 +316,7 @@ impl TerminalProgress {
             total: AtomicUsize::new(0),
             started: Instant::now(),
             last_line: Mutex::new(Instant::now()),
+            best: Mutex::new(String::new()),
         }
     }
 }
@@ -344,13 +349,29 @@ impl Progress for TerminalProgress {
             let secs = self.started.elapsed().as_secs_f64();
             let rate = done as f64 / secs.max(1e-9);
             let eta = (total - done) as f64 / rate.max(1e-9);
-            note!("{done}/{total} cases, {rate:.1} cases/s, eta {eta:.0} s");
+            let best = self.best.lock().expect("progress lock");
+            let best = if best.is_empty() {
+                String::new()
+            } else {
+                format!(", {best}")
+            };
+            note!("{done}/{total} cases, {rate:.1} cases/s, eta {eta:.0} s{best}");
         }
     }
 
     fn finish(&self) {
         if let Some(bar) = &self.bar {
             bar.finish_and_clear();
+        }
+    }
+
+    fn best(&self, text: &str) {
+        if self.quiet {
+            return;
+        }
+        match &self.bar {
+            Some(bar) => bar.set_message(text.to_string()),
+            None => *self.best.lock().expect("progress lock") = text.to_string(),
         }
     }
 }

@@ -6,7 +6,7 @@ use std::path::{Path, PathBuf};
 
 use super::finalise::write_final;
 use super::output::*;
-use super::plan::plan;
+use super::plan::{plan, shard_key};
 use super::record::RECORD_VERSION;
 use super::run::{complete, RunReport};
 use super::stream::{scan, sorted_entries};
@@ -80,7 +80,14 @@ pub(crate) fn merge<K: Kind>(
     common: &Common,
     job: &MergeJob<'_>,
 ) -> Result<RunReport, StudyError> {
-    let total = plan(kind, common).len();
+    let planned = plan(kind, common);
+    let total = planned.len();
+    // What a shard owns of each case (a lane's cases go together).
+    let mut keys: Vec<usize> = (0..total).collect();
+    for c in &planned.cases {
+        keys[c.index] = shard_key(kind, c);
+    }
+    drop(planned);
     let mut inputs = Vec::new();
     for (d, m) in job.inputs.iter().zip(job.manifests) {
         let copy = d.join(STUDY_COPY);
@@ -108,7 +115,9 @@ pub(crate) fn merge<K: Kind>(
         }
         let results = d.join(RESULTS_JSONL);
         for e in scan(&results, 0, false)? {
-            let owned = m.shard.is_none_or(|s| s.owns(e.case));
+            let owned = m
+                .shard
+                .is_none_or(|s| keys.get(e.case).is_some_and(|&k| s.owns(k)));
             if e.case >= total || !owned {
                 return Err(StudyError::Merge(format!(
                     "{}: holds case {}, which is not {} of this {total}-case study",

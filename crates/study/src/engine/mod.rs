@@ -5,6 +5,7 @@
 mod case;
 pub(crate) mod context;
 mod finalise;
+mod lanes;
 mod lock;
 pub(crate) mod memo;
 mod merge;

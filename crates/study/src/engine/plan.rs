@@ -66,3 +66,9 @@ pub(crate) fn plan<K: Kind>(kind: &K, common: &Common) -> Plan<K::Item> {
     }
     out
 }
+
+/// What a shard owns of case `case`: its lane when it has one (a shard
+/// owns whole lanes), else the case itself.
+pub(crate) fn shard_key<K: Kind>(kind: &K, case: &Case<K::Item>) -> usize {
+    kind.lane(&case.item).unwrap_or(case.index)
+}

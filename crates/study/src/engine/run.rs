@@ -11,9 +11,10 @@ use rayon::prelude::*;
 
 use super::context::RunContext;
 use super::finalise::write_final;
+use super::lanes;
 use super::lock::acquire;
 use super::output::*;
-use super::plan::{plan, Case, InfeasibleCase};
+use super::plan::{plan, shard_key, Case, InfeasibleCase};
 use super::record::{first_null, Header, NotFeasible, Outcome, Record, RECORD_VERSION};
 use super::shard::Shard;
 use super::stream::scan;
@@ -32,6 +33,9 @@ pub trait Progress: Sync {
     fn advance(&self);
     /// Execution ended (completed or interrupted).
     fn finish(&self);
+    /// The best score so far changed ([`Kind::score`]: a design
+    /// optimisation's objective), as text. Default: ignored.
+    fn best(&self, _text: &str) {}
 }
 
 /// A progress sink that shows nothing.
@@ -98,7 +102,11 @@ pub(crate) fn run<K: Kind>(
     let options = job.options;
     let all = plan(kind, common);
     let owns = |index: usize| options.shard.is_none_or(|s| s.owns(index));
-    let mine: Vec<&Case<K::Item>> = all.cases.iter().filter(|c| owns(c.index)).collect();
+    let mine: Vec<&Case<K::Item>> = all
+        .cases
+        .iter()
+        .filter(|c| owns(shard_key(kind, c)))
+        .collect();
     let mine_infeasible: Vec<&InfeasibleCase> =
         all.infeasible.iter().filter(|c| owns(c.index)).collect();
     let mine_count = mine.len() + mine_infeasible.len();
@@ -114,7 +122,8 @@ pub(crate) fn run<K: Kind>(
         .chain(mine_infeasible.iter().map(|c| c.index))
         .collect();
     let mut done: std::collections::HashSet<usize> = std::collections::HashSet::new();
-    for e in scan(&results, 0, true)? {
+    let on_disk = scan(&results, 0, true)?;
+    for e in &on_disk {
         if !owned.contains(&e.case) || !done.insert(e.case) {
             return Err(StudyError::Output {
                 dir: dir.clone(),
@@ -126,6 +135,8 @@ pub(crate) fn run<K: Kind>(
         }
     }
     let reused = done.len();
+    // The lanes' records on disk: their later cases are computed from them.
+    let earlier = lanes::records_on_disk(kind, &results, &on_disk, &mine)?;
     let pending: Vec<&Case<K::Item>> = mine
         .iter()
         .copied()
@@ -172,24 +183,54 @@ pub(crate) fn run<K: Kind>(
             hydro: &hydro,
         };
         let shared = kind.prepare(&context, &pending)?;
-        pending.par_iter().for_each(|case| {
+        let best = Mutex::new(f64::NEG_INFINITY);
+        // Computes a case, appends its line and returns its record as
+        // parsed back (what a resumed run would read); `None` once stopped.
+        let in_lanes = earlier.is_some();
+        let execute = |case: &Case<K::Item>, history: &[Record<K::Body>]| {
             if cancel.load(Ordering::SeqCst) {
-                return;
+                return None;
             }
-            let outcome = run_case(kind, &context, &shared, case);
+            let outcome = run_case(kind, &context, &shared, case, history);
             let mut w = writer.lock().unwrap_or_else(|e| e.into_inner());
-            match outcome.and_then(|(failed, line)| w.append(&line).map(|()| failed)) {
-                Ok(failed) => {
+            let written = outcome.and_then(|(line, record)| {
+                w.append(&line)?;
+                // A lane goes on from its records as a resumed run reads
+                // them: the line parsed back, not the numbers in memory.
+                let record = match in_lanes {
+                    true => lanes::parse_line::<K>(&line)?,
+                    false => record,
+                };
+                Ok((record.failed(), record))
+            });
+            drop(w);
+            match written {
+                Ok((failed, record)) => {
                     computed.fetch_add(1, Ordering::SeqCst);
                     failed_now.fetch_add(usize::from(failed), Ordering::SeqCst);
+                    if let Some((score, text)) = record.body().and_then(|b| kind.score(b)) {
+                        let mut b = best.lock().unwrap_or_else(|e| e.into_inner());
+                        if score > *b {
+                            *b = score;
+                            job.progress.best(&text);
+                        }
+                    }
                     job.progress.advance();
+                    Some(record)
                 }
                 Err(e) => {
                     *write_error.lock().unwrap_or_else(|e| e.into_inner()) = Some(e);
                     cancel.store(true, Ordering::SeqCst);
+                    None
                 }
             }
-        });
+        };
+        match earlier {
+            None => pending.par_iter().for_each(|case| {
+                execute(case, &[]);
+            }),
+            Some(earlier) => lanes::run_lanes(kind, &mine, earlier, &execute)?,
+        }
         Ok(())
     });
     job.progress.finish();
@@ -224,14 +265,15 @@ pub(crate) fn run<K: Kind>(
     })
 }
 
-/// Computes one case into its record and its JSON line. A body with a
+/// Computes one case into its JSON line and its record. A body with a
 /// non-finite number becomes a failed case naming the field.
 fn run_case<K: Kind>(
     kind: &K,
     context: &RunContext<'_>,
     shared: &K::Shared,
     case: &Case<K::Item>,
-) -> Result<(bool, String), StudyError> {
+    history: &[Record<K::Body>],
+) -> Result<(String, Record<K::Body>), StudyError> {
     let variant = context.common.variant(case.variant).ok_or_else(|| {
         StudyError::Failure(format!(
             "internal: case {} has no feasible variant {}",
@@ -239,7 +281,7 @@ fn run_case<K: Kind>(
         ))
     })?;
     let header = Header::new(case.index, variant);
-    let outcome = match kind.run(context, shared, variant, &case.item) {
+    let outcome = match kind.run_in_lane(context, shared, variant, &case.item, history) {
         Err(error) => Outcome::Failed { error },
         Ok(body) => Outcome::Done(body),
     };
@@ -259,10 +301,10 @@ fn run_case<K: Kind>(
                     error: format!("the result is not finite: {field} (NaN or infinite)"),
                 },
             };
-            return Ok((true, to_line(&failed)?));
+            return Ok((to_line(&failed)?, failed));
         }
     }
-    Ok((record.failed(), line))
+    Ok((line, record))
 }
 
 /// The JSON line of an infeasible design's case: the header, `feasible`

@@ -45,6 +45,9 @@ pub enum StudyKind {
     /// Time-domain simulation (exact tether, quadratic drag) of designs at
     /// several wave amplitudes, compared with the frequency-domain model.
     TimeDomainCheck,
+    /// The best design over continuous design variables for a band or a
+    /// site under the limits, or a Pareto front against a cost proxy.
+    DesignOptimisation,
 }
 
 impl StudyKind {

@@ -98,6 +98,37 @@ pub(crate) trait Kind: Sized + Send + Sync + 'static {
         Ok(Self::Shared::default())
     }
 
+    /// The lane of a case whose item depends on the results of earlier
+    /// cases (a design optimisation's search): a lane's cases run one after
+    /// another in plan order, each given the records of the lane's earlier
+    /// cases ([`Kind::run_in_lane`]); lanes run in parallel, and a shard
+    /// owns whole lanes. `None` (the default): the case depends on no
+    /// other.
+    fn lane(&self, _item: &Self::Item) -> Option<usize> {
+        None
+    }
+
+    /// Computes a case of a lane given the records of the lane's earlier
+    /// cases in plan order (as parsed from `results.jsonl`, in a fresh run
+    /// as in a resumed one). Default: [`Kind::run`].
+    fn run_in_lane(
+        &self,
+        run: &RunContext<'_>,
+        shared: &Self::Shared,
+        variant: &Variant,
+        item: &Self::Item,
+        _earlier: &[Record<Self::Body>],
+    ) -> Result<Self::Body, String> {
+        self.run(run, shared, variant, item)
+    }
+
+    /// A number the progress display keeps the largest of, with its text
+    /// (a design optimisation's objective: "best 812.3 MWh/yr"). Default:
+    /// none.
+    fn score(&self, _body: &Self::Body) -> Option<(f64, String)> {
+        None
+    }
+
     /// Computes one case. `Err` is a message recorded with the case.
     fn run(
         &self,

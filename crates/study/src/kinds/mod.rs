@@ -9,6 +9,7 @@
 //! variant of [`StudyKind`], its arm in [`StudyKind::dispatch`], and the
 //! regenerated schema (`spamd schema > studies/study.schema.json`).
 
+mod design_optimisation;
 mod design_sweep;
 mod evaluate;
 mod frequency_sweep;
@@ -40,6 +41,9 @@ impl StudyKind {
             StudyKind::DesignSweep => visitor.visit::<design_sweep::DesignSweep>(),
             StudyKind::SeaStates => visitor.visit::<sea_states::SeaStates>(),
             StudyKind::TimeDomainCheck => visitor.visit::<time_domain_check::TimeDomainCheck>(),
+            StudyKind::DesignOptimisation => {
+                visitor.visit::<design_optimisation::DesignOptimisation>()
+            }
         }
     }
 

@@ -6,7 +6,7 @@
 mod buoy;
 pub(crate) mod common;
 mod ctx;
-mod design_rules;
+pub(crate) mod design_rules;
 mod grid;
 mod limits;
 pub(crate) mod validate;

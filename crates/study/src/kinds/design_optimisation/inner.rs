@@ -1,0 +1,258 @@
+//! The inner problem of a trial design: its optimal (K, B, L) under the
+//! study's limits at every frequency of the band, or in every sea state of
+//! the site with a non-zero occurrence, with the existing optimisers; and
+//! the measures and cost proxies of the design from them.
+
+use serde::{Deserialize, Serialize};
+use spamd_model::sea::annual_energy;
+use spamd_model::{Complex, LimitName};
+use spamd_optimise::admissible::optimise_admissible;
+use spamd_optimise::constrained::ConstrainedSettings;
+use spamd_optimise::passive::Status;
+
+use super::wire::{CostWire, MeasureWire};
+use crate::engine::{Memo, RunContext};
+use crate::kinds::sea_states::{sea_state_case, SeaStudy};
+use crate::study::Variant;
+
+/// Where a design is scored.
+#[derive(Debug, Clone)]
+pub(crate) enum Site {
+    /// The study's frequencies (regular waves of the study's amplitude).
+    Band,
+    /// The sea states of a site with an occurrence table.
+    Seas(Box<SeaStudy>),
+}
+
+/// The optimal setting at one frequency or sea state.
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+pub(crate) struct Setting {
+    /// The frequency, rad/s (band).
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub omega_rad_s: Option<f64>,
+    /// The sea state's index in the (Hs, T) grid (site).
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub sea_state: Option<usize>,
+    /// Mean absorbed power, W.
+    pub power_w: f64,
+    /// Power over the incident power on the diameter.
+    pub rcw: f64,
+    /// PTO stiffness K, N/m.
+    pub pto_stiffness_n_m: f64,
+    /// PTO damping B, N s/m.
+    pub pto_damping_n_s_m: f64,
+    /// Tether length L, m.
+    pub tether_length_m: f64,
+    /// The setting meets every limit.
+    pub admissible: bool,
+    /// The PTO force the setting needs, N: the amplitude in a regular
+    /// wave; in a sea state the statistic the limits hold (the most
+    /// probable maximum in 3 h by default), or 4 standard deviations
+    /// without a force or taut limit.
+    pub pto_force_n: f64,
+    /// The optimiser converged.
+    pub converged: bool,
+}
+
+/// The inner problem's result for one design.
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+pub(crate) struct Scored {
+    /// Annual energy at the site (inadmissible cells produce nothing,
+    /// each cell capped at the rated power), MWh/yr.
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub annual_energy_mwh: Option<f64>,
+    /// Band-mean power, or the site's mean power after capping, W.
+    pub mean_power_w: f64,
+    /// Band-mean RCW (band only).
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub band_mean_rcw: Option<f64>,
+    /// The largest PTO force of its settings, N.
+    pub pto_force_rating_n: f64,
+    /// Every setting meets the limits.
+    pub admissible: bool,
+    /// Settings that do not (counted as producing nothing).
+    pub inadmissible_settings: usize,
+    /// Settings whose optimiser did not converge.
+    pub not_converged: usize,
+    /// The settings, in frequency or sea-state order.
+    pub settings: Vec<Setting>,
+}
+
+impl Scored {
+    /// The value of `measure`.
+    pub fn measure(&self, measure: MeasureWire) -> Option<f64> {
+        match measure {
+            MeasureWire::AnnualEnergy => self.annual_energy_mwh,
+            MeasureWire::BandMeanPower => Some(self.mean_power_w),
+            MeasureWire::BandMeanRcw => self.band_mean_rcw,
+        }
+    }
+}
+
+/// Numbers of a design that stand in for its cost.
+#[derive(Debug, Clone, Copy, PartialEq, Serialize, Deserialize)]
+pub(crate) struct Descriptors {
+    /// Hull radius, m.
+    pub radius_m: f64,
+    /// Displaced volume, m^3.
+    pub displaced_volume_m3: f64,
+    /// Structural mass (hull and offset mass), kg.
+    pub structural_mass_kg: f64,
+    /// Hull surface area, m^2.
+    pub surface_area_m2: f64,
+    /// Tether pretension, N.
+    pub pretension_n: f64,
+}
+
+impl Descriptors {
+    /// Those of `v`'s buoy.
+    pub fn of(v: &Variant) -> Self {
+        let b = &v.buoy;
+        let r = b.radius_m();
+        Self {
+            radius_m: r,
+            displaced_volume_m3: b.volume_m3,
+            structural_mass_kg: b.mass_kg,
+            surface_area_m2: 4.0 * std::f64::consts::PI * r * r,
+            pretension_n: b.pretension_n,
+        }
+    }
+
+    /// The value of a descriptor cost (`None` for the PTO force rating,
+    /// which needs the inner problem).
+    pub fn cost(&self, cost: CostWire) -> Option<f64> {
+        match cost {
+            CostWire::DisplacedVolume => Some(self.displaced_volume_m3),
+            CostWire::StructuralMass => Some(self.structural_mass_kg),
+            CostWire::SurfaceArea => Some(self.surface_area_m2),
+            CostWire::PtoForceRating => None,
+        }
+    }
+}
+
+/// The inner problem of `v` at `site`.
+pub(crate) fn score(run: &RunContext<'_>, site: &Site, v: &Variant) -> Result<Scored, String> {
+    let settings = match site {
+        Site::Band => band(run, v)?,
+        Site::Seas(sea) => seas(run, sea, v)?,
+    };
+    let inadmissible = settings.iter().filter(|s| !s.admissible).count();
+    let produced = |s: &Setting| if s.admissible { s.power_w } else { 0.0 };
+    let rating = settings.iter().map(|s| s.pto_force_n).fold(0.0, f64::max);
+    let not_converged = settings.iter().filter(|s| !s.converged).count();
+    let (annual, mean_power_w, rcw) = match site {
+        Site::Band => {
+            let n = settings.len().max(1) as f64;
+            let mean = settings.iter().map(produced).sum::<f64>() / n;
+            let rcw = settings
+                .iter()
+                .map(|s| if s.admissible { s.rcw } else { 0.0 })
+                .sum::<f64>()
+                / n;
+            (None, mean, Some(rcw))
+        }
+        Site::Seas(sea) => {
+            let diagram = sea
+                .diagram
+                .as_ref()
+                .ok_or("internal: a site without an occurrence table")?;
+            let mut matrix = vec![vec![Some(0.0); sea.periods_s.len()]; sea.hs_m.len()];
+            for s in &settings {
+                if let Some(k) = s.sea_state {
+                    let (i, j) = sea.cell(k);
+                    matrix[i][j] = Some(produced(s));
+                }
+            }
+            let e = annual_energy(&matrix, diagram, sea.rated_power_w);
+            (Some(e.annual_energy_mwh), e.mean_power_w, None)
+        }
+    };
+    Ok(Scored {
+        annual_energy_mwh: annual,
+        mean_power_w,
+        band_mean_rcw: rcw,
+        pto_force_rating_n: rating,
+        admissible: inadmissible == 0,
+        inadmissible_settings: inadmissible,
+        not_converged,
+        settings,
+    })
+}
+
+/// The optimum under the limits at every frequency of the study.
+fn band(run: &RunContext<'_>, v: &Variant) -> Result<Vec<Setting>, String> {
+    let problem = v.free_problem();
+    run.common
+        .frequencies_rad_s
+        .iter()
+        .map(|&w| {
+            let (h, _) = run.hydro.get(&v.buoy, w).map_err(|e| e.to_string())?;
+            let a = optimise_admissible(
+                &v.buoy,
+                &h,
+                &v.wave,
+                &problem,
+                &run.common.optimiser,
+                &v.limits,
+                &ConstrainedSettings::default(),
+                false,
+            )
+            .map_err(|e| e.to_string())?;
+            let o = &a.optimum;
+            let r = &o.evaluation.response;
+            let force =
+                Complex::new(o.pto.damping_n_s_m, -o.pto.stiffness_n_m / w) * r.tether_velocity_m_s;
+            Ok(Setting {
+                omega_rad_s: Some(w),
+                sea_state: None,
+                power_w: o.power_w,
+                rcw: o.rcw,
+                pto_stiffness_n_m: o.pto.stiffness_n_m,
+                pto_damping_n_s_m: o.pto.damping_n_s_m,
+                tether_length_m: o.pto.tether_length_m,
+                admissible: a.admissibility.admissible,
+                pto_force_n: force.norm(),
+                converged: o.status == Status::Converged,
+            })
+        })
+        .collect()
+}
+
+/// The optimum under the limits in every sea state of the site that
+/// occurs.
+fn seas(run: &RunContext<'_>, sea: &SeaStudy, v: &Variant) -> Result<Vec<Setting>, String> {
+    let diagram = sea
+        .diagram
+        .as_ref()
+        .ok_or("internal: a site without an occurrence table")?;
+    // No generic counterpart here: nothing is shared.
+    let none = Memo::expecting(Vec::new());
+    (0..sea.count())
+        .filter(|&s| {
+            let (i, j) = sea.cell(s);
+            diagram.probability[i][j] > 0.0
+        })
+        .map(|s| {
+            let b = sea_state_case(run, &none, sea, v, s)?;
+            let o = &b.optimum;
+            let statistic = o
+                .limit_checks
+                .iter()
+                .filter(|c| matches!(c.name, LimitName::PtoForce | LimitName::Taut))
+                .map(|c| c.value)
+                .fold(None, |m: Option<f64>, x| Some(m.map_or(x, |m| m.max(x))));
+            Ok(Setting {
+                omega_rad_s: None,
+                sea_state: Some(s),
+                power_w: o.power_w,
+                rcw: o.rcw,
+                pto_stiffness_n_m: o.pto_stiffness_n_m,
+                pto_damping_n_s_m: o.pto_damping_n_s_m,
+                tether_length_m: o.tether_length_m,
+                admissible: o.admissible,
+                pto_force_n: statistic.unwrap_or(o.pto_force_significant_n),
+                converged: o.optimiser_status == Status::Converged,
+            })
+        })
+        .collect()
+}

@@ -4,6 +4,7 @@
 mod support;
 
 mod cli_design;
+mod design_optimisation;
 mod evaluate;
 mod hydro_sources;
 mod infeasible;

@@ -1,7 +1,7 @@
 //! `design_optimisation`: the best design over continuous variables (hull
 //! radius, submergence, mass distribution, ...) for a frequency band or a
 //! site, under the study's limits; or the Pareto front of the objective
-//! against a cost proxy (docs/SPEC.md section 12).
+//! against a cost proxy (docs/SPEC.md section 8.7).
 //!
 //! Every outer evaluation is a case: lanes of the search
 //! ([`spamd_optimise::design`]) are the engine's lanes, so a lane's next

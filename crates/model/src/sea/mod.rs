@@ -28,6 +28,7 @@ pub mod response;
 pub mod spectrum;
 
 pub use annual::{annual_energy, AnnualEnergy, ScatterDiagram, HOURS_PER_YEAR};
+pub use extremes::{sea_limit_checks, ComponentVelocity};
 pub use quadrature::{
     converged_sea_response, gauss_legendre, grid_error, grid_for, resonances_rad_s, ConvergedSea,
     GridCheck, QuadratureGrid, QuadratureStatus, QuantityErrors, SpectralQuadrature,

@@ -44,6 +44,7 @@
 use std::cell::{Cell, RefCell};
 
 use serde::Serialize;
+use spamd_model::limits::{Admissibility, Limits, SeaStatistic};
 use spamd_model::response::LinearSystem;
 use spamd_model::sea::{
     solve_sea_response, DiscreteSea, SeaDragSettings, SeaResponse, SeaSolution, SeaSystem,
@@ -58,7 +59,7 @@ use crate::search::scan::{best_refinement, candidates, scan_lengths};
 use crate::search::snap::{snap_length, LengthSnap};
 use crate::search::{design, newton, LengthStep, Local, Objective, Outcome, Steps, Tracked};
 use crate::tether::{Tether, BOUND_TOL};
-use fast::{SeaLength, SeaModel, Work};
+use fast::{FastPoint, SeaLength, SeaModel, Work};
 
 /// Relative tolerance of the drag fixed point inside the search.
 pub(crate) const SEARCH_DRAG_TOL: f64 = 1e-12;
@@ -201,6 +202,47 @@ impl<'a> SeaPower<'a> {
     /// The power by the fast objective ([`fast`]); `None` where it defers
     /// to the model's solve (a small pitch pivot, a singular system).
     fn fast_power(&self, pto: &PtoSettings) -> Option<f64> {
+        self.at_fast_point(pto, |_, _, point| point.power_w)
+            .filter(|p| p.is_finite())
+    }
+
+    /// The mean power, W, and the checks of `limits` at `pto`, both from
+    /// one drag fixed point: the fast objective's where it converges to a
+    /// finite power, else the model's solve (as [`SeaPower::solved`]).
+    /// `None` out of the model's ranges or for a singular system.
+    pub(crate) fn power_and_checks(
+        &self,
+        pto: &PtoSettings,
+        limits: &Limits,
+        statistic: SeaStatistic,
+    ) -> Option<(f64, Admissibility)> {
+        if !in_range(pto) {
+            return None;
+        }
+        let fast = self.at_fast_point(pto, |sys, work, point| {
+            (point.converged && point.power_w.is_finite()).then(|| {
+                let checks = self
+                    .fast
+                    .limit_checks(sys, work, point, pto, limits, statistic);
+                (point.power_w, checks)
+            })
+        });
+        fast.flatten().or_else(|| {
+            let (sys, sol) = self.solved(pto)?;
+            let checks = sys.limit_checks(self.buoy, &sol, limits, statistic);
+            Some((sys.mean_power_w(&sol), checks))
+        })
+    }
+
+    /// `then` of the fast objective's drag fixed point at `pto`, given the
+    /// components at its length and the reduced systems it left in the
+    /// scratch space; the warm start moves to the point where it converged.
+    /// `None` where the fast objective defers to the model's solve.
+    fn at_fast_point<R>(
+        &self,
+        pto: &PtoSettings,
+        then: impl FnOnce(&SeaLength, &Work, &FastPoint) -> R,
+    ) -> Option<R> {
         let l = pto.tether_length_m;
         let mut lengths = self.lengths.borrow_mut();
         let at = match lengths
@@ -220,17 +262,18 @@ impl<'a> SeaPower<'a> {
             .warm
             .get()
             .unwrap_or([self.drag.initial_velocity_m_s; 2]);
-        let (p, converged) = self.fast.power(
+        let mut work = self.work.borrow_mut();
+        let point = self.fast.power(
             &lengths[at],
             pto.stiffness_n_m,
             pto.damping_n_s_m,
             &mut warm,
-            &mut self.work.borrow_mut(),
+            &mut work,
         )?;
-        if converged {
+        if point.converged {
             self.warm.set(Some(warm));
         }
-        p.is_finite().then_some(p)
+        Some(then(&lengths[at], &work, &point))
     }
 
     /// The system and its drag fixed point at `pto`, warm-started; `None`

@@ -92,15 +92,14 @@ struct Merit<'a> {
 
 impl Objective for Merit<'_> {
     fn power_w(&self, pto: &PtoSettings) -> f64 {
-        let Some((sys, sol)) = self.power.solved(pto) else {
+        // One fixed point for the power and the checks, by the fast
+        // objective where it can (the model's solve otherwise).
+        let Some((power_w, checks)) =
+            self.power
+                .power_and_checks(pto, &self.limits.limits, self.limits.statistic)
+        else {
             return f64::NAN;
         };
-        let checks = sys.limit_checks(
-            self.power.buoy,
-            &sol,
-            &self.limits.limits,
-            self.limits.statistic,
-        );
         let excess: f64 = checks
             .checks
             .iter()
@@ -110,7 +109,7 @@ impl Objective for Merit<'_> {
                     .powi(2)
             })
             .sum();
-        sys.mean_power_w(&sol) - self.scale_w * self.penalty * excess
+        power_w - self.scale_w * self.penalty * excess
     }
 }
 

@@ -16,15 +16,24 @@
 //!   evaluation; a step that would leave sigma > 0 falls back to the
 //!   half step.
 //!
+//! At the fixed point the component velocities (surge and heave from the
+//! 2x2 systems, pitch recovered from the eliminated row) give the limit
+//! checks by the model's own formula ([`SeaModel::limit_checks`]).
+//!
 //! `None` where a pitch pivot is too small to eliminate safely: the caller
-//! then uses the model's own solve. Nothing here allocates after the first
-//! evaluation.
+//! then uses the model's own solve. The power allocates nothing after the
+//! first evaluation.
 
 use nalgebra::{Matrix2, Vector2};
 
 use crate::passive::objective::{add_pto, newton_or_relax, PitchEliminated};
+use nalgebra::Vector3;
+use spamd_model::limits::{Admissibility, Limits, SeaStatistic};
 use spamd_model::response::LinearSystem;
-use spamd_model::sea::{DiscreteSea, SeaDragModel, SeaDragSettings, STOCHASTIC_DRAG_FACTOR};
+use spamd_model::sea::{
+    sea_limit_checks, ComponentVelocity, DiscreteSea, SeaDragModel, SeaDragSettings,
+    STOCHASTIC_DRAG_FACTOR,
+};
 use spamd_model::{Buoy, Complex, HydroCoefficients, PtoSettings};
 
 /// Everything about a buoy in a sea that does not depend on the design.
@@ -37,6 +46,18 @@ pub(crate) struct SeaModel<'a> {
     lever_m: f64,
     rel_tol: f64,
     max_iterations: usize,
+}
+
+/// The drag fixed point of one design by [`SeaModel::power`].
+#[derive(Debug, Clone, Copy)]
+pub(crate) struct FastPoint {
+    /// Mean absorbed power at `dampers_n_s_m`, W.
+    pub power_w: f64,
+    /// Whether the fixed point converged (else the last iterate's dampers).
+    pub converged: bool,
+    /// The shared drag dampers (surge, heave) the power is evaluated at,
+    /// N s/m: the velocities of [`SeaModel::limit_checks`] are there too.
+    pub dampers_n_s_m: [f64; 2],
 }
 
 /// The components at one tether length, no PTO, no drag.
@@ -98,11 +119,12 @@ impl<'a> SeaModel<'a> {
         }
     }
 
-    /// Mean power of (K, B) at the length of `sys`, W, and whether the drag
-    /// fixed point converged; `warm` holds (sigma_x, sigma_z), m/s, the
-    /// warm start, updated. `work` is scratch space. `None` where a pitch
-    /// pivot is too small (use the model's solve) or a system is singular
-    /// (`Some(NaN)` is never returned).
+    /// The drag fixed point of (K, B) at the length of `sys`: its mean
+    /// power, whether it converged and its dampers; `warm` holds
+    /// (sigma_x, sigma_z), m/s, the warm start, updated. `work` is scratch
+    /// space, left holding the reduced systems of (K, B) for
+    /// [`SeaModel::limit_checks`]. `None` where a pitch pivot is too small
+    /// (use the model's solve) or a system is singular.
     pub fn power(
         &self,
         sys: &SeaLength,
@@ -110,7 +132,7 @@ impl<'a> SeaModel<'a> {
         b_n_s_m: f64,
         warm: &mut [f64; 2],
         work: &mut Work,
-    ) -> Option<(f64, bool)> {
+    ) -> Option<FastPoint> {
         self.reduce(sys, k_n_m, b_n_s_m, work)?;
         let s = self.drag_scale_kg_m;
         let mut x = if warm.iter().all(|v| v.is_finite() && *v > 0.0) {
@@ -118,17 +140,23 @@ impl<'a> SeaModel<'a> {
         } else {
             [0.5, 0.5]
         };
+        let point = |power_w, converged, d| FastPoint {
+            power_w,
+            converged,
+            dampers_n_s_m: d,
+        };
         if s <= 0.0 {
             let (p, _, _) = self.sweep(work, [0.0, 0.0], b_n_s_m)?;
-            return Some((p, true));
+            return Some(point(p, true, [0.0, 0.0]));
         }
         for _ in 0..self.max_iterations.max(1) {
-            let (p, sigma, jac) = self.sweep(work, [s * x[0], s * x[1]], b_n_s_m)?;
+            let d = [s * x[0], s * x[1]];
+            let (p, sigma, jac) = self.sweep(work, d, b_n_s_m)?;
             let r = Vector2::new(sigma[0] - x[0], sigma[1] - x[1]);
             let done = (0..2).all(|i| r[i].abs() <= self.rel_tol * sigma[i].max(x[i]));
             if done || sigma.iter().all(|&v| v == 0.0) {
                 *warm = sigma;
-                return Some((p, true));
+                return Some(point(p, true, d));
             }
             if !(sigma[0].is_finite() && sigma[1].is_finite()) {
                 return None;
@@ -136,9 +164,44 @@ impl<'a> SeaModel<'a> {
             // Newton on F(x) = sigma(x) - x, d sigma / dx = s d sigma / dd.
             newton_or_relax(jac * s, r, sigma, &mut x);
         }
-        let (p, sigma, _) = self.sweep(work, [s * x[0], s * x[1]], b_n_s_m)?;
+        let d = [s * x[0], s * x[1]];
+        let (p, sigma, _) = self.sweep(work, d, b_n_s_m)?;
         *warm = sigma;
-        Some((p, false))
+        Some(point(p, false, d))
+    }
+
+    /// The checks of `limits` at `point`, the fixed point [`SeaModel::power`]
+    /// just found for `pto` at the length of `sys` (`work` as it left it):
+    /// every component's velocity at the point's dampers, by the model's
+    /// formula ([`sea_limit_checks`]).
+    pub fn limit_checks(
+        &self,
+        sys: &SeaLength,
+        work: &[PitchEliminated],
+        point: &FastPoint,
+        pto: &PtoSettings,
+        limits: &Limits,
+        statistic: SeaStatistic,
+    ) -> Admissibility {
+        let components =
+            sys.systems
+                .iter()
+                .zip(work)
+                .zip(&self.amplitudes_m)
+                .map(|((s, c), &a)| {
+                    // The sweep at these dampers was not singular; a NaN
+                    // velocity would only make every check NaN, never pass.
+                    let velocity = match solve_reduced(c, point.dampers_n_s_m) {
+                        Some((_, [u0, u1])) => Vector3::new(u0, u1, c.pitch(u0, u1)),
+                        None => Vector3::repeat(Complex::new(f64::NAN, f64::NAN)),
+                    };
+                    ComponentVelocity {
+                        omega_rad_s: s.omega_rad_s,
+                        amplitude_m: a,
+                        velocity,
+                    }
+                });
+        sea_limit_checks(self.buoy, pto, components, limits, statistic)
     }
 
     /// Adds the PTO to every component and eliminates pitch into `work`.
@@ -163,21 +226,7 @@ impl<'a> SeaModel<'a> {
         let (mut p, mut v) = (0.0, [0.0f64; 2]);
         let mut dv = Matrix2::zeros();
         for c in work {
-            let a = c.r[0] + d[0];
-            let e = c.r[3] + d[1];
-            let det = a * e - c.r[1] * c.r[2];
-            if det.norm_sqr() == 0.0 {
-                return None;
-            }
-            let inv_det = det.inv();
-            let w = [
-                [e * inv_det, -c.r[1] * inv_det],
-                [-c.r[2] * inv_det, a * inv_det],
-            ];
-            let u = [
-                w[0][0] * c.f[0] + w[0][1] * c.f[1],
-                w[1][0] * c.f[0] + w[1][1] * c.f[1],
-            ];
+            let (w, u) = solve_reduced(c, d)?;
             let up = c.pitch(u[0], u[1]);
             p += 0.5 * b * (u[1] + up * self.lever_m).norm_sqr();
             for i in 0..2 {
@@ -200,12 +249,37 @@ impl<'a> SeaModel<'a> {
     }
 }
 
+/// The reduced inverse W = (Z_r + diag(d))^-1 of `c` at the dampers `d`
+/// (surge, heave), N s/m, and the surge and heave velocities W F_r; `None`
+/// where singular. One function for the sweep and the limit checks, so the
+/// checks' velocities are the power's to the last bit.
+#[inline]
+fn solve_reduced(c: &PitchEliminated, d: [f64; 2]) -> Option<([[Complex; 2]; 2], [Complex; 2])> {
+    let a = c.r[0] + d[0];
+    let e = c.r[3] + d[1];
+    let det = a * e - c.r[1] * c.r[2];
+    if det.norm_sqr() == 0.0 {
+        return None;
+    }
+    let inv_det = det.inv();
+    let w = [
+        [e * inv_det, -c.r[1] * inv_det],
+        [-c.r[2] * inv_det, a * inv_det],
+    ];
+    let u = [
+        w[0][0] * c.f[0] + w[0][1] * c.f[1],
+        w[1][0] * c.f[0] + w[1][1] * c.f[1],
+    ];
+    Some((w, u))
+}
+
 /// Scratch space of [`SeaModel::power`].
 pub(crate) type Work = Vec<PitchEliminated>;
 
 #[cfg(test)]
 mod tests {
     use proptest::prelude::*;
+    use spamd_model::limits::LIMIT_TOL;
     use spamd_model::sea::{SeaDragSettings, SeaSystem};
     use spamd_model::{BuoySpec, Environment};
 
@@ -242,9 +316,64 @@ mod tests {
             let reference = SeaSystem::new(&buoy, &h, &sea, &pto).unwrap();
             let sol = reference.solve(&drag, None).unwrap();
             let want = reference.mean_power_w(&sol);
-            if let Some((p, converged)) = got {
+            if let Some(FastPoint { power_w: p, converged, .. }) = got {
                 prop_assert!(converged);
                 prop_assert!((p - want).abs() <= 1e-9 * want.abs().max(1e-300), "{p} vs {want}");
+            }
+        }
+
+        /// The limit checks at the fast fixed point are the model's after
+        /// its own solve: every value to 1e-8 relative, drag on or off, and
+        /// the same verdict except for a ratio within 1e-8 of the
+        /// admissibility threshold (where rounding may decide either way).
+        #[test]
+        fn prop_fast_limit_checks_match_the_model_solve(generic in any::<bool>(), drag_on in any::<bool>(),
+                                                        mpm in any::<bool>(), scale in 0.05f64..5.0,
+                                                        k in 0.0f64..2e6, b in 1e3f64..2e6, l in 5.0f64..45.0) {
+            let (buoy, sea, h) = setup(generic);
+            let drag = SeaDragSettings {
+                model: if drag_on { SeaDragModel::Stochastic } else { SeaDragModel::Off },
+                rel_tol: 1e-13,
+                ..SeaDragSettings::default()
+            };
+            // Every limit, scaled so that some designs meet them and some not.
+            let limits = Limits {
+                max_stroke_m: Some(scale * 2.0),
+                max_surge_m: Some(scale * 2.0),
+                max_heave_m: Some(scale * 1.5),
+                max_pitch_rad: Some(scale * 0.2),
+                max_pto_force_n: Some(scale * 5e5),
+                taut_margin_n: Some(0.0),
+                surface_margin_m: Some(0.0),
+                bed_margin_m: Some(0.0),
+            };
+            let statistic = if mpm {
+                SeaStatistic::MostProbableMaximum { duration_s: 10800.0 }
+            } else {
+                SeaStatistic::Significant
+            };
+            let l = l.min(buoy.max_tether_length_m());
+            let model = SeaModel::new(&buoy, &h, &sea, &drag);
+            let sys = model.at_length(l);
+            let mut work = Vec::new();
+            let pto = PtoSettings { stiffness_n_m: k, damping_n_s_m: b, tether_length_m: l };
+            let reference = SeaSystem::new(&buoy, &h, &sea, &pto).unwrap();
+            let sol = reference.solve(&drag, None).unwrap();
+            let want = reference.limit_checks(&buoy, &sol, &limits, statistic);
+            if let Some(point) = model.power(&sys, k, b, &mut [0.5, 0.5], &mut work) {
+                prop_assert!(point.converged);
+                let got = model.limit_checks(&sys, &work, &point, &pto, &limits, statistic);
+                prop_assert_eq!(got.checks.len(), want.checks.len());
+                for (g, w) in got.checks.iter().zip(&want.checks) {
+                    prop_assert_eq!(g.name, w.name);
+                    prop_assert!((g.value - w.value).abs() <= 1e-8 * w.value.abs().max(1e-300),
+                                 "{:?}: {} vs {}", g.name, g.value, w.value);
+                }
+                let near_threshold = want
+                    .checks
+                    .iter()
+                    .any(|c| (c.ratio - (1.0 + LIMIT_TOL)).abs() <= 1e-8);
+                prop_assert!(got.admissible == want.admissible || near_threshold);
             }
         }
     }

@@ -200,7 +200,7 @@ impl<'a> SeaPower<'a> {
     }
 
     /// The power by the fast objective ([`fast`]); `None` where it defers
-    /// to the model's solve (a small pitch pivot, a singular system).
+    /// to the model's solve (a singular system).
     fn fast_power(&self, pto: &PtoSettings) -> Option<f64> {
         self.at_fast_point(pto, |_, _, point| point.power_w)
             .filter(|p| p.is_finite())

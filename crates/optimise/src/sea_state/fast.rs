@@ -8,7 +8,10 @@
 //!   (B - j K / omega_i) J^T J to each;
 //! - the shared drag dampers act on surge and heave only, so pitch is
 //!   eliminated once per component and design (a Schur complement on the
-//!   pitch pivot) and each drag iteration solves 2x2 systems;
+//!   pitch pivot) and each drag iteration solves 2x2 systems; where the
+//!   pitch pivot is too small for that, the component keeps pitch: its
+//!   no-drag inverse Y = Z^-1 (LU, pivoted) gives the same 2x2 systems,
+//!   (I + Y_aa D) u_a = (Y F)_a ([`PitchKept`]);
 //! - the fixed point sigma = sigma(u(c sigma)) (SPEC 10.3) is solved by
 //!   Newton's method with the analytic Jacobian
 //!   d sigma_i / d sigma_k = -c sum_n Re{conj(u_in) W_n,ik u_kn} / (2 sigma_i),
@@ -20,11 +23,10 @@
 //! 2x2 systems, pitch recovered from the eliminated row) give the limit
 //! checks by the model's own formula ([`SeaModel::limit_checks`]).
 //!
-//! `None` where a pitch pivot is too small to eliminate safely: the caller
-//! then uses the model's own solve. The power allocates nothing after the
-//! first evaluation.
+//! `None` only for a singular system: the caller then uses the model's own
+//! solve. The power allocates nothing after the first evaluation.
 
-use nalgebra::{Matrix2, Vector2};
+use nalgebra::{Matrix2, Matrix3, Vector2};
 
 use crate::passive::objective::{add_pto, newton_or_relax, PitchEliminated};
 use nalgebra::Vector3;
@@ -123,8 +125,8 @@ impl<'a> SeaModel<'a> {
     /// power, whether it converged and its dampers; `warm` holds
     /// (sigma_x, sigma_z), m/s, the warm start, updated. `work` is scratch
     /// space, left holding the reduced systems of (K, B) for
-    /// [`SeaModel::limit_checks`]. `None` where a pitch pivot is too small
-    /// (use the model's solve) or a system is singular.
+    /// [`SeaModel::limit_checks`]. `None` where a system is singular (use
+    /// the model's solve).
     pub fn power(
         &self,
         sys: &SeaLength,
@@ -177,7 +179,7 @@ impl<'a> SeaModel<'a> {
     pub fn limit_checks(
         &self,
         sys: &SeaLength,
-        work: &[PitchEliminated],
+        work: &[Component],
         point: &FastPoint,
         pto: &PtoSettings,
         limits: &Limits,
@@ -191,8 +193,8 @@ impl<'a> SeaModel<'a> {
                 .map(|((s, c), &a)| {
                     // The sweep at these dampers was not singular; a NaN
                     // velocity would only make every check NaN, never pass.
-                    let velocity = match solve_reduced(c, point.dampers_n_s_m) {
-                        Some((_, [u0, u1])) => Vector3::new(u0, u1, c.pitch(u0, u1)),
+                    let velocity = match c.solve(point.dampers_n_s_m) {
+                        Some((_, [u0, u1], up)) => Vector3::new(u0, u1, up),
                         None => Vector3::repeat(Complex::new(f64::NAN, f64::NAN)),
                     };
                     ComponentVelocity {
@@ -210,7 +212,12 @@ impl<'a> SeaModel<'a> {
         for s in &sys.systems {
             let mut z = s.impedance;
             add_pto(&mut z, Complex::new(b, -k / s.omega_rad_s), self.lever_m);
-            work.push(PitchEliminated::new(&z, &s.force)?);
+            // Eliminating pitch is cheaper per sweep; keeping it is the
+            // stable choice where its pivot is small.
+            work.push(match PitchEliminated::new(&z, &s.force) {
+                Some(e) => Component::Eliminated(e),
+                None => Component::Kept(PitchKept::new(&z, &s.force)?),
+            });
         }
         Some(())
     }
@@ -219,15 +226,14 @@ impl<'a> SeaModel<'a> {
     /// the mean power, (sigma_x, sigma_z) and d sigma_i / d d_k.
     fn sweep(
         &self,
-        work: &[PitchEliminated],
+        work: &[Component],
         d: [f64; 2],
         b: f64,
     ) -> Option<(f64, [f64; 2], Matrix2<f64>)> {
         let (mut p, mut v) = (0.0, [0.0f64; 2]);
         let mut dv = Matrix2::zeros();
         for c in work {
-            let (w, u) = solve_reduced(c, d)?;
-            let up = c.pitch(u[0], u[1]);
+            let (w, u, up) = c.solve(d)?;
             p += 0.5 * b * (u[1] + up * self.lever_m).norm_sqr();
             for i in 0..2 {
                 v[i] += 0.5 * u[i].norm_sqr();
@@ -249,32 +255,106 @@ impl<'a> SeaModel<'a> {
     }
 }
 
-/// The reduced inverse W = (Z_r + diag(d))^-1 of `c` at the dampers `d`
-/// (surge, heave), N s/m, and the surge and heave velocities W F_r; `None`
-/// where singular. One function for the sweep and the limit checks, so the
-/// checks' velocities are the power's to the last bit.
-#[inline]
-fn solve_reduced(c: &PitchEliminated, d: [f64; 2]) -> Option<([[Complex; 2]; 2], [Complex; 2])> {
-    let a = c.r[0] + d[0];
-    let e = c.r[3] + d[1];
-    let det = a * e - c.r[1] * c.r[2];
-    if det.norm_sqr() == 0.0 {
-        return None;
+/// A component with pitch kept: its no-drag inverse Y = Z^-1 with the PTO,
+/// in the pieces the drag dampers D = diag(d_x, d_z, 0) need.
+pub(crate) struct PitchKept {
+    /// Y_aa, the (surge, heave) block of Y, row-major (00, 01, 10, 11).
+    y_aa: [Complex; 4],
+    /// Y_pa, the pitch row of Y in the (surge, heave) columns.
+    y_pa: [Complex; 2],
+    /// Y F, the no-drag velocity (surge, heave, pitch).
+    yf: [Complex; 3],
+}
+
+impl PitchKept {
+    /// `None` where `z` is singular.
+    fn new(z: &Matrix3<Complex>, force: &Vector3<Complex>) -> Option<Self> {
+        let y = z.lu().try_inverse()?;
+        let yf = y * force;
+        Some(Self {
+            y_aa: [y[(0, 0)], y[(0, 1)], y[(1, 0)], y[(1, 1)]],
+            y_pa: [y[(2, 0)], y[(2, 1)]],
+            yf: [yf[0], yf[1], yf[2]],
+        })
     }
-    let inv_det = det.inv();
-    let w = [
-        [e * inv_det, -c.r[1] * inv_det],
-        [-c.r[2] * inv_det, a * inv_det],
-    ];
-    let u = [
-        w[0][0] * c.f[0] + w[0][1] * c.f[1],
-        w[1][0] * c.f[0] + w[1][1] * c.f[1],
-    ];
-    Some((w, u))
+}
+
+/// One component of a design, reduced to its (surge, heave) systems.
+pub(crate) enum Component {
+    /// Pitch eliminated by the Schur complement on its pivot.
+    Eliminated(PitchEliminated),
+    /// Pitch kept (its pivot too small to eliminate).
+    Kept(PitchKept),
+}
+
+impl Component {
+    /// At the dampers `d` (surge, heave), N s/m: the reduced inverse W
+    /// (du_a / dd_k = -W[:, k] u_k), the surge and heave velocities u_a and
+    /// the pitch velocity; `None` where singular. One function for the
+    /// sweep and the limit checks, so the checks' velocities are the
+    /// power's to the last bit.
+    #[inline]
+    fn solve(&self, d: [f64; 2]) -> Option<([[Complex; 2]; 2], [Complex; 2], Complex)> {
+        match self {
+            Component::Eliminated(c) => {
+                // W = (Z_r + D)^-1, u_a = W F_r.
+                let a = c.r[0] + d[0];
+                let e = c.r[3] + d[1];
+                let det = a * e - c.r[1] * c.r[2];
+                if det.norm_sqr() == 0.0 {
+                    return None;
+                }
+                let inv_det = det.inv();
+                let w = [
+                    [e * inv_det, -c.r[1] * inv_det],
+                    [-c.r[2] * inv_det, a * inv_det],
+                ];
+                let u = [
+                    w[0][0] * c.f[0] + w[0][1] * c.f[1],
+                    w[1][0] * c.f[0] + w[1][1] * c.f[1],
+                ];
+                Some((w, u, c.pitch(u[0], u[1])))
+            }
+            Component::Kept(c) => {
+                // (Z + P D P^T) u = F with u = Y (F - P D u_a):
+                // (I + Y_aa D) u_a = (Y F)_a, W = (I + Y_aa D)^-1 Y_aa
+                // (the inverse of the Schur complement plus D, where that
+                // exists), u_p = (Y F)_p - Y_pa D u_a.
+                let y = c.y_aa;
+                let m = [
+                    Complex::from(1.0) + y[0] * d[0],
+                    y[1] * d[1],
+                    y[2] * d[0],
+                    Complex::from(1.0) + y[3] * d[1],
+                ];
+                let det = m[0] * m[3] - m[1] * m[2];
+                if det.norm_sqr() == 0.0 {
+                    return None;
+                }
+                let inv_det = det.inv();
+                let mi = [
+                    m[3] * inv_det,
+                    -m[1] * inv_det,
+                    -m[2] * inv_det,
+                    m[0] * inv_det,
+                ];
+                let w = [
+                    [mi[0] * y[0] + mi[1] * y[2], mi[0] * y[1] + mi[1] * y[3]],
+                    [mi[2] * y[0] + mi[3] * y[2], mi[2] * y[1] + mi[3] * y[3]],
+                ];
+                let u = [
+                    mi[0] * c.yf[0] + mi[1] * c.yf[1],
+                    mi[2] * c.yf[0] + mi[3] * c.yf[1],
+                ];
+                let up = c.yf[2] - c.y_pa[0] * d[0] * u[0] - c.y_pa[1] * d[1] * u[1];
+                Some((w, u, up))
+            }
+        }
+    }
 }
 
 /// Scratch space of [`SeaModel::power`].
-pub(crate) type Work = Vec<PitchEliminated>;
+pub(crate) type Work = Vec<Component>;
 
 #[cfg(test)]
 mod tests {
@@ -319,6 +399,34 @@ mod tests {
             if let Some(FastPoint { power_w: p, converged, .. }) = got {
                 prop_assert!(converged);
                 prop_assert!((p - want).abs() <= 1e-9 * want.abs().max(1e-300), "{p} vs {want}");
+            }
+        }
+
+        /// Keeping pitch (the small-pivot path) gives the eliminated path's
+        /// reduced inverse and velocities to 1e-9 relative wherever both
+        /// apply, so the fallback is the same objective.
+        #[test]
+        fn prop_kept_pitch_matches_eliminated_pitch(generic in any::<bool>(), k in 0.0f64..2e6, b in 1e3f64..2e6,
+                                                    l in 5.0f64..45.0, dx in 0.0f64..1e5, dz in 0.0f64..1e5) {
+            let (buoy, sea, h) = setup(generic);
+            let model = SeaModel::new(&buoy, &h, &sea, &SeaDragSettings::default());
+            let sys = model.at_length(l.min(buoy.max_tether_length_m()));
+            for s in &sys.systems {
+                let mut z = s.impedance;
+                add_pto(&mut z, Complex::new(b, -k / s.omega_rad_s), model.lever_m);
+                let Some(e) = PitchEliminated::new(&z, &s.force) else { continue };
+                let (we, ue, pe) = Component::Eliminated(e).solve([dx, dz]).unwrap();
+                let (wk, uk, pk) = Component::Kept(PitchKept::new(&z, &s.force).unwrap()).solve([dx, dz]).unwrap();
+                let close = |a: Complex, b: Complex, scale: f64| (a - b).norm() <= 1e-9 * scale.max(1e-300);
+                let w_scale = we.iter().flatten().map(|v| v.norm()).fold(0.0, f64::max);
+                let u_scale = ue[0].norm().max(ue[1].norm());
+                for i in 0..2 {
+                    prop_assert!(close(ue[i], uk[i], u_scale), "u{i}: {} vs {}", ue[i], uk[i]);
+                    for j in 0..2 {
+                        prop_assert!(close(we[i][j], wk[i][j], w_scale), "W{i}{j}: {} vs {}", we[i][j], wk[i][j]);
+                    }
+                }
+                prop_assert!(close(pe, pk, pe.norm()), "pitch: {pe} vs {pk}");
             }
         }
 

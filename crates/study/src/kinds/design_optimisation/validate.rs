@@ -1,6 +1,7 @@
 //! The design optimisation's fields, validated into the kind.
 
 use spamd_optimise::design::LaneSettings;
+use spamd_optimise::sea_state::SeaStateSettings;
 
 use super::inner::Site;
 use super::variables::{DesignSpace, Parameter, Trial, Variable};
@@ -14,6 +15,21 @@ use crate::study::{root, Common, Ctx};
 pub(crate) const MAX_VARIABLES: usize = 8;
 /// Most search lanes (starts or Pareto points).
 pub(crate) const MAX_LANES: usize = 64;
+
+/// The sea-state search of the inner problem (docs/SPEC.md 8.7).
+fn inner_sea_search() -> SeaStateSettings {
+    SeaStateSettings {
+        rel_tol: INNER_SEA_REL_TOL,
+        max_iterations: INNER_SEA_MAX_ITERATIONS,
+        ..SeaStateSettings::default()
+    }
+}
+
+/// Relative tolerance of the inner sea-state refinements.
+const INNER_SEA_REL_TOL: f64 = 1e-7;
+
+/// Iteration cap of one inner Nelder-Mead run.
+const INNER_SEA_MAX_ITERATIONS: usize = 300;
 
 /// The kind from its fields and the validated common part.
 pub(crate) fn validate(
@@ -44,14 +60,16 @@ pub(crate) fn validate(
     let site = match (measure, &wire.sea_states) {
         (MeasureWire::AnnualEnergy, Some(s)) => {
             let drag_tol = space.base.wave.drag.rel_tol;
-            Site::Seas(Box::new(sea_study(
+            let mut sea = sea_study(
                 cx,
                 s,
                 true,
                 &common.frequencies_rad_s,
                 drag_tol,
                 common.hydro.range_rad_s(),
-            )?))
+            )?;
+            sea.search = inner_sea_search();
+            Site::Seas(Box::new(sea))
         }
         (MeasureWire::AnnualEnergy, None) => {
             return Err(cx.err(

@@ -35,6 +35,9 @@ pub(crate) struct SeaStudy {
     pub occurrence_note: Option<String>,
     /// A given design to evaluate in every sea state instead of optimising.
     pub design: Option<spamd_model::PtoSettings>,
+    /// How each sea state is optimised (the optimiser's defaults, except
+    /// for a design optimisation's inner problem: docs/SPEC.md 8.7).
+    pub search: spamd_optimise::sea_state::SeaStateSettings,
 }
 
 /// How the spectral integrals of a sea state are computed.

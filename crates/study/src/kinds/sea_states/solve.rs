@@ -13,7 +13,7 @@ use spamd_optimise::admissible::Headline;
 use spamd_optimise::passive::Status;
 use spamd_optimise::sea_state::{
     optimise_sea_state_admissible, optimise_sea_state_converged, per_frequency_optimal, sea_checks,
-    AdmissibleSeaOptimum, SeaLimits, SeaStateOptimum, SeaStateSettings, SpectralSea,
+    AdmissibleSeaOptimum, SeaLimits, SeaStateOptimum, SpectralSea,
 };
 
 use super::record::{SeaBody, SeaOptimumFields};
@@ -56,7 +56,7 @@ fn optimise_on(
         &sea.drag,
         v.wave.depth_factor,
         &v.free_problem(),
-        &SeaStateSettings::default(),
+        &sea.search,
         &limits(v),
     )
     .map_err(|e| e.to_string())
@@ -120,7 +120,7 @@ fn solve(
                 drag,
                 depth,
                 &v.free_problem(),
-                &SeaStateSettings::default(),
+                &sea.search,
                 &limits(v),
             )
             .map_err(|e| e.to_string())?;

@@ -213,6 +213,7 @@ pub(crate) fn sea_study(
         .as_ref()
         .and_then(|o| occurrence_note(o.unit, &o.table));
     let study = SeaStudy {
+        search: spamd_optimise::sea_state::SeaStateSettings::default(),
         shape,
         period: match s.period {
             PeriodWire::Peak => PeriodKind::Peak,

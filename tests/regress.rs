@@ -30,6 +30,16 @@ const NOT_COVERED: &[(&str, &str)] = &[
         "studies/examples/power-vs-heave-limit.json",
         "limits are new (no previous version to compare with)",
     ),
+    (
+        "studies/examples/design-optimisation-site.json",
+        "design optimisation is new, and too slow for CI (about a minute); \
+         tests/design_optimisation.rs checks the search on smaller studies",
+    ),
+    (
+        "studies/examples/design-optimisation-pareto.json",
+        "design optimisation is new, and too slow for CI (minutes); \
+         tests/design_optimisation.rs checks a front on a smaller study",
+    ),
 ];
 
 /// The golden files hold the previous version's physics: unconstrained

@@ -94,6 +94,14 @@ const NOT_COVERED: &[(&str, &str)] = &[
         "examples-hydro-deep-vs-finite",
         "hydro kind: no optimum (tests/regress.rs checks the coefficients)",
     ),
+    (
+        "examples-design-optimisation-site",
+        "design optimisation: new, too slow for CI (tests/design_optimisation.rs)",
+    ),
+    (
+        "examples-design-optimisation-pareto",
+        "design optimisation: new, too slow for CI (tests/design_optimisation.rs)",
+    ),
 ];
 
 /// What a golden field is, for its tolerance.

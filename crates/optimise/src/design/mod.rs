@@ -23,7 +23,9 @@
 //!
 //! A lane may carry a cheap constraint (a Pareto lane's cap on a design
 //! descriptor): a design that violates it is scored 1 + violation without
-//! being evaluated, so it costs no evaluation.
+//! being evaluated, so it costs no evaluation. A constraint known only
+//! after the evaluation (the design's limits) is its
+//! [`Evaluated::excess`], an exact penalty on its cost.
 
 mod lhs;
 mod pareto;
@@ -106,6 +108,11 @@ pub struct Evaluated {
     /// Its objective (to maximise); `None` for a design that is infeasible
     /// or whose evaluation failed, scored as 0 (objectives are >= 0).
     pub objective: Option<f64>,
+    /// How far the evaluated design misses its constraints (0 where it
+    /// meets them, e.g. the relative excess of its worst limit), scored as
+    /// an exact penalty: -objective / scale + 10 excess (its objective
+    /// then is what it would give were its constraints ignored).
+    pub excess: f64,
 }
 
 /// Which part of a lane a design comes from.

@@ -62,7 +62,7 @@ impl CostFunction for Replay<'_> {
         let i = self.cursor.get();
         self.cursor.set(i + 1);
         match self.known.get(i) {
-            Some(e) if same(&e.unit, &t) => Ok(-e.objective.unwrap_or(0.0) / self.scale),
+            Some(e) if same(&e.unit, &t) => Ok(cost_of(e, self.scale)),
             Some(_) => {
                 *self.stop.borrow_mut() = Some(Stop::Diverged(i));
                 Err(Error::msg("the history diverges from the replay"))
@@ -91,7 +91,7 @@ pub(super) fn refine(
 ) -> Result<Next, OptimiseError> {
     let (start, scale) = start_of(&history[..samples], violation);
     let mut u = from_unit(&history[start].unit);
-    let mut cost = -history[start].objective.unwrap_or(0.0) / scale;
+    let mut cost = cost_of(&history[start], scale);
     let mut step = settings.initial_step_rad;
     let mut offset = samples;
     for run in 0..MAX_RUNS {
@@ -231,12 +231,26 @@ fn diverged(i: usize) -> OptimiseError {
     )
 }
 
-/// The sample the refinement starts from (the best that meets the
-/// constraint; else the least violating) and the objective scale (its
+/// Weight of a design's constraint excess in its cost: an exact penalty
+/// (the optimum of the penalised cost is the constrained one) wherever
+/// the objective gains less than 10 % of the start's per unit of relative
+/// excess.
+const EXCESS_WEIGHT: f64 = 10.0;
+
+/// The refinement's cost of an evaluated design: -objective / scale, plus
+/// [`EXCESS_WEIGHT`] x excess for one that misses its constraints
+/// (continuous across the constraint's boundary, so the simplex is not
+/// thrown back by a cliff there).
+fn cost_of(e: &Evaluated, scale: f64) -> f64 {
+    -e.objective.unwrap_or(0.0) / scale + EXCESS_WEIGHT * e.excess
+}
+
+/// The sample the refinement starts from (the best that meets both
+/// constraints; else the least violating) and the objective scale (its
 /// objective, or 1 when it has none).
 fn start_of(samples: &[Evaluated], violation: &dyn Fn(&[f64]) -> f64) -> (usize, f64) {
     let key = |e: &Evaluated| {
-        let v = violation(&e.unit);
+        let v = violation(&e.unit) + e.excess;
         (v > 0.0, v, -e.objective.unwrap_or(0.0))
     };
     let best = (0..samples.len())

@@ -8,10 +8,27 @@ fn drive(
     f: &dyn Fn(&[f64]) -> Option<f64>,
     violation: &dyn Fn(&[f64]) -> f64,
 ) -> Vec<Evaluated> {
+    drive_with_excess(lane, dims, s, f, violation, &|_| 0.0)
+}
+
+/// [`drive`] with a constraint known after each evaluation.
+fn drive_with_excess(
+    lane: usize,
+    dims: usize,
+    s: &LaneSettings,
+    f: &dyn Fn(&[f64]) -> Option<f64>,
+    violation: &dyn Fn(&[f64]) -> f64,
+    excess: &dyn Fn(&[f64]) -> f64,
+) -> Vec<Evaluated> {
     let mut history = Vec::new();
     while let Next::Evaluate { unit, .. } = next(lane, dims, s, &history, violation).unwrap() {
         let objective = f(&unit);
-        history.push(Evaluated { unit, objective });
+        let excess = excess(&unit);
+        history.push(Evaluated {
+            unit,
+            objective,
+            excess,
+        });
     }
     history
 }
@@ -111,4 +128,26 @@ fn analytic_constrained_lane_sits_on_its_cap() {
         .max_by(|a, b| a.objective.unwrap().total_cmp(&b.objective.unwrap()))
         .unwrap();
     assert!((b.unit[0] - 0.4).abs() < 1e-3, "{b:?}");
+}
+
+/// A constraint known only after the evaluation (t0 + t1 <= 0.9, as a
+/// design's limits are) on an objective that grows past it: the lane's
+/// best design that meets it sits on the boundary, where the objective
+/// is 0.9 - 0.5 (t1 - 0.3)^2, to 2e-3 of its maximum 0.9 (t1 = 0.3).
+#[test]
+fn analytic_lane_stays_inside_a_constraint_known_after_evaluation() {
+    let f = |t: &[f64]| Some(t[0] + t[1] - 0.5 * (t[1] - 0.3).powi(2));
+    let excess = |t: &[f64]| (t[0] + t[1] - 0.9).max(0.0);
+    let s = LaneSettings {
+        evaluations: 200,
+        ..LaneSettings::default()
+    };
+    let h = drive_with_excess(0, 2, &s, &f, &|_| 0.0, &excess);
+    let b = h
+        .iter()
+        .filter(|e| e.excess == 0.0)
+        .max_by(|a, b| a.objective.unwrap().total_cmp(&b.objective.unwrap()))
+        .unwrap();
+    assert!((b.objective.unwrap() - 0.9).abs() < 2e-3, "{b:?}");
+    assert!((b.unit[1] - 0.3).abs() < 0.05, "{b:?}");
 }

@@ -3,9 +3,10 @@
 //! the site with a non-zero occurrence, with the existing optimisers; and
 //! the measures and cost proxies of the design from them.
 
+use rayon::prelude::*;
 use serde::{Deserialize, Serialize};
 use spamd_model::sea::annual_energy;
-use spamd_model::{Complex, LimitName};
+use spamd_model::{Complex, LimitName, LimitValue};
 use spamd_optimise::admissible::optimise_admissible;
 use spamd_optimise::constrained::ConstrainedSettings;
 use spamd_optimise::passive::Status;
@@ -45,6 +46,9 @@ pub(crate) struct Setting {
     pub tether_length_m: f64,
     /// The setting meets every limit.
     pub admissible: bool,
+    /// The largest value / limit ratio of its limit checks (<= 1 when
+    /// met; 0 without limits).
+    pub worst_limit_ratio: f64,
     /// The PTO force the setting needs, N: the amplitude in a regular
     /// wave; in a sea state the statistic the limits hold (the most
     /// probable maximum in 3 h by default), or 4 standard deviations
@@ -72,6 +76,16 @@ pub(crate) struct Scored {
     pub admissible: bool,
     /// Settings that do not (counted as producing nothing).
     pub inadmissible_settings: usize,
+    /// How far the design misses its limits: the largest worst limit
+    /// ratio less 1 over its inadmissible settings (at least 1e-9 for
+    /// each), 0 for an admissible design. The search scores a design that
+    /// misses with this excess as a penalty (docs/SPEC.md 8.7).
+    pub limit_excess: f64,
+    /// The measures of a design that misses its limits with every setting
+    /// counted as operated (what the search scores, less the penalty);
+    /// absent for an admissible design.
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub all_operated: Option<AllOperated>,
     /// Settings whose optimiser did not converge.
     pub not_converged: usize,
     /// The settings, in frequency or sea-state order.
@@ -79,6 +93,19 @@ pub(crate) struct Scored {
 }
 
 impl Scored {
+    /// The measure `measure` with every setting counted as operated (the
+    /// search's view of a design that misses its limits).
+    pub fn search_measure(&self, measure: MeasureWire) -> Option<f64> {
+        match &self.all_operated {
+            None => self.measure(measure),
+            Some(a) => match measure {
+                MeasureWire::AnnualEnergy => a.annual_energy_mwh,
+                MeasureWire::BandMeanPower => Some(a.mean_power_w),
+                MeasureWire::BandMeanRcw => a.band_mean_rcw,
+            },
+        }
+    }
+
     /// The value of `measure`.
     pub fn measure(&self, measure: MeasureWire) -> Option<f64> {
         match measure {
@@ -87,6 +114,19 @@ impl Scored {
             MeasureWire::BandMeanRcw => self.band_mean_rcw,
         }
     }
+}
+
+/// The measures of a design with every setting counted as operated.
+#[derive(Debug, Clone, Copy, PartialEq, Serialize, Deserialize)]
+pub(crate) struct AllOperated {
+    /// Annual energy, MWh/yr (site).
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub annual_energy_mwh: Option<f64>,
+    /// Band-mean or site mean power, W.
+    pub mean_power_w: f64,
+    /// Band-mean RCW (band).
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub band_mean_rcw: Option<f64>,
 }
 
 /// Numbers of a design that stand in for its cost.
@@ -130,6 +170,15 @@ impl Descriptors {
     }
 }
 
+/// The excess of an inadmissible setting whose checks all pass (one
+/// missed within the checks' tolerance).
+const MIN_EXCESS: f64 = 1e-9;
+
+/// The largest ratio of `checks` (0 without any).
+fn worst_ratio(checks: &[LimitValue]) -> f64 {
+    checks.iter().map(|c| c.ratio).fold(0.0, f64::max)
+}
+
 /// The inner problem of `v` at `site`.
 pub(crate) fn score(run: &RunContext<'_>, site: &Site, v: &Variant) -> Result<Scored, String> {
     let settings = match site {
@@ -137,16 +186,55 @@ pub(crate) fn score(run: &RunContext<'_>, site: &Site, v: &Variant) -> Result<Sc
         Site::Seas(sea) => seas(run, sea, v)?,
     };
     let inadmissible = settings.iter().filter(|s| !s.admissible).count();
-    let produced = |s: &Setting| if s.admissible { s.power_w } else { 0.0 };
     let rating = settings.iter().map(|s| s.pto_force_n).fold(0.0, f64::max);
     let not_converged = settings.iter().filter(|s| !s.converged).count();
-    let (annual, mean_power_w, rcw) = match site {
+    let limit_excess = settings
+        .iter()
+        .filter(|s| !s.admissible)
+        .map(|s| (s.worst_limit_ratio - 1.0).max(MIN_EXCESS))
+        .fold(0.0, f64::max);
+    let (annual, mean_power_w, rcw) = measures(site, &settings, false)?;
+    let all_operated = match inadmissible {
+        0 => None,
+        _ => {
+            let (annual_energy_mwh, mean_power_w, band_mean_rcw) = measures(site, &settings, true)?;
+            Some(AllOperated {
+                annual_energy_mwh,
+                mean_power_w,
+                band_mean_rcw,
+            })
+        }
+    };
+    Ok(Scored {
+        annual_energy_mwh: annual,
+        mean_power_w,
+        band_mean_rcw: rcw,
+        pto_force_rating_n: rating,
+        admissible: inadmissible == 0,
+        inadmissible_settings: inadmissible,
+        limit_excess,
+        all_operated,
+        not_converged,
+        settings,
+    })
+}
+
+/// (annual energy MWh/yr, mean power W, band-mean RCW) of `settings`:
+/// inadmissible settings produce nothing, unless `all_operated`.
+fn measures(
+    site: &Site,
+    settings: &[Setting],
+    all_operated: bool,
+) -> Result<(Option<f64>, f64, Option<f64>), String> {
+    let counted = |s: &Setting| s.admissible || all_operated;
+    let produced = |s: &Setting| if counted(s) { s.power_w } else { 0.0 };
+    Ok(match site {
         Site::Band => {
             let n = settings.len().max(1) as f64;
             let mean = settings.iter().map(produced).sum::<f64>() / n;
             let rcw = settings
                 .iter()
-                .map(|s| if s.admissible { s.rcw } else { 0.0 })
+                .map(|s| if counted(s) { s.rcw } else { 0.0 })
                 .sum::<f64>()
                 / n;
             (None, mean, Some(rcw))
@@ -157,7 +245,7 @@ pub(crate) fn score(run: &RunContext<'_>, site: &Site, v: &Variant) -> Result<Sc
                 .as_ref()
                 .ok_or("internal: a site without an occurrence table")?;
             let mut matrix = vec![vec![Some(0.0); sea.periods_s.len()]; sea.hs_m.len()];
-            for s in &settings {
+            for s in settings {
                 if let Some(k) = s.sea_state {
                     let (i, j) = sea.cell(k);
                     matrix[i][j] = Some(produced(s));
@@ -166,25 +254,17 @@ pub(crate) fn score(run: &RunContext<'_>, site: &Site, v: &Variant) -> Result<Sc
             let e = annual_energy(&matrix, diagram, sea.rated_power_w);
             (Some(e.annual_energy_mwh), e.mean_power_w, None)
         }
-    };
-    Ok(Scored {
-        annual_energy_mwh: annual,
-        mean_power_w,
-        band_mean_rcw: rcw,
-        pto_force_rating_n: rating,
-        admissible: inadmissible == 0,
-        inadmissible_settings: inadmissible,
-        not_converged,
-        settings,
     })
 }
 
 /// The optimum under the limits at every frequency of the study.
 fn band(run: &RunContext<'_>, v: &Variant) -> Result<Vec<Setting>, String> {
     let problem = v.free_problem();
+    // The frequencies in parallel (a lane's designs are sequential; with
+    // fewer lanes than threads the rest would idle); collected in order.
     run.common
         .frequencies_rad_s
-        .iter()
+        .par_iter()
         .map(|&w| {
             let (h, _) = run.hydro.get(&v.buoy, w).map_err(|e| e.to_string())?;
             let a = optimise_admissible(
@@ -211,6 +291,7 @@ fn band(run: &RunContext<'_>, v: &Variant) -> Result<Vec<Setting>, String> {
                 pto_damping_n_s_m: o.pto.damping_n_s_m,
                 tether_length_m: o.pto.tether_length_m,
                 admissible: a.admissibility.admissible,
+                worst_limit_ratio: worst_ratio(&a.admissibility.checks),
                 pto_force_n: force.norm(),
                 converged: o.status == Status::Converged,
             })
@@ -227,12 +308,16 @@ fn seas(run: &RunContext<'_>, sea: &SeaStudy, v: &Variant) -> Result<Vec<Setting
         .ok_or("internal: a site without an occurrence table")?;
     // No generic counterpart here: nothing is shared.
     let none = Memo::expecting(Vec::new());
-    (0..sea.count())
+    let occurring: Vec<usize> = (0..sea.count())
         .filter(|&s| {
             let (i, j) = sea.cell(s);
             diagram.probability[i][j] > 0.0
         })
-        .map(|s| {
+        .collect();
+    // The sea states in parallel, collected in order (as in `band`).
+    occurring
+        .par_iter()
+        .map(|&s| {
             let b = sea_state_case(run, &none, sea, v, s)?;
             let o = &b.optimum;
             let statistic = o
@@ -250,6 +335,7 @@ fn seas(run: &RunContext<'_>, sea: &SeaStudy, v: &Variant) -> Result<Vec<Setting
                 pto_damping_n_s_m: o.pto_damping_n_s_m,
                 tether_length_m: o.tether_length_m,
                 admissible: o.admissible,
+                worst_limit_ratio: worst_ratio(&o.limit_checks),
                 pto_force_n: statistic.unwrap_or(o.pto_force_significant_n),
                 converged: o.optimiser_status == Status::Converged,
             })

@@ -78,7 +78,17 @@ impl DesignOptimisation {
 
     /// The objective of a scored design: the measure, per unit of cost.
     fn objective(&self, scored: &inner::Scored, d: &Descriptors) -> Option<f64> {
-        let m = scored.measure(self.measure)?;
+        self.per_unit(scored.measure(self.measure)?, scored, d)
+    }
+
+    /// The objective the search scores: for a design that misses its
+    /// limits, with every setting counted as operated.
+    fn search_objective(&self, scored: &inner::Scored, d: &Descriptors) -> Option<f64> {
+        self.per_unit(scored.search_measure(self.measure)?, scored, d)
+    }
+
+    /// `m` per unit of the objective's cost, if any.
+    fn per_unit(&self, m: f64, scored: &inner::Scored, d: &Descriptors) -> Option<f64> {
         let per = match self.per {
             None => return Some(m),
             Some(CostWire::PtoForceRating) => scored.pto_force_rating_n,
@@ -161,7 +171,7 @@ impl DesignOptimisation {
     }
 
     /// The lane's search history from its records.
-    fn history(earlier: &[Record<DesignOptBody>]) -> Result<Vec<design::Evaluated>, String> {
+    fn history(&self, earlier: &[Record<DesignOptBody>]) -> Result<Vec<design::Evaluated>, String> {
         earlier
             .iter()
             .map(|r| {
@@ -174,9 +184,16 @@ impl DesignOptimisation {
                             r.header.case
                         )
                     })?;
+                let (objective, excess) = match (&e.scored, e.descriptors) {
+                    (Some(s), Some(d)) if s.limit_excess > 0.0 => {
+                        (self.search_objective(s, &d), s.limit_excess)
+                    }
+                    _ => (e.objective, 0.0),
+                };
                 Ok(design::Evaluated {
                     unit: e.unit.clone(),
-                    objective: e.objective,
+                    objective,
+                    excess,
                 })
             })
             .collect()
@@ -303,7 +320,7 @@ impl Kind for DesignOptimisation {
         {
             return Ok(done(note));
         }
-        let history = Self::history(earlier)?;
+        let history = self.history(earlier)?;
         let cap = self.cap(lane);
         let violation = |unit: &[f64]| match cap {
             Some((cost, c)) => self

@@ -13,6 +13,10 @@
 //!   takes tens of seconds, so by default it is run and timed once and that
 //!   time is reported for every criterion sample; set
 //!   `SPAMD_BENCH_REPEAT=1` to run it for every sample (about 11 runs).
+//! - `design_optimisation/site_example_2_threads`:
+//!   `studies/examples/design-optimisation-site.json` (the best SPAMD for
+//!   the example site, 4 design variables) on 2 threads, timed the same
+//!   way.
 
 use std::hint::black_box;
 use std::path::{Path, PathBuf};
@@ -27,6 +31,8 @@ use spamd_study::{run_study, NoProgress, RunOptions};
 
 const PAPER_STUDY: &str = include_str!("../studies/paper/frequency-sweep.json");
 const DESIGN_STUDY: &str = include_str!("../studies/examples/design-sweep-1000.json");
+const SITE_OPTIMISATION_STUDY: &str =
+    include_str!("../studies/examples/design-optimisation-site.json");
 
 /// A fresh, not yet existing output folder for one run (the runner refuses
 /// a used folder without `--resume`).
@@ -97,29 +103,33 @@ fn bench_paper_sweep(c: &mut Criterion) {
     group.finish();
 }
 
-fn bench_design_sweep(c: &mut Criterion) {
+/// A study that takes tens of seconds, as one criterion benchmark: by
+/// default run and timed once and that time reported for every sample;
+/// with `SPAMD_BENCH_REPEAT=1` run for every sample (about 11 runs).
+/// `describe` prints what the time means.
+fn bench_long_study(
+    c: &mut Criterion,
+    group: &str,
+    name: &str,
+    text: &str,
+    describe: &dyn Fn(Duration) -> String,
+) {
     let repeat = std::env::var_os("SPAMD_BENCH_REPEAT").is_some_and(|v| v == "1");
-    let cases = 1000.0 * 30.0;
     let mut once: Option<Duration> = None;
-    let mut group = c.benchmark_group("design_sweep");
-    group
-        .sample_size(10)
+    let mut g = c.benchmark_group(group);
+    g.sample_size(10)
         .sampling_mode(SamplingMode::Flat)
         .warm_up_time(Duration::from_millis(1))
         .measurement_time(Duration::from_secs(1));
-    group.bench_function("run_study_1000x30_2_threads", |b| {
+    g.bench_function(name, |b| {
         b.iter_custom(|iters| {
             let mut total = Duration::ZERO;
             for _ in 0..iters {
                 let t = match once {
                     Some(t) if !repeat => t,
                     _ => {
-                        let t = timed_run(DESIGN_STUDY, "design", 2);
-                        eprintln!(
-                            "design sweep 1000 x 30 on 2 threads: {:.2} s, {:.0} design-frequencies/s",
-                            t.as_secs_f64(),
-                            cases / t.as_secs_f64()
-                        );
+                        let t = timed_run(text, group, 2);
+                        eprintln!("{}", describe(t));
                         once = Some(t);
                         t
                     }
@@ -129,8 +139,45 @@ fn bench_design_sweep(c: &mut Criterion) {
             total
         })
     });
-    group.finish();
+    g.finish();
 }
 
-criterion_group!(benches, bench_paper_sweep, bench_design_sweep);
+fn bench_design_sweep(c: &mut Criterion) {
+    let cases = 1000.0 * 30.0;
+    bench_long_study(
+        c,
+        "design_sweep",
+        "run_study_1000x30_2_threads",
+        DESIGN_STUDY,
+        &|t| {
+            format!(
+                "design sweep 1000 x 30 on 2 threads: {:.2} s, {:.0} design-frequencies/s",
+                t.as_secs_f64(),
+                cases / t.as_secs_f64()
+            )
+        },
+    );
+}
+
+fn bench_design_optimisation(c: &mut Criterion) {
+    bench_long_study(
+        c,
+        "design_optimisation",
+        "site_example_2_threads",
+        SITE_OPTIMISATION_STUDY,
+        &|t| {
+            format!(
+                "design optimisation, example site, 4 variables, on 2 threads: {:.1} s",
+                t.as_secs_f64()
+            )
+        },
+    );
+}
+
+criterion_group!(
+    benches,
+    bench_paper_sweep,
+    bench_design_sweep,
+    bench_design_optimisation
+);
 criterion_main!(benches);

@@ -9,7 +9,7 @@ use std::fs;
 use serde_json::{json, Value};
 
 use crate::study::{run_ok, tmp};
-use crate::support::{assert_input_error, run_and_load, write_json};
+use crate::support::{assert_input_error, run_and_load, spamd_json, write_json};
 
 /// A band study over the offset angle and the weight-to-buoyancy ratio
 /// (the slice), small enough for a test.
@@ -339,6 +339,114 @@ fn prop_pareto_front_is_non_dominated_and_admissible() {
             assert!(
                 !(rc <= c && rm >= m && (rc < c || rm > m)),
                 "({rc}, {rm}) dominates ({c}, {m})"
+            );
+        }
+    }
+}
+
+/// The component frequencies of the small site below (rad/s).
+const SITE_FREQUENCIES: [f64; 12] = [
+    0.3, 0.38, 0.46, 0.54, 0.62, 0.7, 0.8, 0.92, 1.05, 1.25, 1.5, 2.0,
+];
+
+/// Every reported design of a site optimisation (the best and each point
+/// of its front) is admissible when checked independently: `spamd
+/// evaluate` at each sea state's own setting, on the same bins
+/// (`--bins-at`), finds every limit met and reproduces the record's power
+/// and worst limit ratio (1e-9 relative: the same arithmetic from the
+/// same inputs, through JSON text).
+#[test]
+fn xval_evaluate_confirms_reported_site_designs_are_admissible() {
+    let (hs, tp) = ([1.0, 2.5], [7.0, 10.0, 13.0]);
+    let v = json!({
+        "schema_version": 1, "name": "dopt-site-check", "kind": "design_optimisation",
+        "buoys": [{"preset": "spamd"}],
+        "limits": {"max_stroke_m": 2.0},
+        "frequencies": {"list": SITE_FREQUENCIES},
+        "variables": [
+            {"name": "buoy.radius_m", "min": 3.5, "max": 7.0},
+            {"name": "buoy.submergence_m", "min": 2.0, "max": 8.0}
+        ],
+        "objective": {"maximise": "annual_energy"},
+        "pareto": {"against": "displaced_volume", "points": 3},
+        "search": {"samples": 5, "evaluations": 12},
+        "sea_states": {
+            "spectrum": "jonswap", "gamma": 3.3, "period": "peak",
+            "hs_m": {"list": hs}, "periods_s": {"list": tp},
+            "occurrence": {"unit": "hours_per_year", "table": [[1200, 2200, 1000], [900, 2100, 1366]]},
+            "rated_power_w": 400000,
+            "quadrature": {"kind": "study_frequencies"}
+        }
+    });
+    let p = write_study("dopt-site-check", &v);
+    let dir = p.parent().unwrap().to_path_buf();
+    let (_, summary) = run_and_load(&p, &dir.join("out"));
+    let bins = SITE_FREQUENCIES.map(|w| w.to_string()).join(",");
+    let mut reported = vec![summary["best"].clone()];
+    reported.extend(summary["pareto_front"].as_array().unwrap().iter().cloned());
+    assert!(reported.len() >= 3, "{reported:?}");
+    let close = |a: f64, b: f64| (a - b).abs() <= 1e-9 * a.abs().max(b.abs());
+    for (k, design) in reported.iter().enumerate() {
+        let r = design["design"]["buoy.radius_m"].as_f64().unwrap();
+        let buoy = json!({
+            "preset": "spamd", "radius_m": r,
+            "submergence_m": design["design"]["buoy.submergence_m"],
+            // The offset radius follows the hull at Table 1's fraction.
+            "offset": {"polar": {"radius_m": 4.5 / 5.0 * r, "angle_deg": 30.0}}
+        });
+        let buoy_file = dir.join(format!("buoy-{k}.json"));
+        write_json(&buoy_file, &buoy);
+        let settings = design["scored"]["settings"].as_array().unwrap();
+        assert_eq!(settings.len(), 6);
+        for s in settings {
+            let cell = s["sea_state"].as_u64().unwrap() as usize;
+            let num = |f: &str| s[f].as_f64().unwrap().to_string();
+            let o = spamd_json(&[
+                "evaluate",
+                "--buoy-file",
+                &buoy_file.display().to_string(),
+                "--spectrum",
+                "jonswap",
+                "--hs",
+                &hs[cell / 3].to_string(),
+                "--tp",
+                &tp[cell % 3].to_string(),
+                "--pto-stiffness",
+                &num("pto_stiffness_n_m"),
+                "--pto-damping",
+                &num("pto_damping_n_s_m"),
+                "--tether-length",
+                &num("tether_length_m"),
+                "--max-stroke",
+                "2",
+                "--bins-at",
+                &bins,
+                "--json",
+            ]);
+            assert_eq!(
+                o["admissible"],
+                Value::Bool(true),
+                "design {k}, cell {cell}: {o}"
+            );
+            let worst = o["limit_checks"]
+                .as_array()
+                .unwrap()
+                .iter()
+                .map(|c| c["ratio"].as_f64().unwrap())
+                .fold(0.0, f64::max);
+            assert!(
+                close(
+                    o["power_w"].as_f64().unwrap(),
+                    s["power_w"].as_f64().unwrap()
+                ),
+                "design {k}, cell {cell}: {} vs {}",
+                o["power_w"],
+                s["power_w"]
+            );
+            assert!(
+                close(worst, s["worst_limit_ratio"].as_f64().unwrap()),
+                "design {k}, cell {cell}: {worst} vs {}",
+                s["worst_limit_ratio"]
             );
         }
     }

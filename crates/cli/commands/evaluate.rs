@@ -1,7 +1,10 @@
 //! `spamd evaluate`: one design at one frequency.
 
 use spamd_model::limits::regular_checks;
-use spamd_model::sea::converged_sea_response;
+use spamd_model::sea::{
+    converged_sea_response, discretise, solve_sea_response, DiscreteSea, FrequencyGrid,
+    Normalisation, SeaResponse, SpectralQuadrature,
+};
 use spamd_model::{evaluate, DragSettings, Evaluation, ModelError, PtoSettings, WaveCase};
 use spamd_optimise::sea_state::{sea_checks, SeaLimits};
 
@@ -157,7 +160,66 @@ pub fn run(args: &Args) -> Result<(), CliError> {
     Ok(())
 }
 
-/// `spamd evaluate --spectrum ...`: the design in a sea state, converged.
+/// The design in a sea state binned at `--bins-at`, as a study's
+/// `study_frequencies` quadrature bins it; its quadrature error against
+/// the converged quadrature, as such a study reports it.
+fn binned_sea_response(
+    buoy: &spamd_model::Buoy,
+    hydro: &super::common::Hydro,
+    sea: &SeaFlags,
+    grid: &FrequencyGrid,
+    pto: &PtoSettings,
+    args: &Args,
+) -> Result<SeaSolved, CliError> {
+    let d = discretise(&sea.spectrum, grid, Normalisation::AsIs).map_err(CliError::input)?;
+    let coefficients = d
+        .components
+        .iter()
+        .map(|c| hydro.source.coefficients(c.omega_rad_s))
+        .collect::<Result<Vec<_>, _>>()
+        .map_err(|e| CliError::Input(format!("--bins-at: {e}")))?;
+    let depth = args.wave.depth_factor();
+    let response = solve_sea_response(buoy, &coefficients, &d, pto, &sea.drag, depth)
+        .map_err(CliError::input)?;
+    let reference = converged_sea_response(
+        buoy,
+        &*hydro.source,
+        &sea.spectrum,
+        pto,
+        &sea.drag,
+        depth,
+        &SpectralQuadrature::default(),
+        hydro.range_rad_s,
+    )
+    .map_err(CliError::input)?
+    .response
+    .mean_power_w;
+    let error = ((response.mean_power_w - reference) / reference).abs();
+    Ok(SeaSolved {
+        components: d.components.len(),
+        sea: d,
+        hydro: coefficients,
+        response,
+        quadrature_error_rel: error,
+    })
+}
+
+/// A design's sea state, solved on a quadrature or on given bins.
+struct SeaSolved {
+    /// Number of spectral components.
+    components: usize,
+    /// The components.
+    sea: DiscreteSea,
+    /// The coefficients at the components.
+    hydro: Vec<spamd_model::HydroCoefficients>,
+    /// The statistics.
+    response: SeaResponse,
+    /// Estimated relative error of the mean power.
+    quadrature_error_rel: f64,
+}
+
+/// `spamd evaluate --spectrum ...`: the design in a sea state, converged
+/// (or on `--bins-at`).
 fn run_sea(
     args: &Args,
     b: &ResolvedBuoy,
@@ -167,17 +229,29 @@ fn run_sea(
     sea: &SeaFlags,
 ) -> Result<(), CliError> {
     let buoy = &b.buoy;
-    let c = converged_sea_response(
-        buoy,
-        &*hydro.source,
-        &sea.spectrum,
-        pto,
-        &sea.drag,
-        args.wave.depth_factor(),
-        &sea.quadrature,
-        hydro.range_rad_s,
-    )
-    .map_err(CliError::input)?;
+    let c = match &sea.bins {
+        None => {
+            let c = converged_sea_response(
+                buoy,
+                &*hydro.source,
+                &sea.spectrum,
+                pto,
+                &sea.drag,
+                args.wave.depth_factor(),
+                &sea.quadrature,
+                hydro.range_rad_s,
+            )
+            .map_err(CliError::input)?;
+            SeaSolved {
+                components: c.components,
+                sea: c.sea,
+                hydro: c.hydro,
+                response: c.response,
+                quadrature_error_rel: c.quadrature_error_rel,
+            }
+        }
+        Some(grid) => binned_sea_response(buoy, hydro, sea, grid, pto, args)?,
+    };
     let checks = sea_checks(
         buoy,
         &c.hydro,

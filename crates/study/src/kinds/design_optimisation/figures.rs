@@ -3,7 +3,9 @@
 //! front, the front against its cost and the design variables along it.
 
 use super::record::{DesignOptBody, Origin};
-use super::summary::{cost_unit, objective_unit, DesignOptSummary};
+use super::summary::{
+    cost_unit, cost_words, measure_unit, measure_words, objective_unit, DesignOptSummary,
+};
 use super::DesignOptimisation;
 use crate::engine::Record;
 use crate::error::StudyError;
@@ -82,12 +84,7 @@ pub(crate) fn render(
     let (Some(front), Some(against)) = (&summary.pareto_front, summary.pareto_against) else {
         return Ok(());
     };
-    let cost = format!("{against:?}").to_lowercase();
-    let measure_unit = match k.measure {
-        super::wire::MeasureWire::AnnualEnergy => "MWh/yr",
-        super::wire::MeasureWire::BandMeanPower => "W",
-        super::wire::MeasureWire::BandMeanRcw => "1",
-    };
+    let cost = cost_words(against);
     let measure = |s: &super::inner::Scored| s.measure(k.measure);
     let mut cloud = Vec::new();
     for r in records {
@@ -123,7 +120,7 @@ pub(crate) fn render(
     let a = Panel {
         title: "(a) Pareto front".into(),
         x_label: format!("{cost} ({})", cost_unit(against)),
-        y_label: format!("{:?} ({measure_unit})", k.measure).to_lowercase(),
+        y_label: format!("{} ({})", measure_words(k.measure), measure_unit(k.measure)),
         series: vec![Series::line("front", line, PALETTE[0])
             .with_markers()
             .widened(3)],

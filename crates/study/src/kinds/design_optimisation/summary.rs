@@ -123,14 +123,38 @@ pub(crate) struct DesignOptSummary {
 
 /// The objective's unit.
 pub(crate) fn objective_unit(k: &DesignOptimisation) -> String {
-    let measure = match k.measure {
-        MeasureWire::AnnualEnergy => "MWh/yr",
-        MeasureWire::BandMeanPower => "W",
-        MeasureWire::BandMeanRcw => "1",
-    };
+    let measure = measure_unit(k.measure);
     match k.per {
         None => measure.to_string(),
         Some(c) => format!("{measure} per {}", cost_unit(c)),
+    }
+}
+
+/// The unit of a measure.
+pub(crate) fn measure_unit(m: MeasureWire) -> &'static str {
+    match m {
+        MeasureWire::AnnualEnergy => "MWh/yr",
+        MeasureWire::BandMeanPower => "W",
+        MeasureWire::BandMeanRcw => "1",
+    }
+}
+
+/// A measure in words, for axis labels.
+pub(crate) fn measure_words(m: MeasureWire) -> &'static str {
+    match m {
+        MeasureWire::AnnualEnergy => "annual energy",
+        MeasureWire::BandMeanPower => "band-mean power",
+        MeasureWire::BandMeanRcw => "band-mean RCW",
+    }
+}
+
+/// A cost in words, for axis labels.
+pub(crate) fn cost_words(c: CostWire) -> &'static str {
+    match c {
+        CostWire::DisplacedVolume => "displaced volume",
+        CostWire::StructuralMass => "structural mass",
+        CostWire::SurfaceArea => "surface area",
+        CostWire::PtoForceRating => "PTO force rating",
     }
 }
 

@@ -26,7 +26,7 @@ use crate::engine::table::SummaryTable;
 use crate::engine::{Record, RunContext};
 use crate::error::StudyError;
 use crate::figure::Figures;
-use crate::kinds::sea_states::{frequencies_rule, frequencies_unused};
+use crate::kinds::sea_states::{frequencies_unused, site_objective_rule};
 use crate::kinds::{Kind, StudyKind};
 use crate::study::{Common, Ctx, Layout, Variant};
 
@@ -213,20 +213,9 @@ impl Kind for DesignOptimisation {
     fn schema_rules() -> serde_json::Value {
         serde_json::json!([
             { "properties": { "variables": { "minItems": 1 } } },
-            {
-                "if": {
-                    "properties": { "objective": { "properties": { "maximise": { "const": "annual_energy" } } } },
-                },
-                "then": {
-                    "required": ["sea_states"],
-                    "properties": { "sea_states": { "required": ["occurrence"] } },
-                    "allOf": [frequencies_rule()],
-                },
-                "else": {
-                    "required": ["frequencies"],
-                    "properties": { "sea_states": false },
-                },
-            },
+            site_objective_rule(serde_json::json!({
+                "properties": { "objective": { "properties": { "maximise": { "const": "annual_energy" } } } },
+            })),
         ])
     }
 

@@ -19,8 +19,8 @@ use crate::kinds::frequency_sweep::{
     FrequencyDigest,
 };
 use crate::kinds::sea_states::{
-    frequencies_rule, frequencies_unused, sea_digest, sea_generic_memo, sea_state_case, sea_study,
-    sea_summary, sea_table,
+    frequencies_unused, sea_digest, sea_generic_memo, sea_state_case, sea_study, sea_summary,
+    sea_table, site_objective_rule,
 };
 use crate::kinds::{Kind, StudyKind};
 use crate::study::{parameter_grid, root, Common, Ctx, Layout, Variant};
@@ -45,21 +45,10 @@ impl Kind for DesignSweep {
     fn schema_rules() -> serde_json::Value {
         serde_json::json!([
             { "properties": { "parameters": { "minItems": 1 } } },
-            {
-                "if": {
-                    "required": ["objective"],
-                    "properties": { "objective": { "const": "annual_energy" } },
-                },
-                "then": {
-                    "required": ["sea_states"],
-                    "properties": { "sea_states": { "required": ["occurrence"] } },
-                    "allOf": [frequencies_rule()],
-                },
-                "else": {
-                    "required": ["frequencies"],
-                    "properties": { "sea_states": false },
-                },
-            },
+            site_objective_rule(serde_json::json!({
+                "required": ["objective"],
+                "properties": { "objective": { "const": "annual_energy" } },
+            })),
         ])
     }
 

@@ -39,6 +39,26 @@ pub(crate) fn frequencies_unused(s: &SeaStatesWire) -> Option<&'static str> {
     }
 }
 
+/// The schema rule of a kind whose objective may be a site's annual
+/// energy: when `site_objective` (a JSON Schema condition) holds, a
+/// `sea_states` section with an occurrence table is required (and the
+/// frequencies as its quadrature needs them); otherwise frequencies are
+/// required and `sea_states` is refused.
+pub(crate) fn site_objective_rule(site_objective: serde_json::Value) -> serde_json::Value {
+    serde_json::json!({
+        "if": site_objective,
+        "then": {
+            "required": ["sea_states"],
+            "properties": { "sea_states": { "required": ["occurrence"] } },
+            "allOf": [frequencies_rule()],
+        },
+        "else": {
+            "required": ["frequencies"],
+            "properties": { "sea_states": false },
+        },
+    })
+}
+
 /// The schema's form of [`frequencies_unused`]: a file whose `sea_states`
 /// take the study frequencies as components needs `frequencies`, any other
 /// must leave them out.

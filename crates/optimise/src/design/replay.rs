@@ -7,7 +7,7 @@ use std::cell::{Cell, RefCell};
 use argmin::core::{CostFunction, Error, Executor, State};
 use argmin::solver::neldermead::NelderMead;
 
-use super::{Evaluated, LaneSettings, Next, Phase};
+use super::lane::{Evaluated, LaneSettings, Next, Phase};
 use crate::error::invalid;
 use crate::OptimiseError;
 

@@ -33,8 +33,8 @@ pub trait Progress: Sync {
     fn advance(&self);
     /// Execution ended (completed or interrupted).
     fn finish(&self);
-    /// The best score so far changed ([`Kind::score`]: a design
-    /// optimisation's objective), as text. Default: ignored.
+    /// The best score so far changed (a design optimisation's best
+    /// admissible objective), as text. Default: ignored.
     fn best(&self, _text: &str) {}
 }
 

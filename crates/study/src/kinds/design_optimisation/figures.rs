@@ -3,10 +3,10 @@
 //! front, the front against its cost and the design variables along it.
 
 use super::record::{DesignOptBody, Origin};
+use super::search::DesignOptimisation;
 use super::summary::{
     cost_unit, cost_words, measure_unit, measure_words, objective_unit, DesignOptSummary,
 };
-use super::DesignOptimisation;
 use crate::engine::Record;
 use crate::error::StudyError;
 use crate::figure::axes::{Figure, MarkerShape, Marks, Panel, Series, Stroke, PALETTE, REFERENCE};

@@ -14,12 +14,13 @@
 mod figures;
 mod inner;
 mod record;
+mod search;
 mod summary;
 mod validate;
 mod variables;
 mod wire;
 
-use spamd_optimise::design::{self, LaneSettings, Next};
+use spamd_optimise::design::{self, Next};
 
 use crate::engine::summary::VariantSummary;
 use crate::engine::table::SummaryTable;
@@ -30,175 +31,11 @@ use crate::kinds::sea_states::{frequencies_unused, site_objective_rule};
 use crate::kinds::{Kind, StudyKind};
 use crate::study::{Common, Ctx, Layout, Variant};
 
-use inner::{Descriptors, Site};
-use record::{DesignOptBody, Evaluated, Origin, Slot};
+use inner::Site;
+use record::{DesignOptBody, Origin, Slot};
+pub(crate) use search::DesignOptimisation;
 use summary::DesignOptSummary;
-use variables::{DesignSpace, Trial};
-use wire::{CostWire, DesignOptimisationWire, MeasureWire};
-
-/// A Pareto front's lanes: one cap on the cost per lane.
-#[derive(Debug, Clone)]
-pub(crate) struct Pareto {
-    /// The cost traded against the measure.
-    pub against: CostWire,
-    /// Lane j keeps the cost <= caps[j], increasing.
-    pub caps: Vec<f64>,
-}
-
-/// A validated design optimisation.
-#[derive(Debug, Clone)]
-pub(crate) struct DesignOptimisation {
-    /// The variables and the study's buoy.
-    space: DesignSpace,
-    /// Where designs are scored.
-    site: Site,
-    /// The measure maximised.
-    measure: MeasureWire,
-    /// Per unit of this cost, if given.
-    per: Option<CostWire>,
-    /// The Pareto front, if asked for.
-    pareto: Option<Pareto>,
-    /// How each lane runs.
-    lane: LaneSettings,
-    /// Lanes without a front.
-    starts: usize,
-}
-
-impl DesignOptimisation {
-    /// Number of search lanes.
-    fn lanes(&self) -> usize {
-        self.pareto.as_ref().map_or(self.starts, |p| p.caps.len())
-    }
-
-    /// Lane `lane`'s cap on the Pareto cost, if any.
-    fn cap(&self, lane: usize) -> Option<(CostWire, f64)> {
-        let p = self.pareto.as_ref()?;
-        Some((p.against, *p.caps.get(lane)?))
-    }
-
-    /// The objective of a scored design: the measure, per unit of cost.
-    fn objective(&self, scored: &inner::Scored, d: &Descriptors) -> Option<f64> {
-        self.per_unit(scored.measure(self.measure)?, scored, d)
-    }
-
-    /// The objective the search scores: for a design that misses its
-    /// limits, with every setting counted as operated.
-    fn search_objective(&self, scored: &inner::Scored, d: &Descriptors) -> Option<f64> {
-        self.per_unit(scored.search_measure(self.measure)?, scored, d)
-    }
-
-    /// `m` per unit of the objective's cost, if any.
-    fn per_unit(&self, m: f64, scored: &inner::Scored, d: &Descriptors) -> Option<f64> {
-        let per = match self.per {
-            None => return Some(m),
-            Some(CostWire::PtoForceRating) => scored.pto_force_rating_n,
-            Some(c) => d.cost(c)?,
-        };
-        (per > 0.0).then_some(m / per)
-    }
-
-    /// The cost a Pareto front is drawn against, of a scored design.
-    fn front_cost(&self, scored: &inner::Scored, d: &Descriptors) -> Option<f64> {
-        match self.pareto.as_ref()?.against {
-            CostWire::PtoForceRating => Some(scored.pto_force_rating_n),
-            c => d.cost(c),
-        }
-    }
-
-    /// An evaluation of the design at `values` (`unit` in the cube) with
-    /// nothing scored yet.
-    fn blank(
-        &self,
-        unit: Vec<f64>,
-        values: &[f64],
-        origin: Origin,
-        cost_cap: Option<f64>,
-    ) -> Evaluated {
-        Evaluated {
-            origin,
-            design: self.space.named(values).into_iter().collect(),
-            unit,
-            cost_cap,
-            objective: None,
-            cost: None,
-            feasible: true,
-            infeasible: None,
-            error: None,
-            descriptors: None,
-            scored: None,
-        }
-    }
-
-    /// Scores the trial design at `unit` of the cube.
-    fn evaluate(
-        &self,
-        run: &RunContext<'_>,
-        unit: Vec<f64>,
-        origin: Origin,
-        cost_cap: Option<f64>,
-    ) -> Evaluated {
-        let values = self.space.values(&unit);
-        let mut e = self.blank(unit, &values, origin, cost_cap);
-        match self.space.variant(&values) {
-            Ok(v) => self.score_variant(run, &v, &mut e),
-            Err(trial) => {
-                e.feasible = false;
-                e.infeasible = Some(match trial {
-                    Trial::Rule(rule) => rule,
-                    Trial::Input(rule) => crate::study::common::Infeasibility {
-                        field: None,
-                        value: None,
-                        rule,
-                    },
-                });
-            }
-        }
-        e
-    }
-
-    /// Fills `e` with the inner problem of `v`.
-    fn score_variant(&self, run: &RunContext<'_>, v: &Variant, e: &mut Evaluated) {
-        let d = Descriptors::of(v);
-        e.descriptors = Some(d);
-        match inner::score(run, &self.site, v) {
-            Ok(s) => {
-                e.objective = self.objective(&s, &d);
-                e.cost = self.front_cost(&s, &d);
-                e.scored = Some(s);
-            }
-            Err(err) => e.error = Some(err),
-        }
-    }
-
-    /// The lane's search history from its records.
-    fn history(&self, earlier: &[Record<DesignOptBody>]) -> Result<Vec<design::Evaluated>, String> {
-        earlier
-            .iter()
-            .map(|r| {
-                let e = r
-                    .body()
-                    .and_then(|b| b.evaluated.as_deref())
-                    .ok_or_else(|| {
-                        format!(
-                            "case {} of this lane has no evaluated design (it failed): the lane cannot go on",
-                            r.header.case
-                        )
-                    })?;
-                let (objective, excess) = match (&e.scored, e.descriptors) {
-                    (Some(s), Some(d)) if s.limit_excess > 0.0 => {
-                        (self.search_objective(s, &d), s.limit_excess)
-                    }
-                    _ => (e.objective, 0.0),
-                };
-                Ok(design::Evaluated {
-                    unit: e.unit.clone(),
-                    objective,
-                    excess,
-                })
-            })
-            .collect()
-    }
-}
+use wire::{DesignOptimisationWire, MeasureWire};
 
 impl Kind for DesignOptimisation {
     const KIND: StudyKind = StudyKind::DesignOptimisation;

@@ -9,8 +9,8 @@ use spamd_optimise::design::non_dominated;
 
 use super::inner::{Descriptors, Scored};
 use super::record::{DesignOptBody, Evaluated, Origin};
+use super::search::DesignOptimisation;
 use super::wire::{CostWire, MeasureWire};
-use super::DesignOptimisation;
 use crate::engine::table::{Cell, SummaryTable};
 use crate::engine::Record;
 

@@ -4,9 +4,9 @@ use spamd_optimise::design::LaneSettings;
 use spamd_optimise::sea_state::SeaStateSettings;
 
 use super::inner::Site;
+use super::search::{DesignOptimisation, Pareto};
 use super::variables::{DesignSpace, Parameter, Trial, Variable};
 use super::wire::{CostWire, DesignOptimisationWire, MeasureWire};
-use super::{DesignOptimisation, Pareto};
 use crate::error::StudyError;
 use crate::kinds::sea_states::sea_study;
 use crate::study::{root, Common, Ctx};

@@ -189,7 +189,7 @@ fn bad_sea_state_studies_are_located_input_errors() {
             bad("wrong-kind", |v| v["kind"] = "frequency_sweep".into()),
             vec![
                 "sea_states",
-                "only a design_sweep or sea_states study takes it",
+                "only a design_sweep, sea_states or design_optimisation study takes it",
             ],
         ),
         (

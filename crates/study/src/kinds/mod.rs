@@ -233,7 +233,7 @@ fn name_owner(e: StudyError, kind: StudyKind) -> StudyError {
     let message = match (&field, owners.is_empty()) {
         (Some(_), false) => format!(
             "only {} study takes it, not {}",
-            with_article(&owners.join(" or ")),
+            with_article(&either(&owners)),
             with_article(&format!("{} study", kind.wire_name()))
         ),
         _ => message,
@@ -251,4 +251,13 @@ fn name_owner(e: StudyError, kind: StudyKind) -> StudyError {
 fn with_article(name: &str) -> String {
     let vowel = name.starts_with(['a', 'e', 'i', 'o', 'u']);
     format!("{} {name}", if vowel { "an" } else { "a" })
+}
+
+/// "a", "a or b", "a, b or c".
+fn either(names: &[String]) -> String {
+    match names {
+        [] => String::new(),
+        [one] => one.clone(),
+        [rest @ .., last] => format!("{} or {last}", rest.join(", ")),
+    }
 }

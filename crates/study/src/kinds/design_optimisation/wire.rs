@@ -51,7 +51,7 @@ pub enum CostWire {
 /// The objective: a measure, maximised, optionally per unit of a cost.
 #[derive(Debug, Clone, Serialize, Deserialize, JsonSchema)]
 #[serde(deny_unknown_fields)]
-pub struct ObjectiveWire {
+pub struct DesignObjectiveWire {
     /// The measure to maximise.
     pub maximise: MeasureWire,
     /// Divide it by this cost proxy (energy per m^3, say).
@@ -107,7 +107,7 @@ pub struct DesignOptimisationWire {
     /// The design variables (at least one), each with bounds.
     pub variables: Vec<VariableWire>,
     /// What to maximise.
-    pub objective: ObjectiveWire,
+    pub objective: DesignObjectiveWire,
     /// The Pareto front of the objective against a cost, instead of one
     /// optimum.
     #[serde(default)]

@@ -178,11 +178,16 @@ fn common_keys_match_the_common_file() {
 
 #[test]
 fn every_kind_is_listed_and_named() {
+    // Eight kinds, design optimisation the latest; each named once.
     let all = crate::kinds::StudyKind::all();
-    assert_eq!(all.len(), 7);
-    for k in all {
+    assert_eq!(all.len(), 8);
+    let mut names: Vec<String> = all.iter().map(|k| k.wire_name()).collect();
+    for k in &all {
         assert!(!k.wire_name().is_empty() && !k.title().is_empty());
     }
+    names.sort();
+    names.dedup();
+    assert_eq!(names.len(), all.len(), "{names:?}");
 }
 
 #[test]

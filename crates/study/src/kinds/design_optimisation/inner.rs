@@ -12,8 +12,8 @@ use spamd_optimise::constrained::ConstrainedSettings;
 use spamd_optimise::passive::Status;
 
 use super::wire::{CostWire, MeasureWire};
-use crate::engine::{Memo, RunContext};
-use crate::kinds::sea_states::{sea_state_case, SeaStudy};
+use crate::engine::RunContext;
+use crate::kinds::sea_states::{sea_state_optimum, SeaStudy};
 use crate::study::Variant;
 
 /// Where a design is scored.
@@ -306,8 +306,6 @@ fn seas(run: &RunContext<'_>, sea: &SeaStudy, v: &Variant) -> Result<Vec<Setting
         .diagram
         .as_ref()
         .ok_or("internal: a site without an occurrence table")?;
-    // No generic counterpart here: nothing is shared.
-    let none = Memo::expecting(Vec::new());
     let occurring: Vec<usize> = (0..sea.count())
         .filter(|&s| {
             let (i, j) = sea.cell(s);
@@ -318,26 +316,28 @@ fn seas(run: &RunContext<'_>, sea: &SeaStudy, v: &Variant) -> Result<Vec<Setting
     occurring
         .par_iter()
         .map(|&s| {
-            let b = sea_state_case(run, &none, sea, v, s)?;
-            let o = &b.optimum;
-            let statistic = o
-                .limit_checks
+            let a = sea_state_optimum(run, sea, v, s)?;
+            let o = &a.optimum;
+            let statistic = a
+                .admissibility
+                .checks
                 .iter()
                 .filter(|c| matches!(c.name, LimitName::PtoForce | LimitName::Taut))
                 .map(|c| c.value)
                 .fold(None, |m: Option<f64>, x| Some(m.map_or(x, |m| m.max(x))));
+            let r = &o.response;
             Ok(Setting {
                 omega_rad_s: None,
                 sea_state: Some(s),
-                power_w: o.power_w,
-                rcw: o.rcw,
-                pto_stiffness_n_m: o.pto_stiffness_n_m,
-                pto_damping_n_s_m: o.pto_damping_n_s_m,
-                tether_length_m: o.tether_length_m,
-                admissible: o.admissible,
-                worst_limit_ratio: worst_ratio(&o.limit_checks),
-                pto_force_n: statistic.unwrap_or(o.pto_force_significant_n),
-                converged: o.optimiser_status == Status::Converged,
+                power_w: r.mean_power_w,
+                rcw: r.rcw,
+                pto_stiffness_n_m: o.pto.stiffness_n_m,
+                pto_damping_n_s_m: o.pto.damping_n_s_m,
+                tether_length_m: o.pto.tether_length_m,
+                admissible: a.admissibility.admissible,
+                worst_limit_ratio: worst_ratio(&a.admissibility.checks),
+                pto_force_n: statistic.unwrap_or(r.pto_force_significant_n),
+                converged: o.status == Status::Converged,
             })
         })
         .collect()

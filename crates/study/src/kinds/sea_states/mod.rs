@@ -22,7 +22,7 @@ use crate::study::{root, Common, Ctx, Layout, Variant};
 
 pub(crate) use record::SeaBody;
 pub(crate) use section::SeaStudy;
-pub(crate) use solve::{sea_generic_memo, sea_state_case, SeaGenericMemo};
+pub(crate) use solve::{sea_generic_memo, sea_state_case, sea_state_optimum, SeaGenericMemo};
 pub(crate) use summary::{sea_digest, sea_summary, sea_table, SeaDigest, SeaSummary};
 pub(crate) use validate::{frequencies_rule, frequencies_unused, sea_study, site_objective_rule};
 use wire::SeaStatesStudyWire;

@@ -70,6 +70,82 @@ fn limits(v: &Variant) -> SeaLimits {
     }
 }
 
+/// An optimum in one sea state, with what it was found on.
+struct Found {
+    /// The optimum under the limits.
+    optimum: AdmissibleSeaOptimum,
+    /// The spectral components.
+    sea: DiscreteSea,
+    /// The coefficients at the components.
+    hydro: Vec<HydroCoefficients>,
+    /// The quadrature's error estimate on a converged quadrature; `None`
+    /// on the bins, whose error only a record needs ([`solve`] estimates
+    /// it).
+    converged_error_rel: Option<f64>,
+}
+
+/// The optimum under the limits of `buoy` in sea state `s` (`spectrum`,
+/// with coefficients from `source`) on the study's quadrature.
+fn found(
+    run: &RunContext<'_>,
+    sea: &SeaStudy,
+    v: &Variant,
+    buoy: &Buoy,
+    s: usize,
+    spectrum: &Spectrum,
+    source: &dyn HydroSource,
+) -> Result<Found, String> {
+    Ok(match &sea.quadrature {
+        SeaQuadrature::Bins(_) => {
+            let (d, hydro) = binned(run, sea, buoy, s)?;
+            Found {
+                optimum: optimise_on(sea, v, buoy, &d, &hydro)?,
+                sea: d,
+                hydro,
+                converged_error_rel: None,
+            }
+        }
+        SeaQuadrature::Converged(q) => {
+            let c = optimise_sea_state_converged(
+                buoy,
+                SpectralSea {
+                    spectrum,
+                    source,
+                    range_rad_s: run.common.hydro.range_rad_s(),
+                    quadrature: q,
+                },
+                &sea.drag,
+                v.wave.depth_factor,
+                &v.free_problem(),
+                &sea.search,
+                &limits(v),
+            )
+            .map_err(|e| e.to_string())?;
+            Found {
+                optimum: c.optimum,
+                sea: c.sea,
+                hydro: c.hydro,
+                converged_error_rel: Some(c.quadrature_error_rel),
+            }
+        }
+    })
+}
+
+/// The optimum under the limits of `v`'s buoy in sea state `s`, alone:
+/// no generic counterpart, no error estimate of the bins, no
+/// per-frequency reference (a design optimisation's inner problem, which
+/// records none of them); a given design of the study is not used.
+pub(crate) fn sea_state_optimum(
+    run: &RunContext<'_>,
+    sea: &SeaStudy,
+    v: &Variant,
+    s: usize,
+) -> Result<AdmissibleSeaOptimum, String> {
+    let spectrum = Spectrum::Parametric(sea.spectrum(s).map_err(|e| e.to_string())?);
+    let source = run.hydro.source(&v.buoy).map_err(|e| e.to_string())?;
+    found(run, sea, v, &v.buoy, s, &spectrum, source.as_ref()).map(|f| f.optimum)
+}
+
 /// One buoy in sea state `s`: the optimum, the components it was found on
 /// and the estimated quadrature error there.
 fn solve(
@@ -88,10 +164,15 @@ fn solve(
     if let Some(pto) = &sea.design {
         return given(run, sea, v, buoy, s, pto, &spectrum, source.as_ref());
     }
-    let (o, d, hydro, error) = match &sea.quadrature {
-        SeaQuadrature::Bins(_) => {
-            let (d, hydro) = binned(run, sea, buoy, s)?;
-            let o = optimise_on(sea, v, buoy, &d, &hydro)?;
+    let Found {
+        optimum: o,
+        sea: d,
+        hydro,
+        converged_error_rel,
+    } = found(run, sea, v, buoy, s, &spectrum, source.as_ref())?;
+    let error = match converged_error_rel {
+        Some(e) => e,
+        None => {
             // The bins' error: their mean power against the converged one.
             let c = converged_sea_response(
                 buoy,
@@ -105,26 +186,7 @@ fn solve(
             )
             .map_err(|e| e.to_string())?;
             let p = c.response.mean_power_w;
-            let error = ((o.optimum.response.mean_power_w - p) / p).abs();
-            (o, d, hydro, error)
-        }
-        SeaQuadrature::Converged(q) => {
-            let c = optimise_sea_state_converged(
-                buoy,
-                SpectralSea {
-                    spectrum: &spectrum,
-                    source: source.as_ref(),
-                    range_rad_s: range,
-                    quadrature: q,
-                },
-                drag,
-                depth,
-                &v.free_problem(),
-                &sea.search,
-                &limits(v),
-            )
-            .map_err(|e| e.to_string())?;
-            (c.optimum, c.sea, c.hydro, c.quadrature_error_rel)
+            ((o.optimum.response.mean_power_w - p) / p).abs()
         }
     };
     let mut m = SeaOptimumFields::new(&o, buoy, sea.rated_power_w, &d, error);

@@ -61,15 +61,9 @@ pub(crate) struct Setting {
 /// The inner problem's result for one design.
 #[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
 pub(crate) struct Scored {
-    /// Annual energy at the site (inadmissible cells produce nothing,
-    /// each cell capped at the rated power), MWh/yr.
-    #[serde(default, skip_serializing_if = "Option::is_none")]
-    pub annual_energy_mwh: Option<f64>,
-    /// Band-mean power, or the site's mean power after capping, W.
-    pub mean_power_w: f64,
-    /// Band-mean RCW (band only).
-    #[serde(default, skip_serializing_if = "Option::is_none")]
-    pub band_mean_rcw: Option<f64>,
+    /// Its measures, inadmissible settings producing nothing.
+    #[serde(flatten)]
+    pub measures: Measures,
     /// The largest PTO force of its settings, N.
     pub pto_force_rating_n: f64,
     /// Every setting meets the limits.
@@ -85,7 +79,7 @@ pub(crate) struct Scored {
     /// counted as operated (what the search scores, less the penalty);
     /// absent for an admissible design.
     #[serde(default, skip_serializing_if = "Option::is_none")]
-    pub all_operated: Option<AllOperated>,
+    pub all_operated: Option<Measures>,
     /// Settings whose optimiser did not converge.
     pub not_converged: usize,
     /// The settings, in frequency or sea-state order.
@@ -96,37 +90,50 @@ impl Scored {
     /// The measure `measure` with every setting counted as operated (the
     /// search's view of a design that misses its limits).
     pub fn search_measure(&self, measure: MeasureWire) -> Option<f64> {
-        match &self.all_operated {
-            None => self.measure(measure),
-            Some(a) => match measure {
-                MeasureWire::AnnualEnergy => a.annual_energy_mwh,
-                MeasureWire::BandMeanPower => Some(a.mean_power_w),
-                MeasureWire::BandMeanRcw => a.band_mean_rcw,
-            },
-        }
+        self.all_operated
+            .as_ref()
+            .unwrap_or(&self.measures)
+            .get(measure)
     }
 
     /// The value of `measure`.
     pub fn measure(&self, measure: MeasureWire) -> Option<f64> {
+        self.measures.get(measure)
+    }
+
+    /// The value of a cost: a descriptor of `d`, or the PTO force rating
+    /// of its settings.
+    pub fn cost(&self, cost: CostWire, d: &Descriptors) -> Option<f64> {
+        match cost {
+            CostWire::PtoForceRating => Some(self.pto_force_rating_n),
+            c => d.cost(c),
+        }
+    }
+}
+
+/// The measures of a design's settings.
+#[derive(Debug, Clone, Copy, PartialEq, Serialize, Deserialize)]
+pub(crate) struct Measures {
+    /// Annual energy at the site (each cell capped at the rated power),
+    /// MWh/yr.
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub annual_energy_mwh: Option<f64>,
+    /// Band-mean power, or the site's mean power after capping, W.
+    pub mean_power_w: f64,
+    /// Band-mean RCW (band only).
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub band_mean_rcw: Option<f64>,
+}
+
+impl Measures {
+    /// The value of `measure`.
+    pub fn get(&self, measure: MeasureWire) -> Option<f64> {
         match measure {
             MeasureWire::AnnualEnergy => self.annual_energy_mwh,
             MeasureWire::BandMeanPower => Some(self.mean_power_w),
             MeasureWire::BandMeanRcw => self.band_mean_rcw,
         }
     }
-}
-
-/// The measures of a design with every setting counted as operated.
-#[derive(Debug, Clone, Copy, PartialEq, Serialize, Deserialize)]
-pub(crate) struct AllOperated {
-    /// Annual energy, MWh/yr (site).
-    #[serde(default, skip_serializing_if = "Option::is_none")]
-    pub annual_energy_mwh: Option<f64>,
-    /// Band-mean or site mean power, W.
-    pub mean_power_w: f64,
-    /// Band-mean RCW (band).
-    #[serde(default, skip_serializing_if = "Option::is_none")]
-    pub band_mean_rcw: Option<f64>,
 }
 
 /// Numbers of a design that stand in for its cost.
@@ -193,22 +200,13 @@ pub(crate) fn score(run: &RunContext<'_>, site: &Site, v: &Variant) -> Result<Sc
         .filter(|s| !s.admissible)
         .map(|s| (s.worst_limit_ratio - 1.0).max(MIN_EXCESS))
         .fold(0.0, f64::max);
-    let (annual, mean_power_w, rcw) = measures(site, &settings, false)?;
+    let measures_of_admissible = measures(site, &settings, false)?;
     let all_operated = match inadmissible {
         0 => None,
-        _ => {
-            let (annual_energy_mwh, mean_power_w, band_mean_rcw) = measures(site, &settings, true)?;
-            Some(AllOperated {
-                annual_energy_mwh,
-                mean_power_w,
-                band_mean_rcw,
-            })
-        }
+        _ => Some(measures(site, &settings, true)?),
     };
     Ok(Scored {
-        annual_energy_mwh: annual,
-        mean_power_w,
-        band_mean_rcw: rcw,
+        measures: measures_of_admissible,
         pto_force_rating_n: rating,
         admissible: inadmissible == 0,
         inadmissible_settings: inadmissible,
@@ -219,13 +217,9 @@ pub(crate) fn score(run: &RunContext<'_>, site: &Site, v: &Variant) -> Result<Sc
     })
 }
 
-/// (annual energy MWh/yr, mean power W, band-mean RCW) of `settings`:
-/// inadmissible settings produce nothing, unless `all_operated`.
-fn measures(
-    site: &Site,
-    settings: &[Setting],
-    all_operated: bool,
-) -> Result<(Option<f64>, f64, Option<f64>), String> {
+/// The measures of `settings`: inadmissible settings produce nothing,
+/// unless `all_operated`.
+fn measures(site: &Site, settings: &[Setting], all_operated: bool) -> Result<Measures, String> {
     let counted = |s: &Setting| s.admissible || all_operated;
     let produced = |s: &Setting| if counted(s) { s.power_w } else { 0.0 };
     Ok(match site {
@@ -237,7 +231,11 @@ fn measures(
                 .map(|s| if counted(s) { s.rcw } else { 0.0 })
                 .sum::<f64>()
                 / n;
-            (None, mean, Some(rcw))
+            Measures {
+                annual_energy_mwh: None,
+                mean_power_w: mean,
+                band_mean_rcw: Some(rcw),
+            }
         }
         Site::Seas(sea) => {
             let diagram = sea
@@ -252,7 +250,11 @@ fn measures(
                 }
             }
             let e = annual_energy(&matrix, diagram, sea.rated_power_w);
-            (Some(e.annual_energy_mwh), e.mean_power_w, None)
+            Measures {
+                annual_energy_mwh: Some(e.annual_energy_mwh),
+                mean_power_w: e.mean_power_w,
+                band_mean_rcw: None,
+            }
         }
     })
 }

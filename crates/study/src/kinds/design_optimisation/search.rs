@@ -66,18 +66,14 @@ impl DesignOptimisation {
     pub(super) fn per_unit(&self, m: f64, scored: &inner::Scored, d: &Descriptors) -> Option<f64> {
         let per = match self.per {
             None => return Some(m),
-            Some(CostWire::PtoForceRating) => scored.pto_force_rating_n,
-            Some(c) => d.cost(c)?,
+            Some(c) => scored.cost(c, d)?,
         };
         (per > 0.0).then_some(m / per)
     }
 
     /// The cost a Pareto front is drawn against, of a scored design.
     pub(super) fn front_cost(&self, scored: &inner::Scored, d: &Descriptors) -> Option<f64> {
-        match self.pareto.as_ref()?.against {
-            CostWire::PtoForceRating => Some(scored.pto_force_rating_n),
-            c => d.cost(c),
-        }
+        scored.cost(self.pareto.as_ref()?.against, d)
     }
 
     /// An evaluation of the design at `values` (`unit` in the cube) with

@@ -42,6 +42,11 @@ pub(crate) struct Common {
     pub hydro: HydroChoice,
     /// Optimiser settings (method, regime tolerance).
     pub optimiser: Settings,
+    /// The tether bounds the file gives (`optimiser.tether_min_m`,
+    /// `tether_max_m`), m; `None` where each variant takes the default
+    /// (r, min(9 r, the room under it)). A kind that rebuilds a variant's
+    /// buoy applies the same rule to the new buoy.
+    pub tether_bounds_given_m: (Option<f64>, Option<f64>),
 }
 
 impl Common {

@@ -165,6 +165,7 @@ pub(crate) fn common(cx: &Ctx, w: &CommonFile, layout: &Layout) -> Result<Common
             regime_tol,
             ..Settings::default()
         },
+        tether_bounds_given_m: (w.optimiser.tether_min_m, w.optimiser.tether_max_m),
     })
 }
 

@@ -47,13 +47,12 @@ pub(crate) fn validate(
     }
     let base = common.variants[0].clone();
     let variables = variables(cx, wire, common)?;
-    let raw: serde_json::Value = serde_json::from_str(cx.text()).unwrap_or_default();
-    let explicit = |field: &str| raw["optimiser"][field].as_f64();
+    let (tether_min_m, tether_max_m) = common.tether_bounds_given_m;
     let space = DesignSpace {
         base,
         variables,
-        tether_min_m: explicit("tether_min_m"),
-        tether_max_m: explicit("tether_max_m"),
+        tether_min_m,
+        tether_max_m,
     };
     check_bounds(cx, &space);
     let measure = wire.objective.maximise;

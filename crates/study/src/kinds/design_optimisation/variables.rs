@@ -11,6 +11,7 @@
 
 use schemars::{json_schema, Schema, SchemaGenerator};
 use spamd_model::{Buoy, BuoySpec, MassDistribution, OffsetPosition, WaterDepth};
+use spamd_optimise::passive::Problem;
 
 use super::wire::CostWire;
 use crate::study::common::{Infeasibility, Variant};
@@ -247,10 +248,10 @@ impl DesignSpace {
         let spec = self.spec_at(values);
         let buoy = Buoy::new(spec, base.buoy.env)
             .map_err(|e| buoy_rule(&e).map_or_else(|| Trial::Input(e.to_string()), Trial::Rule))?;
-        let r = buoy.radius_m();
         let room = buoy.max_tether_length_m();
-        let lo = self.tether_min_m.unwrap_or(r);
-        let hi = self.tether_max_m.unwrap_or((9.0 * r).min(room));
+        let (paper_lo, paper_hi) = Problem::paper(&buoy).tether.range_m();
+        let lo = self.tether_min_m.unwrap_or(paper_lo);
+        let hi = self.tether_max_m.unwrap_or(paper_hi);
         if hi > room {
             return Err(Trial::Rule(Infeasibility {
                 field: Some("optimiser.tether_max_m".into()),

@@ -45,6 +45,19 @@ pub struct Args {
     /// A sea state instead of a regular wave.
     #[command(flatten)]
     sea: SpectrumArgs,
+    /// Bin the sea state's spectrum at these component frequencies instead
+    /// of a converged quadrature (rad/s, comma-separated, increasing), as a
+    /// study's `study_frequencies` quadrature bins it at the study's
+    /// frequencies (bins between midpoints): reproduces a binned study's
+    /// sea state exactly.
+    #[arg(
+        long,
+        value_name = "RAD_S,...",
+        requires = "spectrum",
+        conflicts_with = "quadrature_tol",
+        value_delimiter = ','
+    )]
+    bins_at: Option<Vec<f64>>,
     /// Physical admissibility margins and engineering limits the design is
     /// checked against.
     #[command(flatten)]
@@ -196,7 +209,6 @@ fn binned_sea_response(
     .mean_power_w;
     let error = ((response.mean_power_w - reference) / reference).abs();
     Ok(SeaSolved {
-        components: d.components.len(),
         sea: d,
         hydro: coefficients,
         response,
@@ -206,8 +218,6 @@ fn binned_sea_response(
 
 /// A design's sea state, solved on a quadrature or on given bins.
 struct SeaSolved {
-    /// Number of spectral components.
-    components: usize,
     /// The components.
     sea: DiscreteSea,
     /// The coefficients at the components.
@@ -229,7 +239,16 @@ fn run_sea(
     sea: &SeaFlags,
 ) -> Result<(), CliError> {
     let buoy = &b.buoy;
-    let c = match &sea.bins {
+    let bins = match &args.bins_at {
+        None => None,
+        Some(w) => Some(FrequencyGrid::from_centres(w).map_err(|e| match e {
+            ModelError::InvalidInput { value, rule, .. } => {
+                CliError::Input(format!("--bins-at: {rule}, got {value}"))
+            }
+            other => CliError::input(other),
+        })?),
+    };
+    let c = match &bins {
         None => {
             let c = converged_sea_response(
                 buoy,
@@ -243,7 +262,6 @@ fn run_sea(
             )
             .map_err(CliError::input)?;
             SeaSolved {
-                components: c.components,
                 sea: c.sea,
                 hydro: c.hydro,
                 response: c.response,
@@ -271,7 +289,7 @@ fn run_sea(
         &c.response,
         &checks,
         c.quadrature_error_rel,
-        c.components,
+        c.sea.components.len(),
         unstable,
     );
     if args.json {

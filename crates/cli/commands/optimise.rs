@@ -342,11 +342,6 @@ pub fn run(args: &Args) -> Result<(), CliError> {
         problem.tether = parse_range(r)?;
     }
     if let Some(sea) = args.sea.sea(args.wave.drag)? {
-        if sea.bins.is_some() {
-            return Err(CliError::Input(
-                "--bins-at: applies to spamd evaluate only (spamd optimise converges its quadrature; a study's `study_frequencies` quadrature optimises on bins)".into(),
-            ));
-        }
         return run_sea(args, &b, &hydro, &problem, &sea);
     }
     let omega = args.wave.omega()?;

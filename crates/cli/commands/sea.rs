@@ -5,8 +5,8 @@
 
 use spamd_model::limits::{Admissibility, SeaStatistic};
 use spamd_model::sea::{
-    FrequencyGrid, ParametricSpectrum, PeriodKind, SeaDragSettings, SeaResponse,
-    SpectralQuadrature, Spectrum, SpectrumShape,
+    ParametricSpectrum, PeriodKind, SeaDragSettings, SeaResponse, SpectralQuadrature, Spectrum,
+    SpectrumShape,
 };
 use spamd_model::{Buoy, HydroCoefficients, LimitName, LimitValue, ModalAnalysis, PtoSettings};
 
@@ -76,19 +76,6 @@ pub struct SpectrumArgs {
         allow_hyphen_values = true
     )]
     pub quadrature_tol: Option<f64>,
-    /// Bin the spectrum at these component frequencies instead (rad/s,
-    /// comma-separated, increasing), as a study's `study_frequencies`
-    /// quadrature bins it at the study's frequencies (bins between
-    /// midpoints): reproduces a binned study's sea state exactly
-    /// (`spamd evaluate` only).
-    #[arg(
-        long,
-        value_name = "RAD_S,...",
-        requires = "spectrum",
-        conflicts_with = "quadrature_tol",
-        value_delimiter = ','
-    )]
-    pub bins_at: Option<Vec<f64>>,
 }
 
 /// A validated sea state from the flags.
@@ -99,8 +86,6 @@ pub struct SeaFlags {
     pub statistic: SeaStatistic,
     /// The quadrature.
     pub quadrature: SpectralQuadrature,
-    /// Bins at given frequencies instead of the quadrature (`--bins-at`).
-    pub bins: Option<FrequencyGrid>,
     /// The spectral drag settings.
     pub drag: SeaDragSettings,
 }
@@ -163,21 +148,11 @@ impl SpectrumArgs {
                 "--quadrature-tol: must be in [1e-6, 0.1], got {tol}"
             )));
         }
-        let bins = match &self.bins_at {
-            None => None,
-            Some(w) => Some(FrequencyGrid::from_centres(w).map_err(|e| match e {
-                spamd_model::ModelError::InvalidInput { value, rule, .. } => {
-                    CliError::Input(format!("--bins-at: {rule}, got {value}"))
-                }
-                other => CliError::input(other),
-            })?),
-        };
         let model = DragArg::sea(drag)?;
         Ok(Some(SeaFlags {
             spectrum: Spectrum::Parametric(p),
             statistic,
             quadrature,
-            bins,
             drag: SeaDragSettings::with_model(model),
         }))
     }

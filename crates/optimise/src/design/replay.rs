@@ -55,8 +55,8 @@ impl CostFunction for Replay<'_> {
         let t = to_unit(u);
         let v = (self.violation)(&t);
         if v > 0.0 {
-            // Worse than any design that meets the constraint (those cost
-            // <= 0), and graded so the simplex walks back.
+            // Worse than any evaluated design that meets its limits (those
+            // cost <= 0), and graded so the simplex walks back.
             return Ok(1.0 + v);
         }
         let i = self.cursor.get();

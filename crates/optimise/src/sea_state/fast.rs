@@ -365,6 +365,19 @@ mod tests {
 
     use super::*;
 
+    /// Stochastic drag (or none) converged far below the tests' tolerances.
+    fn tight_drag(drag_on: bool) -> SeaDragSettings {
+        SeaDragSettings {
+            model: if drag_on {
+                SeaDragModel::Stochastic
+            } else {
+                SeaDragModel::Off
+            },
+            rel_tol: 1e-13,
+            ..SeaDragSettings::default()
+        }
+    }
+
     fn setup(generic: bool) -> (Buoy, DiscreteSea, Vec<HydroCoefficients>) {
         let spec = BuoySpec::paper_spamd();
         let spec = if generic { spec.generic() } else { spec };
@@ -382,11 +395,7 @@ mod tests {
         fn prop_fast_sea_power_matches_the_model_solve(generic in any::<bool>(), drag_on in any::<bool>(),
                                                        k in 0.0f64..2e6, b in 1e3f64..2e6, l in 5.0f64..45.0) {
             let (buoy, sea, h) = setup(generic);
-            let drag = SeaDragSettings {
-                model: if drag_on { SeaDragModel::Stochastic } else { SeaDragModel::Off },
-                rel_tol: 1e-13,
-                ..SeaDragSettings::default()
-            };
+            let drag = tight_drag(drag_on);
             let l = l.min(buoy.max_tether_length_m());
             let model = SeaModel::new(&buoy, &h, &sea, &drag);
             let sys = model.at_length(l);
@@ -439,11 +448,7 @@ mod tests {
                                                         mpm in any::<bool>(), scale in 0.05f64..5.0,
                                                         k in 0.0f64..2e6, b in 1e3f64..2e6, l in 5.0f64..45.0) {
             let (buoy, sea, h) = setup(generic);
-            let drag = SeaDragSettings {
-                model: if drag_on { SeaDragModel::Stochastic } else { SeaDragModel::Off },
-                rel_tol: 1e-13,
-                ..SeaDragSettings::default()
-            };
+            let drag = tight_drag(drag_on);
             // Every limit, scaled so that some designs meet them and some not.
             let limits = Limits {
                 max_stroke_m: Some(scale * 2.0),

@@ -18,6 +18,11 @@
 //! - K and B: |new - old| <= 1e-2 max(|old|, |new|) + 1e-4 x scale (K = 0
 //!   on its bound matches a K within 1e-4 of the study's largest).
 //! - L: |new - old| <= 1e-2 m.
+//! - a constrained sea-state optimum (headline `constrained`, and an annual
+//!   energy of a study with such cells): also accepted down to
+//!   [`CONSTRAINED_SEA_REL`] below its golden value, its design not
+//!   compared: the golden optima sat up to 5e-5 over their limits, the
+//!   current ones meet them (SPEC 10.9).
 //!
 //! The design tolerance follows from the flatness of the optimum: at an
 //! interior optimum the relative power loss of a relative deviation e of one
@@ -50,12 +55,22 @@ const KB_FLOOR: f64 = 1e-4;
 /// Absolute tolerance of L, m.
 const L_ABS_M: f64 = 1e-2;
 
+/// How far below its golden value the power of a constrained sea-state
+/// optimum (and an annual energy over such cells) may be, relative. The
+/// golden optima came from a penalised Nelder-Mead search that ended up to
+/// 5e-5 over its limits (ratios up to 1.00005 in two limits at once); the
+/// augmented Lagrangian of SPEC 10.9 meets them to 1e-6, and power goes
+/// as amplitude squared: 2 x 2 x 5e-5. Above its golden value by more than
+/// the power tolerance is still reported, as a better optimum to review.
+const CONSTRAINED_SEA_REL: f64 = 2e-4;
+
 /// Design parameters accepted as flat after review: (golden file stem,
 /// case, field, why). Empty: no case of the current version needs one.
 const FLAT: &[(&str, u64, &str, &str)] = &[];
 
-/// Cases whose optimum moved by more than the power tolerance in the
-/// issue-16 rewrite of the optimisers, reviewed: (golden file stem, case,
+/// Cases whose optimum moved by more than the power tolerance since the
+/// golden files (the issue-16 rewrite of the optimisers, the augmented
+/// Lagrangian of constrained sea states), reviewed: (golden file stem, case,
 /// the range its powers may move in, relative, and why). Their designs are
 /// not compared (they moved with the power).
 const MOVED: &[(&str, u64, (f64, f64), &str)] = &[
@@ -70,8 +85,27 @@ const MOVED: &[(&str, u64, (f64, f64), &str)] = &[
     (
         "examples-site-annual-energy",
         15,
-        (0.0, 5e-6),
-        "better (+2.95e-6, generic buoy): the converged Newton refinement",
+        (-2e-4, 2e-3),
+        "the surface clearance binds (SPAMD and generic): the SPAMD's optimum is better \
+         (+0.154 %, 65,291.8 W against 65,191.1 W, at L = 10.87 m) where the penalised \
+         Nelder-Mead stopped short; the generic's is 2.0e-5 below its golden value, \
+         which was over its limit; both now meet it (ratio 0.999999). The unconstrained \
+         optimum moved by -1.4e-6 with the quadratures the converged re-grids chose",
+    ),
+    (
+        "examples-design-annual-energy",
+        11,
+        (0.0, 1e-4),
+        "better (+1.67e-5): a constrained sea state (surface clearance, ratio 0.999999) \
+         resolved by the augmented Lagrangian, where the penalised Nelder-Mead stopped short",
+    ),
+    (
+        "examples-design-annual-energy",
+        17,
+        (0.0, 1e-4),
+        "better (+6.26e-5, L 5.634 -> 5.559 m): a constrained sea state (surface \
+         clearance, ratio 0.999999) resolved by the augmented Lagrangian, where the \
+         penalised Nelder-Mead stopped short",
     ),
     (
         "examples-design-annual-energy",
@@ -144,6 +178,27 @@ fn judge(class: Class, old: f64, new: f64, scale: f64) -> std::cmp::Ordering {
     }
 }
 
+/// Whether golden field `field` of record `entry` belongs to a sea-state
+/// optimum whose headline is constrained (the record's own fields, or its
+/// generic counterpart's under `generic.`; not the unconstrained optimum).
+fn constrained_sea(entry: &Value, field: &str) -> bool {
+    if entry.get("sea_state").is_none() {
+        return false;
+    }
+    let (level, last) = match field.strip_prefix("generic.") {
+        Some(rest) => (&entry["generic"], rest),
+        None => (entry, field),
+    };
+    !last.starts_with("unconstrained") && level["headline"] == "constrained"
+}
+
+/// Whether any record is a sea-state optimum with a constrained headline.
+fn any_constrained_sea(records: &[Value]) -> bool {
+    records
+        .iter()
+        .any(|r| constrained_sea(r, "power_w") || constrained_sea(r, "generic.power_w"))
+}
+
 /// The number at `path` (`a.b` steps into object `a`) of `v`.
 fn at(v: &Value, path: &str) -> Option<f64> {
     path.split('.')
@@ -200,7 +255,7 @@ fn compare(
     what: &str,
     golden: &Section,
     new: &BTreeMap<u64, &Value>,
-    optimum: bool,
+    (optimum, constrained_seas): (bool, bool),
     out: &mut Vec<String>,
 ) -> usize {
     let scale = scales(golden);
@@ -240,7 +295,19 @@ fn compare(
                 continue;
             };
             let c = class(field);
-            let verdict = judge(c, old, new, scale[field]);
+            let constrained = constrained_sea(entry, field) || constrained_seas;
+            if constrained && c != Class::Power {
+                // Its design moved with the limits' resolution (the golden
+                // one sat over them).
+                continue;
+            }
+            let mut verdict = judge(c, old, new, scale[field]);
+            if constrained
+                && verdict == std::cmp::Ordering::Less
+                && new >= old * (1.0 - CONSTRAINED_SEA_REL)
+            {
+                verdict = std::cmp::Ordering::Equal;
+            }
             if verdict == std::cmp::Ordering::Equal {
                 continue;
             }
@@ -337,7 +404,7 @@ fn check(stem: &str) {
         "case",
         &golden_cases,
         &new_cases,
-        optimum,
+        (optimum, false),
         &mut mismatches,
     );
     let golden_summary = section(&golden, "summary");
@@ -353,7 +420,7 @@ fn check(stem: &str) {
         "summary variant",
         &golden_summary,
         &new_variants,
-        optimum,
+        (optimum, any_constrained_sea(&records)),
         &mut mismatches,
     );
     println!(

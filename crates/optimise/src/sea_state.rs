@@ -25,7 +25,7 @@
 //!   caller's drag settings.
 //! - Non-convergence is a [`Status`]; `Err` is for invalid input only.
 //!
-//! The transforms, the scan, the Nelder-Mead restarts, the snapping and the
+//! The transforms, the scan, the Newton refinements, the snapping and the
 //! status are the crate's search core, shared with the passive optimiser;
 //! this module gives it the spectral objective, the seed and the settings.
 //!
@@ -54,10 +54,9 @@ use spamd_model::{Buoy, DepthFactor, DragStatus, HydroCoefficients, PtoSettings,
 use crate::error::OptimiseError;
 use crate::passive::closed_form::TetherImpedance;
 use crate::passive::{optimise_frequency, Problem, Settings, Status};
-use crate::search::nelder_mead::{self, Plan, Progress};
 use crate::search::scan::{best_refinement, candidates, scan_lengths};
 use crate::search::snap::{snap_length, LengthSnap};
-use crate::search::{design, newton, LengthStep, Local, Objective, Outcome, Steps, Tracked};
+use crate::search::{design, newton, Local, Objective, Outcome, Tracked};
 use crate::tether::{Tether, BOUND_TOL};
 use fast::{FastPoint, SeaLength, SeaModel, Work};
 
@@ -67,8 +66,8 @@ pub(crate) const SEARCH_DRAG_TOL: f64 = 1e-12;
 /// Newton iterations at each scanned length.
 const SCAN_NEWTON_ITERATIONS: usize = 1;
 
-/// Most restarts of a full refinement after its first run.
-const MAX_RESTARTS: usize = 4;
+/// Newton iterations at each scanned length of a penalised merit.
+const PENALISED_SCAN_ITERATIONS: usize = 3;
 
 /// How to optimise one sea state.
 #[derive(Debug, Clone, Copy, PartialEq, Serialize, serde::Deserialize)]
@@ -82,7 +81,7 @@ pub struct SeaStateSettings {
     pub refine_starts: usize,
     /// Relative tolerance on the power of a refinement. Default 1e-9.
     pub rel_tol: f64,
-    /// Iteration cap of one Nelder-Mead run. Default 1000.
+    /// Iteration cap of one Newton refinement. Default 1000.
     pub max_iterations: usize,
 }
 
@@ -303,13 +302,6 @@ impl Objective for SeaPower<'_> {
     }
 }
 
-/// Initial simplex steps in the transformed variables.
-const STEPS: Steps = Steps {
-    k: 0.3,
-    b: 0.7,
-    l: LengthStep::Radians(0.15),
-};
-
 /// Checks the sea, the coefficients and the problem.
 fn validate_sea(
     buoy: &Buoy,
@@ -483,8 +475,10 @@ pub(crate) fn finish<O: Objective>(
 pub(crate) enum Refiner {
     /// Damped Newton ([`newton`]): for the smooth mean power.
     Newton,
-    /// Restarted Nelder-Mead: for penalised merits, whose penalty has kinks.
-    NelderMead,
+    /// Damped Newton with a converged (K, B) search at each scanned
+    /// length: for penalised merits, whose penalised (K, B) optimum at a
+    /// length is far from the unconstrained seed.
+    PenalisedNewton,
 }
 
 /// The scan over L and the (K, B, L) refinements of the module docs on any
@@ -502,48 +496,109 @@ pub(crate) fn search<O: Objective>(
     from: Option<(PtoSettings, f64)>,
     refiner: Refiner,
 ) -> (Status, Option<String>) {
+    if let Some(start) = from {
+        let (_, status, note) = refine_from(
+            tracked, buoy, hydro, sea, problem, settings, start, refiner, 1e3,
+        );
+        return (status, note);
+    }
+    let scanned = scan(tracked, buoy, hydro, sea, problem, settings, refiner);
+    let Scanned::Lengths(points) = scanned else {
+        let Scanned::Fixed(status, note) = scanned else {
+            unreachable!()
+        };
+        return (status, note);
+    };
+    // Full (K, B, L) refinements from the best scan points.
+    let from_scan = |i: usize| {
+        refine_from(
+            tracked, buoy, hydro, sea, problem, settings, points[i], refiner, 0.0,
+        )
+    };
+    let order: Vec<usize> = (0..points.len()).collect();
+    match best_refinement(&order, settings.refine_starts, from_scan, |r| r.0) {
+        Some((_, status, note)) => (status, note),
+        None => (Status::Converged, None),
+    }
+}
+
+/// What the scan over L gives.
+pub(crate) enum Scanned {
+    /// L is free: the scanned designs and their objectives, in the order
+    /// their refinements should be tried (local maxima of the scan first).
+    Lengths(Vec<(PtoSettings, f64)>),
+    /// L is fixed: the one length's design is refined (in `tracked`), with
+    /// how the refinement ended.
+    Fixed(Status, Option<String>),
+}
+
+/// The refiner `refiner` from `start` on `local` with (tolerance,
+/// iteration cap): the design found, its objective and the run.
+fn run_refiner<O: Objective>(
+    local: &Local<'_, O>,
+    start: &PtoSettings,
+    (rel_tol, max_iterations): (f64, usize),
+    refiner: Refiner,
+) -> (PtoSettings, f64, crate::search::nelder_mead::Refined) {
+    let x0 = local.layout().encode(start);
+    let res = match refiner {
+        Refiner::Newton | Refiner::PenalisedNewton => {
+            newton::refine(local, x0, rel_tol, max_iterations)
+        }
+    };
+    (
+        local.layout().decode(&res.x),
+        -res.cost * local.p_ref_w(),
+        res,
+    )
+}
+
+/// A full (K, B, L) refinement from `start` (a design and its objective),
+/// the damping scale of its transform at least `min_damping_scale`: the
+/// objective of the design it ends on and how it ended. The best design is
+/// in `tracked`.
+#[allow(clippy::too_many_arguments)]
+pub(crate) fn refine_from<O: Objective>(
+    tracked: &Tracked<O>,
+    buoy: &Buoy,
+    hydro: &[HydroCoefficients],
+    sea: &DiscreteSea,
+    problem: &Problem,
+    settings: &SeaStateSettings,
+    (start, p_start): (PtoSettings, f64),
+    refiner: Refiner,
+    min_damping_scale: f64,
+) -> (f64, Status, Option<String>) {
+    let full = (settings.rel_tol, settings.max_iterations);
+    let k_scale = seed(buoy, hydro, sea, problem, start.tether_length_m).2;
+    let b_scale = start.damping_n_s_m.max(min_damping_scale);
+    let layout = problem.layout(k_scale, b_scale, problem.tether);
+    let local = Local::new(tracked, layout, p_start);
+    let (_, p, res) = run_refiner(&local, &start, full, refiner);
+    (p, res.status, res.note)
+}
+
+/// The coarse scan of L of the module docs, (K, B) searched at each length
+/// (fully refined when L is fixed).
+pub(crate) fn scan<O: Objective>(
+    tracked: &Tracked<O>,
+    buoy: &Buoy,
+    hydro: &[HydroCoefficients],
+    sea: &DiscreteSea,
+    problem: &Problem,
+    settings: &SeaStateSettings,
+    refiner: Refiner,
+) -> Scanned {
     let tether = problem.tether;
     let (lmin, lmax) = tether.range_m();
     let length_free = tether.is_free();
-    // The refiner from `start` with (tolerance, iteration cap, restarts).
-    let refine = |local: &Local<'_, O>,
-                  start: &PtoSettings,
-                  (rel_tol, max_iterations, restarts): (f64, usize, usize)| {
-        let x0 = local.layout().encode(start);
-        let res = match refiner {
-            Refiner::Newton => newton::refine(local, x0, rel_tol, max_iterations),
-            Refiner::NelderMead => {
-                let plan = Plan {
-                    steps: local.layout().steps(&x0, STEPS),
-                    rel_tol,
-                    max_iterations,
-                    restarts,
-                    progress: Progress::BestCost,
-                };
-                nelder_mead::refine(local, x0, &plan)
-            }
-        };
-        (
-            local.layout().decode(&res.x),
-            -res.cost * local.p_ref_w(),
-            res,
-        )
-    };
-    let full = (settings.rel_tol, settings.max_iterations, MAX_RESTARTS);
-    if let Some((start, p_start)) = from {
-        let k_scale = seed(buoy, hydro, sea, problem, start.tether_length_m).2;
-        let layout = problem.layout(k_scale, start.damping_n_s_m.max(1e3), tether);
-        let local = Local::new(tracked, layout, p_start);
-        let (_, _, res) = refine(&local, &start, full);
-        return (res.status, res.note);
-    }
-    // Coarse scan of L, (K, B) searched at each length.
+    let full = (settings.rel_tol, settings.max_iterations);
     let lengths = if length_free {
         // Newton's one-step scan points are cheap: it also scans the
         // midpoints, where a second maximum can hide.
         let n = match refiner {
             Refiner::Newton => 2 * settings.tether_scan_points - 1,
-            Refiner::NelderMead => settings.tether_scan_points,
+            Refiner::PenalisedNewton => settings.tether_scan_points,
         };
         scan_lengths(lmin, lmax, n, None)
     } else {
@@ -558,7 +613,9 @@ pub(crate) fn search<O: Objective>(
         let mut p0 = tracked.power(start);
         // Newton continues from the previous length's (K, B) when that
         // is better: the optimum moves smoothly with L.
-        if let (Refiner::Newton, Some(&(prev, _))) = (refiner, scan.last()) {
+        if let (Refiner::Newton | Refiner::PenalisedNewton, Some(&(prev, _))) =
+            (refiner, scan.last())
+        {
             let cont = design(prev.stiffness_n_m, prev.damping_n_s_m, l);
             let pc = tracked.power(cont);
             if pc > p0 {
@@ -574,39 +631,46 @@ pub(crate) fn search<O: Objective>(
         // The scan only ranks lengths: a few Newton steps rank them as well
         // as a converged search, which the full refinement then gives.
         let scan_runs = match refiner {
-            Refiner::Newton => (1e-6, SCAN_NEWTON_ITERATIONS, 0),
-            Refiner::NelderMead => (1e-6, 300, 0),
+            Refiner::Newton => (1e-6, SCAN_NEWTON_ITERATIONS),
+            Refiner::PenalisedNewton => (1e-6, PENALISED_SCAN_ITERATIONS),
         };
         let runs = if length_free { scan_runs } else { full };
-        let (found, p, res) = refine(&local, &start, runs);
+        let (found, p, res) = run_refiner(&local, &start, runs, refiner);
         if !length_free {
             status = res.status;
             note = res.note;
         }
         scan.push((found, p));
     }
-    if length_free {
-        // Full (K, B, L) refinements from the best scan points.
-        let from_scan = |i: usize| {
-            let (start, p_scan) = scan[i];
-            let k_scale = seed(buoy, hydro, sea, problem, start.tether_length_m).2;
-            let layout = problem.layout(k_scale, start.damping_n_s_m, tether);
-            let local = Local::new(tracked, layout, p_scan);
-            let (_, p, res) = refine(&local, &start, full);
-            (p, res.status, res.note)
-        };
-        let powers: Vec<f64> = scan.iter().map(|s| s.1).collect();
-        // The scan is coarse (a few lengths): two maxima of the power can
-        // share one scan peak, so the next best scan points are refined
-        // too, whatever the refiner.
-        let order = candidates(&powers);
-        let best = best_refinement(&order, settings.refine_starts, from_scan, |r| r.0);
-        if let Some((_, st, nt)) = best {
-            status = st;
-            note = nt;
+    if !length_free {
+        return Scanned::Fixed(status, note);
+    }
+    if refiner == Refiner::PenalisedNewton {
+        // A penalised (K, B) optimum can be out of Newton's reach from the
+        // unconstrained seed (a resonant seed violating a motion limit many
+        // times over): continue backwards from each longer length's design
+        // where that is better.
+        for i in (0..scan.len().saturating_sub(1)).rev() {
+            let (next, _) = scan[i + 1];
+            let l = scan[i].0.tether_length_m;
+            let cont = design(next.stiffness_n_m, next.damping_n_s_m, l);
+            let pc = tracked.power(cont);
+            if pc > scan[i].1 {
+                let k_scale = seed(buoy, hydro, sea, problem, l).2;
+                let layout =
+                    problem.layout(k_scale, cont.damping_n_s_m, Tether::Fixed { length_m: l });
+                let local = Local::new(tracked, layout, pc);
+                let runs = (1e-6, PENALISED_SCAN_ITERATIONS);
+                let (found, p, _) = run_refiner(&local, &cont, runs, refiner);
+                scan[i] = (found, p);
+            }
         }
     }
-    (status, note)
+    // The scan is coarse (a few lengths): two maxima of the power can
+    // share one scan peak, so the next best scan points are refined too,
+    // whatever the refiner.
+    let powers: Vec<f64> = scan.iter().map(|s| s.1).collect();
+    Scanned::Lengths(candidates(&powers).into_iter().map(|i| scan[i]).collect())
 }
 
 /// One component of the per-frequency-optimal reference.
@@ -690,6 +754,7 @@ pub fn per_frequency_optimal(
 mod admissible;
 #[cfg(test)]
 mod admissible_tests;
+mod augmented;
 pub mod bounds;
 #[cfg(test)]
 mod bounds_tests;

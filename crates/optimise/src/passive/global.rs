@@ -11,11 +11,11 @@ use super::closed_form::frozen_drag_seed;
 use super::objective::{PowerModel, WarmPower};
 use super::{Method, Optimum, Problem, Settings, Status, Tether, Variable};
 use crate::error::{invalid, OptimiseError};
-use crate::search::nelder_mead::{Plan, Progress};
+use crate::search::nelder_mead::Plan;
 use crate::search::scan::{best_refinement, candidates, newton_starts, scan_lengths};
 use crate::search::snap::{snap_length, snap_stiffness, LengthSnap};
 use crate::search::{
-    design, lbfgs, nelder_mead, newton, LengthStep, Local, Objective, Outcome, Steps, Tracked,
+    design, lbfgs, nelder_mead, newton, Local, Objective, Outcome, Steps, Tracked,
 };
 use crate::tether::BOUND_TOL;
 
@@ -119,13 +119,12 @@ pub(crate) fn refine_from(
                         Steps {
                             k: 0.1,
                             b: 0.1,
-                            l: LengthStep::Metres(l_step_m),
+                            l_m: l_step_m,
                         },
                     ),
                     rel_tol: settings.rel_tol,
                     max_iterations: settings.max_iterations,
                     restarts: MAX_RESTARTS,
-                    progress: Progress::BestPower,
                 };
                 nelder_mead::refine(&local, x0, &plan)
             }

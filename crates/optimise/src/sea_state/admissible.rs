@@ -3,30 +3,27 @@
 //!
 //! The unconstrained optimum is found first; when every limit's statistic
 //! ([`SeaStatistic`]) meets its bound it is the answer. Otherwise the
-//! limits are constraints of the search, not a filter: the sea-state power
-//! minus a quadratic penalty of the relative violations (limits tightened
-//! by a relative margin of 1e-6), maximised with the same scan over L and
-//! (K, B, L) refinements as the unconstrained search at the first penalty
-//! weight, then refined from the best design at each larger weight.
+//! limits are constraints of the search, not a filter: the scan over L of
+//! the unconstrained search on a quadratic penalty of the violations, then
+//! the augmented Lagrangian of `augmented.rs` from each of the best scan
+//! points, the best design meeting the limits being the answer (the least
+//! violating one when none does).
+
+use std::cell::{Cell, RefCell};
 
 use serde::Serialize;
 use spamd_model::limits::{Admissibility, Limits, SeaStatistic};
-use spamd_model::sea::{DiscreteSea, SeaDragSettings, SeaResponse, SeaSolution, SeaSystem};
+use spamd_model::sea::{DiscreteSea, SeaDragSettings};
 use spamd_model::{Buoy, DepthFactor, HydroCoefficients, ModelError, PtoSettings};
 
+use super::augmented::{solved, Augmented, Found, MU_START};
 use super::{
-    finish, optimise_sea_state_from, search, Refiner, SeaPower, SeaStateOptimum, SeaStateSettings,
+    finish, optimise_sea_state_from, scan, Refiner, Scanned, SeaStateOptimum, SeaStateSettings,
 };
 use crate::admissible::Headline;
 use crate::error::OptimiseError;
 use crate::passive::Problem;
-use crate::search::{Objective, Tracked};
-
-/// The penalty weights, smallest first.
-const PENALTIES: [f64; 4] = [1e2, 1e4, 1e6, 1e8];
-
-/// Relative tightening of the limits inside the penalty.
-const MARGIN: f64 = 1e-6;
+use crate::search::Tracked;
 
 /// The limits a sea-state design is held to and the statistic they bound.
 #[derive(Debug, Clone, Copy, PartialEq, Default, Serialize, serde::Deserialize)]
@@ -63,54 +60,6 @@ pub fn sea_checks(
 ) -> Result<Admissibility, ModelError> {
     let (system, solution) = solved(buoy, hydro, sea, pto, drag)?;
     Ok(system.limit_checks(buoy, &solution, &limits.limits, limits.statistic))
-}
-
-/// The system of `pto` in `sea` and its drag fixed point from scratch (as
-/// [`spamd_model::sea::solve_sea_response`] solves it).
-fn solved(
-    buoy: &Buoy,
-    hydro: &[HydroCoefficients],
-    sea: &DiscreteSea,
-    pto: &PtoSettings,
-    drag: &SeaDragSettings,
-) -> Result<(SeaSystem, SeaSolution), ModelError> {
-    drag.validate()?;
-    let system = SeaSystem::new(buoy, hydro, sea, pto)?;
-    let solution = system
-        .solve(drag, None)
-        .ok_or_else(|| ModelError::InvalidDesign("singular impedance matrix".into()))?;
-    Ok((system, solution))
-}
-
-/// Sea-state power minus the penalty of the limits' violations.
-struct Merit<'a> {
-    power: SeaPower<'a>,
-    limits: &'a SeaLimits,
-    scale_w: f64,
-    penalty: f64,
-}
-
-impl Objective for Merit<'_> {
-    fn power_w(&self, pto: &PtoSettings) -> f64 {
-        // One fixed point for the power and the checks, by the fast
-        // objective where it can (the model's solve otherwise).
-        let Some((power_w, checks)) =
-            self.power
-                .power_and_checks(pto, &self.limits.limits, self.limits.statistic)
-        else {
-            return f64::NAN;
-        };
-        let excess: f64 = checks
-            .checks
-            .iter()
-            .map(|c| {
-                (c.value / (c.limit * (1.0 - MARGIN)) - 1.0)
-                    .max(0.0)
-                    .powi(2)
-            })
-            .sum();
-        power_w - self.scale_w * self.penalty * excess
-    }
 }
 
 /// [`optimise_sea_state`](super::optimise_sea_state) under `limits` (module docs). Errors only for
@@ -178,69 +127,72 @@ pub(crate) fn optimise_admissible_from(
             unconstrained: None,
         });
     }
-    let merit = |penalty: f64| Merit {
-        power: SeaPower::new(buoy, hydro, sea, drag),
-        limits,
-        scale_w: free.response.mean_power_w.abs().max(1.0),
-        penalty,
-    };
-    let tracked = Tracked::new(merit(PENALTIES[0]));
-    let start = from.map(|f| (f.optimum.pto, tracked.power(f.optimum.pto)));
-    let (mut status, mut note) = search(
-        &tracked,
+    let run = Augmented {
         buoy,
         hydro,
         sea,
+        drag,
+        depth_factor,
         problem,
         settings,
-        start,
-        Refiner::NelderMead,
-    );
-    let mut evaluations = tracked.evaluations();
-    let mut best = finish(&tracked, problem, status, note.as_ref())?;
-    // Every stage's design competes (a later stage can leave a feasible
-    // basin the earlier one found): the best feasible one, else the least
-    // violating.
-    // The response and the checks from one fixed point.
-    let judge = |pto: &PtoSettings| -> Result<(SeaResponse, Admissibility), OptimiseError> {
-        let (system, solution) = solved(buoy, hydro, sea, pto, drag)?;
-        Ok((
-            system.statistics(buoy, &solution, depth_factor),
-            system.limit_checks(buoy, &solution, &limits.limits, limits.statistic),
-        ))
+        limits: &limits.limits,
+        statistic: limits.statistic,
+        scale_w: free.response.mean_power_w.abs().max(1.0),
+        evaluations: Cell::new(0),
+        basins: RefCell::new(Vec::new()),
     };
-    let better = |a: &(SeaResponse, Admissibility), b: &(SeaResponse, Admissibility)| match (
-        a.1.admissible,
-        b.1.admissible,
-    ) {
-        (true, false) => true,
-        (true, true) => a.0.mean_power_w > b.0.mean_power_w,
-        (false, false) => a.1.violation() < b.1.violation(),
-        (false, true) => false,
+    // The global stage: the scan over L on the quadratic penalty, then the
+    // multipliers from each of the best scan points (or from `from`'s
+    // design on a finer quadrature).
+    let starts: Vec<PtoSettings> = match from {
+        Some(f) => vec![f.optimum.pto],
+        None => {
+            let tracked = Tracked::new(run.merit(MU_START, Vec::new()));
+            let scanned = scan(
+                &tracked,
+                buoy,
+                hydro,
+                sea,
+                problem,
+                settings,
+                Refiner::PenalisedNewton,
+            );
+            run.count(tracked.evaluations());
+            match scanned {
+                Scanned::Lengths(points) => points
+                    .into_iter()
+                    .take(settings.refine_starts)
+                    .map(|p| p.0)
+                    .collect(),
+                Scanned::Fixed(status, note) => {
+                    vec![finish(&tracked, problem, status, note.as_ref())?]
+                }
+            }
+        }
     };
-    let mut chosen = (best, judge(&best)?, status, note.clone());
-    for &penalty in &PENALTIES[1..] {
-        // A fresh record per weight: merits of different weights differ.
-        let stage = Tracked::new(merit(penalty));
-        let p0 = stage.power(best);
-        (status, note) = search(
-            &stage,
-            buoy,
-            hydro,
-            sea,
-            problem,
-            settings,
-            Some((best, p0)),
-            Refiner::NelderMead,
-        );
-        evaluations += stage.evaluations();
-        best = finish(&stage, problem, status, note.as_ref())?;
-        let verdict = judge(&best)?;
-        if !better(&chosen.1, &verdict) {
-            chosen = (best, verdict, status, note.clone());
+    let mut chosen: Option<Found> = None;
+    for start in starts {
+        let beat = chosen
+            .as_ref()
+            .filter(|c| c.judged.feasible())
+            .map(|c| c.judged.response.mean_power_w);
+        let Some(found) = run.from(start, beat)? else {
+            continue;
+        };
+        if chosen.as_ref().is_none_or(|c| found.better_than(c)) {
+            chosen = Some(found);
         }
     }
-    let (best, (response, admissibility), status, mut note) = chosen;
+    let Some(Found {
+        judged,
+        status,
+        mut note,
+    }) = chosen
+    else {
+        unreachable!("a scan gives at least one start")
+    };
+    let evaluations = run.evaluations.get();
+    let (best, response, admissibility) = (judged.pto, judged.response, judged.checks);
     if !admissibility.admissible {
         note = Some(crate::admissible::infeasible_note(&admissibility));
     }

@@ -394,8 +394,14 @@ fn prop_passive_below_reactive_below_any_force_in_sea_states() {
         (SpectrumShape::Jonswap { gamma: 3.3 }, 4.0, 14.0),
         (SpectrumShape::PiersonMoskowitz, 3.0, 8.0),
     ];
+    // The bound must be global in L to bound the passive optimum: the
+    // SPAMD's reactive bound in the Hs 2 m, Tp 10 s sea under the surface
+    // clearance alone has a peak about 2 m wide at L = 10 m (2.49e5 W,
+    // against 1.04e5 W at 8 m and 0.89e5 W at 12 m) that 12 scan points
+    // over 5-45 m miss and the constrained sea-state search finds
+    // (2.37e5 W at L = 9.97 m).
     let s = ConstrainedSettings {
-        tether_scan_points: 12,
+        tether_scan_points: 41,
         tether_refine_iterations: 20,
         ..ConstrainedSettings::default()
     };

@@ -34,7 +34,7 @@ pub(crate) mod transform;
 pub(crate) use objective::{Local, Objective, Tracked};
 pub(crate) use snap::Outcome;
 pub use status::Status;
-pub(crate) use transform::{Layout, LengthStep, Steps};
+pub(crate) use transform::{Layout, Steps};
 
 use spamd_model::PtoSettings;
 

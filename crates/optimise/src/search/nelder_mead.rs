@@ -64,19 +64,6 @@ pub(crate) fn initial_simplex(x: &[f64], steps: &[f64], scale: f64) -> Vec<Vec<f
     simplex
 }
 
-/// What a restart has to improve to earn the next one.
-#[derive(Debug, Clone, Copy, PartialEq, Eq)]
-pub(crate) enum Progress {
-    /// The best power the objective has seen, whichever evaluation found it
-    /// (the first run always earns a restart); each run restarts from the
-    /// previous run's best vertex (SPEC 8.4).
-    BestPower,
-    /// The lowest cost of the runs, starting from the cost at the start
-    /// (one evaluation); a run's best vertex replaces the restart point only
-    /// when it lowers that cost (SPEC 10.6).
-    BestCost,
-}
-
 /// How [`refine`] runs.
 #[derive(Debug, Clone)]
 pub(crate) struct Plan {
@@ -87,19 +74,19 @@ pub(crate) struct Plan {
     pub rel_tol: f64,
     /// Iteration cap of each run.
     pub max_iterations: usize,
-    /// Most restarts after the first run.
+    /// Most restarts after the first run. A restart is earned by an
+    /// improvement of the best power the objective has seen, whichever
+    /// evaluation found it (the first run always earns one); each run
+    /// restarts from the previous run's best vertex (SPEC 8.4).
     pub restarts: usize,
-    /// What a restart must improve.
-    pub progress: Progress,
 }
 
 /// What a restarted refinement returns.
 #[derive(Debug, Clone)]
 pub(crate) struct Refined {
-    /// The restart point after the last run (see [`Progress`]).
+    /// The restart point after the last run.
     pub x: Vec<f64>,
-    /// The lowest cost of the runs (and of the start, with
-    /// [`Progress::BestCost`]).
+    /// The lowest cost of the runs.
     pub cost: f64,
     /// How the last run ended ([`Status::Failed`] stops the restarts).
     pub status: Status,
@@ -112,10 +99,7 @@ pub(crate) struct Refined {
 /// `plan.rel_tol` (relative) or the last run did not converge.
 pub(crate) fn refine<O: Objective>(local: &Local<'_, O>, x0: Vec<f64>, plan: &Plan) -> Refined {
     let mut x = x0;
-    let mut cost = match plan.progress {
-        Progress::BestPower => f64::INFINITY,
-        Progress::BestCost => local.cost_at(&x),
-    };
+    let mut cost = f64::INFINITY;
     let mut status = Status::Converged;
     let mut note = None;
     let mut previous_power = f64::NEG_INFINITY;
@@ -136,28 +120,13 @@ pub(crate) fn refine<O: Objective>(local: &Local<'_, O>, x0: Vec<f64>, plan: &Pl
             }
         };
         (status, note) = (res.status, res.note);
-        let stalled = match plan.progress {
-            Progress::BestPower => {
-                if let Some(p) = res.param {
-                    x = p;
-                }
-                cost = cost.min(res.cost);
-                let p = local.tracked().best().power_w;
-                let stalled = p - previous_power <= plan.rel_tol * p.abs();
-                previous_power = p;
-                stalled
-            }
-            Progress::BestCost => {
-                let previous = cost;
-                if res.cost < cost {
-                    if let Some(p) = res.param {
-                        x = p;
-                        cost = res.cost;
-                    }
-                }
-                previous - cost <= plan.rel_tol * cost.abs()
-            }
-        };
+        if let Some(p) = res.param {
+            x = p;
+        }
+        cost = cost.min(res.cost);
+        let p = local.tracked().best().power_w;
+        let stalled = p - previous_power <= plan.rel_tol * p.abs();
+        previous_power = p;
         if stalled && status == Status::Converged {
             break;
         }

@@ -53,18 +53,9 @@ pub(crate) struct Steps {
     pub k: f64,
     /// Step in the damping variable.
     pub b: f64,
-    /// Step in the length variable.
-    pub l: LengthStep,
-}
-
-/// The step in the length variable.
-#[derive(Debug, Clone, Copy)]
-pub(crate) enum LengthStep {
-    /// This step in z.
-    Radians(f64),
-    /// A step in z that moves L by about this many metres toward the
-    /// interior (clamped to [1e-3, 0.2] rad).
-    Metres(f64),
+    /// Step in the length variable: a step in z that moves L by about
+    /// this many metres toward the interior (clamped to [1e-3, 0.2] rad).
+    pub l_m: f64,
 }
 
 /// Which variables are searched and how they map to (K, B, L).
@@ -238,9 +229,9 @@ impl Layout {
             }
         }
         if let Some(index) = self.length_index() {
-            s[index] = match (steps.l, self.l) {
-                (LengthStep::Radians(dz), _) => dz,
-                (LengthStep::Metres(l_step_m), LengthSlot::Sine { min, max, .. }) => {
+            let l_step_m = steps.l_m;
+            s[index] = match self.l {
+                LengthSlot::Sine { min, max, .. } => {
                     let z = x0[index];
                     let slope = (max - min) * (2.0 * z).sin().abs().max(0.05);
                     let dz = (l_step_m / slope).clamp(1e-3, 0.2);
@@ -250,10 +241,8 @@ impl Layout {
                         dz
                     }
                 }
-                (LengthStep::Metres(l_step_m), LengthSlot::Reflected { min, max, .. }) => {
-                    l_step_m / (max - min)
-                }
-                (LengthStep::Metres(_), LengthSlot::Fixed(_)) => unreachable!("L is searched"),
+                LengthSlot::Reflected { min, max, .. } => l_step_m / (max - min),
+                LengthSlot::Fixed(_) => unreachable!("L is searched"),
             };
         }
         s

@@ -3,19 +3,24 @@
 //! the original site example (geometric bin centres 0.25-2.0 rad/s),
 //! stochastic drag, (K, B, L) free over the paper's tether range. The
 //! multipole coefficients at the 36 frequencies are computed outside the
-//! timed loop.
+//! timed loop. The same sea under the default physical admissibility plus
+//! a 2 m tether stroke limit (most probable maximum in 3 h), which binds:
+//! the augmented Lagrangian of SPEC 10.9.
 
 use std::hint::black_box;
 
 use criterion::{criterion_group, criterion_main, Criterion};
 use spamd_model::hydro::multipole::{Multipole, MultipoleSettings};
+use spamd_model::limits::{Limits, SeaStatistic};
 use spamd_model::sea::{
     discretise, FrequencyGrid, Normalisation, ParametricSpectrum, PeriodKind, SeaDragSettings,
     Spectrum, SpectrumShape,
 };
 use spamd_model::{Buoy, BuoySpec, DepthFactor, Environment};
 use spamd_optimise::passive::Problem;
-use spamd_optimise::sea_state::{optimise_sea_state, SeaStateSettings};
+use spamd_optimise::sea_state::{
+    optimise_sea_state, optimise_sea_state_admissible, SeaLimits, SeaStateSettings,
+};
 
 fn bench(c: &mut Criterion) {
     let spec = BuoySpec::paper_spamd();
@@ -56,6 +61,28 @@ fn bench(c: &mut Criterion) {
                 DepthFactor::GroupVelocity,
                 &problem,
                 &settings,
+            )
+            .expect("valid input")
+        })
+    });
+    let limits = SeaLimits {
+        limits: Limits {
+            max_stroke_m: Some(2.0),
+            ..Limits::admissible()
+        },
+        statistic: SeaStatistic::default(),
+    };
+    group.bench_function("optimise_admissible_jonswap_hs2_tp10_stroke_2m", |b| {
+        b.iter(|| {
+            optimise_sea_state_admissible(
+                &buoy,
+                black_box(&hydro),
+                &sea,
+                &drag,
+                DepthFactor::GroupVelocity,
+                &problem,
+                &settings,
+                &limits,
             )
             .expect("valid input")
         })

@@ -411,16 +411,14 @@ pub(crate) fn optimise_sea_state_from(
     validate_sea(buoy, hydro, sea, drag, problem)?;
     let tracked = Tracked::new(SeaPower::new(buoy, hydro, sea, drag));
     let from = from.map(|p| (p, tracked.power(p)));
-    let (status, note) = search(
-        &tracked,
+    let cx = SeaSearch {
         buoy,
         hydro,
         sea,
         problem,
         settings,
-        from,
-        Refiner::Newton,
-    );
+    };
+    let (status, note) = search(&tracked, &cx, from, Refiner::Newton);
     let pto = finish(&tracked, problem, status, note.as_ref())?;
     let response = solve_sea_response(buoy, hydro, sea, &pto, drag, depth_factor)?;
     let (lower, upper) = problem.tether.at_bounds(pto.tether_length_m);
@@ -481,28 +479,43 @@ pub(crate) enum Refiner {
     PenalisedNewton,
 }
 
+/// What a sea-state search needs besides its objective.
+#[derive(Clone, Copy)]
+pub(crate) struct SeaSearch<'a> {
+    /// The design.
+    pub buoy: &'a Buoy,
+    /// Its coefficients at the components' frequencies.
+    pub hydro: &'a [HydroCoefficients],
+    /// The discretised sea.
+    pub sea: &'a DiscreteSea,
+    /// The free variables and their bounds.
+    pub problem: &'a Problem,
+    /// The search settings.
+    pub settings: &'a SeaStateSettings,
+}
+
+impl SeaSearch<'_> {
+    /// The closed-form seed at length `l` ([`seed`]).
+    fn seed(&self, l: f64) -> (f64, f64, f64) {
+        seed(self.buoy, self.hydro, self.sea, self.problem, l)
+    }
+}
+
 /// The scan over L and the (K, B, L) refinements of the module docs on any
 /// objective (the sea-state power, or a penalised merit under limits); with
 /// `from` only a full refinement from that design. Returns how the last
 /// refinement ended; the best design is in `tracked`.
-#[allow(clippy::too_many_arguments)]
 pub(crate) fn search<O: Objective>(
     tracked: &Tracked<O>,
-    buoy: &Buoy,
-    hydro: &[HydroCoefficients],
-    sea: &DiscreteSea,
-    problem: &Problem,
-    settings: &SeaStateSettings,
+    cx: &SeaSearch<'_>,
     from: Option<(PtoSettings, f64)>,
     refiner: Refiner,
 ) -> (Status, Option<String>) {
     if let Some(start) = from {
-        let (_, status, note) = refine_from(
-            tracked, buoy, hydro, sea, problem, settings, start, refiner, 1e3,
-        );
+        let (_, status, note) = refine_from(tracked, cx, start, refiner, 1e3);
         return (status, note);
     }
-    let scanned = scan(tracked, buoy, hydro, sea, problem, settings, refiner);
+    let scanned = scan(tracked, cx, refiner);
     let Scanned::Lengths(points) = scanned else {
         let Scanned::Fixed(status, note) = scanned else {
             unreachable!()
@@ -510,13 +523,9 @@ pub(crate) fn search<O: Objective>(
         return (status, note);
     };
     // Full (K, B, L) refinements from the best scan points.
-    let from_scan = |i: usize| {
-        refine_from(
-            tracked, buoy, hydro, sea, problem, settings, points[i], refiner, 0.0,
-        )
-    };
+    let from_scan = |i: usize| refine_from(tracked, cx, points[i], refiner, 0.0);
     let order: Vec<usize> = (0..points.len()).collect();
-    match best_refinement(&order, settings.refine_starts, from_scan, |r| r.0) {
+    match best_refinement(&order, cx.settings.refine_starts, from_scan, |r| r.0) {
         Some((_, status, note)) => (status, note),
         None => (Status::Converged, None),
     }
@@ -557,22 +566,17 @@ fn run_refiner<O: Objective>(
 /// the damping scale of its transform at least `min_damping_scale`: the
 /// objective of the design it ends on and how it ended. The best design is
 /// in `tracked`.
-#[allow(clippy::too_many_arguments)]
 pub(crate) fn refine_from<O: Objective>(
     tracked: &Tracked<O>,
-    buoy: &Buoy,
-    hydro: &[HydroCoefficients],
-    sea: &DiscreteSea,
-    problem: &Problem,
-    settings: &SeaStateSettings,
+    cx: &SeaSearch<'_>,
     (start, p_start): (PtoSettings, f64),
     refiner: Refiner,
     min_damping_scale: f64,
 ) -> (f64, Status, Option<String>) {
-    let full = (settings.rel_tol, settings.max_iterations);
-    let k_scale = seed(buoy, hydro, sea, problem, start.tether_length_m).2;
+    let full = (cx.settings.rel_tol, cx.settings.max_iterations);
+    let k_scale = cx.seed(start.tether_length_m).2;
     let b_scale = start.damping_n_s_m.max(min_damping_scale);
-    let layout = problem.layout(k_scale, b_scale, problem.tether);
+    let layout = cx.problem.layout(k_scale, b_scale, cx.problem.tether);
     let local = Local::new(tracked, layout, p_start);
     let (_, p, res) = run_refiner(&local, &start, full, refiner);
     (p, res.status, res.note)
@@ -582,13 +586,10 @@ pub(crate) fn refine_from<O: Objective>(
 /// (fully refined when L is fixed).
 pub(crate) fn scan<O: Objective>(
     tracked: &Tracked<O>,
-    buoy: &Buoy,
-    hydro: &[HydroCoefficients],
-    sea: &DiscreteSea,
-    problem: &Problem,
-    settings: &SeaStateSettings,
+    cx: &SeaSearch<'_>,
     refiner: Refiner,
 ) -> Scanned {
+    let (problem, settings) = (cx.problem, cx.settings);
     let tether = problem.tether;
     let (lmin, lmax) = tether.range_m();
     let length_free = tether.is_free();
@@ -608,7 +609,7 @@ pub(crate) fn scan<O: Objective>(
     let mut status = Status::Converged;
     let mut note = None;
     for &l in &lengths {
-        let (k0, b0, k_scale) = seed(buoy, hydro, sea, problem, l);
+        let (k0, b0, k_scale) = cx.seed(l);
         let mut start = design(k0, b0, l);
         let mut p0 = tracked.power(start);
         // Newton continues from the previous length's (K, B) when that
@@ -656,7 +657,7 @@ pub(crate) fn scan<O: Objective>(
             let cont = design(next.stiffness_n_m, next.damping_n_s_m, l);
             let pc = tracked.power(cont);
             if pc > scan[i].1 {
-                let k_scale = seed(buoy, hydro, sea, problem, l).2;
+                let k_scale = cx.seed(l).2;
                 let layout =
                     problem.layout(k_scale, cont.damping_n_s_m, Tether::Fixed { length_m: l });
                 let local = Local::new(tracked, layout, pc);

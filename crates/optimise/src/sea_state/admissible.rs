@@ -18,7 +18,8 @@ use spamd_model::{Buoy, DepthFactor, HydroCoefficients, ModelError, PtoSettings}
 
 use super::augmented::{solved, Augmented, Found, MU_START};
 use super::{
-    finish, optimise_sea_state_from, scan, Refiner, Scanned, SeaStateOptimum, SeaStateSettings,
+    finish, optimise_sea_state_from, scan, Refiner, Scanned, SeaSearch, SeaStateOptimum,
+    SeaStateSettings,
 };
 use crate::admissible::Headline;
 use crate::error::OptimiseError;
@@ -128,13 +129,15 @@ pub(crate) fn optimise_admissible_from(
         });
     }
     let run = Augmented {
-        buoy,
-        hydro,
-        sea,
+        search: SeaSearch {
+            buoy,
+            hydro,
+            sea,
+            problem,
+            settings,
+        },
         drag,
         depth_factor,
-        problem,
-        settings,
         limits: &limits.limits,
         statistic: limits.statistic,
         scale_w: free.response.mean_power_w.abs().max(1.0),
@@ -148,15 +151,7 @@ pub(crate) fn optimise_admissible_from(
         Some(f) => vec![f.optimum.pto],
         None => {
             let tracked = Tracked::new(run.merit(MU_START, Vec::new()));
-            let scanned = scan(
-                &tracked,
-                buoy,
-                hydro,
-                sea,
-                problem,
-                settings,
-                Refiner::PenalisedNewton,
-            );
+            let scanned = scan(&tracked, &run.search, Refiner::PenalisedNewton);
             run.count(tracked.evaluations());
             match scanned {
                 Scanned::Lengths(points) => points

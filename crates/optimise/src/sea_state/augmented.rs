@@ -29,9 +29,9 @@ use spamd_model::limits::{Admissibility, Limits, SeaStatistic};
 use spamd_model::sea::{DiscreteSea, SeaDragSettings, SeaResponse, SeaSolution, SeaSystem};
 use spamd_model::{Buoy, DepthFactor, HydroCoefficients, ModelError, PtoSettings};
 
-use super::{finish, refine_from, Refiner, SeaPower, SeaStateSettings};
+use super::{finish, refine_from, Refiner, SeaPower, SeaSearch};
 use crate::error::OptimiseError;
-use crate::passive::{Problem, Status};
+use crate::passive::Status;
 use crate::search::{Objective, Tracked};
 
 /// Relative tightening of the limits inside the merit.
@@ -165,20 +165,12 @@ impl Found {
 /// One constrained sea-state problem: what the merits and the refinements
 /// need, and the evaluations spent so far.
 pub(super) struct Augmented<'a> {
-    /// The design.
-    pub buoy: &'a Buoy,
-    /// Its coefficients at the components' frequencies.
-    pub hydro: &'a [HydroCoefficients],
-    /// The discretised sea.
-    pub sea: &'a DiscreteSea,
+    /// The design, its sea and the search's variables and settings.
+    pub search: SeaSearch<'a>,
     /// The caller's drag settings.
     pub drag: &'a SeaDragSettings,
     /// The depth factor of the reported response.
     pub depth_factor: DepthFactor,
-    /// The free variables and their bounds.
-    pub problem: &'a Problem,
-    /// The search settings.
-    pub settings: &'a SeaStateSettings,
     pub limits: &'a Limits,
     /// The statistic the limits bound.
     pub statistic: SeaStatistic,
@@ -211,7 +203,12 @@ impl<'a> Augmented<'a> {
     /// The merit with penalty parameter `mu` and multipliers `lambda`.
     pub fn merit(&self, mu: f64, lambda: Vec<f64>) -> Merit<'a> {
         Merit {
-            power: SeaPower::new(self.buoy, self.hydro, self.sea, self.drag),
+            power: SeaPower::new(
+                self.search.buoy,
+                self.search.hydro,
+                self.search.sea,
+                self.drag,
+            ),
             limits: self.limits,
             statistic: self.statistic,
             scale_w: self.scale_w,
@@ -226,11 +223,12 @@ impl<'a> Augmented<'a> {
     }
 
     fn judge(&self, pto: &PtoSettings) -> Result<Judged, OptimiseError> {
-        let (system, solution) = solved(self.buoy, self.hydro, self.sea, pto, self.drag)?;
-        let checks = system.limit_checks(self.buoy, &solution, self.limits, self.statistic);
+        let cx = &self.search;
+        let (system, solution) = solved(cx.buoy, cx.hydro, cx.sea, pto, self.drag)?;
+        let checks = system.limit_checks(cx.buoy, &solution, self.limits, self.statistic);
         Ok(Judged {
             pto: *pto,
-            response: system.statistics(self.buoy, &solution, self.depth_factor),
+            response: system.statistics(cx.buoy, &solution, self.depth_factor),
             violations: violations(&checks),
             checks,
         })
@@ -245,19 +243,10 @@ impl<'a> Augmented<'a> {
     ) -> Result<(PtoSettings, f64, Status, Option<String>), OptimiseError> {
         let tracked = Tracked::new(merit);
         let p0 = tracked.power(start);
-        let (_, status, note) = refine_from(
-            &tracked,
-            self.buoy,
-            self.hydro,
-            self.sea,
-            self.problem,
-            self.settings,
-            (start, p0),
-            Refiner::Newton,
-            1e3,
-        );
+        let (_, status, note) =
+            refine_from(&tracked, &self.search, (start, p0), Refiner::Newton, 1e3);
         self.count(tracked.evaluations());
-        let best = finish(&tracked, self.problem, status, note.as_ref())?;
+        let best = finish(&tracked, self.search.problem, status, note.as_ref())?;
         Ok((best, tracked.power(best), status, note))
     }
 
@@ -277,7 +266,7 @@ impl<'a> Augmented<'a> {
         let mut mu = MU_START;
         let mut lambda: Vec<f64> = Vec::new();
         let (mut best, merit, status, note) = self.refine(self.merit(mu, Vec::new()), start)?;
-        let (lmin, lmax) = self.problem.tether.range_m();
+        let (lmin, lmax) = self.search.problem.tether.range_m();
         let same = |(p, m): &(PtoSettings, f64)| {
             (p.tether_length_m - best.tether_length_m).abs() <= BASIN_TOL * (lmax - lmin).max(1.0)
                 && (p.damping_n_s_m - best.damping_n_s_m).abs()

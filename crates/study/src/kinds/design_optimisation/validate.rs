@@ -28,7 +28,7 @@ fn inner_sea_search() -> SeaStateSettings {
 /// Relative tolerance of the inner sea-state refinements.
 const INNER_SEA_REL_TOL: f64 = 1e-7;
 
-/// Iteration cap of one inner Nelder-Mead run.
+/// Iteration cap of one inner Newton refinement.
 const INNER_SEA_MAX_ITERATIONS: usize = 300;
 
 /// The kind from its fields and the validated common part.

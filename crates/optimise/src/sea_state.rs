@@ -468,14 +468,16 @@ pub(crate) fn finish<O: Objective>(
     Ok(found.best.pto)
 }
 
-/// The local method of a sea-state search.
+/// How a sea-state search scans L (its refinements are damped Newton,
+/// [`newton`], either way).
 #[derive(Debug, Clone, Copy, PartialEq, Eq)]
 pub(crate) enum Refiner {
-    /// Damped Newton ([`newton`]): for the smooth mean power.
+    /// For the smooth mean power: one Newton step at each scanned length
+    /// and its midpoints.
     Newton,
-    /// Damped Newton with a converged (K, B) search at each scanned
-    /// length: for penalised merits, whose penalised (K, B) optimum at a
-    /// length is far from the unconstrained seed.
+    /// For penalised merits, whose penalised (K, B) optimum at a length is
+    /// far from the unconstrained seed: several Newton steps at each
+    /// scanned length, then a backward continuation pass.
     PenalisedNewton,
 }
 
@@ -512,18 +514,15 @@ pub(crate) fn search<O: Objective>(
     refiner: Refiner,
 ) -> (Status, Option<String>) {
     if let Some(start) = from {
-        let (_, status, note) = refine_from(tracked, cx, start, refiner, 1e3);
+        let (_, status, note) = refine_from(tracked, cx, start, 1e3);
         return (status, note);
     }
-    let scanned = scan(tracked, cx, refiner);
-    let Scanned::Lengths(points) = scanned else {
-        let Scanned::Fixed(status, note) = scanned else {
-            unreachable!()
-        };
-        return (status, note);
+    let points = match scan(tracked, cx, refiner) {
+        Scanned::Lengths(points) => points,
+        Scanned::Fixed(status, note) => return (status, note),
     };
     // Full (K, B, L) refinements from the best scan points.
-    let from_scan = |i: usize| refine_from(tracked, cx, points[i], refiner, 0.0);
+    let from_scan = |i: usize| refine_from(tracked, cx, points[i], 0.0);
     let order: Vec<usize> = (0..points.len()).collect();
     match best_refinement(&order, cx.settings.refine_starts, from_scan, |r| r.0) {
         Some((_, status, note)) => (status, note),
@@ -541,20 +540,15 @@ pub(crate) enum Scanned {
     Fixed(Status, Option<String>),
 }
 
-/// The refiner `refiner` from `start` on `local` with (tolerance,
-/// iteration cap): the design found, its objective and the run.
+/// Newton's method from `start` on `local` with (tolerance, iteration
+/// cap): the design found, its objective and the run.
 fn run_refiner<O: Objective>(
     local: &Local<'_, O>,
     start: &PtoSettings,
     (rel_tol, max_iterations): (f64, usize),
-    refiner: Refiner,
 ) -> (PtoSettings, f64, crate::search::nelder_mead::Refined) {
     let x0 = local.layout().encode(start);
-    let res = match refiner {
-        Refiner::Newton | Refiner::PenalisedNewton => {
-            newton::refine(local, x0, rel_tol, max_iterations)
-        }
-    };
+    let res = newton::refine(local, x0, rel_tol, max_iterations);
     (
         local.layout().decode(&res.x),
         -res.cost * local.p_ref_w(),
@@ -570,7 +564,6 @@ pub(crate) fn refine_from<O: Objective>(
     tracked: &Tracked<O>,
     cx: &SeaSearch<'_>,
     (start, p_start): (PtoSettings, f64),
-    refiner: Refiner,
     min_damping_scale: f64,
 ) -> (f64, Status, Option<String>) {
     let full = (cx.settings.rel_tol, cx.settings.max_iterations);
@@ -578,7 +571,7 @@ pub(crate) fn refine_from<O: Objective>(
     let b_scale = start.damping_n_s_m.max(min_damping_scale);
     let layout = cx.problem.layout(k_scale, b_scale, cx.problem.tether);
     let local = Local::new(tracked, layout, p_start);
-    let (_, p, res) = run_refiner(&local, &start, full, refiner);
+    let (_, p, res) = run_refiner(&local, &start, full);
     (p, res.status, res.note)
 }
 
@@ -614,9 +607,7 @@ pub(crate) fn scan<O: Objective>(
         let mut p0 = tracked.power(start);
         // Newton continues from the previous length's (K, B) when that
         // is better: the optimum moves smoothly with L.
-        if let (Refiner::Newton | Refiner::PenalisedNewton, Some(&(prev, _))) =
-            (refiner, scan.last())
-        {
+        if let Some(&(prev, _)) = scan.last() {
             let cont = design(prev.stiffness_n_m, prev.damping_n_s_m, l);
             let pc = tracked.power(cont);
             if pc > p0 {
@@ -636,7 +627,7 @@ pub(crate) fn scan<O: Objective>(
             Refiner::PenalisedNewton => (1e-6, PENALISED_SCAN_ITERATIONS),
         };
         let runs = if length_free { scan_runs } else { full };
-        let (found, p, res) = run_refiner(&local, &start, runs, refiner);
+        let (found, p, res) = run_refiner(&local, &start, runs);
         if !length_free {
             status = res.status;
             note = res.note;
@@ -662,7 +653,7 @@ pub(crate) fn scan<O: Objective>(
                     problem.layout(k_scale, cont.damping_n_s_m, Tether::Fixed { length_m: l });
                 let local = Local::new(tracked, layout, pc);
                 let runs = (1e-6, PENALISED_SCAN_ITERATIONS);
-                let (found, p, _) = run_refiner(&local, &cont, runs, refiner);
+                let (found, p, _) = run_refiner(&local, &cont, runs);
                 scan[i] = (found, p);
             }
         }

@@ -29,7 +29,7 @@ use spamd_model::limits::{Admissibility, Limits, SeaStatistic};
 use spamd_model::sea::{DiscreteSea, SeaDragSettings, SeaResponse, SeaSolution, SeaSystem};
 use spamd_model::{Buoy, DepthFactor, HydroCoefficients, ModelError, PtoSettings};
 
-use super::{finish, refine_from, Refiner, SeaPower, SeaSearch};
+use super::{finish, refine_from, SeaPower, SeaSearch};
 use crate::error::OptimiseError;
 use crate::passive::Status;
 use crate::search::{Objective, Tracked};
@@ -72,6 +72,11 @@ fn violations(checks: &Admissibility) -> Vec<f64> {
         .iter()
         .map(|c| c.value / (c.limit * (1.0 - MARGIN)) - 1.0)
         .collect()
+}
+
+/// The largest of relative violations `c`, 0 when all are met.
+fn largest(c: &[f64]) -> f64 {
+    c.iter().fold(0.0f64, |m, &ck| m.max(ck))
 }
 
 /// The augmented-Lagrangian term of one limit (module docs).
@@ -130,7 +135,7 @@ impl Judged {
     /// The largest relative violation of the tightened limits (<= 0 when
     /// all are met).
     fn violation(&self) -> f64 {
-        self.violations.iter().fold(0.0f64, |m, &c| m.max(c))
+        largest(&self.violations)
     }
 
     /// Whether the design meets the untightened limits.
@@ -171,6 +176,7 @@ pub(super) struct Augmented<'a> {
     pub drag: &'a SeaDragSettings,
     /// The depth factor of the reported response.
     pub depth_factor: DepthFactor,
+    /// The limits.
     pub limits: &'a Limits,
     /// The statistic the limits bound.
     pub statistic: SeaStatistic,
@@ -243,8 +249,7 @@ impl<'a> Augmented<'a> {
     ) -> Result<(PtoSettings, f64, Status, Option<String>), OptimiseError> {
         let tracked = Tracked::new(merit);
         let p0 = tracked.power(start);
-        let (_, status, note) =
-            refine_from(&tracked, &self.search, (start, p0), Refiner::Newton, 1e3);
+        let (_, status, note) = refine_from(&tracked, &self.search, (start, p0), 1e3);
         self.count(tracked.evaluations());
         let best = finish(&tracked, self.search.problem, status, note.as_ref())?;
         Ok((best, tracked.power(best), status, note))
@@ -295,7 +300,7 @@ impl<'a> Augmented<'a> {
             if moved <= mu * MULTIPLIER_TOL || lambda.iter().any(|&l| l > LAMBDA_MAX) {
                 break;
             }
-            let now = c.iter().fold(0.0f64, |m, &ck| m.max(ck));
+            let now = largest(&c);
             if now > 0.25 * violation && mu < MU_MAX {
                 mu *= 10.0;
             }

@@ -11,8 +11,10 @@
 //! 2. argmin's Nelder-Mead from the lane's best sample, in the variables
 //!    u with t = sin^2 u (the bounds hold by construction, as the PTO
 //!    searches hold theirs), minimising -objective / (best sample's
-//!    objective), until the vertex costs' standard deviation is below
-//!    [`LaneSettings::rel_tol`] or the budget is spent.
+//!    objective), restarted until a run gains no more than
+//!    [`LaneSettings::rel_tol`] or the budget is spent; variables that
+//!    reach a bound are held on it when that is no worse, and the later
+//!    runs search the others (docs/SPEC.md section 8, outer search).
 //!
 //! [`next`] is a pure function of the lane's history: it replays the
 //! search, answering every evaluation the history holds from it, and

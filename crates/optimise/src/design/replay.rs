@@ -3,8 +3,9 @@
 //! stops the run at the first design the history does not hold.
 
 use std::cell::{Cell, RefCell};
+use std::f64::consts::{FRAC_PI_2, PI};
 
-use argmin::core::{CostFunction, Error, Executor, State};
+use argmin::core::{CostFunction, Error, Executor};
 use argmin::solver::neldermead::NelderMead;
 
 use super::lane::{Evaluated, LaneSettings, Next, Phase};
@@ -36,6 +37,34 @@ enum Stop {
     Needs(Vec<f64>),
     /// The history's design at this refinement evaluation is another one.
     Diverged(usize),
+    /// Its best has not improved by the tolerance for [`STALL_PER_VERTEX`]
+    /// evaluations per simplex vertex.
+    Stalled,
+    /// Its best has brought a coordinate that may stop it to within
+    /// [`FREEZE_TOL`] of a bound.
+    NearBound,
+}
+
+/// The coordinates a run moves, the others held at `base` (u values).
+struct Subspace {
+    base: Vec<f64>,
+    free: Vec<usize>,
+}
+
+impl Subspace {
+    /// The full u of the run's coordinates `v`.
+    fn embed(&self, v: &[f64]) -> Vec<f64> {
+        let mut u = self.base.clone();
+        for (&i, &x) in self.free.iter().zip(v) {
+            u[i] = x;
+        }
+        u
+    }
+
+    /// The run's coordinates of a full u.
+    fn project(&self, u: &[f64]) -> Vec<f64> {
+        self.free.iter().map(|&i| u[i]).collect()
+    }
 }
 
 /// The cost function of the replay.
@@ -43,26 +72,79 @@ struct Replay<'a> {
     known: &'a [Evaluated],
     scale: f64,
     violation: &'a dyn Fn(&[f64]) -> f64,
+    space: &'a Subspace,
+    /// The run's start (t) and its cost, known without an evaluation.
+    start: (&'a [f64], f64),
+    /// The coordinates whose approach to a bound ends the run.
+    stops_near: &'a [bool],
+    /// Calls of the executor's initialisation (one per vertex), and calls
+    /// so far.
+    init_calls: usize,
+    calls: Cell<usize>,
+    rel_tol: f64,
     cursor: &'a Cell<usize>,
     stop: &'a RefCell<Option<Stop>>,
+    /// The run's best evaluated design (full u), its cost, and the
+    /// evaluation after which it last improved by more than the tolerance.
+    best: &'a RefCell<(Vec<f64>, f64, usize)>,
 }
 
 impl CostFunction for Replay<'_> {
     type Param = Vec<f64>;
     type Output = f64;
 
-    fn cost(&self, u: &Vec<f64>) -> Result<f64, Error> {
-        let t = to_unit(u);
-        let v = (self.violation)(&t);
-        if v > 0.0 {
+    fn cost(&self, v: &Vec<f64>) -> Result<f64, Error> {
+        // argmin's initialisation unwraps its costs: a run ends only
+        // after it.
+        let call = self.calls.get();
+        self.calls.set(call + 1);
+        let initialised = call >= self.init_calls;
+        if initialised && self.stop.borrow().is_some() {
+            return Err(Error::msg("the run has ended"));
+        }
+        let u = self.space.embed(v);
+        let t = to_unit(&u);
+        if same(&t, self.start.0) {
+            return Ok(self.start.1);
+        }
+        let violation = (self.violation)(&t);
+        if violation > 0.0 {
             // Worse than any evaluated design that meets its limits (those
             // cost <= 0), and graded so the simplex walks back.
-            return Ok(1.0 + v);
+            return Ok(1.0 + violation);
         }
         let i = self.cursor.get();
+        // A simplex that has collapsed against a cliff of the objective
+        // (a sea state whose admissible basin vanishes) can wander for
+        // many evaluations without gain: restart it instead.
+        let stall = STALL_PER_VERTEX * (self.space.free.len() + 1);
+        if initialised && i >= self.best.borrow().2 + stall {
+            *self.stop.borrow_mut() = Some(Stop::Stalled);
+            return Err(Error::msg("the run has stalled"));
+        }
         self.cursor.set(i + 1);
         match self.known.get(i) {
-            Some(e) if same(&e.unit, &t) => Ok(cost_of(e, self.scale)),
+            Some(e) if same(&e.unit, &t) => {
+                let c = cost_of(e, self.scale);
+                let mut best = self.best.borrow_mut();
+                if c < best.1 {
+                    if c < best.1 - self.rel_tol {
+                        best.2 = i + 1;
+                    }
+                    let near = self
+                        .space
+                        .free
+                        .iter()
+                        .any(|&k| self.stops_near[k] && near_bound(t[k]));
+                    if near {
+                        // Ends the run at its next call: this one's cost
+                        // is the executor's.
+                        *self.stop.borrow_mut() = Some(Stop::NearBound);
+                    }
+                    (best.0, best.1) = (u, c);
+                }
+                Ok(c)
+            }
             Some(_) => {
                 *self.stop.borrow_mut() = Some(Stop::Diverged(i));
                 Err(Error::msg("the history diverges from the replay"))
@@ -77,12 +159,27 @@ impl CostFunction for Replay<'_> {
 
 /// Most Nelder-Mead runs of a lane's refinement (the first and its
 /// restarts).
-const MAX_RUNS: usize = 5;
+const MAX_RUNS: usize = 8;
+
+/// A run ends when its best has not improved by the tolerance for this
+/// many evaluations per vertex of its simplex.
+const STALL_PER_VERTEX: usize = 6;
+
+/// A coordinate within this of a bound (in t) after a run is tried on the
+/// bound, and held there by the later runs if that is no worse.
+const FREEZE_TOL: f64 = 1e-2;
+
+/// The restarts halve the initial step at most this many times.
+const MAX_HALVINGS: i32 = 3;
 
 /// The lane's refinement after its `samples` samples (module docs of
 /// [`super`]): Nelder-Mead runs, each restarted from the best vertex of
-/// the last with half its step, until a run improves the cost by no more
-/// than the tolerance.
+/// the last with half its step (down to an eighth), until a run improves
+/// the cost by no more than the tolerance. A run also ends when it
+/// stalls. Between runs, the coordinates the best design has brought to
+/// within [`FREEZE_TOL`] of a bound are tried on the bound (one
+/// evaluation) and, when that is no worse, held there: the later runs
+/// search the others only.
 pub(super) fn refine(
     settings: &LaneSettings,
     history: &[Evaluated],
@@ -92,16 +189,35 @@ pub(super) fn refine(
     let (start, scale) = start_of(&history[..samples], violation);
     let mut u = from_unit(&history[start].unit);
     let mut cost = cost_of(&history[start], scale);
-    let mut step = settings.initial_step_rad;
+    let mut frozen = vec![false; u.len()];
+    // Coordinates tried on their bound and found worse there: they no
+    // longer end a run on approaching it.
+    let mut tried = vec![false; u.len()];
     let mut offset = samples;
     for run in 0..MAX_RUNS {
-        let simplex = simplex_around(&u, step);
-        match one_run(
-            settings,
-            &history[offset..],
-            offset,
-            scale,
-            violation,
+        let free: Vec<usize> = (0..u.len()).filter(|&i| !frozen[i]).collect();
+        if free.is_empty() {
+            break;
+        }
+        let space = Subspace {
+            base: u.clone(),
+            free,
+        };
+        let step = settings.initial_step_rad * 0.5f64.powi((run as i32).min(MAX_HALVINGS));
+        let simplex = simplex_around(&space.project(&u), step);
+        let stops_near: Vec<bool> = (0..u.len()).map(|i| !frozen[i] && !tried[i]).collect();
+        let run_start = (to_unit(&u), cost);
+        let (used, best_u, best_cost) = match one_run(
+            Run {
+                settings,
+                known: &history[offset..],
+                offset,
+                scale,
+                violation,
+                space: &space,
+                start: (&run_start.0, run_start.1),
+                stops_near: &stops_near,
+            },
             simplex,
         )? {
             RunEnd::Needs(unit) => {
@@ -114,22 +230,109 @@ pub(super) fn refine(
                 used,
                 best_u,
                 best_cost,
-            } => {
-                offset += used;
-                let improved = cost - best_cost > settings.rel_tol;
-                if best_cost < cost {
-                    (u, cost) = (best_u, best_cost);
-                }
-                if !improved || run + 1 == MAX_RUNS {
-                    break;
-                }
-                step *= 0.5;
+            } => (used, best_u, best_cost),
+        };
+        offset += used;
+        let mut improved = cost - best_cost > settings.rel_tol;
+        if best_cost < cost {
+            (u, cost) = (best_u, best_cost);
+        }
+        match freeze(&u, &frozen, violation, &history[offset..], offset)? {
+            Freeze::Nothing => {}
+            Freeze::Needs(unit) => {
+                return Ok(Next::Evaluate {
+                    unit,
+                    phase: Phase::Refine,
+                })
             }
+            Freeze::Tried { snapped, which, e } => {
+                offset += usize::from(e.is_some());
+                let c = e.map_or(cost, |e| cost_of(e, scale));
+                if c <= cost {
+                    improved |= cost - c > settings.rel_tol;
+                    (u, cost) = (snapped, c);
+                    for i in which {
+                        frozen[i] = true;
+                    }
+                } else {
+                    // Not better on the bound: the search goes on in these
+                    // coordinates too.
+                    improved = true;
+                    for i in which {
+                        tried[i] = true;
+                    }
+                }
+            }
+        }
+        if !improved {
+            break;
         }
     }
     Ok(Next::Done {
         note: format!("refinement converged after {} evaluations", history.len()),
     })
+}
+
+/// Whether a coordinate (t) is within [`FREEZE_TOL`] of a bound.
+fn near_bound(t: f64) -> bool {
+    t <= FREEZE_TOL || t >= 1.0 - FREEZE_TOL
+}
+
+/// What the bound check between two runs found.
+enum Freeze<'a> {
+    /// No free coordinate is near a bound.
+    Nothing,
+    /// The design on the bounds is not in the history yet.
+    Needs(Vec<f64>),
+    /// The design with coordinates `which` on their bounds (u values) and
+    /// its evaluation (`None` when it is the best design itself).
+    Tried {
+        snapped: Vec<f64>,
+        which: Vec<usize>,
+        e: Option<&'a Evaluated>,
+    },
+}
+
+/// The bound check of [`refine`] at the best design `u`, answered from
+/// `known` (whose first entry is the lane's evaluation `offset`).
+fn freeze<'a>(
+    u: &[f64],
+    frozen: &[bool],
+    violation: &dyn Fn(&[f64]) -> f64,
+    known: &'a [Evaluated],
+    offset: usize,
+) -> Result<Freeze<'a>, OptimiseError> {
+    let t = to_unit(u);
+    let which: Vec<usize> = (0..u.len())
+        .filter(|&i| !frozen[i] && near_bound(t[i]))
+        .collect();
+    if which.is_empty() {
+        return Ok(Freeze::Nothing);
+    }
+    let mut snapped = u.to_vec();
+    for &i in &which {
+        snapped[i] = if t[i] < 0.5 { 0.0 } else { FRAC_PI_2 };
+    }
+    let ts = to_unit(&snapped);
+    if same(&ts, &t) {
+        return Ok(Freeze::Tried {
+            snapped,
+            which,
+            e: None,
+        });
+    }
+    if violation(&ts) > 0.0 {
+        return Ok(Freeze::Nothing);
+    }
+    match known.first() {
+        None => Ok(Freeze::Needs(ts)),
+        Some(e) if !same(&e.unit, &ts) => Err(diverged(offset)),
+        Some(e) => Ok(Freeze::Tried {
+            snapped,
+            which,
+            e: Some(e),
+        }),
+    }
 }
 
 /// The simplex of `u` and a vertex per coordinate `step` towards the
@@ -138,7 +341,7 @@ fn simplex_around(u: &[f64], step: f64) -> Vec<Vec<f64>> {
     let mut simplex = vec![u.to_vec()];
     for i in 0..u.len() {
         let mut v = u.to_vec();
-        v[i] += if u[i].rem_euclid(std::f64::consts::PI) < std::f64::consts::FRAC_PI_2 {
+        v[i] += if u[i].rem_euclid(PI) < FRAC_PI_2 {
             step
         } else {
             -step
@@ -160,22 +363,41 @@ enum RunEnd {
     },
 }
 
-/// One Nelder-Mead run from `simplex`, answered from `known` (whose first
-/// entry is the lane's evaluation `offset`).
-fn one_run(
-    settings: &LaneSettings,
-    known: &[Evaluated],
+/// What one Nelder-Mead run is answered from.
+struct Run<'a> {
+    settings: &'a LaneSettings,
+    /// The lane's history from the run's first evaluation on.
+    known: &'a [Evaluated],
+    /// The lane's index of `known[0]`.
     offset: usize,
     scale: f64,
-    violation: &dyn Fn(&[f64]) -> f64,
-    simplex: Vec<Vec<f64>>,
-) -> Result<RunEnd, OptimiseError> {
+    violation: &'a dyn Fn(&[f64]) -> f64,
+    space: &'a Subspace,
+    /// The run's start (t) and its cost.
+    start: (&'a [f64], f64),
+    /// The coordinates whose approach to a bound ends the run.
+    stops_near: &'a [bool],
+}
+
+/// One Nelder-Mead run of `run` from `simplex` (in its space's
+/// coordinates).
+fn one_run(run: Run<'_>, simplex: Vec<Vec<f64>>) -> Result<RunEnd, OptimiseError> {
+    let Run {
+        settings,
+        known,
+        offset,
+        scale,
+        violation,
+        space,
+        start,
+        stops_near,
+    } = run;
     // argmin's initialisation unwraps the vertices' costs: they are asked
     // for here, in the order it evaluates them, before it runs.
     let mut needed = 0;
     for v in &simplex {
-        let t = to_unit(v);
-        if violation(&t) > 0.0 {
+        let t = to_unit(&space.embed(v));
+        if violation(&t) > 0.0 || same(&t, start.0) {
             continue;
         }
         match known.get(needed) {
@@ -185,12 +407,20 @@ fn one_run(
         }
     }
     let (cursor, stop) = (Cell::new(0), RefCell::new(None));
+    let best = RefCell::new((Vec::new(), f64::INFINITY, 0));
     let replay = Replay {
         known,
         scale,
         violation,
+        space,
+        start,
+        stops_near,
+        init_calls: simplex.len(),
+        calls: Cell::new(0),
+        rel_tol: settings.rel_tol,
         cursor: &cursor,
         stop: &stop,
+        best: &best,
     };
     let solver = NelderMead::new(simplex)
         .with_sd_tolerance(settings.rel_tol)
@@ -198,26 +428,19 @@ fn one_run(
     // Cheap (constraint-violating) designs cost no evaluation: cap the
     // iterations too.
     let max_iterations = 20 * settings.evaluations as u64;
-    let result = Executor::new(replay, solver)
+    // The outcome is read from `stop` and `best`: an early stop is an
+    // error of the executor.
+    let _ = Executor::new(replay, solver)
         .configure(|s| s.max_iters(max_iterations))
         .run();
-    // The result holds the cost function, which borrows `stop`.
-    let best = result.ok().and_then(|r| {
-        let state = r.state();
-        Some((state.get_best_param()?.clone(), state.get_best_cost()))
-    });
-    match (stop.take(), best) {
-        (Some(Stop::Needs(unit)), _) => Ok(RunEnd::Needs(unit)),
-        (Some(Stop::Diverged(i)), _) => Err(diverged(offset + i)),
-        (None, Some((best_u, best_cost))) => Ok(RunEnd::Done {
+    let (best_u, best_cost, _) = best.into_inner();
+    match stop.take() {
+        Some(Stop::Needs(unit)) => Ok(RunEnd::Needs(unit)),
+        Some(Stop::Diverged(i)) => Err(diverged(offset + i)),
+        None | Some(Stop::Stalled | Stop::NearBound) => Ok(RunEnd::Done {
             used: cursor.get(),
             best_u,
             best_cost,
-        }),
-        (None, None) => Ok(RunEnd::Done {
-            used: cursor.get(),
-            best_u: Vec::new(),
-            best_cost: f64::INFINITY,
         }),
     }
 }

@@ -85,6 +85,7 @@ fn analytic_lane_reaches_a_bound_maximum() {
 /// design as the uninterrupted run did.
 #[test]
 fn prop_replay_from_any_prefix_follows_the_same_path() {
+    // Its maximum has t1 on its bound 0, which the refinement freezes.
     let f = |t: &[f64]| Some((3.0 * t[0]).sin() * (2.0 * t[1] + 0.3).cos() + 2.0);
     let s = LaneSettings {
         evaluations: 60,
@@ -150,4 +151,33 @@ fn analytic_lane_stays_inside_a_constraint_known_after_evaluation() {
         .unwrap();
     assert!((b.objective.unwrap() - 0.9).abs() < 2e-3, "{b:?}");
     assert!((b.unit[1] - 0.3).abs() < 0.05, "{b:?}");
+}
+
+/// Four variables, two of them best on a bound (t0 = 1, t1 = 0) and two
+/// on a curved ridge with its top at (t2, t3) = (0.4, 0.6): as in the
+/// site example, where the hull radius and the offset fraction end on
+/// their upper bounds. The lane converges (the bound coordinates held
+/// there) to 1e-5 of the maximum 1.5 in under 100 evaluations (84 when
+/// written; the search without the freezing took 150 and ended 2e-6
+/// short, off the bounds).
+#[test]
+fn analytic_lane_converges_with_two_variables_on_bounds() {
+    let f = |t: &[f64]| {
+        let ridge = t[3] - 0.6 - 0.8 * (t[2] - 0.4);
+        Some(1.0 + 0.3 * t[0] + 0.2 * (1.0 - t[1]) - (t[2] - 0.4).powi(2) - 5.0 * ridge * ridge)
+    };
+    let s = LaneSettings {
+        samples: 10,
+        evaluations: 150,
+        ..LaneSettings::default()
+    };
+    let h = drive(0, 4, &s, &f, &|_| 0.0);
+    let b = best(&h);
+    assert!(
+        (b.objective.unwrap() - 1.5).abs() < 1e-5,
+        "{b:?} after {}",
+        h.len()
+    );
+    assert!(b.unit[0] == 1.0 && b.unit[1] == 0.0, "{b:?}");
+    assert!(h.len() < 100, "did not converge: {}", h.len());
 }

@@ -14,7 +14,9 @@ use std::path::{Path, PathBuf};
 use rayon::prelude::*;
 use serde_json::Value;
 
-use super::output::{flatten, flatten_keys, write_atomic, RESULTS_CSV, RESULTS_JSONL, SUMMARY};
+use super::output::{
+    flatten_into, flatten_keys, write_atomic, RESULTS_CSV, RESULTS_JSONL, SUMMARY,
+};
 use super::record::Record;
 use super::stream::{sorted_entries, Entry, Lines};
 use super::summary::{
@@ -126,7 +128,7 @@ pub(crate) fn write_final<K: Kind>(
             .par_iter()
             .try_fold(BTreeSet::new, |mut acc, line| {
                 let v: Value = serde_json::from_slice(line).map_err(bad_record)?;
-                flatten_keys("", &v, &mut acc);
+                flatten_keys(&v, &mut acc);
                 Ok::<_, StudyError>(acc)
             })
             .try_reduce(BTreeSet::new, |mut a, b| {
@@ -137,6 +139,11 @@ pub(crate) fn write_final<K: Kind>(
     }
     columns.remove("case");
     let columns: Vec<String> = std::iter::once("case".to_string()).chain(columns).collect();
+    let index: std::collections::HashMap<String, usize> = columns
+        .iter()
+        .enumerate()
+        .map(|(i, c)| (c.clone(), i))
+        .collect();
     // Pass 2: sorted lines, CSV rows and the digests.
     let jsonl_tmp = out.join(format!("{RESULTS_JSONL}.sorting"));
     let csv_tmp = out.join(format!("{RESULTS_CSV}.writing"));
@@ -155,16 +162,9 @@ pub(crate) fn write_final<K: Kind>(
             .par_iter()
             .map(|line| {
                 let v: Value = serde_json::from_slice(line).map_err(bad_record)?;
-                let mut cells = Vec::new();
-                flatten("", &v, &mut cells);
-                let mut row: std::collections::HashMap<String, String> =
-                    cells.into_iter().collect();
-                let row: Vec<String> = columns
-                    .iter()
-                    .map(|c| row.remove(c.as_str()).unwrap_or_default())
-                    .collect();
-                // Typed from the text: from the value would clone it first.
-                let record: Record<K::Body> = serde_json::from_slice(line).map_err(bad_record)?;
+                let mut row = vec![String::new(); columns.len()];
+                flatten_into(&v, &index, &mut row);
+                let record = Record::<K::Body>::from_value(&v).map_err(bad_record)?;
                 Ok((row, record))
             })
             .collect::<Result<Vec<_>, StudyError>>()?;

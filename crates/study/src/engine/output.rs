@@ -4,7 +4,7 @@
 //! Final files are sorted by case index, so their content does not depend on
 //! thread count, scheduling, interruptions or sharding.
 
-use std::collections::BTreeSet;
+use std::collections::{BTreeSet, HashMap};
 use std::fs::{self, File, OpenOptions};
 use std::io::{BufWriter, Write};
 use std::path::{Path, PathBuf};
@@ -291,50 +291,62 @@ fn neutralise(s: &str) -> String {
     }
 }
 
-/// The column names [`flatten`] gives `v`, added to `out` (no cells: the
-/// first pass of the final files only needs the union of the names).
-pub(crate) fn flatten_keys(prefix: &str, v: &Value, out: &mut BTreeSet<String>) {
-    leaves(prefix, v, &mut |key, _| {
-        out.insert(key);
+/// The column names [`flatten_into`] gives `v`, added to `out` (no cells:
+/// the first pass of the final files only needs the union of the names).
+pub(crate) fn flatten_keys(v: &Value, out: &mut BTreeSet<String>) {
+    leaves(&mut String::new(), v, &mut |key, _| {
+        if !out.contains(key) {
+            out.insert(key.to_string());
+        }
     });
 }
 
-/// Flattens scalars of a record into dotted columns; two-number arrays
-/// are the `[re, im]` phasors of every record and become `.re`/`.im`; arrays longer than 16 (trajectories) are left out.
-pub(crate) fn flatten(prefix: &str, v: &Value, out: &mut Vec<(String, String)>) {
-    leaves(prefix, v, &mut |key, leaf| {
-        let cell = match leaf {
-            Value::String(s) => neutralise(s),
-            Value::Null => String::new(),
-            other => other.to_string(),
-        };
-        out.push((key, cell));
+/// Flattens scalars of a record into dotted columns: the cell of column
+/// `columns[key]` goes to `row[columns[key]]` (a key without a column is
+/// left out); two-number arrays are the `[re, im]` phasors of every record
+/// and become `.re`/`.im`; arrays longer than 16 (trajectories) are left
+/// out.
+pub(crate) fn flatten_into(v: &Value, columns: &HashMap<String, usize>, row: &mut [String]) {
+    leaves(&mut String::new(), v, &mut |key, leaf| {
+        if let Some(&i) = columns.get(key) {
+            row[i] = match leaf {
+                Value::String(s) => neutralise(s),
+                Value::Null => String::new(),
+                other => other.to_string(),
+            };
+        }
     });
 }
 
-/// The traversal of [`flatten`] and [`flatten_keys`]: every scalar leaf of
-/// `v` with its dotted column name.
-fn leaves(prefix: &str, v: &Value, visit: &mut impl FnMut(String, &Value)) {
+/// The traversal of [`flatten_into`] and [`flatten_keys`]: every scalar
+/// leaf of `v` with its dotted column name, built in one buffer (`path`,
+/// left as it was given) rather than one string per level.
+fn leaves(path: &mut String, v: &Value, visit: &mut impl FnMut(&str, &Value)) {
+    let at = path.len();
+    let mut child = |path: &mut String, name: &str, x: &Value| {
+        if at > 0 {
+            path.push('.');
+        }
+        path.push_str(name);
+        leaves(path, x, visit);
+        path.truncate(at);
+    };
     match v {
         Value::Object(m) => {
             for (k, x) in m {
-                if prefix.is_empty() {
-                    leaves(k, x, visit);
-                } else {
-                    leaves(&format!("{prefix}.{k}"), x, visit);
-                }
+                child(path, k, x);
             }
         }
         Value::Array(a) if a.len() == 2 && a.iter().all(Value::is_number) => {
-            visit(format!("{prefix}.re"), &a[0]);
-            visit(format!("{prefix}.im"), &a[1]);
+            child(path, "re", &a[0]);
+            child(path, "im", &a[1]);
         }
         Value::Array(a) if a.len() <= 16 => {
             for (i, x) in a.iter().enumerate() {
-                leaves(&format!("{prefix}.{i}"), x, visit);
+                child(path, &i.to_string(), x);
             }
         }
         Value::Array(_) => {}
-        leaf => visit(prefix.to_string(), leaf),
+        leaf => visit(path, leaf),
     }
 }

@@ -109,6 +109,23 @@ impl<'de> Deserialize<'de> for NotFeasible {
     }
 }
 
+impl<B: serde::de::DeserializeOwned> Record<B> {
+    /// The record of a line already parsed as `v`: as deserialising the
+    /// line, but a body (the common case) without the buffering of the
+    /// flattened, untagged layout (the whole record copied once per field
+    /// group and per variant tried).
+    pub fn from_value(v: &serde_json::Value) -> Result<Self, serde_json::Error> {
+        let special = v.get("error").is_some() || v.get("feasible") == Some(&false.into());
+        if special {
+            return Self::deserialize(v);
+        }
+        Ok(Self {
+            header: Header::deserialize(v)?,
+            outcome: Outcome::Done(B::deserialize(v)?),
+        })
+    }
+}
+
 impl<B> Record<B> {
     /// The body, unless the case failed or its design is infeasible.
     pub fn body(&self) -> Option<&B> {
@@ -145,5 +162,39 @@ pub(crate) fn first_null(v: &serde_json::Value, prefix: &str) -> Option<String> 
             .enumerate()
             .find_map(|(i, x)| first_null(x, &format!("{prefix}[{i}]"))),
         _ => None,
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    /// A body with a nested object, as the kinds' bodies have.
+    #[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+    struct Body {
+        power_w: f64,
+        generic: BTreeMap<String, f64>,
+    }
+
+    /// [`Record::from_value`] reads every outcome as deserialising the
+    /// line does: a body, a failed case and an infeasible design.
+    #[test]
+    fn prop_record_from_value_matches_the_derived_layout() {
+        let lines = [
+            r#"{"case":3,"variant":1,"buoy":"spamd","parameters":{"buoy.radius_m":5.0},"power_w":1.5,"generic":{"power_w":2.0}}"#,
+            r#"{"case":4,"variant":1,"buoy":"spamd","parameters":{},"error":"the result is not finite: power_w"}"#,
+            r#"{"case":5,"variant":2,"buoy":"spamd","parameters":{"buoy.radius_m":3.0},"feasible":false,"infeasible":{"field":"buoy.offset_radius_m","value":4.5,"rule":"must be <= radius_m"},"omega_rad_s":0.5}"#,
+        ];
+        for line in lines {
+            let derived: Record<Body> = serde_json::from_str(line).unwrap();
+            let v: serde_json::Value = serde_json::from_str(line).unwrap();
+            let fast = Record::<Body>::from_value(&v).unwrap();
+            assert_eq!(
+                serde_json::to_string(&fast).unwrap(),
+                serde_json::to_string(&derived).unwrap(),
+                "{line}"
+            );
+            assert_eq!(fast.failed(), derived.failed(), "{line}");
+        }
     }
 }

@@ -6,7 +6,7 @@
 //! so memory does not grow with the number of cases beyond the index of
 //! byte offsets.
 
-use std::collections::BTreeSet;
+use std::collections::{BTreeSet, HashSet};
 use std::fs::File;
 use std::io::{BufWriter, Write};
 use std::path::{Path, PathBuf};
@@ -15,7 +15,7 @@ use rayon::prelude::*;
 use serde_json::Value;
 
 use super::output::{
-    flatten_into, flatten_keys, write_atomic, RESULTS_CSV, RESULTS_JSONL, SUMMARY,
+    flatten_into, flatten_keys, shape_key, write_atomic, RESULTS_CSV, RESULTS_JSONL, SUMMARY,
 };
 use super::record::Record;
 use super::stream::{sorted_entries, Entry, Lines};
@@ -101,6 +101,9 @@ pub(crate) struct Finalised {
 /// Lines parsed in parallel at a time by [`write_final`].
 const FINAL_CHUNK: usize = 4096;
 
+/// Write buffer of each final file.
+const WRITE_BUFFER_BYTES: usize = 1 << 20;
+
 /// The lines of `chunk`, copied out of `lines`.
 fn read_chunk(lines: &mut Lines, chunk: &[Entry]) -> Result<Vec<Vec<u8>>, StudyError> {
     chunk
@@ -119,23 +122,22 @@ pub(crate) fn write_final<K: Kind>(
 ) -> Result<Finalised, StudyError> {
     let entries = sorted_entries(inputs)?;
     let mut lines = Lines::open(inputs)?;
-    // Pass 1: the union of the flattened columns, parsed in parallel a
-    // chunk of lines at a time (memory stays bounded by the chunk).
+    // Pass 1: the union of the flattened columns. The columns of a line
+    // follow from its shape alone (keys, nesting, array lengths, which
+    // leaves are numbers), so only the first line of each shape is parsed:
+    // a sweep's records share a few shapes. Memory stays bounded by the
+    // chunk and 16 bytes a shape.
     let mut columns: BTreeSet<String> = BTreeSet::new();
+    let mut shapes: HashSet<u128> = HashSet::new();
     for chunk in entries.chunks(FINAL_CHUNK) {
         let texts = read_chunk(&mut lines, chunk)?;
-        let keys = texts
-            .par_iter()
-            .try_fold(BTreeSet::new, |mut acc, line| {
+        let keys: Vec<u128> = texts.par_iter().map(|line| shape_key(line)).collect();
+        for (line, key) in texts.iter().zip(keys) {
+            if shapes.insert(key) {
                 let v: Value = serde_json::from_slice(line).map_err(bad_record)?;
-                flatten_keys(&v, &mut acc);
-                Ok::<_, StudyError>(acc)
-            })
-            .try_reduce(BTreeSet::new, |mut a, b| {
-                a.extend(b);
-                Ok(a)
-            })?;
-        columns.extend(keys);
+                flatten_keys(&v, &mut columns);
+            }
+        }
     }
     columns.remove("case");
     let columns: Vec<String> = std::iter::once("case".to_string()).chain(columns).collect();
@@ -148,8 +150,14 @@ pub(crate) fn write_final<K: Kind>(
     let jsonl_tmp = out.join(format!("{RESULTS_JSONL}.sorting"));
     let csv_tmp = out.join(format!("{RESULTS_CSV}.writing"));
     let io = |p: &Path, e: std::io::Error| StudyError::io(p, e);
-    let mut jsonl = BufWriter::new(File::create(&jsonl_tmp).map_err(|e| io(&jsonl_tmp, e))?);
-    let csv_file = BufWriter::new(File::create(&csv_tmp).map_err(|e| io(&csv_tmp, e))?);
+    // Large buffers: the final files are rewritten whole (150 MB for a
+    // 1,000-design sweep), and 8 KB writes cost a system call each.
+    let create = |p: &Path| -> Result<BufWriter<File>, StudyError> {
+        let f = File::create(p).map_err(|e| io(p, e))?;
+        Ok(BufWriter::with_capacity(WRITE_BUFFER_BYTES, f))
+    };
+    let mut jsonl = create(&jsonl_tmp)?;
+    let csv_file = create(&csv_tmp)?;
     let mut csv = ::csv::Writer::from_writer(csv_file);
     let csv_err = |e: ::csv::Error| StudyError::Request(format!("csv: {e}"));
     csv.write_record(&columns).map_err(csv_err)?;

@@ -318,6 +318,63 @@ pub(crate) fn flatten_into(v: &Value, columns: &HashMap<String, usize>, row: &mu
     });
 }
 
+/// A 128-bit hash of the shape of a JSON line as serde_json writes it
+/// (compact): its keys and structure with every string value, number and
+/// literal replaced by its kind. Two lines of one shape flatten to the same
+/// columns ([`flatten_keys`]). Strings are told from keys by the `:` after
+/// them; escapes inside strings are skipped.
+pub(crate) fn shape_key(line: &[u8]) -> u128 {
+    use std::hash::Hasher;
+    // Two independent 64-bit hashes of the same bytes: a collision of
+    // both between two of a study's shapes is not a practical concern.
+    let mut a = std::hash::DefaultHasher::new();
+    let mut b = std::hash::DefaultHasher::new();
+    b.write_u8(0x5a);
+    let mut put = |bytes: &[u8]| {
+        a.write(bytes);
+        b.write(bytes);
+    };
+    let mut i = 0;
+    while i < line.len() {
+        match line[i] {
+            b'"' => {
+                let start = i;
+                i += 1;
+                while i < line.len() && line[i] != b'"' {
+                    i += if line[i] == b'\\' { 2 } else { 1 };
+                }
+                i += 1;
+                if line.get(i) == Some(&b':') {
+                    put(&line[start..i]);
+                } else {
+                    put(b"s");
+                }
+            }
+            b'-' | b'0'..=b'9' => {
+                while i < line.len() && !matches!(line[i], b',' | b']' | b'}') {
+                    i += 1;
+                }
+                put(b"n");
+            }
+            b't' | b'f' => {
+                while i < line.len() && line[i].is_ascii_alphabetic() {
+                    i += 1;
+                }
+                put(b"b");
+            }
+            b'n' => {
+                i += 4;
+                put(b"z");
+            }
+            c => {
+                put(&[c]);
+                i += 1;
+            }
+        }
+    }
+    (u128::from(a.finish()) << 64) | u128::from(b.finish())
+}
+
 /// The traversal of [`flatten_into`] and [`flatten_keys`]: every scalar
 /// leaf of `v` with its dotted column name, built in one buffer (`path`,
 /// left as it was given) rather than one string per level.
@@ -348,5 +405,44 @@ fn leaves(path: &mut String, v: &Value, visit: &mut impl FnMut(&str, &Value)) {
         }
         Value::Array(_) => {}
         leaf => visit(path, leaf),
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    fn columns(line: &str) -> BTreeSet<String> {
+        let mut out = BTreeSet::new();
+        flatten_keys(&serde_json::from_str(line).unwrap(), &mut out);
+        out
+    }
+
+    /// Lines of one shape have one key and the same columns; a renamed
+    /// key, another array length or a null in a phasor is another shape
+    /// (and other columns); a string value holding quotes, colons and
+    /// braces is just a string.
+    #[test]
+    fn prop_lines_of_one_shape_flatten_to_the_same_columns() {
+        let base =
+            r#"{"case":1,"power_w":2.5,"velocity":[1.0,-2e-3],"note":"a","ok":true,"l":[1,2,3]}"#;
+        let same = [
+            r#"{"case":7,"power_w":-1e300,"velocity":[0.0,3.0],"note":"x\":{,}]","ok":false,"l":[4,5,6]}"#,
+        ];
+        let other = [
+            r#"{"case":1,"power_W":2.5,"velocity":[1.0,-2e-3],"note":"a","ok":true,"l":[1,2,3]}"#,
+            r#"{"case":1,"power_w":2.5,"velocity":[1.0,-2e-3,4.0],"note":"a","ok":true,"l":[1,2,3]}"#,
+            r#"{"case":1,"power_w":2.5,"velocity":[null,-2e-3],"note":"a","ok":true,"l":[1,2,3]}"#,
+            r#"{"case":1,"power_w":2.5,"velocity":[1.0,-2e-3],"note":"a","ok":true,"l":[1,2]}"#,
+        ];
+        let key = |l: &str| shape_key(l.as_bytes());
+        for l in same {
+            assert_eq!(key(l), key(base), "{l}");
+            assert_eq!(columns(l), columns(base), "{l}");
+        }
+        for l in other {
+            assert_ne!(key(l), key(base), "{l}");
+            assert_ne!(columns(l), columns(base), "{l}");
+        }
     }
 }

@@ -11,11 +11,14 @@
 //! - [`multipole`]: Linton's (1991) multipole method (docs/HYDRO.md), the default.
 //! - [`table`]: a table interpolated in omega (imported or reference data).
 
+pub mod dataset;
+mod froude_krylov;
 pub mod multipole;
 pub mod table;
 pub mod wamit;
 mod wavenumber;
 
+pub use froude_krylov::{froude_krylov_n_m, split_excitation, ExcitationSplit};
 pub use wavenumber::wavenumber_rad_m;
 
 use serde::{Deserialize, Serialize};

@@ -1,5 +1,6 @@
 //! `spamd hydro`: hydrodynamic coefficients of a submerged sphere by the
-//! multipole method, as a table, JSON, and optionally WAMIT `.1`/`.3` files.
+//! multipole method, as a table, JSON, and optionally WAMIT `.1`/`.3` files
+//! and a Capytaine-layout NetCDF dataset.
 //!
 //! Conventions: exp(+j omega t); excitation per unit wave amplitude (N/m)
 //! for a wave toward +x with its crest over the sphere centre at t = 0.
@@ -7,11 +8,13 @@
 use std::io::Write as _;
 use std::path::PathBuf;
 
+use spamd_model::hydro::dataset::capytaine_dataset;
 use spamd_model::hydro::multipole::{Multipole, MultipoleResult};
+use spamd_model::hydro::split_excitation;
 use spamd_model::hydro::wamit::write_wamit;
 use spamd_model::{Environment, ModelError, SphereGeometry};
 
-use spamd_study::HydroFields;
+use spamd_study::{write_netcdf, HydroFields};
 
 use super::common::{parse_depth, HydroTolArg};
 use super::CliError;
@@ -73,6 +76,12 @@ pub struct Args {
     /// Also write WAMIT files PREFIX.1 and PREFIX.3 (L = 1 m).
     #[arg(long, value_name = "PREFIX")]
     pub wamit: Option<PathBuf>,
+    /// Also write FILE, a NetCDF dataset in Capytaine's layout (exp(-i omega
+    /// t), six rigid-body DOFs about the sphere centre, the excitation split
+    /// into Froude-Krylov and diffraction forces), which Capytaine's
+    /// reader, xarray, WecOptTool's `WEC.from_bem` and BEMIO open.
+    #[arg(long, value_name = "FILE")]
+    pub netcdf: Option<PathBuf>,
 }
 
 /// Parses a positive, finite frequency given to `flag`.
@@ -184,7 +193,7 @@ fn input_error(err: ModelError, args: &Args) -> CliError {
 }
 
 /// Computes every requested frequency (validating everything first).
-fn compute(args: &Args) -> Result<(Vec<MultipoleResult>, Environment), CliError> {
+fn compute(args: &Args) -> Result<(Vec<MultipoleResult>, SphereGeometry, Environment), CliError> {
     let omegas = match (&args.omega, &args.omega_range) {
         (Some(list), None) => parse_omega_list(list)?,
         (None, Some(range)) => parse_omega_range(range)?,
@@ -229,28 +238,45 @@ fn compute(args: &Args) -> Result<(Vec<MultipoleResult>, Environment), CliError>
         .iter()
         .map(|&w| solver.solve(w).map_err(|e| input_error(e, args)))
         .collect::<Result<Vec<_>, _>>()?;
-    Ok((results, env))
+    Ok((results, geometry, env))
 }
 
 /// Renders the JSON array.
-fn render_json(results: &[MultipoleResult]) -> Result<String, CliError> {
-    // The same object a hydro study records, plus the truncation used.
-    /// One row: the fields a hydro study records, plus the truncation.
+fn render_json(
+    results: &[MultipoleResult],
+    geometry: &SphereGeometry,
+    env: &Environment,
+) -> Result<String, CliError> {
+    /// One row: the fields a hydro study records, the excitation's
+    /// Froude-Krylov / diffraction split, and the truncation used.
     #[derive(serde::Serialize)]
     struct Row {
         #[serde(flatten)]
         coefficients: HydroFields,
+        froude_krylov_surge_n_m: [f64; 2],
+        froude_krylov_heave_n_m: [f64; 2],
+        diffraction_surge_n_m: [f64; 2],
+        diffraction_heave_n_m: [f64; 2],
         truncation_order: usize,
         truncation_capped: bool,
     }
-    let rows: Vec<Row> = results
+    let pair = |z: spamd_model::Complex| [z.re, z.im];
+    let rows = results
         .iter()
-        .map(|r| Row {
-            coefficients: HydroFields::from(&r.coefficients),
-            truncation_order: r.truncation_order,
-            truncation_capped: r.order_capped,
+        .map(|r| {
+            let split =
+                split_excitation(geometry, env, &r.coefficients).map_err(CliError::failure)?;
+            Ok(Row {
+                coefficients: HydroFields::from(&r.coefficients),
+                froude_krylov_surge_n_m: pair(split.froude_krylov_surge_n_m),
+                froude_krylov_heave_n_m: pair(split.froude_krylov_heave_n_m),
+                diffraction_surge_n_m: pair(split.diffraction_surge_n_m),
+                diffraction_heave_n_m: pair(split.diffraction_heave_n_m),
+                truncation_order: r.truncation_order,
+                truncation_capped: r.order_capped,
+            })
         })
-        .collect();
+        .collect::<Result<Vec<Row>, CliError>>()?;
     serde_json::to_string_pretty(&rows).map_err(CliError::failure)
 }
 
@@ -307,7 +333,7 @@ fn render_table(results: &[MultipoleResult]) -> String {
 
 /// Computes, writes the WAMIT files if asked, and returns the text to print.
 fn execute(args: &Args) -> Result<String, CliError> {
-    let (results, env) = compute(args)?;
+    let (results, geometry, env) = compute(args)?;
     let capped: Vec<String> = results
         .iter()
         .filter(|r| r.order_capped)
@@ -340,8 +366,19 @@ fn execute(args: &Args) -> Result<String, CliError> {
             note!("wrote {}", path.display());
         }
     }
+    if let Some(path) = &args.netcdf {
+        let rows: Vec<_> = results.iter().map(|r| r.coefficients).collect();
+        let provenance = format!(
+            "spamd multipole (Linton 1991), relative tolerance {}",
+            args.tol.settings().rel_tol
+        );
+        let dataset =
+            capytaine_dataset(&geometry, &env, &rows, &provenance).map_err(CliError::failure)?;
+        write_netcdf(&dataset, path).map_err(CliError::failure)?;
+        note!("wrote {}", path.display());
+    }
     if args.json {
-        let mut s = render_json(&results)?;
+        let mut s = render_json(&results, &geometry, &env)?;
         s.push('\n');
         Ok(s)
     } else {
@@ -379,6 +416,7 @@ mod tests {
             },
             json: true,
             wamit: None,
+            netcdf: None,
         }
     }
 

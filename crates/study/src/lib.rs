@@ -36,6 +36,7 @@ pub use engine::{
 pub use error::{StudyError, MAX_SHOWN_ERRORS};
 pub use figure::{FigureFormat, Rendered};
 pub use file::{MAX_OMEGA_RAD_S, MAX_STUDY_BYTES, SCHEMA_VERSION};
+pub use hydro::write_netcdf;
 pub use kinds::StudyKind;
 pub use records::{ConstrainedFields, EvaluationFields, HydroFields, OptimumFields};
 pub use study::{parse_buoy, parse_study, Study};

@@ -635,6 +635,9 @@ pub enum HydroSourceWire {
     /// WAMIT `.1` and `.3` files of the buoys' sphere (see `wamit`),
     /// interpolated over their frequency range.
     Wamit,
+    /// A NetCDF file in Capytaine's layout of the buoys' sphere (see
+    /// `capytaine`), interpolated over its frequency range.
+    Capytaine,
 }
 
 /// WAMIT output files (as `spamd hydro --wamit`, WAMIT or a panel code
@@ -664,6 +667,12 @@ pub struct HydroWire {
     /// The files of the `wamit` source.
     #[serde(default, skip_serializing_if = "Option::is_none")]
     pub wamit: Option<WamitFilesWire>,
+    /// The NetCDF file of the `capytaine` source (NetCDF-3 or NetCDF-4, as
+    /// Capytaine's `export_dataset` or `spamd hydro --netcdf` write it; the
+    /// sphere centre at x = y = 0), relative to the study file's folder. A
+    /// run copies it into its folder's `inputs/`.
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub capytaine: Option<String>,
 }
 
 fn default_hydro_tol() -> f64 {
@@ -676,6 +685,7 @@ impl Default for HydroWire {
             source: HydroSourceWire::default(),
             rel_tol: default_hydro_tol(),
             wamit: None,
+            capytaine: None,
         }
     }
 }

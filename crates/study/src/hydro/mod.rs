@@ -6,6 +6,11 @@
 //! case. A new source is one variant of [`Source`] and one arm in
 //! [`HydroChoice::source_for`] (plus its wire name and coverage).
 
+mod netcdf;
+
+pub(crate) use netcdf::read_netcdf;
+pub use netcdf::write_netcdf;
+
 use std::collections::{HashMap, HashSet};
 use std::sync::Arc;
 
@@ -25,8 +30,13 @@ pub(crate) enum Source {
     },
     /// The bundled panel table of the paper's sphere (0.2-2 rad/s).
     PaperPanel,
-    /// A table read from files (WAMIT), for one sphere.
-    Table(Arc<HydroTable>),
+    /// A table read from files, for one sphere.
+    Table {
+        /// The coefficients.
+        table: Arc<HydroTable>,
+        /// The wire name of the source that read them (`wamit`, `capytaine`).
+        from: &'static str,
+    },
 }
 
 /// The validated hydrodynamics choice of a study.
@@ -42,7 +52,7 @@ impl HydroChoice {
         match &self.source {
             Source::Multipole { .. } => None,
             Source::PaperPanel => Some(HydroTable::paper_panel().range_rad_s()),
-            Source::Table(t) => Some(t.range_rad_s()),
+            Source::Table { table, .. } => Some(table.range_rad_s()),
         }
     }
 
@@ -51,7 +61,7 @@ impl HydroChoice {
         match &self.source {
             Source::Multipole { .. } => "multipole",
             Source::PaperPanel => "paper_panel",
-            Source::Table(_) => "wamit",
+            Source::Table { from, .. } => from,
         }
     }
 
@@ -59,7 +69,7 @@ impl HydroChoice {
     pub fn source_for(&self, buoy: &Buoy) -> Result<Arc<dyn HydroSource>, ModelError> {
         Ok(match &self.source {
             Source::PaperPanel => Arc::new(HydroTable::paper_panel().clone()),
-            Source::Table(t) => t.clone(),
+            Source::Table { table, .. } => table.clone(),
             Source::Multipole { rel_tol } => Arc::new(Multipole::new(
                 buoy.spec.geometry(),
                 buoy.env,
@@ -81,7 +91,7 @@ impl HydroChoice {
     ) -> Result<(HydroCoefficients, Option<usize>), ModelError> {
         match &self.source {
             Source::PaperPanel => Ok((HydroTable::paper_panel().coefficients(omega_rad_s)?, None)),
-            Source::Table(t) => Ok((t.coefficients(omega_rad_s)?, None)),
+            Source::Table { table, .. } => Ok((table.coefficients(omega_rad_s)?, None)),
             Source::Multipole { rel_tol } => {
                 let settings = MultipoleSettings {
                     rel_tol: *rel_tol,

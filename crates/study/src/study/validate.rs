@@ -10,6 +10,7 @@ use spamd_optimise::passive::{Method, Settings};
 
 use std::path::Path;
 
+use spamd_model::hydro::dataset::coefficients_from_capytaine;
 use spamd_model::hydro::wamit::read_wamit;
 use spamd_model::HydroTable;
 
@@ -636,6 +637,13 @@ fn hydro_choice(
             "only the \"wamit\" source takes wamit files",
         ));
     }
+    if w.capytaine.is_some() && w.source != HydroSourceWire::Capytaine {
+        return Err(cx.err(
+            &path.key("capytaine"),
+            "\"...\"",
+            "only the \"capytaine\" source takes a capytaine file",
+        ));
+    }
     let mut inputs = Vec::new();
     let source = match w.source {
         HydroSourceWire::Multipole => Source::Multipole { rel_tol: tol },
@@ -648,20 +656,7 @@ fn hydro_choice(
                     "the \"wamit\" source needs \"wamit\": {\"dot1\": ..., \"dot3\": ...}",
                 ));
             };
-            let first = &variants[0].buoy;
-            if let Some(v) = variants
-                .iter()
-                .find(|v| geometry_key(&v.buoy) != geometry_key(first))
-            {
-                return Err(cx.err(
-                    &path.key("source"),
-                    "\"wamit\"",
-                    format!(
-                        "WAMIT files describe one sphere in one fluid: buoy '{}' differs from '{}' in radius, submergence, water depth or fluid",
-                        v.buoy_name, variants[0].buoy_name
-                    ),
-                ));
-            }
+            let first = one_sphere(cx, &path, "wamit", variants)?;
             if Path::new(&files.dot1).file_name() == Path::new(&files.dot3).file_name() {
                 return Err(cx.err(
                     &path.key("wamit").key("dot3"),
@@ -669,52 +664,118 @@ fn hydro_choice(
                     "must have a file name of its own (the run keeps both in its inputs/ folder)",
                 ));
             }
-            let mut read = |key: &str, written: &str| -> Result<String, StudyError> {
-                use std::io::Read as _;
-                let file = cx.inputs.resolve(written);
+            let text = |key: &str, written: &str, inputs: &mut Vec<InputFile>| {
                 let at = path.key("wamit").key(key);
-                let unreadable = |e: String| {
-                    cx.err(
-                        &at,
-                        format!("\"{written}\""),
-                        format!("cannot be read as {} ({e})", file.display()),
-                    )
-                };
-                let mut bytes = Vec::new();
-                std::fs::File::open(&file)
-                    .and_then(|f| f.take(MAX_INPUT_BYTES + 1).read_to_end(&mut bytes))
-                    .map_err(|e| unreadable(e.to_string()))?;
-                if bytes.len() as u64 > MAX_INPUT_BYTES {
-                    return Err(unreadable(format!("larger than {MAX_INPUT_BYTES} bytes")));
-                }
-                let text = String::from_utf8(bytes).map_err(|e| unreadable(e.to_string()))?;
-                inputs.push(InputFile {
-                    name: Path::new(written)
-                        .file_name()
-                        .map(|n| n.to_string_lossy().into_owned())
-                        .unwrap_or_default(),
-                    sha256: crate::engine::output::sha256_hex(text.as_bytes()),
-                    bytes: text.as_bytes().into(),
-                });
-                Ok(text)
+                let bytes = read_input(cx, &at, written, inputs)?;
+                String::from_utf8(bytes).map_err(|e| {
+                    cx.err(&at, format!("\"{written}\""), format!("is not a text file ({e})"))
+                })
             };
-            let dot1 = read("dot1", &files.dot1)?;
-            let dot3 = read("dot3", &files.dot3)?;
+            let dot1 = text("dot1", &files.dot1, &mut inputs)?;
+            let dot3 = text("dot3", &files.dot3, &mut inputs)?;
             let depth = first.spec.water_depth;
             let table = read_wamit(&dot1, &dot3, &first.env, depth)
                 .and_then(|rows| HydroTable::new(rows, first.env.g_m_s2, depth))
                 .map_err(|e| cx.err(&path.key("wamit"), "{...}", e.to_string()))?;
-            check_same_sphere(cx, &path, &table, first)?;
-            Source::Table(std::sync::Arc::new(table))
+            check_same_sphere(cx, &path.key("wamit"), &table, first)?;
+            Source::Table {
+                table: std::sync::Arc::new(table),
+                from: "wamit",
+            }
+        }
+        HydroSourceWire::Capytaine => {
+            let Some(written) = &w.capytaine else {
+                return Err(cx.err(
+                    &path,
+                    "no capytaine",
+                    "the \"capytaine\" source needs \"capytaine\": \"FILE.nc\"",
+                ));
+            };
+            let first = one_sphere(cx, &path, "capytaine", variants)?;
+            let at = path.key("capytaine");
+            let bytes = read_input(cx, &at, written, &mut inputs)?;
+            let shown = format!("\"{written}\"");
+            let dataset = crate::hydro::read_netcdf(&bytes, Path::new(written))
+                .map_err(|e| cx.err(&at, &shown, format!("cannot be read as NetCDF ({e})")))?;
+            let depth = first.spec.water_depth;
+            let table = coefficients_from_capytaine(&dataset, &first.env, depth)
+                .and_then(|rows| HydroTable::new(rows, first.env.g_m_s2, depth))
+                .map_err(|e| cx.err(&at, &shown, e.to_string()))?;
+            check_same_sphere(cx, &at, &table, first)?;
+            Source::Table {
+                table: std::sync::Arc::new(table),
+                from: "capytaine",
+            }
         }
     };
     Ok((HydroChoice { source }, inputs))
 }
 
-/// Largest input file (WAMIT) a study may read, bytes.
+/// The one buoy of a study whose coefficients come from files: files
+/// describe one sphere in one fluid, so every variant must share it.
+fn one_sphere<'v>(
+    cx: &Ctx,
+    path: &JsonPath,
+    source: &str,
+    variants: &'v [Variant],
+) -> Result<&'v Buoy, StudyError> {
+    let first = &variants[0].buoy;
+    if let Some(v) = variants
+        .iter()
+        .find(|v| geometry_key(&v.buoy) != geometry_key(first))
+    {
+        return Err(cx.err(
+            &path.key("source"),
+            format!("\"{source}\""),
+            format!(
+                "{source} files describe one sphere in one fluid: buoy '{}' differs from '{}' in radius, submergence, water depth or fluid",
+                v.buoy_name, variants[0].buoy_name
+            ),
+        ));
+    }
+    Ok(first)
+}
+
+/// Reads the input file `written` (relative to the study's folder) named
+/// at `at`, up to [`MAX_INPUT_BYTES`], and lists it among `inputs` (a run
+/// keeps a copy).
+fn read_input(
+    cx: &Ctx,
+    at: &JsonPath,
+    written: &str,
+    inputs: &mut Vec<InputFile>,
+) -> Result<Vec<u8>, StudyError> {
+    use std::io::Read as _;
+    let file = cx.inputs.resolve(written);
+    let unreadable = |e: String| {
+        cx.err(
+            at,
+            format!("\"{written}\""),
+            format!("cannot be read as {} ({e})", file.display()),
+        )
+    };
+    let mut bytes = Vec::new();
+    std::fs::File::open(&file)
+        .and_then(|f| f.take(MAX_INPUT_BYTES + 1).read_to_end(&mut bytes))
+        .map_err(|e| unreadable(e.to_string()))?;
+    if bytes.len() as u64 > MAX_INPUT_BYTES {
+        return Err(unreadable(format!("larger than {MAX_INPUT_BYTES} bytes")));
+    }
+    inputs.push(InputFile {
+        name: Path::new(written)
+            .file_name()
+            .map(|n| n.to_string_lossy().into_owned())
+            .unwrap_or_default(),
+        sha256: crate::engine::output::sha256_hex(&bytes),
+        bytes: bytes.as_slice().into(),
+    });
+    Ok(bytes)
+}
+
+/// Largest input file (WAMIT, NetCDF) a study may read, bytes.
 pub const MAX_INPUT_BYTES: u64 = 64 * 1024 * 1024;
 
-/// Refuses WAMIT files of another sphere than the buoys': their heave added
+/// Refuses files (at `path`) of another sphere than the buoys': their heave added
 /// mass and damping at mid-range must be within 10 % of the multipole
 /// solution of the buoy's sphere (panel codes agree with it to about 1 %).
 fn check_same_sphere(
@@ -728,25 +789,25 @@ fn check_same_sphere(
     let w = 0.5 * (lo + hi);
     let theirs = table
         .coefficients(w)
-        .map_err(|e| cx.err(&path.key("wamit"), "{...}", e.to_string()))?;
+        .map_err(|e| cx.err(path, "{...}", e.to_string()))?;
     let ours = HydroChoice {
         source: Source::Multipole { rel_tol: 1e-6 },
     }
     .coefficients(buoy, w)
-    .map_err(|e| cx.err(&path.key("wamit"), "{...}", e.to_string()))?
+    .map_err(|e| cx.err(path, "{...}", e.to_string()))?
     .0;
     let off = |a: f64, b: f64| (a - b).abs() > 0.1 * b.abs().max(1e-9);
     if off(theirs.added_mass_heave_kg, ours.added_mass_heave_kg)
         || off(theirs.added_mass_surge_kg, ours.added_mass_surge_kg)
     {
         return Err(cx.err(
-            &path.key("wamit"),
+            path,
             format!(
                 "added mass {:.4e} kg (heave) at {w:.3} rad/s",
                 theirs.added_mass_heave_kg
             ),
             format!(
-                "must describe the buoys' sphere (r = {} m, centre {} m deep): its multipole solution gives {:.4e} kg; these files are of another body",
+                "must describe the buoys' sphere (r = {} m, centre {} m deep): its multipole solution gives {:.4e} kg; this file is of another body",
                 buoy.radius_m(),
                 buoy.spec.geometry().centre_depth_m,
                 ours.added_mass_heave_kg
@@ -763,14 +824,14 @@ fn check_covers(
     variants: &[Variant],
     frequencies_rad_s: &[f64],
 ) -> Result<(), StudyError> {
-    if let Source::Table(table) = &choice.source {
+    if let Source::Table { table, from } = &choice.source {
         let (lo, hi) = table.range_rad_s();
         for (i, &f) in frequencies_rad_s.iter().enumerate() {
             if !(lo..=hi).contains(&f) {
                 return Err(cx.err(
                     &root().key("frequencies").index(i),
                     f,
-                    format!("must be in [{lo}, {hi}] rad/s, the range of the wamit files"),
+                    format!("must be in [{lo}, {hi}] rad/s, the range of the {from} coefficients"),
                 ));
             }
         }

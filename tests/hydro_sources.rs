@@ -105,3 +105,175 @@ fn bad_wamit_sources_are_located_input_errors() {
     );
     let _ = fs::remove_dir_all(&dir);
 }
+
+#[test]
+fn xval_multipole_netcdf_file_reproduces_the_multipole_optima() {
+    let dir = tmp("netcdf");
+    let file = dir.join("sphere.nc");
+    // The paper's sphere, 0.1-2 rad/s every 0.01 rad/s, in Capytaine's
+    // layout (full double precision: only the interpolation differs).
+    let out = spamd(&[
+        "hydro",
+        "--radius",
+        "5",
+        "--centre-depth",
+        "8",
+        "--water-depth",
+        "60",
+        "--omega-range",
+        "0.1:2:191",
+        "--netcdf",
+        &file.display().to_string(),
+    ]);
+    assert!(
+        out.status.success(),
+        "{}",
+        String::from_utf8_lossy(&out.stderr)
+    );
+    let p = dir.join("capytaine.json");
+    write_json(
+        &p,
+        &study(serde_json::json!({"source": "capytaine", "capytaine": "sphere.nc"})),
+    );
+    let m = dir.join("multipole.json");
+    write_json(&m, &study(serde_json::json!({"source": "multipole"})));
+    let (c, _) = run_and_load(&p, &dir.join("out-capytaine"));
+    let (r, _) = run_and_load(&m, &dir.join("out-multipole"));
+    // Cubic interpolation over 0.01 rad/s: the WAMIT test above measures
+    // about 2e-7 with 7-digit files; full precision cannot do worse.
+    let mut worst = 0.0f64;
+    for (a, b) in c.iter().zip(&r) {
+        let (pa, pb) = (
+            a["power_w"].as_f64().unwrap(),
+            b["power_w"].as_f64().unwrap(),
+        );
+        worst = worst.max((pa / pb - 1.0).abs());
+    }
+    assert!(worst < 1e-6, "worst relative power difference {worst:e}");
+    assert!(dir
+        .join("out-capytaine")
+        .join("inputs")
+        .join("sphere.nc")
+        .exists());
+    let _ = fs::remove_dir_all(&dir);
+}
+
+/// Bounds of the committed panel file's differences from the multipole
+/// solution over 0.34-1.4 rad/s (measured: see docs/HYDRO.md section 11),
+/// with a margin of about 1.5x.
+const MESH_TOL_ADDED_MASS: f64 = 0.05;
+const MESH_TOL_EXCITATION: f64 = 0.015;
+
+/// The committed Capytaine file (NetCDF-4/HDF5 as Capytaine writes it; its
+/// panel method at 1,152 panels, studies/examples/capytaine) against the
+/// multipole solution of the same sphere: docs/HYDRO.md section 11 states
+/// the measured differences, which this bounds.
+#[test]
+fn xval_capytaine_panel_file_is_within_its_mesh_accuracy_of_the_multipole() {
+    let dir = tmp("capytaine-panel");
+    let examples = PathBuf::from(env!("CARGO_MANIFEST_DIR")).join("studies/examples/capytaine");
+    fs::copy(
+        examples.join("paper-sphere.nc"),
+        dir.join("paper-sphere.nc"),
+    )
+    .unwrap();
+    let hydro = |source: serde_json::Value| {
+        serde_json::json!({
+            "schema_version": 1, "name": "h", "kind": "hydro",
+            "frequencies": {"range": {"from": 0.34, "to": 1.4, "count": 12}},
+            "hydro": source
+        })
+    };
+    let p = dir.join("panel.json");
+    write_json(
+        &p,
+        &hydro(serde_json::json!({"source": "capytaine", "capytaine": "paper-sphere.nc"})),
+    );
+    let m = dir.join("multipole.json");
+    write_json(&m, &hydro(serde_json::json!({"source": "multipole"})));
+    let (panel, _) = run_and_load(&p, &dir.join("out-panel"));
+    let (multipole, _) = run_and_load(&m, &dir.join("out-multipole"));
+    let norm = |v: &serde_json::Value| {
+        let (re, im) = (v[0].as_f64().unwrap(), v[1].as_f64().unwrap());
+        (re * re + im * im).sqrt()
+    };
+    let mut worst_a = 0.0f64;
+    let mut worst_x = 0.0f64;
+    for (a, b) in panel.iter().zip(&multipole) {
+        for key in ["added_mass_surge_kg", "added_mass_heave_kg"] {
+            let (x, y) = (a[key].as_f64().unwrap(), b[key].as_f64().unwrap());
+            worst_a = worst_a.max((x / y - 1.0).abs());
+        }
+        for key in ["excitation_surge_n_m", "excitation_heave_n_m"] {
+            worst_x = worst_x.max((norm(&a[key]) / norm(&b[key]) - 1.0).abs());
+        }
+    }
+    assert!(
+        worst_a < MESH_TOL_ADDED_MASS,
+        "added mass differs by {worst_a:e}"
+    );
+    assert!(
+        worst_x < MESH_TOL_EXCITATION,
+        "excitation differs by {worst_x:e}"
+    );
+    let _ = fs::remove_dir_all(&dir);
+}
+
+#[test]
+fn bad_capytaine_sources_are_located_input_errors() {
+    let dir = tmp("capytaine-bad");
+    let p = dir.join("s.json");
+    write_json(&p, &study(serde_json::json!({"source": "capytaine"})));
+    assert_input_error(
+        &["check", &p.display().to_string()],
+        &["hydro", "needs \"capytaine\""],
+    );
+    write_json(
+        &p,
+        &study(serde_json::json!({"source": "capytaine", "capytaine": "missing.nc"})),
+    );
+    assert_input_error(
+        &["check", &p.display().to_string()],
+        &["hydro.capytaine", "cannot be read"],
+    );
+    fs::write(dir.join("text.nc"), "not a NetCDF file").unwrap();
+    write_json(
+        &p,
+        &study(serde_json::json!({"source": "capytaine", "capytaine": "text.nc"})),
+    );
+    assert_input_error(
+        &["check", &p.display().to_string()],
+        &["hydro.capytaine", "cannot be read as NetCDF"],
+    );
+    // A file of another fluid names the variable and both values.
+    let file = dir.join("fresh.nc");
+    let out = spamd(&[
+        "hydro",
+        "--radius",
+        "5",
+        "--centre-depth",
+        "8",
+        "--water-depth",
+        "60",
+        "--omega",
+        "0.4,1.0",
+        "--rho",
+        "1000",
+        "--netcdf",
+        &file.display().to_string(),
+    ]);
+    assert!(
+        out.status.success(),
+        "{}",
+        String::from_utf8_lossy(&out.stderr)
+    );
+    write_json(
+        &p,
+        &study(serde_json::json!({"source": "capytaine", "capytaine": "fresh.nc"})),
+    );
+    assert_input_error(
+        &["check", &p.display().to_string()],
+        &["hydro.capytaine", "`rho` = 1000"],
+    );
+    let _ = fs::remove_dir_all(&dir);
+}

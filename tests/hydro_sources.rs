@@ -23,13 +23,10 @@ fn study(source: serde_json::Value) -> serde_json::Value {
     })
 }
 
-#[test]
-fn xval_multipole_wamit_files_reproduce_the_multipole_optima() {
-    let dir = tmp("wamit");
-    let prefix = dir.join("data").join("sphere");
-    fs::create_dir_all(prefix.parent().unwrap()).unwrap();
-    // The paper's sphere, 0.1-2 rad/s every 0.01 rad/s.
-    let out = spamd(&[
+/// Writes the paper sphere's coefficients at 0.1-2 rad/s every 0.01 rad/s
+/// with `spamd hydro` and `extra` (the file flag and its path).
+fn write_paper_sphere(extra: &[&str]) {
+    let mut args = vec![
         "hydro",
         "--radius",
         "5",
@@ -39,14 +36,30 @@ fn xval_multipole_wamit_files_reproduce_the_multipole_optima() {
         "60",
         "--omega-range",
         "0.1:2:191",
-        "--wamit",
-        &prefix.display().to_string(),
-    ]);
+    ];
+    args.extend_from_slice(extra);
+    let out = spamd(&args);
     assert!(
         out.status.success(),
         "{}",
         String::from_utf8_lossy(&out.stderr)
     );
+}
+
+/// The largest |P_a / P_b - 1| over two runs' records, case by case.
+fn worst_power_ratio(a: &[serde_json::Value], b: &[serde_json::Value]) -> f64 {
+    a.iter()
+        .zip(b)
+        .map(|(x, y)| (x["power_w"].as_f64().unwrap() / y["power_w"].as_f64().unwrap() - 1.0).abs())
+        .fold(0.0, f64::max)
+}
+
+#[test]
+fn xval_multipole_wamit_files_reproduce_the_multipole_optima() {
+    let dir = tmp("wamit");
+    let prefix = dir.join("data").join("sphere");
+    fs::create_dir_all(prefix.parent().unwrap()).unwrap();
+    write_paper_sphere(&["--wamit", &prefix.display().to_string()]);
     let wamit = study(serde_json::json!({"source": "wamit",
         "wamit": {"dot1": "data/sphere.1", "dot3": "data/sphere.3"}}));
     let p = dir.join("wamit.json");
@@ -58,14 +71,7 @@ fn xval_multipole_wamit_files_reproduce_the_multipole_optima() {
     // Cubic interpolation over 0.01 rad/s of coefficients written with 7
     // significant digits: the optimal powers agree to about 2e-7 (measured
     // over 30 frequencies in 0.3-1.5 rad/s); 1e-6 leaves room.
-    let mut worst = 0.0f64;
-    for (a, b) in w.iter().zip(&r) {
-        let (pa, pb) = (
-            a["power_w"].as_f64().unwrap(),
-            b["power_w"].as_f64().unwrap(),
-        );
-        worst = worst.max((pa / pb - 1.0).abs());
-    }
+    let worst = worst_power_ratio(&w, &r);
     assert!(worst < 1e-6, "worst relative power difference {worst:e}");
     // The folder holds its inputs: plot it after the originals are gone.
     fs::remove_dir_all(dir.join("data")).unwrap();
@@ -110,26 +116,9 @@ fn bad_wamit_sources_are_located_input_errors() {
 fn xval_multipole_netcdf_file_reproduces_the_multipole_optima() {
     let dir = tmp("netcdf");
     let file = dir.join("sphere.nc");
-    // The paper's sphere, 0.1-2 rad/s every 0.01 rad/s, in Capytaine's
-    // layout (full double precision: only the interpolation differs).
-    let out = spamd(&[
-        "hydro",
-        "--radius",
-        "5",
-        "--centre-depth",
-        "8",
-        "--water-depth",
-        "60",
-        "--omega-range",
-        "0.1:2:191",
-        "--netcdf",
-        &file.display().to_string(),
-    ]);
-    assert!(
-        out.status.success(),
-        "{}",
-        String::from_utf8_lossy(&out.stderr)
-    );
+    // In Capytaine's layout, full double precision: only the interpolation
+    // differs.
+    write_paper_sphere(&["--netcdf", &file.display().to_string()]);
     let p = dir.join("capytaine.json");
     write_json(
         &p,
@@ -140,15 +129,8 @@ fn xval_multipole_netcdf_file_reproduces_the_multipole_optima() {
     let (c, _) = run_and_load(&p, &dir.join("out-capytaine"));
     let (r, _) = run_and_load(&m, &dir.join("out-multipole"));
     // Cubic interpolation over 0.01 rad/s: the WAMIT test above measures
-    // about 2e-7 with 7-digit files; full precision cannot do worse.
-    let mut worst = 0.0f64;
-    for (a, b) in c.iter().zip(&r) {
-        let (pa, pb) = (
-            a["power_w"].as_f64().unwrap(),
-            b["power_w"].as_f64().unwrap(),
-        );
-        worst = worst.max((pa / pb - 1.0).abs());
-    }
+    // about 2e-7 with 10-digit files; full precision cannot do worse.
+    let worst = worst_power_ratio(&c, &r);
     assert!(worst < 1e-6, "worst relative power difference {worst:e}");
     assert!(dir
         .join("out-capytaine")

@@ -212,13 +212,7 @@ pub(crate) fn read_netcdf(bytes: &[u8], path: &Path) -> Result<LabelledDataset, 
             .attributes()
             .iter()
             .filter(|a| !a.name.starts_with('_') && a.name != "coordinates")
-            .filter_map(|a| {
-                let value = match a.value.as_string() {
-                    Some(t) => AttributeValue::Text(t),
-                    None => AttributeValue::Real(a.value.as_f64()?),
-                };
-                Some((a.name.clone(), value))
-            })
+            .filter_map(attribute)
             .collect();
         let coordinate = dims == [name.clone()] || listed.contains(&name);
         variables.push(LabelledVariable {
@@ -233,19 +227,23 @@ pub(crate) fn read_netcdf(bytes: &[u8], path: &Path) -> Result<LabelledDataset, 
         .global_attributes()
         .map_err(|e| invalid(path, e))?
         .iter()
-        .filter_map(|a| {
-            let value = match a.value.as_string() {
-                Some(t) => AttributeValue::Text(t),
-                None => AttributeValue::Real(a.value.as_f64()?),
-            };
-            Some((a.name.clone(), value))
-        })
+        .filter_map(attribute)
         .collect();
     Ok(LabelledDataset {
         dimensions,
         variables,
         attributes,
     })
+}
+
+/// A text or numeric attribute (the first number of a list); `None` for
+/// other kinds, which no reader here needs.
+fn attribute(a: &netcdf_reader::NcAttribute) -> Option<(String, AttributeValue)> {
+    let value = match a.value.as_string() {
+        Some(t) => AttributeValue::Text(t),
+        None => AttributeValue::Real(a.value.as_f64()?),
+    };
+    Some((a.name.clone(), value))
 }
 
 /// Joins values stored with a `complex` axis of length 2 (`re`, `im`) at

@@ -121,6 +121,13 @@ pub(crate) struct WaveIntegrals {
 }
 
 impl WaveIntegrals {
+    /// Wraps values computed elsewhere (the image sums of the frequency
+    /// limits, `limits.rs`): `values[L]` holds Ĵ_L for the three classes in
+    /// [`Parity`] order.
+    pub(crate) fn from_values(values: Vec<[Complex64; 3]>) -> WaveIntegrals {
+        WaveIntegrals { values }
+    }
+
     /// Ĵ_L for the parity class.
     #[inline]
     pub(crate) fn get(&self, l: usize, parity: Parity) -> Complex64 {

@@ -48,6 +48,7 @@
 //! ```
 
 mod integrals;
+mod limits;
 mod quadrature;
 mod system;
 #[cfg(test)]
@@ -61,6 +62,8 @@ use crate::environment::{Environment, WaterDepth};
 use crate::error::ModelError;
 use integrals::{QuadratureLayout, Scaled, WaveIntegrals};
 use system::{ln_factorials, solve_order, OrderSolution};
+
+pub use limits::{AddedMassLimit, AddedMassLimits};
 
 /// Largest truncation order accepted in [`MultipoleSettings::max_order`].
 pub const MAX_ORDER_LIMIT: usize = 200;

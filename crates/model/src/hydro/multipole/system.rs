@@ -68,18 +68,11 @@ pub(crate) fn incident(p: &Scaled, m: usize, n_order: usize, ln_fact: &[f64]) ->
         .collect()
 }
 
-/// Assembles -(s+1) delta_{sn} + s Ã_{ns} and solves for radiation
-/// (right-hand side delta_{s1}) and diffraction (right-hand side -s b_s).
-/// Ã_{ns} = C(n+s, n-m) Ĵ_{n+s}. `None` if the matrix is singular (never seen
-/// for a valid geometry).
-pub(crate) fn solve_order(
-    p: &Scaled,
-    m: usize,
-    n_order: usize,
-    integrals: &WaveIntegrals,
-    ln_fact: &[f64],
-) -> Option<OrderSolution> {
-    let b = incident(p, m, n_order, ln_fact);
+/// The N x N matrix -(s+1) delta_{sn} + s Ã_{ns}, Ã_{ns} = C(n+s, n-m) Ĵ_{n+s},
+/// of both the radiation and the diffraction systems of order m (and of the
+/// zero- and infinite-frequency limits, whose wave integrals come from image
+/// sums instead: `limits.rs`).
+fn assemble(m: usize, n_order: usize, integrals: &WaveIntegrals) -> DMatrix<Complex64> {
     let stride = 2 * n_order + 1;
     let binomial = pascal(2 * n_order);
     let mut mat = DMatrix::<Complex64>::zeros(n_order, n_order);
@@ -98,6 +91,35 @@ pub(crate) fn solve_order(
             mat[(s - 1, n - 1)] = entry;
         }
     }
+    mat
+}
+
+/// Solves the radiation system alone (right-hand side delta_{s1}) for the
+/// coefficients x_1..x_N; `None` if the matrix is singular. Used for the
+/// frequency limits, which have no incident wave.
+pub(crate) fn solve_radiation(
+    m: usize,
+    n_order: usize,
+    integrals: &WaveIntegrals,
+) -> Option<Vec<Complex64>> {
+    let mut rhs = DMatrix::<Complex64>::zeros(n_order, 1);
+    rhs[(0, 0)] = Complex64::new(1.0, 0.0);
+    let sol = assemble(m, n_order, integrals).lu().solve(&rhs)?;
+    Some(sol.column(0).iter().copied().collect())
+}
+
+/// Assembles the matrix of [`assemble`] and solves for radiation
+/// (right-hand side delta_{s1}) and diffraction (right-hand side -s b_s).
+/// `None` if the matrix is singular (never seen for a valid geometry).
+pub(crate) fn solve_order(
+    p: &Scaled,
+    m: usize,
+    n_order: usize,
+    integrals: &WaveIntegrals,
+    ln_fact: &[f64],
+) -> Option<OrderSolution> {
+    let b = incident(p, m, n_order, ln_fact);
+    let mat = assemble(m, n_order, integrals);
     let mut rhs = DMatrix::<Complex64>::zeros(n_order, 2);
     rhs[(0, 0)] = Complex64::new(1.0, 0.0);
     for s in 1..=n_order {

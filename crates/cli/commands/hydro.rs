@@ -1,5 +1,6 @@
 //! `spamd hydro`: hydrodynamic coefficients of a submerged sphere by the
-//! multipole method, as a table, JSON, and optionally WAMIT `.1`/`.3` files.
+//! multipole method, as a table, JSON, and optionally WAMIT `.1`/`.3`/`.hst`
+//! files (docs/HYDRO.md section 10).
 //!
 //! Conventions: exp(+j omega t); excitation per unit wave amplitude (N/m)
 //! for a wave toward +x with its crest over the sphere centre at t = 0.
@@ -70,7 +71,11 @@ pub struct Args {
     /// Print a JSON array (one object per frequency) instead of a table.
     #[arg(long)]
     pub json: bool,
-    /// Also write WAMIT files PREFIX.1 and PREFIX.3 (L = 1 m).
+    /// Also write WAMIT files PREFIX.1 (added mass and damping, with the
+    /// zero- and infinite-frequency limits as PER = -1 and PER = 0 rows),
+    /// PREFIX.3 (excitation, heading 0) and PREFIX.hst (hydrostatics), in all
+    /// six modes, L = 1 m, about the point of the free surface above the
+    /// sphere centre (z up), as OpenFAST HydroDyn and BEMRosetta read them.
     #[arg(long, value_name = "PREFIX")]
     pub wamit: Option<PathBuf>,
 }
@@ -184,7 +189,7 @@ fn input_error(err: ModelError, args: &Args) -> CliError {
 }
 
 /// Computes every requested frequency (validating everything first).
-fn compute(args: &Args) -> Result<(Vec<MultipoleResult>, Environment), CliError> {
+fn compute(args: &Args) -> Result<(Vec<MultipoleResult>, Environment, Multipole), CliError> {
     let omegas = match (&args.omega, &args.omega_range) {
         (Some(list), None) => parse_omega_list(list)?,
         (None, Some(range)) => parse_omega_range(range)?,
@@ -229,7 +234,7 @@ fn compute(args: &Args) -> Result<(Vec<MultipoleResult>, Environment), CliError>
         .iter()
         .map(|&w| solver.solve(w).map_err(|e| input_error(e, args)))
         .collect::<Result<Vec<_>, _>>()?;
-    Ok((results, env))
+    Ok((results, env, solver))
 }
 
 /// Renders the JSON array.
@@ -307,7 +312,7 @@ fn render_table(results: &[MultipoleResult]) -> String {
 
 /// Computes, writes the WAMIT files if asked, and returns the text to print.
 fn execute(args: &Args) -> Result<String, CliError> {
-    let (results, env) = compute(args)?;
+    let (results, env, solver) = compute(args)?;
     let capped: Vec<String> = results
         .iter()
         .filter(|r| r.order_capped)
@@ -324,13 +329,17 @@ fn execute(args: &Args) -> Result<String, CliError> {
     if let Some(prefix) = &args.wamit {
         if prefix.file_name().is_none() || prefix.to_string_lossy().ends_with('/') {
             return Err(CliError::Input(format!(
-                "--wamit {}: must be a file prefix such as out/sphere (writes out/sphere.1 and out/sphere.3), not a folder",
+                "--wamit {}: must be a file prefix such as out/sphere (writes out/sphere.1, out/sphere.3 and out/sphere.hst), not a folder",
                 prefix.display()
             )));
         }
         let rows: Vec<_> = results.iter().map(|r| r.coefficients).collect();
-        let (dot1, dot3) = write_wamit(&rows, &env);
-        for (ext, text) in [("1", dot1), ("3", dot3)] {
+        let limits = solver
+            .added_mass_limits()
+            .map_err(|e| input_error(e, args))?;
+        let texts = write_wamit(&rows, Some(&limits), solver.geometry(), &env)
+            .map_err(|e| input_error(e, args))?;
+        for (ext, text) in [("1", texts.dot1), ("3", texts.dot3), ("hst", texts.hst)] {
             let mut path = prefix.clone().into_os_string();
             path.push(".");
             path.push(ext);
@@ -339,6 +348,11 @@ fn execute(args: &Args) -> Result<String, CliError> {
                 .map_err(|e| CliError::Failure(format!("cannot write {}: {e}", path.display())))?;
             note!("wrote {}", path.display());
         }
+        // WAMIT numeric files have no header: say where their origin is.
+        note!(
+            "WAMIT files: L = 1 m, body origin on the free surface {} m above the sphere centre, z up, heading 0 deg (docs/HYDRO.md section 10)",
+            solver.geometry().centre_depth_m
+        );
     }
     if args.json {
         let mut s = render_json(&results)?;
@@ -492,8 +506,18 @@ mod tests {
         execute(&a).unwrap();
         let dot1 = std::fs::read_to_string(dir.join("sphere.1")).unwrap();
         let dot3 = std::fs::read_to_string(dir.join("sphere.3")).unwrap();
-        assert_eq!(dot1.lines().count(), 6);
-        assert_eq!(dot3.lines().count(), 6);
+        let hst = std::fs::read_to_string(dir.join("sphere.hst")).unwrap();
+        // Ten mode pairs for each of the 3 periods and the 2 limits; six
+        // modes per period; 36 restoring pairs.
+        assert_eq!(dot1.lines().count(), 10 * 5);
+        assert_eq!(dot3.lines().count(), 6 * 3);
+        assert_eq!(hst.lines().count(), 36);
+        assert!(dot1
+            .lines()
+            .next()
+            .unwrap()
+            .trim_start()
+            .starts_with("-1.0"));
         std::fs::remove_dir_all(&dir).unwrap();
         a.wamit = Some(dir.join("missing-subdir").join("sphere"));
         match execute(&a) {

@@ -292,14 +292,9 @@ fn base_polar(base: &Map<String, Value>, preset: &str) -> Option<(f64, f64)> {
     }
 }
 
-/// The label of the buoy object `object`: its `name`, else its preset's.
+/// The label of the buoy object `object` (the library's rule).
 fn label(object: &Map<String, Value>) -> String {
-    object
-        .get("name")
-        .or_else(|| object.get("preset"))
-        .and_then(Value::as_str)
-        .unwrap_or("spamd")
-        .to_string()
+    spamd_study::single::buoy_label(object)
 }
 
 /// A `--buoy-file` error as the study gives it (file:line:column: field:
@@ -649,24 +644,16 @@ pub fn describe_buoy(name: &str, buoy: &Buoy) -> String {
     )
 }
 
-/// Checks `--omega` is finite, > 0 and at most 100 rad/s (the study limit).
+/// Checks `--omega` is finite, > 0 and in the study's range (the
+/// library's rule, the flag named).
 pub fn omega_flag(value: f64) -> Result<f64, CliError> {
-    positive_flag("--omega", value)?;
-    let min = spamd_model::error::ranges::MIN_OMEGA_RAD_S;
-    if value < min {
-        return Err(CliError::Input(format!(
-            "--omega: must be >= {min} rad/s (periods of hours are not waves), got {}",
+    spamd_study::single::check_omega(value).map_err(|e| match e {
+        ModelError::InvalidInput { value, rule, .. } => CliError::Input(format!(
+            "--omega: {rule}, got {}",
             spamd_model::error::Shown(value)
-        )));
-    }
-    let max = spamd_study::MAX_OMEGA_RAD_S;
-    if value > max {
-        return Err(CliError::Input(format!(
-            "--omega: must be <= {max} rad/s (far beyond ocean waves), got {}",
-            spamd_model::error::Shown(value)
-        )));
-    }
-    Ok(value)
+        )),
+        other => CliError::input(other),
+    })
 }
 
 /// Checks a flag value is finite and > 0.

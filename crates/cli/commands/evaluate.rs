@@ -1,21 +1,16 @@
 //! `spamd evaluate`: one design at one frequency.
 
-use spamd_model::limits::regular_checks;
-use spamd_model::sea::{
-    converged_sea_response, discretise, solve_sea_response, DiscreteSea, FrequencyGrid,
-    Normalisation, SeaResponse, SpectralQuadrature,
-};
-use spamd_model::{evaluate, DragSettings, Evaluation, ModelError, PtoSettings, WaveCase};
-use spamd_optimise::sea_state::{sea_checks, SeaLimits};
+use spamd_model::sea::FrequencyGrid;
+use spamd_model::{DragSettings, Evaluation, ModelError, PtoSettings, WaveCase};
+use spamd_study::single::{evaluate_regular, evaluate_sea};
 
 use super::common::{
     describe_buoy, human_name, linearity_warning, stability_warning, BuoyArgs, DragArg, HydroArgs,
     ResolvedBuoy, WaveArgs,
 };
 use super::limits::{check_lines, verdict, LimitArgs};
-use super::sea::{SeaFlags, SeaJson, SpectrumArgs};
+use super::sea::{sea_lines, SeaFlags, SpectrumArgs};
 use super::CliError;
-use spamd_study::EvaluationFields;
 
 /// Arguments of `spamd evaluate`.
 #[derive(Debug, clap::Args)]
@@ -62,19 +57,6 @@ pub struct Args {
     /// checked against.
     #[command(flatten)]
     limits: LimitArgs,
-}
-
-/// The evaluation record of `--json`: the response and the design against
-/// the limits.
-#[derive(serde::Serialize)]
-struct EvaluateJson {
-    buoy: String,
-    #[serde(flatten)]
-    evaluation: EvaluationFields,
-    pto_force_amplitude_n: f64,
-    admissible: bool,
-    violated: Vec<spamd_model::LimitName>,
-    limit_checks: Vec<spamd_model::LimitValue>,
 }
 
 /// A model error as bad input naming the flag behind its field.
@@ -124,21 +106,11 @@ pub fn run(args: &Args) -> Result<(), CliError> {
         drag: DragSettings::with_model(DragArg::regular(args.wave.drag)?),
         depth_factor: args.wave.depth_factor(),
     };
-    let eval = evaluate(buoy, &hydro.at(omega)?, &pto, &wave).map_err(flag_error)?;
-    let checks = regular_checks(buoy, &limits, &eval.response, &pto);
+    let evaluated =
+        evaluate_regular(buoy, &hydro.at(omega)?, &pto, &wave, &limits).map_err(flag_error)?;
+    let (eval, checks) = (&evaluated.evaluation, &evaluated.checks);
     if args.json {
-        let out = EvaluateJson {
-            buoy: b.name.clone(),
-            evaluation: EvaluationFields::new(&eval, buoy, 0),
-            pto_force_amplitude_n: (spamd_model::Complex::new(
-                pto.damping_n_s_m,
-                -pto.stiffness_n_m / omega,
-            ) * eval.response.tether_velocity_m_s)
-                .norm(),
-            admissible: checks.admissible,
-            violated: checks.violated.clone(),
-            limit_checks: checks.checks.clone(),
-        };
+        let out = evaluated.record(&b.name, buoy);
         say!(
             "{}",
             serde_json::to_string(&out).map_err(CliError::failure)?
@@ -164,68 +136,13 @@ pub fn run(args: &Args) -> Result<(), CliError> {
         if !checks.violated.is_empty() {
             say!("{verdict}");
         }
-        print_table(&eval)?;
+        print_table(eval)?;
         for line in check_lines(&checks.checks) {
             say!("{line}");
         }
         say!("{verdict}");
     }
     Ok(())
-}
-
-/// The design in a sea state binned at `--bins-at`, as a study's
-/// `study_frequencies` quadrature bins it; its quadrature error against
-/// the converged quadrature, as such a study reports it.
-fn binned_sea_response(
-    buoy: &spamd_model::Buoy,
-    hydro: &super::common::Hydro,
-    sea: &SeaFlags,
-    grid: &FrequencyGrid,
-    pto: &PtoSettings,
-    args: &Args,
-) -> Result<SeaSolved, CliError> {
-    let d = discretise(&sea.spectrum, grid, Normalisation::AsIs).map_err(CliError::input)?;
-    let coefficients = d
-        .components
-        .iter()
-        .map(|c| hydro.source.coefficients(c.omega_rad_s))
-        .collect::<Result<Vec<_>, _>>()
-        .map_err(|e| CliError::Input(format!("--bins-at: {e}")))?;
-    let depth = args.wave.depth_factor();
-    let response = solve_sea_response(buoy, &coefficients, &d, pto, &sea.drag, depth)
-        .map_err(CliError::input)?;
-    let reference = converged_sea_response(
-        buoy,
-        &*hydro.source,
-        &sea.spectrum,
-        pto,
-        &sea.drag,
-        depth,
-        &SpectralQuadrature::default(),
-        hydro.range_rad_s,
-    )
-    .map_err(CliError::input)?
-    .response
-    .mean_power_w;
-    let error = ((response.mean_power_w - reference) / reference).abs();
-    Ok(SeaSolved {
-        sea: d,
-        hydro: coefficients,
-        response,
-        quadrature_error_rel: error,
-    })
-}
-
-/// A design's sea state, solved on a quadrature or on given bins.
-struct SeaSolved {
-    /// The components.
-    sea: DiscreteSea,
-    /// The coefficients at the components.
-    hydro: Vec<spamd_model::HydroCoefficients>,
-    /// The statistics.
-    response: SeaResponse,
-    /// Estimated relative error of the mean power.
-    quadrature_error_rel: f64,
 }
 
 /// `spamd evaluate --spectrum ...`: the design in a sea state, converged
@@ -248,50 +165,17 @@ fn run_sea(
             other => CliError::input(other),
         })?),
     };
-    let c = match &bins {
-        None => {
-            let c = converged_sea_response(
-                buoy,
-                &*hydro.source,
-                &sea.spectrum,
-                pto,
-                &sea.drag,
-                args.wave.depth_factor(),
-                &sea.quadrature,
-                hydro.range_rad_s,
-            )
-            .map_err(CliError::input)?;
-            SeaSolved {
-                sea: c.sea,
-                hydro: c.hydro,
-                response: c.response,
-                quadrature_error_rel: c.quadrature_error_rel,
-            }
-        }
-        Some(grid) => binned_sea_response(buoy, hydro, sea, grid, pto, args)?,
-    };
-    let checks = sea_checks(
+    let out = evaluate_sea(
         buoy,
-        &c.hydro,
-        &c.sea,
-        pto,
-        &sea.drag,
-        &SeaLimits {
-            limits: *limits,
-            statistic: sea.statistic,
-        },
-    )
-    .map_err(CliError::input)?;
-    let unstable = super::sea::unstable_in_sea(buoy, &c.hydro, pto);
-    let out = SeaJson::new(
+        &*hydro.source,
+        hydro.range_rad_s,
         sea,
         pto,
-        &c.response,
-        &checks,
-        c.quadrature_error_rel,
-        c.sea.components.len(),
-        unstable,
-    );
+        limits,
+        args.wave.depth_factor(),
+        bins.as_ref(),
+    )
+    .map_err(CliError::input)?;
     if args.json {
         say!(
             "{}",
@@ -299,7 +183,7 @@ fn run_sea(
         );
     } else {
         say!("{}", describe_buoy(&b.name, buoy));
-        for line in out.lines() {
+        for line in sea_lines(&out) {
             say!("{line}");
         }
     }

@@ -9,7 +9,7 @@ use std::path::PathBuf;
 
 use spamd_model::hydro::multipole::{Multipole, MultipoleResult};
 use spamd_model::hydro::wamit::write_wamit;
-use spamd_model::{Environment, ModelError, SphereGeometry};
+use spamd_model::{Environment, ModelError};
 
 use spamd_study::HydroFields;
 
@@ -197,28 +197,27 @@ fn compute(args: &Args) -> Result<(Vec<MultipoleResult>, Environment), CliError>
     for &w in &omegas {
         super::common::omega_flag(w)?;
     }
-    let centre_depth_m = match (args.submergence, args.centre_depth) {
-        (Some(d), None) => {
-            if !(d.is_finite() && d > 0.0) {
-                return Err(CliError::Input(format!(
-                    "--submergence = {}: must be finite and > 0 (the top of the sphere under the surface)",
-                    spamd_model::error::Shown(d)
-                )));
-            }
-            d + args.radius
-        }
-        (None, Some(f)) => f,
-        _ => {
-            return Err(CliError::Input(
-                "exactly one of --submergence and --centre-depth is required".into(),
-            ))
-        }
-    };
-    let geometry = SphereGeometry {
-        radius_m: args.radius,
-        centre_depth_m,
-        water_depth: parse_depth("--water-depth", &args.water_depth)?,
-    };
+    let geometry = spamd_study::single::sphere_geometry(
+        args.radius,
+        args.centre_depth,
+        args.submergence,
+        parse_depth("--water-depth", &args.water_depth)?,
+    )
+    .map_err(|e| match e {
+        ModelError::InvalidInput {
+            field: "submergence_m",
+            value,
+            rule,
+        } if value.is_finite() || args.submergence.is_some() => CliError::Input(format!(
+            "--submergence = {}: {rule}",
+            spamd_model::error::Shown(value)
+        )),
+        ModelError::InvalidInput {
+            field: "submergence_m",
+            ..
+        } => CliError::Input("exactly one of --submergence and --centre-depth is required".into()),
+        other => CliError::input(other),
+    })?;
     let env = Environment {
         rho_kg_m3: args.rho,
         g_m_s2: args.g,

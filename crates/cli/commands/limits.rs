@@ -5,6 +5,7 @@
 //! [`Limits`] with [`LimitArgs::limits`].
 
 use spamd_model::{Buoy, LimitName, LimitValue, Limits, ModelError};
+use spamd_study::single::LimitOptions;
 
 use super::CliError;
 
@@ -47,18 +48,18 @@ impl LimitArgs {
     /// The limits for `buoy`, validated. Errors name the flag, the value
     /// and the rule (exit code 2).
     pub fn limits(&self, buoy: &Buoy) -> Result<Limits, CliError> {
-        let margin = |v: Option<f64>| (!self.no_admissibility).then(|| v.unwrap_or(0.0));
-        let limits = Limits {
+        let options = LimitOptions {
+            admissibility: !self.no_admissibility,
             max_stroke_m: self.max_stroke_m,
             max_surge_m: self.max_surge_m,
             max_heave_m: self.max_heave_m,
             max_pitch_rad: self.max_pitch_deg.map(f64::to_radians),
             max_pto_force_n: self.max_pto_force_n,
-            taut_margin_n: margin(self.taut_margin_n),
-            surface_margin_m: margin(self.surface_margin_m),
-            bed_margin_m: margin(self.bed_margin_m),
+            taut_margin_n: self.taut_margin_n,
+            surface_margin_m: self.surface_margin_m,
+            bed_margin_m: self.bed_margin_m,
         };
-        limits.validate(buoy).map_err(|e| match e {
+        options.limits(buoy).map_err(|e| match e {
             ModelError::InvalidInput { field, value, rule } => {
                 let (flag, value) = match field {
                     "max_stroke_m" => ("--max-stroke", value),
@@ -74,8 +75,7 @@ impl LimitArgs {
                 CliError::Input(format!("{flag}: {rule}, got {value}"))
             }
             other => CliError::input(other),
-        })?;
-        Ok(limits)
+        })
     }
 }
 

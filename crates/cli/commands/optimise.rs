@@ -3,20 +3,17 @@
 //! at one wave frequency or in a sea state.
 
 use spamd_model::{Buoy, DragSettings, LimitName, WaveCase};
-use spamd_optimise::admissible::{optimise_admissible, Headline};
-use spamd_optimise::passive::{classify_regime, Method, OptimiseError, Optimum, Problem, Settings};
-
-use spamd_optimise::sea_state::{
-    optimise_sea_state_converged, sea_bounds, SeaLimits, SeaStateSettings, SpectralSea,
-};
+use spamd_optimise::admissible::Headline;
+use spamd_optimise::passive::{Method, OptimiseError, Problem};
+use spamd_study::single::{optimise_regular, optimise_sea, Motion};
 
 use super::common::{
     describe_buoy, human_name, linearity_warning, stability_warning, wire_name, BuoyArgs, DragArg,
     Hydro, HydroArgs, ResolvedBuoy, WaveArgs,
 };
 use super::limits::check_lines;
-use super::sea::{SeaFlags, SeaJson, SpectrumArgs};
-use spamd_optimise::constrained::{ConstrainedError, ConstrainedSettings};
+use super::sea::{sea_lines, SeaFlags, SpectrumArgs};
+use spamd_optimise::constrained::ConstrainedError;
 use spamd_optimise::Tether;
 
 use super::CliError;
@@ -117,106 +114,6 @@ fn flag_error(err: OptimiseError, args: &Args) -> CliError {
     CliError::input(err)
 }
 
-/// A design's motion amplitudes and PTO force amplitude.
-#[derive(serde::Serialize)]
-struct Motion {
-    surge_amplitude_m: f64,
-    heave_amplitude_m: f64,
-    pitch_amplitude_deg: f64,
-    stroke_amplitude_m: f64,
-    pto_force_amplitude_n: f64,
-}
-
-impl Motion {
-    fn of(o: &Optimum) -> Self {
-        let r = &o.evaluation.response;
-        let w = r.omega_rad_s;
-        let z = spamd_model::Complex::new(o.pto.damping_n_s_m, -o.pto.stiffness_n_m / w);
-        Self {
-            surge_amplitude_m: r.displacement[0].norm(),
-            heave_amplitude_m: r.displacement[1].norm(),
-            pitch_amplitude_deg: r.displacement[2].norm().to_degrees(),
-            stroke_amplitude_m: r.tether_extension_m.norm(),
-            pto_force_amplitude_n: (z * r.tether_velocity_m_s).norm(),
-        }
-    }
-}
-
-/// The unconstrained optimum beside the headline.
-#[derive(serde::Serialize)]
-struct UnconstrainedJson {
-    tether_length_m: f64,
-    pto_stiffness_n_m: f64,
-    pto_damping_n_s_m: f64,
-    power_w: f64,
-    rcw: f64,
-    admissible: bool,
-    violated: Vec<LimitName>,
-    #[serde(flatten)]
-    motion: Motion,
-}
-
-/// The `--json` output of `spamd optimise`: the headline (the best design
-/// under the limits), the unconstrained optimum beside it and, with limits,
-/// the bounds (docs/OUTPUTS.md section 10).
-#[derive(serde::Serialize)]
-struct OptimiseJson {
-    omega_rad_s: f64,
-    buoy: String,
-    method: Method,
-    drag: spamd_model::DragModel,
-    wave_amplitude_m: f64,
-    tether_bounds_m: Option<[f64; 2]>,
-    headline: Headline,
-    tether_length_m: f64,
-    pto_stiffness_n_m: f64,
-    pto_damping_n_s_m: f64,
-    power_w: f64,
-    rcw: f64,
-    admissible: bool,
-    violated: Vec<LimitName>,
-    limit_checks: Vec<spamd_model::LimitValue>,
-    #[serde(flatten)]
-    motion: Motion,
-    evaluations: usize,
-    optimiser_status: spamd_optimise::passive::Status,
-    optimiser_note: Option<String>,
-    drag_status: spamd_model::DragStatus,
-    drag_iterations: usize,
-    regime: spamd_optimise::passive::Regime,
-    at_lower_tether_bound: bool,
-    natural_frequencies_rad_s: [f64; 3],
-    unstable: bool,
-    power_heave_w: f64,
-    power_pitch_w: f64,
-    power_cross_w: f64,
-    psi_deg: f64,
-    rcw_limit_heave: f64,
-    rcw_limit_surge: f64,
-    rcw_limit_total: f64,
-    wave_power_w_m: f64,
-    unconstrained: UnconstrainedJson,
-    #[serde(flatten, skip_serializing_if = "Option::is_none")]
-    constrained: Option<spamd_study::ConstrainedFields>,
-}
-
-/// The sea-state optimum under the limits as `--json` prints it.
-#[derive(serde::Serialize)]
-struct SeaOptimiseJson {
-    buoy: String,
-    headline: Headline,
-    #[serde(flatten)]
-    design: SeaJson,
-    evaluations: usize,
-    optimiser_status: spamd_optimise::passive::Status,
-    unconstrained_power_w: f64,
-    unconstrained_violated: Vec<LimitName>,
-    #[serde(skip_serializing_if = "Option::is_none")]
-    reactive_bound_w: Option<f64>,
-    #[serde(skip_serializing_if = "Option::is_none")]
-    any_force_bound_w: Option<f64>,
-}
-
 /// `spamd optimise --spectrum ...`: one (K, B, L) for the sea state under
 /// the limits, on a converged quadrature.
 fn run_sea(
@@ -227,66 +124,22 @@ fn run_sea(
     sea: &SeaFlags,
 ) -> Result<(), CliError> {
     let buoy = &b.buoy;
-    let limits = SeaLimits {
-        limits: args.limits.limits(buoy)?,
-        statistic: sea.statistic,
-    };
-    let c = optimise_sea_state_converged(
+    let limits = args.limits.limits(buoy)?;
+    let solved = optimise_sea(
         buoy,
-        SpectralSea {
-            spectrum: &sea.spectrum,
-            source: &*hydro.source,
-            range_rad_s: hydro.range_rad_s,
-            quadrature: &sea.quadrature,
-        },
-        &sea.drag,
+        &*hydro.source,
+        hydro.range_rad_s,
+        sea,
         args.wave.depth_factor(),
         problem,
-        &SeaStateSettings::default(),
         &limits,
+        args.bounds,
     )
     .map_err(|e| flag_error(e, args))?;
-    let o = &c.optimum;
-    let bounds = if args.bounds {
-        Some(
-            sea_bounds(
-                buoy,
-                &c.hydro,
-                &c.sea,
-                &sea.drag,
-                problem.tether,
-                &limits,
-                &ConstrainedSettings::default(),
-            )
-            .map_err(|e| flag_error(e, args))?,
-        )
-    } else {
-        None
-    };
-    let (free_power, free_violated) = match &o.unconstrained {
-        Some(u) => (u.0.response.mean_power_w, u.1.violated.clone()),
-        None => (o.optimum.response.mean_power_w, Vec::new()),
-    };
-    let unstable = super::sea::unstable_in_sea(buoy, &c.hydro, &o.optimum.pto);
-    let out = SeaOptimiseJson {
-        buoy: b.name.clone(),
-        headline: o.headline,
-        design: SeaJson::new(
-            sea,
-            &o.optimum.pto,
-            &o.optimum.response,
-            &o.admissibility,
-            c.quadrature_error_rel,
-            c.sea.components.len(),
-            unstable,
-        ),
-        evaluations: o.optimum.evaluations,
-        optimiser_status: o.optimum.status,
-        unconstrained_power_w: free_power,
-        unconstrained_violated: free_violated,
-        reactive_bound_w: bounds.as_ref().map(|b| b.reactive.power_w),
-        any_force_bound_w: bounds.as_ref().map(|b| b.any_force.power_w),
-    };
+    let o = &solved.converged.optimum;
+    let bounds = &solved.bounds;
+    let (free_power, _) = solved.unconstrained();
+    let out = solved.record(&b.name);
     if args.json {
         let text = serde_json::to_string_pretty(&out).map_err(CliError::failure)?;
         say!("{text}");
@@ -309,7 +162,7 @@ fn run_sea(
             ),
         }
     );
-    for line in out.design.lines() {
+    for line in sea_lines(&out.design) {
         say!("{line}");
     }
     say!(
@@ -357,88 +210,24 @@ pub fn run(args: &Args) -> Result<(), CliError> {
         MethodChoice::NelderMead => Method::NelderMead,
         MethodChoice::Lbfgs => Method::Lbfgs,
     };
-    let settings = Settings::with_method(method);
-    problem
-        .tether
-        .validate(&buoy)
-        .map_err(|e| flag_error(e, args))?;
     let limits = args.limits.limits(&buoy)?;
-    let best = optimise_admissible(
-        &buoy,
-        &hydro,
-        &wave,
-        &problem,
-        &settings,
-        &limits,
-        &ConstrainedSettings::default(),
-        true,
-    )
-    .map_err(|e| match e {
-        ConstrainedError::InvalidSetting { field, value, rule } => {
-            flag_error(OptimiseError::InvalidInput { field, value, rule }, args)
-        }
-        other => CliError::input(other),
-    })?;
+    let solved =
+        optimise_regular(&buoy, &hydro, &wave, &problem, method, &limits).map_err(|e| match e {
+            ConstrainedError::InvalidSetting { field, value, rule } => {
+                flag_error(OptimiseError::InvalidInput { field, value, rule }, args)
+            }
+            other => CliError::input(other),
+        })?;
+    let best = &solved.best;
+    let regime = solved.regime;
     let opt = &best.optimum;
-    let regime = classify_regime(opt, omega, settings.regime_tol);
-    let (free, free_checks) = match &best.unconstrained {
-        Some(u) => (&u.0, &u.1),
-        None => (opt, &best.admissibility),
-    };
+    let (free, free_checks) = solved.unconstrained();
     let constrained = best.report.as_deref();
     let ev = &opt.evaluation;
     let power = ev.response.power;
     let freqs = ev.modal.natural_frequencies_rad_s;
     if args.json {
-        let out = OptimiseJson {
-            omega_rad_s: omega,
-            buoy: b.name.clone(),
-            method,
-            drag,
-            wave_amplitude_m: wave.amplitude_m,
-            tether_bounds_m: match problem.tether {
-                Tether::Fixed { .. } => None,
-                Tether::Range { min_m, max_m } => Some([min_m, max_m]),
-            },
-            headline: best.headline,
-            tether_length_m: opt.pto.tether_length_m,
-            pto_stiffness_n_m: opt.pto.stiffness_n_m,
-            pto_damping_n_s_m: opt.pto.damping_n_s_m,
-            power_w: opt.power_w,
-            rcw: opt.rcw,
-            admissible: best.admissibility.admissible,
-            violated: best.admissibility.violated.clone(),
-            limit_checks: best.admissibility.checks.clone(),
-            motion: Motion::of(opt),
-            evaluations: opt.evaluations,
-            optimiser_status: opt.status,
-            optimiser_note: opt.note.clone(),
-            drag_status: ev.response.drag.status,
-            drag_iterations: ev.response.drag.iterations,
-            regime,
-            at_lower_tether_bound: opt.at_lower_tether_bound,
-            natural_frequencies_rad_s: freqs,
-            unstable: ev.modal.unstable,
-            power_heave_w: power.heave_w,
-            power_pitch_w: power.pitch_w,
-            power_cross_w: power.cross_w,
-            psi_deg: ev.modal_response.psi_deg,
-            rcw_limit_heave: ev.limits.heave_rcw,
-            rcw_limit_surge: ev.limits.surge_rcw,
-            rcw_limit_total: ev.limits.total_rcw,
-            wave_power_w_m: ev.flux.power_per_metre_w_m,
-            unconstrained: UnconstrainedJson {
-                tether_length_m: free.pto.tether_length_m,
-                pto_stiffness_n_m: free.pto.stiffness_n_m,
-                pto_damping_n_s_m: free.pto.damping_n_s_m,
-                power_w: free.power_w,
-                rcw: free.rcw,
-                admissible: free_checks.admissible,
-                violated: free_checks.violated.clone(),
-                motion: Motion::of(free),
-            },
-            constrained: constrained.map(spamd_study::ConstrainedFields::from),
-        };
+        let out = solved.record(&b.name);
         let text = serde_json::to_string_pretty(&out).map_err(CliError::failure)?;
         say!("{text}");
         return Ok(());

@@ -22,6 +22,7 @@ mod file;
 mod hydro;
 mod kinds;
 mod records;
+pub mod single;
 mod study;
 
 use std::path::{Path, PathBuf};

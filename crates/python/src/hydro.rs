@@ -98,10 +98,7 @@ pub fn hydro_dataset<'py>(
     let geometry =
         spamd_study::single::sphere_geometry(radius_m, centre_depth_m, submergence_m, water_depth)
             .map_err(|e| model_error(py, e, &|f| f.to_string()))?;
-    let env = Environment {
-        rho_kg_m3,
-        g_m_s2,
-    };
+    let env = Environment { rho_kg_m3, g_m_s2 };
     let dataset = detached(py, || -> Result<LabelledDataset, ModelError> {
         let solver = Multipole::new(
             geometry,
@@ -118,10 +115,8 @@ pub fn hydro_dataset<'py>(
                 solver.solve(w).map(|r| r.coefficients)
             })
             .collect::<Result<Vec<_>, _>>()?;
-        let provenance = format!(
-            "spamd {} multipole (Linton 1991), rel_tol {rel_tol:e}",
-            env!("CARGO_PKG_VERSION")
-        );
+        // The words `spamd hydro --netcdf` writes.
+        let provenance = format!("spamd multipole (Linton 1991), relative tolerance {rel_tol}");
         capytaine_dataset(&geometry, &env, &rows, &provenance)
     })?
     .map_err(|e| model_error(py, e, &|f| f.to_string()))?;

@@ -11,7 +11,7 @@
 
 mod convert;
 mod error;
-// mod hydro; // waits for spamd_model::hydro::dataset (main)
+mod hydro;
 mod request;
 mod study;
 
@@ -123,7 +123,7 @@ fn optimise<'py>(py: Python<'py>, kwargs: Bound<'py, PyDict>) -> PyResult<Bound<
 fn _native(m: &Bound<'_, PyModule>) -> PyResult<()> {
     m.add_function(wrap_pyfunction!(evaluate, m)?)?;
     m.add_function(wrap_pyfunction!(optimise, m)?)?;
-    // m.add_function(wrap_pyfunction!(hydro::hydro_dataset, m)?)?;
+    m.add_function(wrap_pyfunction!(hydro::hydro_dataset, m)?)?;
     m.add_function(wrap_pyfunction!(study::run_study, m)?)?;
     m.add("__version__", env!("CARGO_PKG_VERSION"))?;
     Ok(())

@@ -668,7 +668,11 @@ fn hydro_choice(
                 let at = path.key("wamit").key(key);
                 let bytes = read_input(cx, &at, written, inputs)?;
                 String::from_utf8(bytes).map_err(|e| {
-                    cx.err(&at, format!("\"{written}\""), format!("is not a text file ({e})"))
+                    cx.err(
+                        &at,
+                        format!("\"{written}\""),
+                        format!("is not a text file ({e})"),
+                    )
                 })
             };
             let dot1 = text("dot1", &files.dot1, &mut inputs)?;

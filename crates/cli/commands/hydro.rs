@@ -12,7 +12,7 @@ use spamd_model::hydro::dataset::capytaine_dataset;
 use spamd_model::hydro::multipole::{Multipole, MultipoleResult};
 use spamd_model::hydro::split_excitation;
 use spamd_model::hydro::wamit::write_wamit;
-use spamd_model::{Environment, ModelError};
+use spamd_model::{Environment, ModelError, SphereGeometry};
 
 use spamd_study::{write_netcdf, HydroFields};
 

@@ -126,6 +126,36 @@ impl BuoySpec {
             water_depth: self.water_depth,
         }
     }
+
+    /// Volume, masses and pretension of this spec in `env`, with no rule
+    /// checked: [`Buoy::new`] derives its own from here, and a design that
+    /// breaks a rule (an infeasible grid point, a trial design of a
+    /// search) still has them, as cost proxies.
+    pub fn mass_properties(&self, env: &Environment) -> MassProperties {
+        let volume_m3 = 4.0 / 3.0 * std::f64::consts::PI * self.radius_m.powi(3);
+        let displaced_mass_kg = env.rho_kg_m3 * volume_m3;
+        let mass_kg = self.weight_to_buoyancy * displaced_mass_kg;
+        MassProperties {
+            volume_m3,
+            displaced_mass_kg,
+            mass_kg,
+            pretension_n: (displaced_mass_kg - mass_kg) * env.g_m_s2,
+        }
+    }
+}
+
+/// The quantities of a buoy that follow from its radius, weight-to-buoyancy
+/// ratio and fluid alone ([`BuoySpec::mass_properties`]).
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct MassProperties {
+    /// Displaced volume V = 4/3 pi r^3, m^3.
+    pub volume_m3: f64,
+    /// Displaced mass m_w = rho V, kg.
+    pub displaced_mass_kg: f64,
+    /// Total mass m = delta m_w, kg.
+    pub mass_kg: f64,
+    /// Tether pretension F_pre = (m_w - m) g, N.
+    pub pretension_n: f64,
 }
 
 /// A validated buoy with every derived quantity of SPEC section 2.
@@ -215,10 +245,12 @@ impl Buoy {
             "a Morison drag coefficient",
         )?;
 
-        let volume_m3 = 4.0 / 3.0 * std::f64::consts::PI * r.powi(3);
-        let displaced_mass_kg = env.rho_kg_m3 * volume_m3;
-        let mass_kg = delta * displaced_mass_kg;
-        let pretension_n = (displaced_mass_kg - mass_kg) * env.g_m_s2;
+        let MassProperties {
+            volume_m3,
+            displaced_mass_kg,
+            mass_kg,
+            pretension_n,
+        } = spec.mass_properties(&env);
 
         let (hull_mass_kg, offset_mass_kg, x2, z2) = match spec.mass {
             MassDistribution::Uniform => (mass_kg, 0.0, 0.0, 0.0),

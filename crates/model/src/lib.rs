@@ -32,7 +32,7 @@ pub mod response;
 pub mod sea;
 pub mod time_domain;
 
-pub use buoy::{Buoy, BuoySpec, MassDistribution, OffsetPosition};
+pub use buoy::{Buoy, BuoySpec, MassDistribution, MassProperties, OffsetPosition};
 pub use drag::{DragModel, DragOutcome, DragSettings, DragStatus};
 pub use environment::{Environment, WaterDepth};
 pub use error::ModelError;

@@ -5,9 +5,51 @@
 
 use nalgebra::Vector3;
 use serde::{Deserialize, Serialize};
-use spamd_model::{Buoy, Complex, DragStatus, Evaluation, HydroCoefficients};
+use spamd_model::{
+    Buoy, BuoySpec, Complex, DragStatus, Environment, Evaluation, HydroCoefficients,
+};
 use spamd_optimise::constrained::{ConstrainedReport, LimitValue, SolveStatus};
 use spamd_optimise::passive::{Optimum, Status};
+
+/// The numbers of a design that stand in for its cost, in every record
+/// whose case is one design (the record header's `descriptors`) and in a
+/// design optimisation's evaluated designs: computed here only, from the
+/// model's [`BuoySpec::mass_properties`], so a design that breaks a rule
+/// has them too. A generic counterpart has the same ones (same hull, total
+/// mass and site).
+#[derive(Debug, Clone, Copy, PartialEq, Serialize, Deserialize)]
+pub struct Descriptors {
+    /// Hull radius, m.
+    pub radius_m: f64,
+    /// Displaced volume, m^3.
+    pub displaced_volume_m3: f64,
+    /// Total (structural) mass, hull and offset mass, kg.
+    pub mass_kg: f64,
+    /// Hull surface area, m^2.
+    pub surface_area_m2: f64,
+    /// Static tether pretension, N.
+    pub pretension_n: f64,
+}
+
+impl Descriptors {
+    /// Those of the design `spec` in the fluid `env`, no rule checked.
+    pub fn of_spec(spec: &BuoySpec, env: &Environment) -> Self {
+        let m = spec.mass_properties(env);
+        let r = spec.radius_m;
+        Self {
+            radius_m: r,
+            displaced_volume_m3: m.volume_m3,
+            mass_kg: m.mass_kg,
+            surface_area_m2: 4.0 * std::f64::consts::PI * r * r,
+            pretension_n: m.pretension_n,
+        }
+    }
+
+    /// Those of a validated buoy.
+    pub fn of(buoy: &Buoy) -> Self {
+        Self::of_spec(&buoy.spec, &buoy.env)
+    }
+}
 
 /// `[re, im]`.
 pub fn complex_pair(z: Complex) -> [f64; 2] {

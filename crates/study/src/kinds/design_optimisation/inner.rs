@@ -136,41 +136,16 @@ impl Measures {
     }
 }
 
-/// Numbers of a design that stand in for its cost.
-#[derive(Debug, Clone, Copy, PartialEq, Serialize, Deserialize)]
-pub(crate) struct Descriptors {
-    /// Hull radius, m.
-    pub radius_m: f64,
-    /// Displaced volume, m^3.
-    pub displaced_volume_m3: f64,
-    /// Structural mass (hull and offset mass), kg.
-    pub structural_mass_kg: f64,
-    /// Hull surface area, m^2.
-    pub surface_area_m2: f64,
-    /// Tether pretension, N.
-    pub pretension_n: f64,
-}
+/// The cost proxies of a design (shared with every kind's records).
+pub(crate) use crate::records::Descriptors;
 
 impl Descriptors {
-    /// Those of `v`'s buoy.
-    pub fn of(v: &Variant) -> Self {
-        let b = &v.buoy;
-        let r = b.radius_m();
-        Self {
-            radius_m: r,
-            displaced_volume_m3: b.volume_m3,
-            structural_mass_kg: b.mass_kg,
-            surface_area_m2: 4.0 * std::f64::consts::PI * r * r,
-            pretension_n: b.pretension_n,
-        }
-    }
-
     /// The value of a descriptor cost (`None` for the PTO force rating,
     /// which needs the inner problem).
     pub fn cost(&self, cost: CostWire) -> Option<f64> {
         match cost {
             CostWire::DisplacedVolume => Some(self.displaced_volume_m3),
-            CostWire::StructuralMass => Some(self.structural_mass_kg),
+            CostWire::StructuralMass => Some(self.mass_kg),
             CostWire::SurfaceArea => Some(self.surface_area_m2),
             CostWire::PtoForceRating => None,
         }

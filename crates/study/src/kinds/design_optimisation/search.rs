@@ -129,7 +129,7 @@ impl DesignOptimisation {
 
     /// Fills `e` with the inner problem of `v`.
     pub(super) fn score_variant(&self, run: &RunContext<'_>, v: &Variant, e: &mut Evaluated) {
-        let d = Descriptors::of(v);
+        let d = Descriptors::of(&v.buoy);
         e.descriptors = Some(d);
         match inner::score(run, &self.site, v) {
             Ok(s) => {

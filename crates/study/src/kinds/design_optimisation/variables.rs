@@ -13,6 +13,7 @@ use schemars::{json_schema, Schema, SchemaGenerator};
 use spamd_model::{Buoy, BuoySpec, MassDistribution, OffsetPosition, WaterDepth};
 use spamd_optimise::passive::Problem;
 
+use super::inner::Descriptors;
 use super::wire::CostWire;
 use crate::study::common::{Infeasibility, Variant};
 use crate::study::design_rules::{buoy_rule, limits_rule};
@@ -229,17 +230,7 @@ impl DesignSpace {
     /// The descriptor `cost` of the design at `values`, from its spec
     /// alone (no rule checked); `None` for the PTO force rating.
     pub fn descriptor(&self, values: &[f64], cost: CostWire) -> Option<f64> {
-        let spec = self.spec_at(values);
-        let r = spec.radius_m;
-        let volume = 4.0 / 3.0 * std::f64::consts::PI * r.powi(3);
-        match cost {
-            CostWire::DisplacedVolume => Some(volume),
-            CostWire::SurfaceArea => Some(4.0 * std::f64::consts::PI * r * r),
-            CostWire::StructuralMass => {
-                Some(spec.weight_to_buoyancy * self.base.buoy.env.rho_kg_m3 * volume)
-            }
-            CostWire::PtoForceRating => None,
-        }
+        Descriptors::of_spec(&self.spec_at(values), &self.base.buoy.env).cost(cost)
     }
 
     /// The trial design at `values`, or why it cannot be built.

@@ -163,6 +163,7 @@ fn regress_infeasible_records_carry_the_rule_and_no_numbers() {
             [
                 "buoy",
                 "case",
+                "descriptors",
                 "feasible",
                 "infeasible",
                 "omega_rad_s",

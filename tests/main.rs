@@ -12,6 +12,7 @@ mod optimise;
 mod paper;
 mod regress;
 mod regress_optimum;
+mod results_csv;
 mod robust;
 mod run_output;
 mod schema;

@@ -404,7 +404,7 @@ fn default_tether_range_fits_the_generic_counterpart_too() {
 
 /// The record layout this build writes (docs/OUTPUTS.md section 2).
 fn spamd_study_record_version() -> u64 {
-    4
+    5
 }
 
 #[test]
@@ -427,5 +427,12 @@ fn folders_of_record_version_1_are_refused_by_resume_merge_and_plot() {
     let merged = tmp("record-v1-merged").display().to_string();
     assert_input_error(&["merge", &d, "--out", &merged], &needles);
     assert_input_error(&["plot", &d], &needles);
+    // Version 4 (no descriptors, the CSV's generic.* columns): resuming
+    // it would mix two layouts in one results file.
+    m["record_version"] = 4.into();
+    fs::write(&manifest, m.to_string()).unwrap();
+    let needles = ["layout version 4", current.as_str()];
+    assert_input_error(&["run", &study, "--out", &d, "--resume"], &needles);
+    assert_input_error(&["merge", &d, "--out", &merged], &needles);
     let _ = fs::remove_dir_all(&dir);
 }

@@ -1,12 +1,12 @@
 //! The final files of a complete run (or of merged shards), written by
 //! streaming the records in case order: sorted `results.jsonl`,
-//! `results.csv` and `summary.json`. The lines are read a chunk at a time
+//! `results.csv` (rows laid out by `engine::csv`) and `summary.json`. The lines are read a chunk at a time
 //! and parsed in parallel (the run's pool), then written and digested in
 //! case order; only one chunk and one variant's records are held at a time,
 //! so memory does not grow with the number of cases beyond the index of
 //! byte offsets.
 
-use std::collections::{BTreeSet, HashSet};
+use std::collections::{BTreeSet, HashMap, HashSet};
 use std::fs::File;
 use std::io::{BufWriter, Write};
 use std::path::{Path, PathBuf};
@@ -14,10 +14,9 @@ use std::path::{Path, PathBuf};
 use rayon::prelude::*;
 use serde_json::Value;
 
-use super::output::{
-    flatten_into, flatten_keys, shape_key, write_atomic, RESULTS_CSV, RESULTS_JSONL, SUMMARY,
-};
-use super::record::Record;
+use super::csv::{ColumnPlan, Columns, CsvRows, RowCells, RowColumns, RowSink};
+use super::output::{shape_key, write_atomic, RESULTS_CSV, RESULTS_JSONL, SUMMARY};
+use super::record::{Outcome, Record};
 use super::stream::{sorted_entries, Entry, Lines};
 use super::summary::{
     summary_text, InfeasibleDesign, InfeasibleDesigns, VariantHeader, VariantSummary,
@@ -122,12 +121,12 @@ pub(crate) fn write_final<K: Kind>(
 ) -> Result<Finalised, StudyError> {
     let entries = sorted_entries(inputs)?;
     let mut lines = Lines::open(inputs)?;
-    // Pass 1: the union of the flattened columns. The columns of a line
+    // Pass 1: the union of the CSV's columns. The columns of a line's rows
     // follow from its shape alone (keys, nesting, array lengths, which
     // leaves are numbers), so only the first line of each shape is parsed:
     // a sweep's records share a few shapes. Memory stays bounded by the
     // chunk and 16 bytes a shape.
-    let mut columns: BTreeSet<String> = BTreeSet::new();
+    let mut columns = Columns::default();
     let mut shapes: HashSet<u128> = HashSet::new();
     for chunk in entries.chunks(FINAL_CHUNK) {
         let texts = read_chunk(&mut lines, chunk)?;
@@ -135,13 +134,17 @@ pub(crate) fn write_final<K: Kind>(
         for (line, key) in texts.iter().zip(keys) {
             if shapes.insert(key) {
                 let v: Value = serde_json::from_slice(line).map_err(bad_record)?;
-                flatten_keys(&v, &mut columns);
+                let record = Record::<K::Body>::from_value(&v).map_err(bad_record)?;
+                let mut names = RowColumns::default();
+                record_rows::<K>(&record, &mut names)?;
+                for row in &names.rows {
+                    columns.add_row(row);
+                }
             }
         }
     }
-    columns.remove("case");
-    let columns: Vec<String> = std::iter::once("case".to_string()).chain(columns).collect();
-    let index: std::collections::HashMap<String, usize> = columns
+    let columns = ColumnPlan::new(K::csv_case_columns()).order(columns);
+    let index: HashMap<String, usize> = columns
         .iter()
         .enumerate()
         .map(|(i, c)| (c.clone(), i))
@@ -170,16 +173,18 @@ pub(crate) fn write_final<K: Kind>(
             .par_iter()
             .map(|line| {
                 let v: Value = serde_json::from_slice(line).map_err(bad_record)?;
-                let mut row = vec![String::new(); columns.len()];
-                flatten_into(&v, &index, &mut row);
                 let record = Record::<K::Body>::from_value(&v).map_err(bad_record)?;
-                Ok((row, record))
+                let mut cells = RowCells::new(&index);
+                record_rows::<K>(&record, &mut cells)?;
+                Ok((cells.rows, record))
             })
             .collect::<Result<Vec<_>, StudyError>>()?;
-        for (line, (row, record)) in texts.iter().zip(parsed) {
+        for (line, (rows, record)) in texts.iter().zip(parsed) {
             jsonl.write_all(line).map_err(|err| io(&jsonl_tmp, err))?;
             jsonl.write_all(b"\n").map_err(|err| io(&jsonl_tmp, err))?;
-            csv.write_record(&row).map_err(csv_err)?;
+            for row in &rows {
+                csv.write_record(row).map_err(csv_err)?;
+            }
             failed += usize::from(record.failed());
             digester.push(record);
         }
@@ -209,6 +214,20 @@ pub(crate) fn write_final<K: Kind>(
     let mut table = kind.table(common, &summary);
     table.notes.extend(infeasible.and_then(|i| i.note()));
     Ok(Finalised { failed, table })
+}
+
+/// The `results.csv` rows of `record` into `sink`: the kind's rows of a
+/// body, one design row of a failed or infeasible case.
+fn record_rows<K: Kind>(
+    record: &Record<K::Body>,
+    sink: &mut dyn RowSink,
+) -> Result<(), StudyError> {
+    let mut rows = CsvRows::new(&record.header, sink);
+    match &record.outcome {
+        Outcome::Done(body) => K::csv_rows(body, &mut rows),
+        other => rows.design(other, &[]),
+    }
+    .map_err(|e| StudyError::Failure(format!("internal: a record has no CSV rows: {e}")))
 }
 
 fn finish_file(w: BufWriter<File>, path: &Path) -> Result<(), StudyError> {

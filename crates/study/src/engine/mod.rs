@@ -4,6 +4,7 @@
 
 mod case;
 pub(crate) mod context;
+pub(crate) mod csv;
 mod finalise;
 mod lanes;
 mod lock;

@@ -4,7 +4,6 @@
 //! Final files are sorted by case index, so their content does not depend on
 //! thread count, scheduling, interruptions or sharding.
 
-use std::collections::{BTreeSet, HashMap};
 use std::fs::{self, File, OpenOptions};
 use std::io::{BufWriter, Write};
 use std::path::{Path, PathBuf};
@@ -23,7 +22,7 @@ pub const MANIFEST: &str = "manifest.json";
 pub const STUDY_COPY: &str = "study.json";
 /// One JSON record per line.
 pub const RESULTS_JSONL: &str = "results.jsonl";
-/// Flattened scalar columns.
+/// The records as rows of scalar columns (`engine::csv`).
 pub const RESULTS_CSV: &str = "results.csv";
 /// Copies of the input files a study reads (WAMIT files).
 pub const INPUTS_DIR: &str = "inputs";
@@ -281,47 +280,10 @@ pub(crate) fn to_line<T: Serialize>(record: &T) -> Result<String, StudyError> {
         .map_err(|e| StudyError::Failure(format!("internal: a record does not serialise: {e}")))
 }
 
-/// The CSV cell of a string: cells a spreadsheet would run as a formula
-/// (starting with `=`, `+`, `-`, `@`, tab or carriage return) get a leading
-/// apostrophe. Numbers are not strings here and keep their sign.
-fn neutralise(s: &str) -> String {
-    match s.chars().next() {
-        Some('=' | '+' | '-' | '@' | '\t' | '\r') => format!("'{s}"),
-        _ => s.to_string(),
-    }
-}
-
-/// The column names [`flatten_into`] gives `v`, added to `out` (no cells:
-/// the first pass of the final files only needs the union of the names).
-pub(crate) fn flatten_keys(v: &Value, out: &mut BTreeSet<String>) {
-    leaves(&mut String::new(), v, &mut |key, _| {
-        if !out.contains(key) {
-            out.insert(key.to_string());
-        }
-    });
-}
-
-/// Flattens scalars of a record into dotted columns: the cell of column
-/// `columns[key]` goes to `row[columns[key]]` (a key without a column is
-/// left out); two-number arrays are the `[re, im]` phasors of every record
-/// and become `.re`/`.im`; arrays longer than 16 (trajectories) are left
-/// out.
-pub(crate) fn flatten_into(v: &Value, columns: &HashMap<String, usize>, row: &mut [String]) {
-    leaves(&mut String::new(), v, &mut |key, leaf| {
-        if let Some(&i) = columns.get(key) {
-            row[i] = match leaf {
-                Value::String(s) => neutralise(s),
-                Value::Null => String::new(),
-                other => other.to_string(),
-            };
-        }
-    });
-}
-
 /// A 128-bit hash of the shape of a JSON line as serde_json writes it
 /// (compact): its keys and structure with every string value, number and
-/// literal replaced by its kind. Two lines of one shape flatten to the same
-/// columns ([`flatten_keys`]). Strings are told from keys by the `:` after
+/// literal replaced by its kind. Two lines of one shape give the same CSV
+/// columns (`engine::csv`). Strings are told from keys by the `:` after
 /// them; escapes inside strings are skipped.
 pub(crate) fn shape_key(line: &[u8]) -> u128 {
     use std::hash::Hasher;
@@ -375,46 +337,33 @@ pub(crate) fn shape_key(line: &[u8]) -> u128 {
     (u128::from(a.finish()) << 64) | u128::from(b.finish())
 }
 
-/// The traversal of [`flatten_into`] and [`flatten_keys`]: every scalar
-/// leaf of `v` with its dotted column name, built in one buffer (`path`,
-/// left as it was given) rather than one string per level.
-fn leaves(path: &mut String, v: &Value, visit: &mut impl FnMut(&str, &Value)) {
-    let at = path.len();
-    let mut child = |path: &mut String, name: &str, x: &Value| {
-        if at > 0 {
-            path.push('.');
-        }
-        path.push_str(name);
-        leaves(path, x, visit);
-        path.truncate(at);
-    };
-    match v {
-        Value::Object(m) => {
-            for (k, x) in m {
-                child(path, k, x);
-            }
-        }
-        Value::Array(a) if a.len() == 2 && a.iter().all(Value::is_number) => {
-            child(path, "re", &a[0]);
-            child(path, "im", &a[1]);
-        }
-        Value::Array(a) if a.len() <= 16 => {
-            for (i, x) in a.iter().enumerate() {
-                child(path, &i.to_string(), x);
-            }
-        }
-        Value::Array(_) => {}
-        leaf => visit(path, leaf),
-    }
-}
-
 #[cfg(test)]
 mod tests {
     use super::*;
 
-    fn columns(line: &str) -> BTreeSet<String> {
-        let mut out = BTreeSet::new();
-        flatten_keys(&serde_json::from_str(line).unwrap(), &mut out);
+    /// The dotted key paths of a line, array entries by index: what its
+    /// shape decides.
+    fn columns(line: &str) -> std::collections::BTreeSet<String> {
+        fn walk(path: String, v: &Value, out: &mut std::collections::BTreeSet<String>) {
+            match v {
+                Value::Object(m) => m
+                    .iter()
+                    .for_each(|(k, x)| walk(format!("{path}.{k}"), x, out)),
+                Value::Array(a) => a
+                    .iter()
+                    .enumerate()
+                    .for_each(|(i, x)| walk(format!("{path}.{i}"), x, out)),
+                leaf => {
+                    out.insert(format!("{path}:{}", leaf.is_number()));
+                }
+            }
+        }
+        let mut out = std::collections::BTreeSet::new();
+        walk(
+            String::new(),
+            &serde_json::from_str(line).unwrap(),
+            &mut out,
+        );
         out
     }
 

@@ -6,6 +6,7 @@ use std::collections::BTreeMap;
 
 use serde::{Deserialize, Serialize};
 
+use crate::records::Descriptors;
 use crate::study::common::{Infeasibility, InfeasibleVariant, Variant};
 
 /// Version of the record layout this build writes. Version 2 renamed the
@@ -13,8 +14,11 @@ use crate::study::common::{Infeasibility, InfeasibleVariant, Variant};
 /// `simulation_status` (time-domain records) and `error` (failed cases);
 /// version 3 calls the sea-state RCW `rcw` (was `capture_width_ratio`);
 /// version 4 adds the records of infeasible designs (`"feasible": false`
-/// and the rule in `infeasible`), which older builds cannot read.
-pub const RECORD_VERSION: u32 = 4;
+/// and the rule in `infeasible`), which older builds cannot read; version 5
+/// adds the design's `descriptors` to the header and calls a design
+/// optimisation's `structural_mass_kg` descriptor `mass_kg` (and
+/// `results.csv` gives the generic counterpart rows of its own).
+pub const RECORD_VERSION: u32 = 5;
 
 /// Fields every record starts with.
 #[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
@@ -27,28 +31,34 @@ pub(crate) struct Header {
     pub buoy: String,
     /// The swept parameters of the variant, by name.
     pub parameters: BTreeMap<String, f64>,
+    /// The cost proxies of the variant's design, for a kind whose case is
+    /// the variant's design ([`crate::kinds::Kind::HEADER_DESCRIPTORS`]).
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub descriptors: Option<Descriptors>,
 }
 
 impl Header {
-    /// The header of case `case` of `variant`.
-    pub fn new(case: usize, variant: &Variant) -> Self {
+    /// The header of case `case` of `variant`, with the design's
+    /// descriptors if `describe`.
+    pub fn new(case: usize, variant: &Variant, describe: bool) -> Self {
         Self {
             case,
             variant: variant.index,
             buoy: variant.buoy_name.clone(),
             parameters: variant.parameters.iter().cloned().collect(),
+            descriptors: describe.then(|| Descriptors::of(&variant.buoy)),
         }
     }
-}
 
-impl Header {
-    /// The header of case `case` of the infeasible variant `variant`.
-    pub fn infeasible(case: usize, variant: &InfeasibleVariant) -> Self {
+    /// The header of case `case` of the infeasible variant `variant`, with
+    /// the design's descriptors if `describe` (they need no rule met).
+    pub fn infeasible(case: usize, variant: &InfeasibleVariant, describe: bool) -> Self {
         Self {
             case,
             variant: variant.index,
             buoy: variant.buoy_name.clone(),
             parameters: variant.parameters.iter().cloned().collect(),
+            descriptors: describe.then_some(variant.descriptors),
         }
     }
 }

@@ -161,7 +161,7 @@ pub(crate) fn run<K: Kind>(
         if cancel.load(Ordering::SeqCst) {
             break;
         }
-        let line = infeasible_line(common, case)?;
+        let line = infeasible_line(common, case, K::HEADER_DESCRIPTORS)?;
         writer
             .lock()
             .unwrap_or_else(|e| e.into_inner())
@@ -280,7 +280,7 @@ fn run_case<K: Kind>(
             case.index, case.variant
         ))
     })?;
-    let header = Header::new(case.index, variant);
+    let header = Header::new(case.index, variant, K::HEADER_DESCRIPTORS);
     let outcome = match kind.run_in_lane(context, shared, variant, &case.item, history) {
         Err(error) => Outcome::Failed { error },
         Ok(body) => Outcome::Done(body),
@@ -307,9 +307,14 @@ fn run_case<K: Kind>(
     Ok((line, record))
 }
 
-/// The JSON line of an infeasible design's case: the header, `feasible`
-/// false, the rule, and which case it is.
-fn infeasible_line(common: &Common, case: &InfeasibleCase) -> Result<String, StudyError> {
+/// The JSON line of an infeasible design's case: the header (with the
+/// design's descriptors if `describe`), `feasible` false, the rule, and
+/// which case it is.
+fn infeasible_line(
+    common: &Common,
+    case: &InfeasibleCase,
+    describe: bool,
+) -> Result<String, StudyError> {
     let variant = common.infeasible_variant(case.variant).ok_or_else(|| {
         StudyError::Failure(format!(
             "internal: case {} has no infeasible variant {}",
@@ -317,7 +322,7 @@ fn infeasible_line(common: &Common, case: &InfeasibleCase) -> Result<String, Stu
         ))
     })?;
     let record: Record<()> = Record {
-        header: Header::infeasible(case.index, variant),
+        header: Header::infeasible(case.index, variant, describe),
         outcome: Outcome::Infeasible {
             feasible: NotFeasible,
             infeasible: variant.reason.clone(),

@@ -6,6 +6,7 @@ use serde::de::DeserializeOwned;
 use serde::Serialize;
 
 use crate::engine::context::RunContext;
+use crate::engine::csv::{CsvError, CsvRows};
 use crate::engine::record::Record;
 use crate::engine::summary::VariantSummary;
 use crate::engine::table::SummaryTable;
@@ -34,6 +35,11 @@ pub(crate) trait Kind: Sized + Send + Sync + 'static {
     const KIND: StudyKind;
     /// A human name for terminal output.
     const TITLE: &'static str;
+    /// The record header carries the variant's design [`crate::records::Descriptors`]:
+    /// true for every kind whose case is the variant's design; a kind whose
+    /// cases are other designs (a design optimisation's trials) describes
+    /// them in its body.
+    const HEADER_DESCRIPTORS: bool = true;
     /// The kind's own top-level fields of the study file.
     type Wire: DeserializeOwned + JsonSchema;
     /// What one case of a variant computes.
@@ -78,6 +84,23 @@ pub(crate) trait Kind: Sized + Send + Sync + 'static {
     /// no such field.
     fn infeasible_cases(&self, common: &Common) -> Vec<serde_json::Map<String, serde_json::Value>> {
         vec![serde_json::Map::new(); self.items_per_variant(common)]
+    }
+
+    /// The columns of `results.csv` that say which case of its variant a
+    /// row is (a frequency, a sea state, a tether length ...), in the order
+    /// they follow the design columns; the result columns come after them
+    /// in the order the body serialises its fields (`engine::csv`). A name
+    /// no record has is ignored. Default: the frequency.
+    fn csv_case_columns() -> Vec<&'static str> {
+        vec!["omega_rad_s"]
+    }
+
+    /// The rows of `results.csv` a body gives (the header and role of each
+    /// are added by `rows`). Default: one design row of the whole body; a
+    /// kind that compares with the generic counterpart gives it a row of
+    /// its own.
+    fn csv_rows(body: &Self::Body, rows: &mut CsvRows<'_>) -> Result<(), CsvError> {
+        rows.design(body, &[])
     }
 
     /// What a user should know about how the study file was read (a

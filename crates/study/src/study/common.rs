@@ -126,6 +126,8 @@ pub(crate) struct InfeasibleVariant {
     pub buoy_name: String,
     /// Swept parameter values of this grid point (name, value).
     pub parameters: Vec<(String, f64)>,
+    /// Its cost proxies, from its spec (no rule needs to hold for them).
+    pub descriptors: crate::records::Descriptors,
     /// The rule it breaks (the first found).
     pub reason: Infeasibility,
 }

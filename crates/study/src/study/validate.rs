@@ -355,15 +355,16 @@ fn variant(
     });
     // A grid point that breaks a rule relating its values is an infeasible
     // design (module `design_rules`); without a grid, the buoy is in error.
+    let spec = buoy_spec(cx, &bpath, &bw)?;
     let infeasible = |reason: Infeasibility| {
         Built::Infeasible(InfeasibleVariant {
             index,
             buoy_name: buoy_name.clone(),
             parameters: parameters.clone(),
+            descriptors: crate::records::Descriptors::of_spec(&spec, &env),
             reason,
         })
     };
-    let spec = buoy_spec(cx, &bpath, &bw)?;
     let buoy = match Buoy::new(spec, env) {
         Ok(buoy) => buoy,
         Err(e) => match buoy_rule(&e).filter(|_| !point.is_empty()) {

@@ -46,6 +46,13 @@ impl Kind for DesignOptimisation {
     type Digest = DesignOptSummary;
     type Summary = DesignOptSummary;
     type Shared = ();
+    // A case's design is the trial in its body (`evaluated.descriptors`),
+    // not the variant's (the study's buoy as written).
+    const HEADER_DESCRIPTORS: bool = false;
+
+    fn csv_case_columns() -> Vec<&'static str> {
+        vec!["lane", "step"]
+    }
 
     fn schema_rules() -> serde_json::Value {
         serde_json::json!([

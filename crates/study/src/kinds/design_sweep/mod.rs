@@ -20,7 +20,7 @@ use crate::kinds::frequency_sweep::{
 };
 use crate::kinds::sea_states::{
     frequencies_unused, sea_digest, sea_generic_memo, sea_state_case, sea_study, sea_summary,
-    sea_table, site_objective_rule,
+    sea_table, site_objective_rule, SEA_CASE_COLUMNS,
 };
 use crate::kinds::{Kind, StudyKind};
 use crate::study::{parameter_grid, root, Common, Ctx, Layout, Variant};
@@ -41,6 +41,23 @@ impl Kind for DesignSweep {
     type Digest = DesignDigest;
     type Summary = DesignSummary;
     type Shared = DesignShared;
+
+    fn csv_case_columns() -> Vec<&'static str> {
+        // One objective's records are in a run: either set of columns.
+        std::iter::once("omega_rad_s")
+            .chain(SEA_CASE_COLUMNS)
+            .collect()
+    }
+
+    fn csv_rows(
+        body: &DesignBody,
+        rows: &mut crate::engine::csv::CsvRows<'_>,
+    ) -> Result<(), crate::engine::csv::CsvError> {
+        match body {
+            DesignBody::Frequency(f) => f.csv_rows(rows),
+            DesignBody::Sea(s) => s.csv_rows(rows),
+        }
+    }
 
     fn schema_rules() -> serde_json::Value {
         serde_json::json!([

@@ -85,6 +85,10 @@ impl Kind for Evaluate {
     type Summary = EvaluateSummary;
     type Shared = ();
 
+    fn csv_case_columns() -> Vec<&'static str> {
+        vec!["omega_rad_s", "design"]
+    }
+
     fn schema_rules() -> serde_json::Value {
         serde_json::json!([{
             "required": ["frequencies", "designs"],

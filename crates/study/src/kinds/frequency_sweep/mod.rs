@@ -41,6 +41,13 @@ impl Kind for FrequencySweep {
     type Summary = FrequencySummary;
     type Shared = GenericMemo;
 
+    fn csv_rows(
+        body: &OptimumBody,
+        rows: &mut crate::engine::csv::CsvRows<'_>,
+    ) -> Result<(), crate::engine::csv::CsvError> {
+        body.csv_rows(rows)
+    }
+
     fn layout(_cx: &Ctx, wire: &Self::Wire) -> Result<Layout, StudyError> {
         Ok(Layout::comparing(wire.compare_generic))
     }

@@ -6,6 +6,7 @@ use spamd_model::{LimitName, LimitValue};
 use spamd_optimise::admissible::Headline;
 use spamd_optimise::passive::Regime;
 
+use crate::engine::csv::{CsvError, CsvRows};
 use crate::records::OptimumFields;
 
 /// The unconstrained optimum, kept beside a constrained headline for
@@ -57,4 +58,29 @@ pub(crate) struct OptimumBody {
     /// Whether the generic counterpart's optimum meets the limits.
     #[serde(default, skip_serializing_if = "Option::is_none")]
     pub generic_admissible: Option<bool>,
+}
+
+/// The fields of a generic counterpart's row of `results.csv` beyond its
+/// optimum.
+#[derive(Serialize)]
+struct GenericExtra {
+    /// Whether its optimum meets the limits (the record's
+    /// `generic_admissible`, in the design row's `admissible` column).
+    #[serde(skip_serializing_if = "Option::is_none")]
+    admissible: Option<bool>,
+}
+
+impl OptimumBody {
+    /// Its rows of `results.csv`: the buoy's (with `q`), then the generic
+    /// counterpart's optimum at the same frequency, if compared.
+    pub(crate) fn csv_rows(&self, rows: &mut CsvRows<'_>) -> Result<(), CsvError> {
+        rows.design(self, &["generic", "generic_admissible"])?;
+        if let Some(g) = &self.generic {
+            let extra = GenericExtra {
+                admissible: self.generic_admissible,
+            };
+            rows.generic(g, &extra)?;
+        }
+        Ok(())
+    }
 }

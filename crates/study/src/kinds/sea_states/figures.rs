@@ -149,13 +149,13 @@ fn figure(sea: &SeaStudy, v: &VariantSummary<SeaDigest>, bodies: &[&SeaBody]) ->
     let buoy = &v.header.buoy;
     let own: Cells<'_> = bodies
         .iter()
-        .map(|b| (b.row, b.column, &b.optimum))
+        .map(|b| (b.cell.row, b.cell.column, &b.optimum))
         .collect();
     let mut matrices = vec![(buoy.as_str(), &d.matrices, own)];
     if let Some(g) = &d.generic {
         let cells: Cells<'_> = bodies
             .iter()
-            .filter_map(|b| Some((b.row, b.column, b.generic.as_ref()?)))
+            .filter_map(|b| Some((b.cell.row, b.cell.column, b.generic.as_ref()?)))
             .collect();
         matrices.push(("generic", g, cells));
     }

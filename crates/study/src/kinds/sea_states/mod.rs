@@ -20,7 +20,7 @@ use crate::figure::Figures;
 use crate::kinds::{Kind, StudyKind};
 use crate::study::{root, Common, Ctx, Layout, Variant};
 
-pub(crate) use record::SeaBody;
+pub(crate) use record::{SeaBody, SEA_CASE_COLUMNS};
 pub(crate) use section::SeaStudy;
 pub(crate) use solve::{sea_generic_memo, sea_state_case, sea_state_optimum, SeaGenericMemo};
 pub(crate) use summary::{sea_digest, sea_summary, sea_table, SeaDigest, SeaSummary};
@@ -75,6 +75,17 @@ impl Kind for SeaStates {
     type Digest = SeaDigest;
     type Summary = SeaSummary;
     type Shared = SeaGenericMemo;
+
+    fn csv_case_columns() -> Vec<&'static str> {
+        SEA_CASE_COLUMNS.to_vec()
+    }
+
+    fn csv_rows(
+        body: &SeaBody,
+        rows: &mut crate::engine::csv::CsvRows<'_>,
+    ) -> Result<(), crate::engine::csv::CsvError> {
+        body.csv_rows(rows)
+    }
 
     fn schema_rules() -> serde_json::Value {
         serde_json::json!([frequencies_rule()])

@@ -8,6 +8,8 @@ use spamd_optimise::admissible::Headline;
 use spamd_optimise::passive::Status;
 use spamd_optimise::sea_state::{AdmissibleSeaOptimum, SeaStateOptimum};
 
+use crate::engine::csv::{CsvError, CsvRows};
+
 /// The optimum of one buoy in one sea state.
 #[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
 pub(crate) struct SeaOptimumFields {
@@ -155,9 +157,10 @@ impl SeaOptimumFields {
     }
 }
 
-/// One sea state's record body.
+/// Which sea state of the site a record is: its cell of the (Hs, T) grid
+/// and the spectrum's periods.
 #[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
-pub(crate) struct SeaBody {
+pub(crate) struct SeaCell {
     /// Index of the sea state (row-major in (Hs, T)).
     pub sea_state: usize,
     /// Row (Hs index).
@@ -177,6 +180,14 @@ pub(crate) struct SeaBody {
     pub tp_s: f64,
     /// Energy period, s.
     pub te_s: f64,
+}
+
+/// One sea state's record body.
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+pub(crate) struct SeaBody {
+    /// The sea state.
+    #[serde(flatten)]
+    pub cell: SeaCell,
     /// The buoy's optimum.
     #[serde(flatten)]
     pub optimum: SeaOptimumFields,
@@ -189,4 +200,31 @@ pub(crate) struct SeaBody {
     /// The generic counterpart's optimum.
     #[serde(default, skip_serializing_if = "Option::is_none")]
     pub generic: Option<SeaOptimumFields>,
+}
+
+/// The columns of `results.csv` that say which sea state a row is, in
+/// order (a design sweep of annual energy shares them).
+pub(crate) const SEA_CASE_COLUMNS: [&str; 9] = [
+    "sea_state",
+    "row",
+    "column",
+    "hs_m",
+    "period_s",
+    "tp_s",
+    "te_s",
+    "peak_omega_rad_s",
+    "occurrence_probability",
+];
+
+impl SeaBody {
+    /// Its rows of `results.csv`: the buoy's (with the ratios to the
+    /// generic counterpart), then the generic counterpart's in the same
+    /// sea state, if compared.
+    pub(crate) fn csv_rows(&self, rows: &mut CsvRows<'_>) -> Result<(), CsvError> {
+        rows.design(self, &["generic"])?;
+        if let Some(g) = &self.generic {
+            rows.generic(&self.cell, g)?;
+        }
+        Ok(())
+    }
 }

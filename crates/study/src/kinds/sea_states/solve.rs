@@ -16,7 +16,7 @@ use spamd_optimise::sea_state::{
     AdmissibleSeaOptimum, SeaLimits, SeaStateOptimum, SpectralSea,
 };
 
-use super::record::{SeaBody, SeaOptimumFields};
+use super::record::{SeaBody, SeaCell, SeaOptimumFields};
 use super::section::{SeaQuadrature, SeaStudy};
 use crate::engine::{Memo, MemoKey, RunContext};
 use crate::study::Variant;
@@ -317,15 +317,17 @@ pub(crate) fn sea_state_case(
         None => None,
     };
     Ok(SeaBody {
-        sea_state: s,
-        row: i,
-        column: j,
-        hs_m: sea.hs_m[i],
-        period_s: sea.periods_s[j],
-        peak_omega_rad_s: 2.0 * std::f64::consts::PI / p.tp_s,
-        occurrence_probability: sea.diagram.as_ref().map(|d| d.probability[i][j]),
-        tp_s: p.tp_s,
-        te_s: p.tp_s * p.shape.te_over_tp(),
+        cell: SeaCell {
+            sea_state: s,
+            row: i,
+            column: j,
+            hs_m: sea.hs_m[i],
+            period_s: sea.periods_s[j],
+            peak_omega_rad_s: 2.0 * std::f64::consts::PI / p.tp_s,
+            occurrence_probability: sea.diagram.as_ref().map(|d| d.probability[i][j]),
+            tp_s: p.tp_s,
+            te_s: p.tp_s * p.shape.te_over_tp(),
+        },
         power_ratio_vs_generic: generic.as_ref().map(|g| mine.power_w / g.power_w),
         q: generic.as_ref().map(|g| mine.rcw / g.rcw),
         optimum: mine,

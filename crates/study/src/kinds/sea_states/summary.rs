@@ -134,13 +134,16 @@ fn matrices<'a>(
 /// The digest of one variant's sea-state records.
 pub(crate) fn sea_digest(sea: &SeaStudy, records: &[&Record<SeaBody>]) -> SeaDigest {
     let done: Vec<&SeaBody> = records.iter().filter_map(|r| r.body()).collect();
-    let mine = matrices(sea, done.iter().map(|b| (b.row, b.column, &b.optimum)));
+    let mine = matrices(
+        sea,
+        done.iter().map(|b| (b.cell.row, b.cell.column, &b.optimum)),
+    );
     let has_generic = done.iter().any(|b| b.generic.is_some());
     let generic = has_generic.then(|| {
         matrices(
             sea,
             done.iter()
-                .filter_map(|b| Some((b.row, b.column, b.generic.as_ref()?))),
+                .filter_map(|b| Some((b.cell.row, b.cell.column, b.generic.as_ref()?))),
         )
     });
     let ratio = match (&mine.annual, generic.as_ref().and_then(|g| g.annual)) {

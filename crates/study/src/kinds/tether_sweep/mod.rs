@@ -100,6 +100,17 @@ impl Kind for TetherSweep {
     type Summary = TetherSummary;
     type Shared = GenericMemo;
 
+    fn csv_case_columns() -> Vec<&'static str> {
+        vec!["omega_rad_s", "tether_length_m"]
+    }
+
+    fn csv_rows(
+        body: &OptimumBody,
+        rows: &mut crate::engine::csv::CsvRows<'_>,
+    ) -> Result<(), crate::engine::csv::CsvError> {
+        body.csv_rows(rows)
+    }
+
     fn layout(_cx: &Ctx, wire: &Self::Wire) -> Result<Layout, StudyError> {
         Ok(Layout::comparing(wire.compare_generic))
     }

@@ -60,6 +60,10 @@ impl Kind for TimeDomainCheck {
     /// (sampling costs about 1100 solves of the source).
     type Shared = HashMap<GeometryKey, TimeDomainModel>;
 
+    fn csv_case_columns() -> Vec<&'static str> {
+        vec!["omega_rad_s", "design", "wave_amplitude_m"]
+    }
+
     fn schema_rules() -> serde_json::Value {
         // Either "design": "optimum" or a non-empty list of designs.
         serde_json::json!([

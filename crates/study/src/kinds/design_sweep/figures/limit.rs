@@ -347,7 +347,10 @@ pub(super) fn energy(
         }
         let mut m: Vec<Vec<Option<f64>>> = vec![vec![None; sea.periods_s.len()]; sea.hs_m.len()];
         for b in &bodies {
-            if let Some(c) = m.get_mut(b.row).and_then(|row| row.get_mut(b.column)) {
+            if let Some(c) = m
+                .get_mut(b.cell.row)
+                .and_then(|row| row.get_mut(b.cell.column))
+            {
                 *c = Some(b.optimum.unconstrained_power_w.unwrap_or(b.optimum.power_w));
             }
         }

@@ -17,5 +17,6 @@ mod robust;
 mod run_output;
 mod schema;
 mod seas;
+mod spectrum_files;
 mod study;
 mod time_domain;

@@ -38,11 +38,9 @@ def heave_bound_w() -> float:
     return abs(x3) ** 2 * AMPLITUDE_M**2 / (8.0 * row["damping_heave_n_s_m"])
 
 
-def test_xval_cli_wecopttool_heave_optimal_control_reaches_the_heave_bound():
-    ds = spamd.hydro(
-        radius_m=RADIUS_M, centre_depth_m=CENTRE_M, water_depth_m=DEPTH_M, omega_rad_s=[OMEGA_RAD_S * (i + 1) for i in range(NFREQ)],
-        rho_kg_m3=RHO, g_m_s2=G,
-    )
+def wecopttool_heave_optimum_w(ds) -> float:
+    """WecOptTool's optimal heave power for the dataset `ds` (Capytaine's
+    layout, NFREQ harmonics of OMEGA_RAD_S) in the regular wave."""
     heave = ds.sel(radiating_dof=["Heave"], influenced_dof=["Heave"])
     bem = wot.change_bem_convention(heave.copy())
     # The structure's mass and stiffness do not change the bound (a reactive
@@ -59,8 +57,37 @@ def test_xval_cli_wecopttool_heave_optimal_control_reaches_the_heave_bound():
     wec = wot.WEC.from_bem(bem, f_add={"PTO": pto.force_on_wec}, min_damping=None)
     waves = wot.waves.regular_wave(f1, nfreq, freq=f1, amplitude=AMPLITUDE_M, phase=0.0)
     result = wec.solve(waves, pto.mechanical_average_power, nstate_opt=2 * nfreq)[0]
-    absorbed_w = -float(result.fun)
+    return -float(result.fun)
+
+
+def test_xval_cli_wecopttool_heave_optimal_control_reaches_the_heave_bound():
+    ds = spamd.hydro(
+        radius_m=RADIUS_M, centre_depth_m=CENTRE_M, water_depth_m=DEPTH_M, omega_rad_s=[OMEGA_RAD_S * (i + 1) for i in range(NFREQ)],
+        rho_kg_m3=RHO, g_m_s2=G,
+    )
+    absorbed_w = wecopttool_heave_optimum_w(ds)
     bound_w = heave_bound_w()
     assert math.isclose(absorbed_w, bound_w, rel_tol=1e-6), (absorbed_w, bound_w)
     # The number a previous engineer measured WecOptTool reproducing (regress).
     assert math.isclose(bound_w, 23_368.46, rel_tol=1e-6)
+
+
+def test_xval_cli_netcdf_file_through_wecopttools_reader_reaches_the_heave_bound(tmp_path):
+    """`spamd hydro --netcdf` read back by WecOptTool's own reader
+    (wot.read_netcdf: xarray plus Capytaine's merge of complex values), as
+    a user would load a Capytaine file, then the same optimum."""
+    import subprocess
+
+    from conftest import spamd_binary
+
+    path = tmp_path / "spamd.nc"
+    omegas = ",".join(str(OMEGA_RAD_S * (i + 1)) for i in range(NFREQ))
+    subprocess.run(
+        [str(spamd_binary()), "hydro", "--radius", str(RADIUS_M), "--centre-depth", str(CENTRE_M),
+         "--water-depth", str(DEPTH_M), "--omega", omegas, "--netcdf", str(path)],
+        check=True, capture_output=True,
+    )
+    ds = wot.read_netcdf(str(path))
+    assert ds["added_mass"].dtype.kind == "f" and ds["excitation_force"].dtype.kind == "c"
+    absorbed_w = wecopttool_heave_optimum_w(ds)
+    assert math.isclose(absorbed_w, heave_bound_w(), rel_tol=1e-6), absorbed_w

@@ -333,6 +333,35 @@ impl TableSpectrum {
         sum
     }
 
+    /// The spectral moment m_{-1} = integral of S / omega, m^2 s/rad,
+    /// exact for the piecewise-linear S (on a segment S = a + b omega
+    /// integrates to a ln(w1 / w0) + b (w1 - w0)); infinite when the table
+    /// starts at omega = 0 with S > 0 there.
+    pub fn inverse_moment_m2_s_rad(&self) -> f64 {
+        let (w, s) = (&self.omega_rad_s, &self.density_m2_s_rad);
+        let mut sum = 0.0;
+        for i in 1..w.len() {
+            let b = (s[i] - s[i - 1]) / (w[i] - w[i - 1]);
+            let a = s[i - 1] - b * w[i - 1];
+            let log = if w[i - 1] > 0.0 {
+                a * (w[i] / w[i - 1]).ln()
+            } else if a == 0.0 {
+                // S = b omega from the origin: S / omega = b, no log term.
+                0.0
+            } else {
+                f64::INFINITY
+            };
+            sum += log + b * (w[i] - w[i - 1]);
+        }
+        sum
+    }
+
+    /// Energy period Te = 2 pi m_{-1} / m0, s (infinite as
+    /// [`TableSpectrum::inverse_moment_m2_s_rad`] is).
+    pub fn energy_period_s(&self) -> f64 {
+        2.0 * std::f64::consts::PI * self.inverse_moment_m2_s_rad() / self.variance_m2()
+    }
+
     /// Frequency of the largest tabulated density, rad/s.
     pub fn peak_rad_s(&self) -> f64 {
         let i = (0..self.density_m2_s_rad.len())

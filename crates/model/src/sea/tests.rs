@@ -145,6 +145,37 @@ fn analytic_table_spectrum_interpolates_and_integrates() {
     assert!(TableSpectrum::new(vec![0.5, 1.0], vec![-1.0, 1.0]).is_err());
 }
 
+#[test]
+fn analytic_table_inverse_moment_is_exact_for_the_piecewise_linear_s() {
+    // S = 0 -> 2 on [0.5, 1], 2 -> 1 on [1, 1.5]: per segment S = a + b w,
+    // integral of S / w = a ln(w1 / w0) + b (w1 - w0).
+    let t = TableSpectrum::new(vec![0.5, 1.0, 1.5], vec![0.0, 2.0, 1.0]).unwrap();
+    let want = (-2.0 * 2.0_f64.ln() + 4.0 * 0.5) + (4.0 * 1.5_f64.ln() - 2.0 * 0.5);
+    assert!((t.inverse_moment_m2_s_rad() - want).abs() < 1e-14);
+    let te = 2.0 * std::f64::consts::PI * want / 1.25;
+    assert!((t.energy_period_s() - te).abs() < 1e-13);
+    // From omega = 0: S = b omega integrates without a log; S(0) > 0 diverges.
+    let origin = TableSpectrum::new(vec![0.0, 1.0], vec![0.0, 2.0]).unwrap();
+    assert!((origin.inverse_moment_m2_s_rad() - 2.0).abs() < 1e-15);
+    let diverging = TableSpectrum::new(vec![0.0, 1.0], vec![1.0, 2.0]).unwrap();
+    assert!(diverging.energy_period_s().is_infinite());
+    // A fine tabulation of a JONSWAP spectrum gives its Te (to 20 rad/s:
+    // the omega^-5 tail beyond holds 1.2e-6 of m0).
+    let j = jonswap(2.0, 10.0, 3.3);
+    let w: Vec<f64> = (1..=20_000).map(|i| 0.001 * i as f64).collect();
+    let s: Vec<f64> = w.iter().map(|&w| j.density_m2_s_rad(w)).collect();
+    let table = TableSpectrum::new(w, s).unwrap();
+    let Spectrum::Parametric(p) = &j else {
+        unreachable!()
+    };
+    let te = p.tp_s * p.shape.te_over_tp();
+    assert!(
+        (table.energy_period_s() / te - 1.0).abs() < 1e-4,
+        "{}",
+        table.energy_period_s()
+    );
+}
+
 /// A single-bin sea of variance m0 at omega0: a triangle table of base
 /// `width` and one bin of that width centred on the apex.
 fn single_bin(omega0: f64, hs: f64) -> (DiscreteSea, f64) {

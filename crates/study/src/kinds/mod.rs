@@ -140,8 +140,10 @@ impl Visitor for Validate<'_> {
         )
         .map_err(|e| name_owner(e, c.kind))?;
         let layout = K::layout(self.cx, &wire)?;
-        let common = crate::study::common(self.cx, c, &layout)?;
+        let mut common = crate::study::common(self.cx, c, &layout)?;
         let section = K::validate(self.cx, &wire, &common)?;
+        // The kind's own input files (a sea-state study's spectrum tables).
+        common.inputs = self.cx.inputs_read();
         let per_variant = section.items_per_variant(&common);
         let max_per_variant = crate::study::validate::MAX_CASES_PER_VARIANT;
         if per_variant > max_per_variant {

@@ -40,7 +40,7 @@ pub fn buoy_label(object: &Map<String, Value>) -> String {
 /// `centre_depth_m` (the centre) or `submergence_m` (the top of the
 /// sphere, as studies give it: the centre is then submergence + radius), in
 /// `water_depth`. Errors name `submergence_m` or `centre_depth_m`; the
-/// geometry itself is checked by [`SphereGeometry::validate`] when solved.
+/// geometry itself is checked by [`spamd_model::SphereGeometry::validate`] when solved.
 pub fn sphere_geometry(
     radius_m: f64,
     centre_depth_m: Option<f64>,

@@ -8,9 +8,14 @@
 use std::cell::RefCell;
 use std::path::{Path, PathBuf};
 
+use super::common::InputFile;
 use crate::engine::output::INPUTS_DIR;
 use crate::error::{JsonPath, StudyError};
 use crate::file::locate;
+
+/// Largest input file (WAMIT, NetCDF, spectrum table) a study may read,
+/// bytes.
+pub const MAX_INPUT_BYTES: u64 = 64 * 1024 * 1024;
 
 /// The raw file, for locating errors.
 pub(crate) struct Ctx<'a> {
@@ -19,6 +24,8 @@ pub(crate) struct Ctx<'a> {
     pub(super) inputs: InputBase,
     /// Errors recorded so far, in the order found.
     errors: RefCell<Vec<StudyError>>,
+    /// The input files read so far, in the order read (a run keeps a copy).
+    read: RefCell<Vec<InputFile>>,
 }
 
 /// Where the input files a study names (WAMIT files) are read from.
@@ -55,6 +62,7 @@ impl<'a> Ctx<'a> {
             file,
             inputs: InputBase::StudyFolder(folder),
             errors: RefCell::default(),
+            read: RefCell::default(),
         }
     }
 
@@ -66,6 +74,7 @@ impl<'a> Ctx<'a> {
             file,
             inputs: InputBase::RunFolder(dir.to_path_buf()),
             errors: RefCell::default(),
+            read: RefCell::default(),
         }
     }
 
@@ -77,6 +86,59 @@ impl<'a> Ctx<'a> {
     /// The file name used in errors.
     pub fn file(&self) -> &'a str {
         self.file
+    }
+
+    /// Reads the input file `written` (relative to the study's folder, or
+    /// the run folder's copy) named at `at`, up to [`MAX_INPUT_BYTES`], and
+    /// lists it among the files read (a run keeps a copy under its file
+    /// name, so two different files may not share one).
+    pub fn read_input(&self, at: &JsonPath, written: &str) -> Result<Vec<u8>, StudyError> {
+        use std::io::Read as _;
+        let file = self.inputs.resolve(written);
+        let shown = format!("\"{written}\"");
+        let unreadable = |e: String| {
+            self.err(
+                at,
+                &shown,
+                format!("cannot be read as {} ({e})", file.display()),
+            )
+        };
+        let mut bytes = Vec::new();
+        std::fs::File::open(&file)
+            .and_then(|f| f.take(MAX_INPUT_BYTES + 1).read_to_end(&mut bytes))
+            .map_err(|e| unreadable(e.to_string()))?;
+        if bytes.len() as u64 > MAX_INPUT_BYTES {
+            return Err(unreadable(format!("larger than {MAX_INPUT_BYTES} bytes")));
+        }
+        let name = Path::new(written)
+            .file_name()
+            .map(|n| n.to_string_lossy().into_owned())
+            .unwrap_or_default();
+        let sha256 = crate::engine::output::sha256_hex(&bytes);
+        let mut read = self.read.borrow_mut();
+        match read.iter().find(|i| i.name == name) {
+            Some(same) if same.sha256 == sha256 => {}
+            Some(_) => {
+                return Err(self.err(
+                    at,
+                    &shown,
+                    format!(
+                        "another input file of the study is also named '{name}' with other content: each input needs a file name of its own (a run keeps them all in its inputs/ folder)"
+                    ),
+                ))
+            }
+            None => read.push(InputFile {
+                name,
+                sha256,
+                bytes: bytes.as_slice().into(),
+            }),
+        }
+        Ok(bytes)
+    }
+
+    /// The input files read so far, in the order read.
+    pub fn inputs_read(&self) -> Vec<InputFile> {
+        self.read.borrow().clone()
     }
 
     /// The error for `value` at `path` breaking `rule`.

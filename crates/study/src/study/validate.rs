@@ -15,7 +15,7 @@ use spamd_model::hydro::wamit::read_wamit;
 use spamd_model::HydroTable;
 
 use super::common::{
-    point_text, Common, GridPoint, Infeasibility, InfeasibleVariant, InputFile, Layout, Variant,
+    point_text, Common, GridPoint, Infeasibility, InfeasibleVariant, Layout, Variant,
 };
 pub(crate) use super::ctx::{root, Ctx};
 use super::design_rules::{buoy_rule, Built};
@@ -148,11 +148,11 @@ pub(crate) fn common(cx: &Ctx, w: &CommonFile, layout: &Layout) -> Result<Common
             "no point of the grid is a feasible design",
         ));
     }
-    let (hydro, inputs) = hydro_choice(cx, &w.hydro, &variants)?;
+    let hydro = hydro_choice(cx, &w.hydro, &variants)?;
     cx.ok(check_covers(&hydro, cx, &variants, &frequencies_rad_s));
     Ok(Common {
         name: w.name.clone(),
-        inputs,
+        inputs: cx.inputs_read(),
         variants,
         infeasible,
         frequencies_rad_s,
@@ -614,14 +614,10 @@ pub(crate) fn designs(
     Ok(out)
 }
 
-/// Validates the `hydro` section (reading the files of a `wamit` source,
-/// which must describe the one sphere every variant has) and lists the
-/// input files it read.
-fn hydro_choice(
-    cx: &Ctx,
-    w: &HydroWire,
-    variants: &[Variant],
-) -> Result<(HydroChoice, Vec<InputFile>), StudyError> {
+/// Validates the `hydro` section (reading the files of a `wamit` or
+/// `capytaine` source, which must describe the one sphere every variant
+/// has; the context lists the files read).
+fn hydro_choice(cx: &Ctx, w: &HydroWire, variants: &[Variant]) -> Result<HydroChoice, StudyError> {
     let tol = w.rel_tol;
     if !(tol.is_finite() && tol > 0.0 && tol < 1e-2) {
         return Err(cx.err(
@@ -645,7 +641,6 @@ fn hydro_choice(
             "only the \"capytaine\" source takes a capytaine file",
         ));
     }
-    let mut inputs = Vec::new();
     let source = match w.source {
         HydroSourceWire::Multipole => Source::Multipole { rel_tol: tol },
         HydroSourceWire::PaperPanel => Source::PaperPanel,
@@ -665,9 +660,9 @@ fn hydro_choice(
                     "must have a file name of its own (the run keeps both in its inputs/ folder)",
                 ));
             }
-            let text = |key: &str, written: &str, inputs: &mut Vec<InputFile>| {
+            let text = |key: &str, written: &str| {
                 let at = path.key("wamit").key(key);
-                let bytes = read_input(cx, &at, written, inputs)?;
+                let bytes = cx.read_input(&at, written)?;
                 String::from_utf8(bytes).map_err(|e| {
                     cx.err(
                         &at,
@@ -676,8 +671,8 @@ fn hydro_choice(
                     )
                 })
             };
-            let dot1 = text("dot1", &files.dot1, &mut inputs)?;
-            let dot3 = text("dot3", &files.dot3, &mut inputs)?;
+            let dot1 = text("dot1", &files.dot1)?;
+            let dot3 = text("dot3", &files.dot3)?;
             let depth = first.spec.water_depth;
             let table = read_wamit(&dot1, &dot3, &first.env, depth)
                 .and_then(|rows| HydroTable::new(rows, first.env.g_m_s2, depth))
@@ -698,7 +693,7 @@ fn hydro_choice(
             };
             let first = one_sphere(cx, &path, "capytaine", variants)?;
             let at = path.key("capytaine");
-            let bytes = read_input(cx, &at, written, &mut inputs)?;
+            let bytes = cx.read_input(&at, written)?;
             let shown = format!("\"{written}\"");
             let dataset = crate::hydro::read_netcdf(&bytes, Path::new(written))
                 .map_err(|e| cx.err(&at, &shown, format!("cannot be read as NetCDF ({e})")))?;
@@ -713,7 +708,7 @@ fn hydro_choice(
             }
         }
     };
-    Ok((HydroChoice { source }, inputs))
+    Ok(HydroChoice { source })
 }
 
 /// The one buoy of a study whose coefficients come from files: files
@@ -740,45 +735,6 @@ fn one_sphere<'v>(
     }
     Ok(first)
 }
-
-/// Reads the input file `written` (relative to the study's folder) named
-/// at `at`, up to [`MAX_INPUT_BYTES`], and lists it among `inputs` (a run
-/// keeps a copy).
-fn read_input(
-    cx: &Ctx,
-    at: &JsonPath,
-    written: &str,
-    inputs: &mut Vec<InputFile>,
-) -> Result<Vec<u8>, StudyError> {
-    use std::io::Read as _;
-    let file = cx.inputs.resolve(written);
-    let unreadable = |e: String| {
-        cx.err(
-            at,
-            format!("\"{written}\""),
-            format!("cannot be read as {} ({e})", file.display()),
-        )
-    };
-    let mut bytes = Vec::new();
-    std::fs::File::open(&file)
-        .and_then(|f| f.take(MAX_INPUT_BYTES + 1).read_to_end(&mut bytes))
-        .map_err(|e| unreadable(e.to_string()))?;
-    if bytes.len() as u64 > MAX_INPUT_BYTES {
-        return Err(unreadable(format!("larger than {MAX_INPUT_BYTES} bytes")));
-    }
-    inputs.push(InputFile {
-        name: Path::new(written)
-            .file_name()
-            .map(|n| n.to_string_lossy().into_owned())
-            .unwrap_or_default(),
-        sha256: crate::engine::output::sha256_hex(&bytes),
-        bytes: bytes.as_slice().into(),
-    });
-    Ok(bytes)
-}
-
-/// Largest input file (WAMIT, NetCDF) a study may read, bytes.
-pub const MAX_INPUT_BYTES: u64 = 64 * 1024 * 1024;
 
 /// Refuses files (at `path`) of another sphere than the buoys': their heave added
 /// mass and damping at mid-range must be within 10 % of the multipole

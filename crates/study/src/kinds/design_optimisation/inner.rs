@@ -217,7 +217,7 @@ fn measures(site: &Site, settings: &[Setting], all_operated: bool) -> Result<Mea
                 .diagram
                 .as_ref()
                 .ok_or("internal: a site without an occurrence table")?;
-            let mut matrix = vec![vec![Some(0.0); sea.periods_s.len()]; sea.hs_m.len()];
+            let mut matrix = vec![vec![Some(0.0); sea.columns()]; sea.rows()];
             for s in settings {
                 if let Some(k) = s.sea_state {
                     let (i, j) = sea.cell(k);

@@ -169,13 +169,17 @@ impl Kind for DesignSweep {
             Objective::AnnualEnergy(sea) => (0..sea.count())
                 .map(|s| {
                     let (i, j) = sea.cell(s);
-                    one(vec![
+                    let mut columns = vec![
                         ("sea_state", s.into()),
                         ("row", i.into()),
                         ("column", j.into()),
-                        ("hs_m", sea.hs_m[i].into()),
-                        ("period_s", sea.periods_s[j].into()),
-                    ])
+                    ];
+                    if let Ok(f) = sea.facts(s) {
+                        columns.extend(f.spectrum.map(|n| ("spectrum", n.into())));
+                        columns.push(("hs_m", f.hs_m.into()));
+                        columns.push(("period_s", f.period_s.into()));
+                    }
+                    one(columns)
                 })
                 .collect(),
         }

@@ -1,5 +1,6 @@
 //! `sea_states`: K, B and L optimised per irregular sea state of an
-//! (Hs, T) grid of parametric spectra (docs/SPEC.md section 10), for each
+//! (Hs, T) grid of parametric spectra or of spectra read from table files
+//! (docs/SPEC.md section 10), for each
 //! buoy and its generic counterpart; power matrix, annual energy at the
 //! site's occurrence table and capacity factor. The same per-sea-state
 //! optimum serves `design_sweep` with the annual-energy objective.
@@ -8,6 +9,7 @@ pub(crate) mod figures;
 mod record;
 mod section;
 mod solve;
+mod spectrum_file;
 mod summary;
 mod validate;
 pub(crate) mod wire;

@@ -165,11 +165,14 @@ pub(crate) struct SeaCell {
     pub sea_state: usize,
     /// Row (Hs index).
     pub row: usize,
-    /// Column (period index).
+    /// Column (period index; the file's index for spectrum files).
     pub column: usize,
-    /// Significant wave height, m.
+    /// The spectrum file's label (spectrum files only).
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub spectrum: Option<String>,
+    /// Significant wave height, m (4 sqrt(m0) for a spectrum file).
     pub hs_m: f64,
-    /// The grid's period (Tp or Te), s.
+    /// The grid's period (Tp or Te), s; a spectrum file's Tp.
     pub period_s: f64,
     /// Peak frequency 2 pi / Tp, rad/s.
     pub peak_omega_rad_s: f64,
@@ -204,10 +207,11 @@ pub(crate) struct SeaBody {
 
 /// The columns of `results.csv` that say which sea state a row is, in
 /// order (a design sweep of annual energy shares them).
-pub(crate) const SEA_CASE_COLUMNS: [&str; 9] = [
+pub(crate) const SEA_CASE_COLUMNS: [&str; 10] = [
     "sea_state",
     "row",
     "column",
+    "spectrum",
     "hs_m",
     "period_s",
     "tp_s",

@@ -141,7 +141,7 @@ pub(crate) fn sea_state_optimum(
     v: &Variant,
     s: usize,
 ) -> Result<AdmissibleSeaOptimum, String> {
-    let spectrum = Spectrum::Parametric(sea.spectrum(s).map_err(|e| e.to_string())?);
+    let spectrum = sea.spectrum(s).map_err(|e| e.to_string())?;
     let source = run.hydro.source(&v.buoy).map_err(|e| e.to_string())?;
     found(run, sea, v, &v.buoy, s, &spectrum, source.as_ref()).map(|f| f.optimum)
 }
@@ -155,7 +155,7 @@ fn solve(
     buoy: &Buoy,
     s: usize,
 ) -> Result<SeaOptimumFields, String> {
-    let spectrum = Spectrum::Parametric(sea.spectrum(s).map_err(|e| e.to_string())?);
+    let spectrum = sea.spectrum(s).map_err(|e| e.to_string())?;
     let source: std::sync::Arc<dyn HydroSource> =
         run.hydro.source(buoy).map_err(|e| e.to_string())?;
     let range = run.common.hydro.range_rad_s();
@@ -307,8 +307,8 @@ pub(crate) fn sea_state_case(
     v: &Variant,
     s: usize,
 ) -> Result<SeaBody, String> {
-    let (i, j) = sea.cell(s);
-    let p = sea.spectrum(s).map_err(|e| e.to_string())?;
+    let f = sea.facts(s).map_err(|e| e.to_string())?;
+    let (i, j) = f.cell;
     let mine = solve(run, sea, v, &v.buoy, s)?;
     let generic = match &v.generic {
         Some(g) => Some(generics.get(generic_key(run, v, g, s), || {
@@ -321,12 +321,13 @@ pub(crate) fn sea_state_case(
             sea_state: s,
             row: i,
             column: j,
-            hs_m: sea.hs_m[i],
-            period_s: sea.periods_s[j],
-            peak_omega_rad_s: 2.0 * std::f64::consts::PI / p.tp_s,
+            spectrum: f.spectrum,
+            hs_m: f.hs_m,
+            period_s: f.period_s,
+            peak_omega_rad_s: 2.0 * std::f64::consts::PI / f.tp_s,
             occurrence_probability: sea.diagram.as_ref().map(|d| d.probability[i][j]),
-            tp_s: p.tp_s,
-            te_s: p.tp_s * p.shape.te_over_tp(),
+            tp_s: f.tp_s,
+            te_s: f.te_s,
         },
         power_ratio_vs_generic: generic.as_ref().map(|g| mine.power_w / g.power_w),
         q: generic.as_ref().map(|g| mine.rcw / g.rcw),

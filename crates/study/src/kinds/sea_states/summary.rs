@@ -12,7 +12,7 @@ use spamd_model::DragStatus;
 use spamd_optimise::passive::Status;
 
 use super::record::{SeaBody, SeaOptimumFields};
-use super::section::SeaStudy;
+use super::section::{SeaSet, SeaStudy};
 use crate::engine::summary::VariantSummary;
 use crate::engine::table::{header_label, kw, Cell, SummaryTable};
 use crate::engine::Record;
@@ -70,12 +70,15 @@ pub(crate) struct Matrices {
 /// One variant's digest.
 #[derive(Debug, Clone, Serialize)]
 pub(crate) struct SeaDigest {
-    /// Rows: Hs, m.
+    /// Rows: Hs, m (empty for spectrum files).
     pub hs_m: Vec<f64>,
-    /// Columns: periods, s.
+    /// Columns: periods, s (empty for spectrum files).
     pub periods_s: Vec<f64>,
     /// Whether the periods are Tp or Te.
     pub period: PeriodKind,
+    /// The spectrum files' labels, the matrices' columns (one row).
+    #[serde(skip_serializing_if = "Vec::is_empty")]
+    pub spectra: Vec<String>,
     /// Rated power, W.
     pub rated_power_w: Option<f64>,
     /// The buoy's matrices.
@@ -96,7 +99,7 @@ fn matrices<'a>(
     cells: impl Iterator<Item = (usize, usize, &'a SeaOptimumFields)> + Clone,
 ) -> Matrices {
     let m = |get: fn(&SeaOptimumFields) -> f64| {
-        let mut out: Matrix = vec![vec![None; sea.periods_s.len()]; sea.hs_m.len()];
+        let mut out: Matrix = vec![vec![None; sea.columns()]; sea.rows()];
         for (i, j, o) in cells.clone() {
             if let Some(c) = out.get_mut(i).and_then(|row| row.get_mut(j)) {
                 *c = Some(get(o));
@@ -150,10 +153,18 @@ pub(crate) fn sea_digest(sea: &SeaStudy, records: &[&Record<SeaBody>]) -> SeaDig
         (Some(a), Some(b)) if has_generic => Some(a.annual_energy_mwh / b.annual_energy_mwh),
         _ => None,
     };
+    let (hs_m, periods_s, period) = sea
+        .axes()
+        .map(|(h, p, k)| (h.to_vec(), p.to_vec(), k))
+        .unwrap_or((Vec::new(), Vec::new(), PeriodKind::Peak));
     SeaDigest {
-        hs_m: sea.hs_m.clone(),
-        periods_s: sea.periods_s.clone(),
-        period: sea.period,
+        hs_m,
+        periods_s,
+        period,
+        spectra: match &sea.set {
+            SeaSet::Files(files) => files.iter().map(|f| f.name.clone()).collect(),
+            SeaSet::Grid { .. } => Vec::new(),
+        },
         rated_power_w: sea.rated_power_w,
         matrices: mine,
         generic,

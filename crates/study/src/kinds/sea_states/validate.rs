@@ -3,13 +3,14 @@
 use spamd_model::sea::ScatterDiagram;
 use spamd_model::sea::{
     FrequencyGrid, Normalisation, PeriodKind, QuadratureGrid, SeaDragModel, SeaDragSettings,
-    SpectralQuadrature, Spectrum, SpectrumShape,
+    SpectralQuadrature, SpectrumShape,
 };
 
-use super::section::{SeaQuadrature, SeaStudy};
+use super::section::{SeaQuadrature, SeaSet, SeaStudy, SpectrumFile};
+use super::spectrum_file::read_spectrum;
 use super::wire::{
     OccurrenceUnitWire, PeriodWire, QuadratureWire, SeaDragWire, SeaStatesWire, SpectrumWire,
-    MAX_OCCURRENCE,
+    DEFAULT_GAMMA, MAX_OCCURRENCE,
 };
 use crate::error::{JsonPath, StudyError};
 use crate::file::ValuesWire;
@@ -103,6 +104,113 @@ fn occurrence_note(unit: OccurrenceUnitWire, table: &[Vec<f64>]) -> Option<Strin
     })
 }
 
+/// Most spectrum files a study may read.
+const MAX_SPECTRUM_FILES: usize = 10_000;
+
+/// The sea states of a `sea_states` section: its (Hs, T) grid or its
+/// spectrum files (read and checked here), not both.
+fn sea_set(cx: &Ctx, s: &SeaStatesWire) -> Result<SeaSet, StudyError> {
+    let path = root().key("sea_states");
+    let Some(files) = &s.spectrum_files else {
+        let shape = match s.spectrum.unwrap_or_default() {
+            SpectrumWire::PiersonMoskowitz => SpectrumShape::PiersonMoskowitz,
+            SpectrumWire::Jonswap => {
+                let g = s.gamma.unwrap_or(DEFAULT_GAMMA);
+                if !(g.is_finite() && (1.0..=1e4).contains(&g)) {
+                    cx.report(cx.err(&path.key("gamma"), g, "must be finite and in [1, 1e4]"));
+                }
+                SpectrumShape::Jonswap { gamma: g }
+            }
+        };
+        let positive = |key: &str, v: &Option<ValuesWire>| {
+            let at = path.key(key);
+            let Some(v) = v else {
+                cx.report(cx.err(
+                    &path,
+                    format!("no {key}"),
+                    "sea states are an (Hs, T) grid (hs_m and periods_s) or a list of spectrum_files",
+                ));
+                return Vec::new();
+            };
+            let all = cx.ok(values(cx, &at, v)).unwrap_or_default();
+            for (i, &x) in all.iter().enumerate() {
+                cx.ok(cx.positive(&element(&at, v, i), x));
+            }
+            all
+        };
+        let hs_m = positive("hs_m", &s.hs_m);
+        let periods_s = positive("periods_s", &s.periods_s);
+        if hs_m.len() * periods_s.len() > 100_000 {
+            return Err(cx.err(
+                &path,
+                hs_m.len() * periods_s.len(),
+                "the (Hs, T) grid must have <= 100000 sea states",
+            ));
+        }
+        return Ok(SeaSet::Grid {
+            shape,
+            period: match s.period.unwrap_or_default() {
+                PeriodWire::Peak => PeriodKind::Peak,
+                PeriodWire::Energy => PeriodKind::Energy,
+            },
+            hs_m,
+            periods_s,
+        });
+    };
+    let at = path.key("spectrum_files");
+    for (key, given) in [
+        ("hs_m", s.hs_m.is_some()),
+        ("periods_s", s.periods_s.is_some()),
+        ("spectrum", s.spectrum.is_some()),
+        ("gamma", s.gamma.is_some()),
+        ("period", s.period.is_some()),
+    ] {
+        if given {
+            cx.report(cx.err(
+                &path.key(key),
+                key,
+                "describes an (Hs, T) grid of parametric spectra: leave it out with spectrum_files, whose tables are the sea states",
+            ));
+        }
+    }
+    if files.is_empty() || files.len() > MAX_SPECTRUM_FILES {
+        return Err(cx.err(
+            &at,
+            format!("{} files", files.len()),
+            format!("needs 1 to {MAX_SPECTRUM_FILES} spectrum files"),
+        ));
+    }
+    let mut names = std::collections::HashSet::new();
+    let read = files.iter().enumerate().map(|(i, f)| {
+        let file_at = at.index(i).key("file");
+        let name = f.name.clone().unwrap_or_else(|| {
+            std::path::Path::new(&f.file)
+                .file_stem()
+                .map(|n| n.to_string_lossy().into_owned())
+                .unwrap_or_else(|| f.file.clone())
+        });
+        if !names.insert(name.clone()) {
+            return Err(cx.err(
+                &at.index(i),
+                format!("\"{name}\""),
+                "labels sea states: each spectrum file needs a name of its own (set \"name\")",
+            ));
+        }
+        let bytes = cx.read_input(&file_at, &f.file)?;
+        let shown = format!("\"{}\"", f.file);
+        let text = String::from_utf8(bytes)
+            .map_err(|e| cx.err(&file_at, &shown, format!("is not a text file ({e})")))?;
+        let spectrum = read_spectrum(&text, f.frequency_unit, f.density_unit)
+            .map_err(|e| cx.err(&file_at, &shown, e))?;
+        Ok(SpectrumFile { name, spectrum })
+    });
+    // Every file's fault is reported; a set with one is not used.
+    let mark = cx.mark();
+    let files: Vec<SpectrumFile> = read.filter_map(|r| cx.ok(r)).collect();
+    cx.since(mark)?;
+    Ok(SeaSet::Files(files))
+}
+
 /// Validates a `sea_states` section; `require_occurrence` for objectives
 /// that need the annual energy. `frequencies_rad_s` are the component
 /// centres (study_frequencies quadrature only), `drag_tol` the drag
@@ -125,54 +233,38 @@ pub(crate) fn sea_study(
             "an annual_energy objective needs sea_states.occurrence",
         ));
     }
-    let shape = match s.spectrum {
-        SpectrumWire::PiersonMoskowitz => SpectrumShape::PiersonMoskowitz,
-        SpectrumWire::Jonswap => {
-            let g = s.gamma;
-            if !(g.is_finite() && (1.0..=1e4).contains(&g)) {
-                cx.report(cx.err(&path.key("gamma"), g, "must be finite and in [1, 1e4]"));
-            }
-            SpectrumShape::Jonswap { gamma: g }
-        }
-    };
-    let positive = |key: &str, v: &ValuesWire| {
-        let at = path.key(key);
-        let all = cx.ok(values(cx, &at, v)).unwrap_or_default();
-        for (i, &x) in all.iter().enumerate() {
-            cx.ok(cx.positive(&element(&at, v, i), x));
-        }
-        all
-    };
     let grid_mark = cx.mark();
-    let hs_m = positive("hs_m", &s.hs_m);
-    let periods_s = positive("periods_s", &s.periods_s);
-    // The occurrence table is checked against a valid grid only.
-    let grid_ok = cx.mark() == grid_mark;
-    if hs_m.len() * periods_s.len() > 100_000 {
-        return Err(cx.err(
-            &path,
-            hs_m.len() * periods_s.len(),
-            "the (Hs, T) grid must have <= 100000 sea states",
-        ));
-    }
+    let set = sea_set(cx, s)?;
+    // The occurrence table is checked against a valid set only.
+    let set_ok = cx.mark() == grid_mark;
+    let (rows, columns, what) = match &set {
+        SeaSet::Grid {
+            hs_m, periods_s, ..
+        } => (hs_m.len(), periods_s.len(), ("Hs", "period")),
+        SeaSet::Files(files) => (
+            1,
+            files.len(),
+            ("table (spectrum files are one row)", "spectrum file"),
+        ),
+    };
     let diagram = match &s.occurrence {
         None => None,
-        Some(_) if !grid_ok => None,
+        Some(_) if !set_ok => None,
         Some(o) => {
             let opath = path.key("occurrence").key("table");
-            if o.table.len() != hs_m.len() {
+            if o.table.len() != rows {
                 return Err(cx.err(
                     &opath,
                     format!("{} rows", o.table.len()),
-                    format!("needs one row per Hs ({} rows)", hs_m.len()),
+                    format!("needs one row per {} ({rows} rows)", what.0),
                 ));
             }
             for (i, row) in o.table.iter().enumerate() {
-                if row.len() != periods_s.len() {
+                if row.len() != columns {
                     return Err(cx.err(
                         &opath.index(i),
                         format!("{} columns", row.len()),
-                        format!("needs one column per period ({})", periods_s.len()),
+                        format!("needs one column per {} ({columns})", what.1),
                     ));
                 }
                 for (j, &v) in row.iter().enumerate() {
@@ -188,8 +280,26 @@ pub(crate) fn sea_study(
                     }
                 }
             }
+            // The diagram's axes label its cells; a list of files has one
+            // row, labelled by the files' largest Hs (records carry each
+            // state's own).
+            let (hs_m, periods_s) = match &set {
+                SeaSet::Grid {
+                    hs_m, periods_s, ..
+                } => (hs_m.clone(), periods_s.clone()),
+                SeaSet::Files(files) => (
+                    vec![files
+                        .iter()
+                        .map(|f| 4.0 * f.spectrum.variance_m2().sqrt())
+                        .fold(0.0, f64::max)],
+                    files
+                        .iter()
+                        .map(|f| 2.0 * std::f64::consts::PI / f.spectrum.peak_rad_s())
+                        .collect(),
+                ),
+            };
             Some(
-                ScatterDiagram::new(hs_m.clone(), periods_s.clone(), &o.table)
+                ScatterDiagram::new(hs_m, periods_s, &o.table)
                     .map_err(|e| cx.err(&opath, "table", format!("{e} (all entries are 0)")))?,
             )
         }
@@ -234,13 +344,7 @@ pub(crate) fn sea_study(
         .and_then(|o| occurrence_note(o.unit, &o.table));
     let study = SeaStudy {
         search: spamd_optimise::sea_state::SeaStateSettings::default(),
-        shape,
-        period: match s.period {
-            PeriodWire::Peak => PeriodKind::Peak,
-            PeriodWire::Energy => PeriodKind::Energy,
-        },
-        hs_m,
-        periods_s,
+        set,
         diagram,
         rated_power_w: s.rated_power_w,
         normalisation: if s.normalise_variance {
@@ -262,24 +366,29 @@ pub(crate) fn sea_study(
         design: None,
     };
     for k in 0..study.count() {
-        let (i, j) = study.cell(k);
-        let at = element(&path.key("periods_s"), &s.periods_s, j);
+        let (_, j) = study.cell(k);
+        let at = match (&study.set, &s.periods_s) {
+            (SeaSet::Grid { .. }, Some(p)) => element(&path.key("periods_s"), p, j),
+            _ => path.key("spectrum_files").index(j).key("file"),
+        };
+        let value = match &study.set {
+            SeaSet::Grid { periods_s, .. } => periods_s[j].to_string(),
+            SeaSet::Files(files) => format!("\"{}\"", files[j].name),
+        };
         let checked = match &study.quadrature {
             SeaQuadrature::Bins(_) => study.binned(k).map(|r| r.map(Some)),
-            SeaQuadrature::Converged(q) => Some(study.spectrum(k).and_then(|p| {
-                QuadratureGrid::initial(&Spectrum::Parametric(p), q, hydro_range_rad_s)
-                    .map(|_| None)
-            })),
+            SeaQuadrature::Converged(q) => Some(
+                study
+                    .spectrum(k)
+                    .and_then(|p| QuadratureGrid::initial(&p, q, hydro_range_rad_s).map(|_| None)),
+            ),
         };
         match checked.unwrap_or(Ok(None)) {
             Err(e) => {
                 return Err(cx.err(
                     &at,
-                    study.periods_s[j],
-                    format!(
-                        "sea state Hs = {} m, T = {} s cannot be discretised: {e}",
-                        study.hs_m[i], study.periods_s[j]
-                    ),
+                    value,
+                    format!("{} cannot be discretised: {e}", study.describe(k)),
                 ))
             }
             Ok(None) => {}
@@ -288,10 +397,10 @@ pub(crate) fn sea_study(
                 if ratio < MIN_VARIANCE_RATIO {
                     return Err(cx.err(
                         &at,
-                        study.periods_s[j],
+                        value,
                         format!(
-                            "the component frequencies capture {ratio:.3} of the variance of sea state Hs = {} m, T = {} s; it must capture >= {MIN_VARIANCE_RATIO}: widen frequencies",
-                            study.hs_m[i], study.periods_s[j]
+                            "the component frequencies capture {ratio:.3} of the variance of {}; it must capture >= {MIN_VARIANCE_RATIO}: widen frequencies",
+                            study.describe(k)
                         ),
                     ));
                 }

@@ -17,28 +17,48 @@ use crate::file::{default_true, PtoWire, ValuesWire};
 /// low enough that the table's sum stays finite.
 pub(crate) const MAX_OCCURRENCE: f64 = 1e12;
 
-/// The irregular-sea grid of a `sea_states` study.
+/// The sea states of a `sea_states` study (or a site objective): an (Hs,
+/// T) grid of a parametric spectrum (`hs_m` and `periods_s`), or spectra
+/// read from table files (`spectrum_files`), one sea state each.
 #[derive(Debug, Clone, Serialize, Deserialize, JsonSchema)]
 #[serde(deny_unknown_fields)]
+#[schemars(extend("oneOf" = [
+    { "required": ["hs_m", "periods_s"], "not": { "required": ["spectrum_files"] } },
+    { "required": ["spectrum_files"], "allOf": [
+        { "not": { "required": ["hs_m"] } },
+        { "not": { "required": ["periods_s"] } },
+        { "not": { "required": ["spectrum"] } },
+        { "not": { "required": ["gamma"] } },
+        { "not": { "required": ["period"] } },
+    ] },
+]))]
 pub struct SeaStatesWire {
-    /// Spectrum shape (default jonswap).
-    #[serde(default)]
-    pub spectrum: SpectrumWire,
+    /// Spectrum shape of the grid (default jonswap).
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub spectrum: Option<SpectrumWire>,
     /// JONSWAP peak enhancement factor gamma, in [1, 1e4] (default 3.3;
     /// ignored for pierson_moskowitz).
-    #[serde(default = "default_gamma")]
+    #[serde(default, skip_serializing_if = "Option::is_none")]
     #[schemars(extend("minimum" = 1, "maximum" = 1e4))]
-    pub gamma: f64,
+    pub gamma: Option<f64>,
     /// Whether `periods_s` are peak periods Tp (default) or energy periods Te.
-    #[serde(default)]
-    pub period: PeriodWire,
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub period: Option<PeriodWire>,
     /// Significant wave heights Hs, m (> 0): the rows of the grid.
+    #[serde(default, skip_serializing_if = "Option::is_none")]
     #[schemars(transform = positive_values)]
-    pub hs_m: ValuesWire,
+    pub hs_m: Option<ValuesWire>,
     /// Periods (Tp or Te), s (> 0): the columns of the grid.
+    #[serde(default, skip_serializing_if = "Option::is_none")]
     #[schemars(transform = positive_values)]
-    pub periods_s: ValuesWire,
-    /// Occurrence of each (Hs, T) cell; needed for the annual energy.
+    pub periods_s: Option<ValuesWire>,
+    /// Spectra from table files instead of a grid: one sea state per file,
+    /// in this order (at most 10000).
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    #[schemars(extend("minItems" = 1, "maxItems" = 10000))]
+    pub spectrum_files: Option<Vec<SpectrumFileWire>>,
+    /// Occurrence of each (Hs, T) cell (with spectrum files: one row, one
+    /// column per file); needed for the annual energy.
     #[serde(default)]
     pub occurrence: Option<OccurrenceWire>,
     /// Rated power, W (> 0): each cell's mean power is capped at it for the
@@ -94,8 +114,49 @@ impl Default for QuadratureWire {
     }
 }
 
-fn default_gamma() -> f64 {
-    3.3
+/// JONSWAP's gamma when the file gives none.
+pub(crate) const DEFAULT_GAMMA: f64 = 3.3;
+
+/// A spectrum read from a table file: one sea state.
+#[derive(Debug, Clone, Serialize, Deserialize, JsonSchema)]
+#[serde(deny_unknown_fields)]
+pub struct SpectrumFileWire {
+    /// The table, relative to the study file: text, one (frequency,
+    /// density) pair per line separated by a comma, semicolon, tab or
+    /// spaces (as pandas, MHKiT and wavespectra write a one-column
+    /// spectrum); lines starting with `#` are comments and a first line
+    /// that is not two numbers is a header. Frequencies strictly
+    /// increasing and >= 0, densities >= 0; S is interpolated linearly and
+    /// zero outside the table.
+    pub file: String,
+    /// Unit of the first column.
+    pub frequency_unit: FrequencyUnitWire,
+    /// Unit of the second column.
+    pub density_unit: DensityUnitWire,
+    /// Label of the sea state in records and tables (default: the file
+    /// name without its extension); labels must differ.
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub name: Option<String>,
+}
+
+/// Unit of a spectrum table's frequencies.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Serialize, Deserialize, JsonSchema)]
+#[serde(rename_all = "snake_case")]
+pub enum FrequencyUnitWire {
+    /// Hertz (omega = 2 pi f), as MHKiT and wavespectra write.
+    Hz,
+    /// Radians per second.
+    RadS,
+}
+
+/// Unit of a spectrum table's densities.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Serialize, Deserialize, JsonSchema)]
+#[serde(rename_all = "snake_case")]
+pub enum DensityUnitWire {
+    /// m^2/Hz (S(omega) = S(f) / (2 pi)).
+    M2PerHz,
+    /// m^2 s/rad, i.e. m^2/(rad/s).
+    M2SPerRad,
 }
 
 /// Spectrum shapes.

@@ -338,14 +338,14 @@ pub(super) fn energy(
             .find(|s| s.header.variant == v)
             .and_then(|s| s.digest.matrices.annual.map(|a| a.annual_energy_mwh))
     };
-    let cells = sea.hs_m.len() * sea.periods_s.len();
+    let cells = sea.count();
     let reference = |v: usize| {
         let diagram = sea.diagram.as_ref()?;
         let bodies: Vec<&SeaBody> = variant_bodies(records, v);
         if bodies.len() != cells {
             return None;
         }
-        let mut m: Vec<Vec<Option<f64>>> = vec![vec![None; sea.periods_s.len()]; sea.hs_m.len()];
+        let mut m: Vec<Vec<Option<f64>>> = vec![vec![None; sea.columns()]; sea.rows()];
         for b in &bodies {
             if let Some(c) = m
                 .get_mut(b.cell.row)

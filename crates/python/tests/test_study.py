@@ -99,3 +99,38 @@ def test_regress_ctrl_c_stops_cleanly_and_resumes(tmp_path):
     done = spamd.run_study(study, out=out, resume=True, threads=2, quiet=True)
     assert done.report["reused"] > 0
     assert len(done.records) == 20 * 10 * 30
+
+
+def test_xval_numpy_pandas_spectrum_csv_as_a_sea_state(tmp_path):
+    """A spectrum as MHKiT or wavespectra hand it over (a pandas Series of
+    S in m^2/Hz indexed by frequency in Hz), written with Series.to_csv, is
+    a sea state of a study: its Hs is 4 sqrt(m0) with m0 the trapezoid rule
+    over the table (exact for the linear interpolation spamd uses, so to
+    rounding), and the run gives it a power."""
+    import numpy as np
+    import pandas as pd
+
+    f_hz = np.round(np.arange(0.02, 0.6 + 1e-9, 0.002), 6)
+    hs_m, fp_hz = 2.0, 0.1
+    # Pierson-Moskowitz in Hz.
+    s = 5.0 / 16.0 * hs_m**2 * fp_hz**4 * f_hz**-5 * np.exp(-1.25 * (fp_hz / f_hz) ** 4)
+    series = pd.Series(s, index=pd.Index(f_hz, name="frequency_hz"), name="S_m2_per_hz")
+    csv = tmp_path / "pm.csv"
+    series.to_csv(csv)
+    study = {
+        "schema_version": 1,
+        "name": "pandas-spectrum",
+        "kind": "sea_states",
+        "buoys": [{"preset": "spamd"}],
+        "compare_generic": False,
+        "sea_states": {
+            "spectrum_files": [{"file": str(csv), "frequency_unit": "hz", "density_unit": "m2_per_hz"}],
+        },
+    }
+    results = spamd.run_study(study, out=tmp_path / "out", quiet=True)
+    row = results.frame.iloc[0]
+    m0 = float(np.sum(0.5 * (s[1:] + s[:-1]) * np.diff(f_hz)))
+    assert row["spectrum"] == "pm"
+    assert math.isclose(row["hs_m"], 4.0 * math.sqrt(m0), rel_tol=1e-12), (row["hs_m"], m0)
+    assert math.isclose(row["tp_s"], 1.0 / fp_hz, rel_tol=1e-9)
+    assert row["power_w"] > 0.0

@@ -13,7 +13,9 @@
 //!   lengths (both bounds included) and their midpoints, at each length one
 //!   Newton step over
 //!   (K, B) from the better of the closed-form regular-wave match at the
-//!   component of largest amplitude and the previous length's (K, B); then
+//!   component of largest amplitude and the previous length's (K, B), and
+//!   again from the top of each other mode of a multimodal spectrum
+//!   (`modes.rs`); then
 //!   full (K, B, L) Newton refinements (the search core's damped Newton) from the
 //!   best [`SeaStateSettings::refine_starts`] scan points (local maxima of
 //!   the scan first);
@@ -339,13 +341,30 @@ fn seed(
     problem: &Problem,
     l: f64,
 ) -> (f64, f64, f64) {
-    let i = (0..sea.components.len())
+    seed_at(buoy, hydro, sea, problem, l, primary_component(sea))
+}
+
+/// The component of largest amplitude, where the scan's first seed matches.
+fn primary_component(sea: &DiscreteSea) -> usize {
+    (0..sea.components.len())
         .max_by(|&a, &b| {
             sea.components[a]
                 .amplitude_m
                 .total_cmp(&sea.components[b].amplitude_m)
         })
-        .unwrap_or(0);
+        .unwrap_or(0)
+}
+
+/// The closed-form regular-wave match at component `i` and length `l`:
+/// (K, B, the stiffness scale (m + A33) omega^2).
+fn seed_at(
+    buoy: &Buoy,
+    hydro: &[HydroCoefficients],
+    sea: &DiscreteSea,
+    problem: &Problem,
+    l: f64,
+    i: usize,
+) -> (f64, f64, f64) {
     let h = &hydro[i];
     let w = h.omega_rad_s;
     let k_scale = (buoy.mass_kg + h.added_mass_heave_kg) * w * w;
@@ -517,14 +536,15 @@ pub(crate) fn search<O: Objective>(
         let (_, status, note) = refine_from(tracked, cx, start, 1e3);
         return (status, note);
     }
-    let points = match scan(tracked, cx, refiner) {
-        Scanned::Lengths(points) => points,
+    let (points, seeds) = match scan(tracked, cx, refiner) {
+        Scanned::Lengths { points, seeds } => (points, seeds),
         Scanned::Fixed(status, note) => return (status, note),
     };
-    // Full (K, B, L) refinements from the best scan points.
+    // Full (K, B, L) refinements from the best scan points of each seed.
     let from_scan = |i: usize| refine_from(tracked, cx, points[i], 0.0);
     let order: Vec<usize> = (0..points.len()).collect();
-    match best_refinement(&order, cx.settings.refine_starts, from_scan, |r| r.0) {
+    let starts = cx.settings.refine_starts * seeds;
+    match best_refinement(&order, starts, from_scan, |r| r.0) {
         Some((_, status, note)) => (status, note),
         None => (Status::Converged, None),
     }
@@ -533,8 +553,15 @@ pub(crate) fn search<O: Objective>(
 /// What the scan over L gives.
 pub(crate) enum Scanned {
     /// L is free: the scanned designs and their objectives, in the order
-    /// their refinements should be tried (local maxima of the scan first).
-    Lengths(Vec<(PtoSettings, f64)>),
+    /// their refinements should be tried (local maxima of the scan first,
+    /// each seed's in turn), and how many seeds were scanned (each earns
+    /// [`SeaStateSettings::refine_starts`] refinements).
+    Lengths {
+        /// The candidates.
+        points: Vec<(PtoSettings, f64)>,
+        /// Seeds scanned (1 for a unimodal spectrum).
+        seeds: usize,
+    },
     /// L is fixed: the one length's design is refined (in `tracked`), with
     /// how the refinement ended.
     Fixed(Status, Option<String>),
@@ -575,8 +602,11 @@ pub(crate) fn refine_from<O: Objective>(
     (p, res.status, res.note)
 }
 
-/// The coarse scan of L of the module docs, (K, B) searched at each length
-/// (fully refined when L is fixed).
+/// The scan over L (module docs), seeded at the largest component and at
+/// each other mode of the spectrum ([`modes::secondary_modes`]): the
+/// candidates of every seed's scan, interleaved (each seed's best first),
+/// and how many seeds there were; with L fixed, the one length refined
+/// from every seed.
 pub(crate) fn scan<O: Objective>(
     tracked: &Tracked<O>,
     cx: &SeaSearch<'_>,
@@ -586,7 +616,6 @@ pub(crate) fn scan<O: Objective>(
     let tether = problem.tether;
     let (lmin, lmax) = tether.range_m();
     let length_free = tether.is_free();
-    let full = (settings.rel_tol, settings.max_iterations);
     let lengths = if length_free {
         // Newton's one-step scan points are cheap: it also scans the
         // midpoints, where a second maximum can hide.
@@ -598,11 +627,67 @@ pub(crate) fn scan<O: Objective>(
     } else {
         vec![lmin]
     };
+    let primary = primary_component(cx.sea);
+    let seeds: Vec<usize> = std::iter::once(primary)
+        .chain(modes::secondary_modes(cx.sea, primary))
+        .collect();
+    let passes: Vec<Pass> = seeds
+        .iter()
+        .map(|&c| scan_pass(tracked, cx, refiner, &lengths, c))
+        .collect();
+    if !length_free {
+        // The status of the seed whose refinement ended best.
+        let best = passes
+            .iter()
+            .max_by(|a, b| a.scan[0].1.total_cmp(&b.scan[0].1))
+            .map(|p| (p.status, p.note.clone()))
+            .unwrap_or((Status::Converged, None));
+        return Scanned::Fixed(best.0, best.1);
+    }
+    // The scan is coarse (a few lengths): two maxima of the power can
+    // share one scan peak, so the next best scan points are refined too,
+    // whatever the refiner.
+    let lists: Vec<Vec<(PtoSettings, f64)>> = passes
+        .iter()
+        .map(|p| {
+            let powers: Vec<f64> = p.scan.iter().map(|s| s.1).collect();
+            candidates(&powers).into_iter().map(|i| p.scan[i]).collect()
+        })
+        .collect();
+    let longest = lists.iter().map(Vec::len).max().unwrap_or(0);
+    let points = (0..longest)
+        .flat_map(|r| lists.iter().filter_map(move |l| l.get(r).copied()))
+        .collect();
+    Scanned::Lengths {
+        points,
+        seeds: seeds.len(),
+    }
+}
+
+/// One seed's scan: the designs at each length and how a fixed length's
+/// refinement ended.
+struct Pass {
+    scan: Vec<(PtoSettings, f64)>,
+    status: Status,
+    note: Option<String>,
+}
+
+/// The scan over `lengths` seeded at component `component` (module docs).
+fn scan_pass<O: Objective>(
+    tracked: &Tracked<O>,
+    cx: &SeaSearch<'_>,
+    refiner: Refiner,
+    lengths: &[f64],
+    component: usize,
+) -> Pass {
+    let (problem, settings) = (cx.problem, cx.settings);
+    let length_free = problem.tether.is_free();
+    let full = (settings.rel_tol, settings.max_iterations);
     let mut scan: Vec<(PtoSettings, f64)> = Vec::with_capacity(lengths.len());
     let mut status = Status::Converged;
     let mut note = None;
-    for &l in &lengths {
-        let (k0, b0, k_scale) = cx.seed(l);
+    for &l in lengths {
+        let (k0, b0, k_scale) = seed_at(cx.buoy, cx.hydro, cx.sea, problem, l, component);
         let mut start = design(k0, b0, l);
         let mut p0 = tracked.power(start);
         // Newton continues from the previous length's (K, B) when that
@@ -634,10 +719,7 @@ pub(crate) fn scan<O: Objective>(
         }
         scan.push((found, p));
     }
-    if !length_free {
-        return Scanned::Fixed(status, note);
-    }
-    if refiner == Refiner::PenalisedNewton {
+    if length_free && refiner == Refiner::PenalisedNewton {
         // A penalised (K, B) optimum can be out of Newton's reach from the
         // unconstrained seed (a resonant seed violating a motion limit many
         // times over): continue backwards from each longer length's design
@@ -658,11 +740,7 @@ pub(crate) fn scan<O: Objective>(
             }
         }
     }
-    // The scan is coarse (a few lengths): two maxima of the power can
-    // share one scan peak, so the next best scan points are refined too,
-    // whatever the refiner.
-    let powers: Vec<f64> = scan.iter().map(|s| s.1).collect();
-    Scanned::Lengths(candidates(&powers).into_iter().map(|i| scan[i]).collect())
+    Pass { scan, status, note }
 }
 
 /// One component of the per-frequency-optimal reference.
@@ -753,6 +831,7 @@ mod bounds_tests;
 mod cone;
 mod converged;
 mod fast;
+mod modes;
 #[cfg(test)]
 mod tests;
 

@@ -154,9 +154,9 @@ pub(crate) fn optimise_admissible_from(
             let scanned = scan(&tracked, &run.search, Refiner::PenalisedNewton);
             run.count(tracked.evaluations());
             match scanned {
-                Scanned::Lengths(points) => points
+                Scanned::Lengths { points, seeds } => points
                     .into_iter()
-                    .take(settings.refine_starts)
+                    .take(settings.refine_starts * seeds)
                     .map(|p| p.0)
                     .collect(),
                 Scanned::Fixed(status, note) => {

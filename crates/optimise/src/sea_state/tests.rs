@@ -171,3 +171,75 @@ fn rejects_bad_sea_state_settings_and_coefficients() {
     )
     .is_err());
 }
+
+/// A swell (Hs 1.5 m, Tp 14 s, gamma 5) and a wind sea (Hs 1.5 m, Tp 6 s,
+/// gamma 3.3) together, tabulated every 0.005 rad/s and binned on `n` equal
+/// bins over 0.3-2 rad/s, with the paper panel table's coefficients.
+fn bimodal_sea(n: usize) -> (DiscreteSea, Vec<HydroCoefficients>) {
+    let part = |hs, tp, gamma| {
+        ParametricSpectrum::new(SpectrumShape::Jonswap { gamma }, hs, tp, PeriodKind::Peak).unwrap()
+    };
+    let (swell, wind) = (part(1.5, 14.0, 5.0), part(1.5, 6.0, 3.3));
+    let w: Vec<f64> = (0..=500).map(|i| 0.2 + 0.005 * i as f64).collect();
+    let s: Vec<f64> = w
+        .iter()
+        .map(|&w| swell.density_m2_s_rad(w) + wind.density_m2_s_rad(w))
+        .collect();
+    let table = Spectrum::Table(spamd_model::sea::TableSpectrum::new(w, s).unwrap());
+    let grid = FrequencyGrid::uniform(0.3, 2.0, n).unwrap();
+    let d = discretise(&table, &grid, Normalisation::AsIs).unwrap();
+    let t = HydroTable::paper_panel();
+    let h = d
+        .omegas_rad_s()
+        .iter()
+        .map(|&w| t.coefficients(w).unwrap())
+        .collect();
+    (d, h)
+}
+
+#[test]
+fn prop_bimodal_sea_optimum_beats_a_brute_force_grid() {
+    // Seeded at the swell alone, the scan's continuation stayed on the
+    // swell-tuned branch (27.4 kW for the generic buoy in this sea) while
+    // a setting tuned to the wind sea gives 37.4 kW: the other mode is
+    // seeded too (modes.rs).
+    let (d, h) = bimodal_sea(48);
+    let drag = SeaDragSettings::default();
+    for (name, b) in [("generic", generic()), ("spamd", spamd())] {
+        let problem = Problem::paper(&b);
+        let o = optimise_sea_state(
+            &b,
+            &h,
+            &d,
+            &drag,
+            DepthFactor::GroupVelocity,
+            &problem,
+            &SeaStateSettings::default(),
+        )
+        .unwrap();
+        let p0 = o.response.mean_power_w;
+        let mut best = (f64::NEG_INFINITY, o.pto);
+        for il in 0..9 {
+            for ik in 0..24 {
+                for ib in 0..16 {
+                    let pto = PtoSettings {
+                        tether_length_m: 5.0 + 5.0 * il as f64,
+                        stiffness_n_m: 1e4 * 10f64.powf(ik as f64 / 8.0),
+                        damping_n_s_m: 1e4 * 10f64.powf(ib as f64 / 8.0),
+                    };
+                    let p = solve_sea_response(&b, &h, &d, &pto, &drag, DepthFactor::GroupVelocity)
+                        .unwrap()
+                        .mean_power_w;
+                    if p > best.0 {
+                        best = (p, pto);
+                    }
+                }
+            }
+        }
+        eprintln!(
+            "bimodal sea, {name}: optimum {p0:.1} W at {:?}; best of the grid {:.1} W at {:?}",
+            o.pto, best.0, best.1
+        );
+        assert!(p0 >= best.0 * (1.0 - 1e-9), "{p0} < {}", best.0);
+    }
+}

@@ -7,7 +7,7 @@
 use std::fs;
 use std::path::{Path, PathBuf};
 
-use crate::support::{assert_input_error, repo, run_and_load, write_json};
+use crate::support::{assert_input_error, repo, run_and_load, spamd, write_json};
 
 const EXAMPLE: &str = "studies/examples/measured-spectra/measured-spectra.json";
 
@@ -147,6 +147,13 @@ fn example_measured_spectra_run_and_keep_their_tables() {
     );
     for f in ["swell.csv", "wind-sea.csv", "swell-and-wind-sea.csv"] {
         assert!(out.join("inputs").join(f).is_file(), "{f}");
+    }
+    // The power matrix is one row of the files, labelled by them.
+    let o = spamd(&["plot", &out.display().to_string()]);
+    assert!(o.status.success(), "{}", String::from_utf8_lossy(&o.stderr));
+    let svg = fs::read_to_string(out.join("figures").join("power-matrix-v0-spamd.svg")).unwrap();
+    for label in ["swell", "wind-sea", "bimodal", "sea state (spectrum file)"] {
+        assert!(svg.contains(label), "{label}");
     }
     let _ = fs::remove_dir_all(&dir);
 }

@@ -1,5 +1,6 @@
 //! Power matrices of a `sea_states` study: mean absorbed power (kW) over
-//! the (Hs, T) grid as a heatmap with each cell's value written in it, the
+//! the (Hs, T) grid (or the row of spectrum files) as a heatmap with each
+//! cell's value written in it, the
 //! annual energy in the panel title, the buoy beside its generic
 //! counterpart on one colour scale. Cells whose design misses a limit are
 //! hatched red, cells capped at the rated power outlined orange, with a
@@ -125,7 +126,7 @@ fn note(sea: &SeaStudy, d: &SeaDigest, flags: &[Vec<CellFlags>], cells: &Cells<'
             cells.len()
         );
         if let Some(diagram) = &sea.diagram {
-            let mut m: Matrix = vec![vec![None; d.periods_s.len()]; d.hs_m.len()];
+            let mut m: Matrix = vec![vec![None; sea.columns()]; sea.rows()];
             for &(i, j, o) in cells {
                 if let Some(c) = m.get_mut(i).and_then(|row| row.get_mut(j)) {
                     *c = Some(o.unconstrained_power_w.unwrap_or(o.power_w));
@@ -163,9 +164,25 @@ fn figure(sea: &SeaStudy, v: &VariantSummary<SeaDigest>, bodies: &[&SeaBody]) ->
         .map(|w| w / 1e3)
         .filter(|kw| *kw > 0.0)
         .unwrap_or(1.0);
-    let x_label = match d.period {
-        PeriodKind::Peak => "peak period Tp (s)",
-        PeriodKind::Energy => "energy period Te (s)",
+    // A grid's axes are Tp (or Te) and Hs; spectrum files are one row of
+    // sea states, each column labelled by its file.
+    let (x_label, y_label, x_ticks, y_ticks) = if d.spectra.is_empty() {
+        (
+            match d.period {
+                PeriodKind::Peak => "peak period Tp (s)",
+                PeriodKind::Energy => "energy period Te (s)",
+            },
+            "significant wave height Hs (m)",
+            d.periods_s.iter().map(|&t| short(t)).collect::<Vec<_>>(),
+            d.hs_m.iter().map(|&h| short(h)).collect::<Vec<_>>(),
+        )
+    } else {
+        (
+            "sea state (spectrum file)",
+            "",
+            d.spectra.clone(),
+            vec![String::new()],
+        )
     };
     let notes: Vec<(Vec<Vec<CellFlags>>, String)> = matrices
         .iter()
@@ -190,10 +207,10 @@ fn figure(sea: &SeaStudy, v: &VariantSummary<SeaDigest>, bodies: &[&SeaBody]) ->
             Panel {
                 title: panel_title(letter, who, m),
                 x_label: x_label.into(),
-                y_label: "significant wave height Hs (m)".into(),
+                y_label: y_label.into(),
                 heatmap: Some(Heatmap {
-                    x_ticks: d.periods_s.iter().map(|&t| short(t)).collect(),
-                    y_ticks: d.hs_m.iter().map(|&h| short(h)).collect(),
+                    x_ticks: x_ticks.clone(),
+                    y_ticks: y_ticks.clone(),
                     values: kilowatts(&m.power_matrix_w),
                     range: Some((0.0, top)),
                     decimals: cell_decimals(top),
@@ -219,7 +236,7 @@ fn figure(sea: &SeaStudy, v: &VariantSummary<SeaDigest>, bodies: &[&SeaBody]) ->
         .map(|l| (l.chars().count() as f64 * 8.2) as u32 + 40)
         .max()
         .unwrap_or(0);
-    let (w, h) = heatmap_panel_px(d.periods_s.len(), d.hs_m.len(), CELL_PX);
+    let (w, h) = heatmap_panel_px(x_ticks.len(), y_ticks.len(), CELL_PX);
     let mut title = format!("Power matrix — mean absorbed power per sea state (kW), {buoy}");
     for (name, x) in &v.header.parameters {
         title.push_str(&format!(", {name} = {x}"));
@@ -244,7 +261,8 @@ fn figure(sea: &SeaStudy, v: &VariantSummary<SeaDigest>, bodies: &[&SeaBody]) ->
 }
 
 /// Renders `power-matrix-v{v}-{buoy}.svg` for every variant of `summary`
-/// with a non-empty (Hs, T) grid, its cells flagged from `records`.
+/// with a non-empty (Hs, T) grid or spectrum files, its cells flagged from
+/// `records`.
 pub(crate) fn render(
     sea: &SeaStudy,
     records: &[Record<SeaBody>],
@@ -252,7 +270,8 @@ pub(crate) fn render(
     figures: &mut Figures,
 ) -> Result<(), StudyError> {
     for v in &summary.variants {
-        if v.digest.hs_m.is_empty() || v.digest.periods_s.is_empty() {
+        let grid = !v.digest.hs_m.is_empty() && !v.digest.periods_s.is_empty();
+        if !grid && v.digest.spectra.is_empty() {
             continue;
         }
         let name = format!(

@@ -163,6 +163,7 @@ fn bad_spectrum_files_are_located_input_errors() {
     let dir = tmp("bad");
     write_pm_table(&dir, 2.0, 10.0, 0.01);
     fs::write(dir.join("broken.csv"), "f,S\n0.05,0\n0.10,1.0\n0.08,2\n").unwrap();
+    fs::write(dir.join("binary.csv"), [0x1f, 0x8b, 0x08, 0x00, 0x00]).unwrap();
     let file = |f: &str| serde_json::json!({"file": f, "frequency_unit": "hz", "density_unit": "m2_per_hz"});
     let cases: Vec<(&str, serde_json::Value, Vec<&str>)> = vec![
         (
@@ -180,8 +181,18 @@ fn bad_spectrum_files_are_located_input_errors() {
             vec![
                 "sea_states.spectrum_files[1].file",
                 "broken.csv",
-                "must exceed the previous",
+                "line 4: frequency 0.08 hz must be above the previous line's 0.1",
             ],
+        ),
+        (
+            "binary",
+            serde_json::json!({"spectrum_files": [file("binary.csv")]}),
+            vec!["sea_states.spectrum_files[0].file", "not a text file"],
+        ),
+        (
+            "empty-name",
+            serde_json::json!({"spectrum_files": [{"file": "pm.csv", "frequency_unit": "hz", "density_unit": "m2_per_hz", "name": ""}]}),
+            vec!["sea_states.spectrum_files[0].name", "must not be empty"],
         ),
         (
             "both",
@@ -196,7 +207,7 @@ fn bad_spectrum_files_are_located_input_errors() {
         (
             "occurrence-shape",
             serde_json::json!({"spectrum_files": [file("pm.csv")], "occurrence": {"table": [[1.0], [2.0]]}}),
-            vec!["sea_states.occurrence.table", "one row per table"],
+            vec!["sea_states.occurrence.table", "one-row table"],
         ),
         (
             "same-name",

@@ -281,7 +281,7 @@ fn used_foreign_and_changed_folders_are_refused() {
             &dir.display().to_string(),
             "--resume",
         ],
-        &["different study file"],
+        &["different study"],
     );
     // A folder that is not ours.
     let foreign = tmp("foreign");

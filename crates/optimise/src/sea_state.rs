@@ -639,6 +639,7 @@ pub(crate) fn scan<O: Objective>(
         // The status of the seed whose refinement ended best.
         let best = passes
             .iter()
+            .filter(|p| p.scan[0].1.is_finite())
             .max_by(|a, b| a.scan[0].1.total_cmp(&b.scan[0].1))
             .map(|p| (p.status, p.note.clone()))
             .unwrap_or((Status::Converged, None));

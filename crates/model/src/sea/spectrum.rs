@@ -334,24 +334,34 @@ impl TableSpectrum {
     }
 
     /// The spectral moment m_{-1} = integral of S / omega, m^2 s/rad,
-    /// exact for the piecewise-linear S (on a segment S = a + b omega
-    /// integrates to a ln(w1 / w0) + b (w1 - w0)); infinite when the table
-    /// starts at omega = 0 with S > 0 there.
+    /// exact for the piecewise-linear S: on a segment from (w0, s0) with
+    /// slope b and relative width d = (w1 - w0) / w0 it is
+    /// s0 ln(1 + d) + b w0 (d - ln(1 + d)), the bracket from its series
+    /// for small d (no cancellation on a fine table); infinite when the
+    /// table starts at omega = 0 with S > 0 there.
     pub fn inverse_moment_m2_s_rad(&self) -> f64 {
         let (w, s) = (&self.omega_rad_s, &self.density_m2_s_rad);
         let mut sum = 0.0;
         for i in 1..w.len() {
-            let b = (s[i] - s[i - 1]) / (w[i] - w[i - 1]);
-            let a = s[i - 1] - b * w[i - 1];
-            let log = if w[i - 1] > 0.0 {
-                a * (w[i] / w[i - 1]).ln()
-            } else if a == 0.0 {
-                // S = b omega from the origin: S / omega = b, no log term.
-                0.0
+            let (w0, w1, s0) = (w[i - 1], w[i], s[i - 1]);
+            let b = (s[i] - s0) / (w1 - w0);
+            if w0 == 0.0 {
+                // S = s0 + b omega from the origin: finite only for s0 = 0.
+                if s0 > 0.0 {
+                    return f64::INFINITY;
+                }
+                sum += b * w1;
+                continue;
+            }
+            let d = (w1 - w0) / w0;
+            let log = d.ln_1p();
+            // d - ln(1 + d) = d^2/2 - d^3/3 + d^4/4 - ...
+            let rest = if d < 1e-3 {
+                d * d * (0.5 - d * (1.0 / 3.0 - d * (0.25 - d / 5.0)))
             } else {
-                f64::INFINITY
+                d - log
             };
-            sum += log + b * (w[i] - w[i - 1]);
+            sum += s0 * log + b * w0 * rest;
         }
         sum
     }

@@ -8,7 +8,10 @@
 //! never reaches: for the generic buoy in the 14 s + 6 s example sea the
 //! scan seeded at the swell alone found 27.4 kW where 37.4 kW exists. A
 //! second scan is seeded at each other mode, so a unimodal spectrum (every
-//! parametric one) is searched exactly as before.
+//! parametric one) is searched exactly as before. (The numbers: that
+//! example's table, limits off, the converged quadrature; the unit test
+//! `prop_bimodal_sea_optimum_beats_a_brute_force_grid` builds a similar
+//! sea of its own.)
 
 use spamd_model::sea::DiscreteSea;
 
@@ -58,6 +61,15 @@ pub(crate) fn secondary_modes(sea: &DiscreteSea, primary: usize) -> Vec<usize> {
             (None, None) => break,
         }
     }
+    // A flat top is one peak: the whole run of equal S around `own` is its
+    // mode (equal samples of a table's flat segment, or its rounding).
+    let (mut own_lo, mut own_hi) = (own, own);
+    while own_lo > 0 && s[own_lo - 1] == s[own] {
+        own_lo -= 1;
+    }
+    while own_hi + 1 < n && s[own_hi + 1] == s[own] {
+        own_hi += 1;
+    }
     let is_peak =
         |i: usize| (i == 0 || s[i] > s[i - 1]) && (i + 1 == n || s[i] >= s[i + 1]) && s[i] > 0.0;
     // The lowest S between peak i and the nearest higher S on one side
@@ -77,7 +89,7 @@ pub(crate) fn secondary_modes(sea: &DiscreteSea, primary: usize) -> Vec<usize> {
         f64::NEG_INFINITY
     };
     let mut modes: Vec<usize> = (0..n)
-        .filter(|&i| i != own && is_peak(i) && s[i] >= MIN_MODE_SHARE * top)
+        .filter(|&i| !(own_lo..=own_hi).contains(&i) && is_peak(i) && s[i] >= MIN_MODE_SHARE * top)
         .filter(|&i| {
             // The higher of the two valleys to a higher peak is the col;
             // none on either side: the highest peak, a mode.
@@ -113,6 +125,19 @@ mod tests {
         assert_eq!(secondary_modes(&d, 7), vec![2]);
         // From the primary's flank the same: its own mode is uphill.
         assert_eq!(secondary_modes(&d, 3), vec![7]);
+    }
+
+    #[test]
+    fn analytic_a_flat_top_is_one_mode() {
+        // The top is flat over three components; seeded from any of them
+        // there is no other mode.
+        let d = sea(
+            vec![0.3, 0.4, 0.5, 0.6, 0.7, 0.8, 0.9, 1.0],
+            vec![0.1, 1.0, 2.0, 2.0, 2.0, 1.0, 0.5, 0.1],
+        );
+        for primary in [2, 3, 4] {
+            assert!(secondary_modes(&d, primary).is_empty(), "{primary}");
+        }
     }
 
     #[test]

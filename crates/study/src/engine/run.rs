@@ -436,7 +436,7 @@ fn prepare_dir(
             m.check_record_version(dir)?;
             if m.study_sha256 != hash {
                 return Err(out_err(format!(
-                    "was started from a different study file (sha256 {} there, {} now; compared by content, not layout): refusing to mix results; use a new --out",
+                    "was started from a different study (sha256 {} there, {} now, of the study's content, not layout, and of every input file it reads: a changed WAMIT, NetCDF or spectrum file counts): refusing to mix results; use a new --out",
                     m.study_sha256, hash
                 )));
             }

@@ -20,6 +20,10 @@ use crate::error::StudyError;
 use crate::figure::axes::{heatmap_panel_px, note_px, CellFlags, Figure, Heatmap, Panel};
 use crate::figure::{inadmissible_label, slug, variant_bodies, Figures};
 
+/// Most spectrum files drawn as one row of the power matrix (more would
+/// be a strip too long to read; results.csv has them all).
+const MAX_FILE_COLUMNS: usize = 60;
+
 /// Smallest heatmap cell, px (room for a four-digit value).
 const CELL_PX: (u32, u32) = (66, 50);
 /// Smallest panel, px.
@@ -271,7 +275,8 @@ pub(crate) fn render(
 ) -> Result<(), StudyError> {
     for v in &summary.variants {
         let grid = !v.digest.hs_m.is_empty() && !v.digest.periods_s.is_empty();
-        if !grid && v.digest.spectra.is_empty() {
+        let files = !v.digest.spectra.is_empty() && v.digest.spectra.len() <= MAX_FILE_COLUMNS;
+        if !grid && !files {
             continue;
         }
         let name = format!(

@@ -307,13 +307,20 @@ pub(crate) fn sea_state_case(
     v: &Variant,
     s: usize,
 ) -> Result<SeaBody, String> {
-    let f = sea.facts(s).map_err(|e| e.to_string())?;
+    // A failed case's record has no body: its message says which sea
+    // state it was (a list of spectrum files has no axes to read it from).
+    let at = |e: String| format!("{}: {e}", sea.describe(s));
+    let f = sea.facts(s).map_err(|e| at(e.to_string()))?;
     let (i, j) = f.cell;
-    let mine = solve(run, sea, v, &v.buoy, s)?;
+    let mine = solve(run, sea, v, &v.buoy, s).map_err(at)?;
     let generic = match &v.generic {
-        Some(g) => Some(generics.get(generic_key(run, v, g, s), || {
-            solve(run, sea, v, g, s).map_err(|e| format!("generic: {e}"))
-        })?),
+        Some(g) => Some(
+            generics
+                .get(generic_key(run, v, g, s), || {
+                    solve(run, sea, v, g, s).map_err(|e| format!("generic: {e}"))
+                })
+                .map_err(at)?,
+        ),
         None => None,
     };
     Ok(SeaBody {

@@ -180,7 +180,7 @@ fn sea_set(cx: &Ctx, s: &SeaStatesWire) -> Result<SeaSet, StudyError> {
             format!("needs 1 to {MAX_SPECTRUM_FILES} spectrum files"),
         ));
     }
-    let mut names = std::collections::HashSet::new();
+    let mut names: std::collections::HashMap<String, usize> = Default::default();
     let read = files.iter().enumerate().map(|(i, f)| {
         let file_at = at.index(i).key("file");
         let name = f.name.clone().unwrap_or_else(|| {
@@ -189,17 +189,32 @@ fn sea_set(cx: &Ctx, s: &SeaStatesWire) -> Result<SeaSet, StudyError> {
                 .map(|n| n.to_string_lossy().into_owned())
                 .unwrap_or_else(|| f.file.clone())
         });
-        if !names.insert(name.clone()) {
+        if name.trim().is_empty() {
+            return Err(cx.err(
+                &at.index(i).key("name"),
+                format!("\"{name}\""),
+                "labels the sea state in records and figures: must not be empty",
+            ));
+        }
+        if let Some(first) = names.insert(name.clone(), i) {
             return Err(cx.err(
                 &at.index(i),
                 format!("\"{name}\""),
-                "labels sea states: each spectrum file needs a name of its own (set \"name\")",
+                format!("is also the label of spectrum_files[{first}]: each spectrum file needs a name of its own (set \"name\")"),
             ));
         }
         let bytes = cx.read_input(&file_at, &f.file)?;
         let shown = format!("\"{}\"", f.file);
-        let text = String::from_utf8(bytes)
-            .map_err(|e| cx.err(&file_at, &shown, format!("is not a text file ({e})")))?;
+        // Numbers are ASCII: a comment in another encoding does no harm,
+        // a NUL byte means a binary (or UTF-16) file.
+        if bytes.contains(&0) {
+            return Err(cx.err(
+                &file_at,
+                &shown,
+                "is not a text file (it holds NUL bytes: binary, compressed or UTF-16)",
+            ));
+        }
+        let text = String::from_utf8_lossy(&bytes);
         let spectrum = read_spectrum(&text, f.frequency_unit, f.density_unit)
             .map_err(|e| cx.err(&file_at, &shown, e))?;
         Ok(SpectrumFile { name, spectrum })
@@ -256,7 +271,14 @@ pub(crate) fn sea_study(
                 return Err(cx.err(
                     &opath,
                     format!("{} rows", o.table.len()),
-                    format!("needs one row per {} ({rows} rows)", what.0),
+                    match &set {
+                        SeaSet::Grid { .. } => {
+                            format!("needs one row per {} ({rows} rows)", what.0)
+                        }
+                        SeaSet::Files(_) => {
+                            "spectrum files take a one-row table [[p_1, ..., p_n]]".into()
+                        }
+                    },
                 ));
             }
             for (i, row) in o.table.iter().enumerate() {

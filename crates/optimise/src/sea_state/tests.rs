@@ -25,8 +25,14 @@ pub(crate) fn sea(hs: f64, tp: f64, n: usize) -> (DiscreteSea, Vec<HydroCoeffici
         )
         .unwrap(),
     );
+    on_bins(&s, n)
+}
+
+/// `spectrum` on `n` equal bins over 0.3-2 rad/s with the paper panel
+/// table's coefficients at their centres.
+fn on_bins(spectrum: &Spectrum, n: usize) -> (DiscreteSea, Vec<HydroCoefficients>) {
     let grid = FrequencyGrid::uniform(0.3, 2.0, n).unwrap();
-    let d = discretise(&s, &grid, Normalisation::AsIs).unwrap();
+    let d = discretise(spectrum, &grid, Normalisation::AsIs).unwrap();
     let t = HydroTable::paper_panel();
     let h = d
         .omegas_rad_s()
@@ -186,15 +192,7 @@ fn bimodal_sea(n: usize) -> (DiscreteSea, Vec<HydroCoefficients>) {
         .map(|&w| swell.density_m2_s_rad(w) + wind.density_m2_s_rad(w))
         .collect();
     let table = Spectrum::Table(spamd_model::sea::TableSpectrum::new(w, s).unwrap());
-    let grid = FrequencyGrid::uniform(0.3, 2.0, n).unwrap();
-    let d = discretise(&table, &grid, Normalisation::AsIs).unwrap();
-    let t = HydroTable::paper_panel();
-    let h = d
-        .omegas_rad_s()
-        .iter()
-        .map(|&w| t.coefficients(w).unwrap())
-        .collect();
-    (d, h)
+    on_bins(&table, n)
 }
 
 #[test]

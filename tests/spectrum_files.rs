@@ -181,7 +181,7 @@ fn bad_spectrum_files_are_located_input_errors() {
             vec![
                 "sea_states.spectrum_files[1].file",
                 "broken.csv",
-                "line 4: frequency 0.08 hz must be above the previous line's 0.1",
+                "line 4: frequency 0.08 hz must be above the previous row's 0.1",
             ],
         ),
         (

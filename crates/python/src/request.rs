@@ -15,7 +15,10 @@ use spamd_model::{
 };
 use spamd_optimise::passive::{Method, Problem};
 use spamd_optimise::Tether;
-use spamd_study::single::{buoy_label, check_omega, LimitOptions, SeaCase};
+use spamd_study::single::{
+    buoy_label, check_omega, table_spectrum, DensityUnitWire, FrequencyUnitWire, LimitOptions,
+    SeaCase,
+};
 
 use crate::convert::{from_python, Kwargs};
 use crate::error::{model_error, spamd_error, spamd_error_text, study_error};
@@ -256,16 +259,38 @@ fn read_wave(k: &mut Kwargs<'_>) -> PyResult<SeaOrWave> {
             "a regular wave's amplitude: a sea state has hs_m",
         ));
     }
-    let shape = match choice(
+    let table_frequency = k.f64s("spectrum_frequency")?;
+    let table_density = k.f64s("spectrum_density")?;
+    let frequency_unit = k.str("frequency_unit")?;
+    let density_unit = k.str("density_unit")?;
+    let kind = choice(
         py,
         "spectrum",
         &spectrum,
-        &[("jonswap", 0), ("pierson_moskowitz", 1)],
-    )? {
-        0 => SpectrumShape::Jonswap {
+        &[("jonswap", 0), ("pierson_moskowitz", 1), ("table", 2)],
+    )?;
+    if kind != 2 {
+        for (key, given) in [
+            ("spectrum_frequency", table_frequency.is_some()),
+            ("spectrum_density", table_density.is_some()),
+            ("frequency_unit", frequency_unit.is_some()),
+            ("density_unit", density_unit.is_some()),
+        ] {
+            if given {
+                return Err(spamd_error_text(
+                    py,
+                    key,
+                    "...",
+                    "applies to a tabulated spectrum only (spectrum=a pandas Series or (frequency, density))",
+                ));
+            }
+        }
+    }
+    let shape = match kind {
+        0 => Some(SpectrumShape::Jonswap {
             gamma: gamma.unwrap_or(3.3),
-        },
-        _ => {
+        }),
+        1 => {
             if let Some(g) = gamma {
                 return Err(spamd_error(
                     py,
@@ -274,7 +299,20 @@ fn read_wave(k: &mut Kwargs<'_>) -> PyResult<SeaOrWave> {
                     "applies to spectrum=\"jonswap\" only",
                 ));
             }
-            SpectrumShape::PiersonMoskowitz
+            Some(SpectrumShape::PiersonMoskowitz)
+        }
+        _ => {
+            for (key, given) in [("hs_m", hs), ("tp_s", tp), ("gamma", gamma)] {
+                if let Some(v) = given {
+                    return Err(spamd_error(
+                        py,
+                        key,
+                        v,
+                        "describes a parametric spectrum: a table gives its own Hs and Tp",
+                    ));
+                }
+            }
+            None
         }
     };
     let statistic = match (significant, exposure) {
@@ -293,12 +331,56 @@ fn read_wave(k: &mut Kwargs<'_>) -> PyResult<SeaOrWave> {
             _ => SeaDragModel::Off,
         },
     };
-    let hs =
-        hs.ok_or_else(|| spamd_error_text(py, "hs_m", "None", "is required for a sea state"))?;
-    let tp =
-        tp.ok_or_else(|| spamd_error_text(py, "tp_s", "None", "is required for a sea state"))?;
-    let sea = SeaCase::parametric(shape, hs, tp, statistic, quadrature.unwrap_or(1e-3), model)
-        .map_err(|e| model_error(py, e, &rename))?;
+    let quadrature = quadrature.unwrap_or(1e-3);
+    let sea = match shape {
+        Some(shape) => {
+            let hs = hs.ok_or_else(|| {
+                spamd_error_text(py, "hs_m", "None", "is required for a sea state")
+            })?;
+            let tp = tp.ok_or_else(|| {
+                spamd_error_text(py, "tp_s", "None", "is required for a sea state")
+            })?;
+            SeaCase::parametric(shape, hs, tp, statistic, quadrature, model)
+        }
+        None => {
+            let units = |key: &str, given: Option<String>, names: &[(&str, usize)]| {
+                let given = given.ok_or_else(|| {
+                    spamd_error_text(
+                        py,
+                        key,
+                        "None",
+                        "is required for a tabulated spectrum (units are stated, never guessed)",
+                    )
+                })?;
+                choice(py, key, &given, names)
+            };
+            let f_unit = match units("frequency_unit", frequency_unit, &[("hz", 0), ("rad_s", 1)])?
+            {
+                0 => FrequencyUnitWire::Hz,
+                _ => FrequencyUnitWire::RadS,
+            };
+            let d_unit = match units(
+                "density_unit",
+                density_unit,
+                &[("m2_per_hz", 0), ("m2_s_per_rad", 1)],
+            )? {
+                0 => DensityUnitWire::M2PerHz,
+                _ => DensityUnitWire::M2SPerRad,
+            };
+            let (Some(f), Some(d)) = (table_frequency, table_density) else {
+                return Err(spamd_error_text(
+                    py,
+                    "spectrum",
+                    "table",
+                    "needs spectrum_frequency and spectrum_density",
+                ));
+            };
+            let table = table_spectrum(&f, &d, f_unit, d_unit)
+                .map_err(|rule| spamd_error_text(py, "spectrum", "table", &rule))?;
+            SeaCase::table(table, statistic, quadrature, model)
+        }
+    }
+    .map_err(|e| model_error(py, e, &rename))?;
     Ok(SeaOrWave::Sea { sea, depth_factor })
 }
 

@@ -93,3 +93,21 @@ def test_analytic_study_error_names_its_json_path(tmp_path):
         spamd.run_study(study, out=tmp_path / "bad", quiet=True)
     assert e.value.field is not None and "weight_to_buoyancy" in e.value.field
     assert e.value.value == "1.5"
+
+
+def test_analytic_tabulated_spectrum_rules():
+    with pytest.raises(spamd.SpamdError) as e:
+        spamd.optimise(spectrum=([0.1, 0.05], [1.0, 2.0]), frequency_unit="hz", density_unit="m2_per_hz")
+    assert e.value.field == "spectrum" and "index 1: frequency 0.05 hz" in e.value.rule
+    with pytest.raises(spamd.SpamdError) as e:
+        spamd.optimise(spectrum=([0.05, 0.1], [1.0, 2.0]), density_unit="m2_per_hz")
+    assert e.value.field == "frequency_unit" and "stated" in e.value.rule
+    with pytest.raises(spamd.SpamdError) as e:
+        spamd.optimise(spectrum=([0.05, 0.1], [1.0, 2.0]), frequency_unit="hz", density_unit="m2_per_hz", hs_m=2.0)
+    assert e.value.field == "hs_m"
+    with pytest.raises(spamd.SpamdError) as e:
+        spamd.optimise(spectrum="jonswap", hs_m=2.0, tp_s=10.0, frequency_unit="hz")
+    assert e.value.field == "frequency_unit"
+    with pytest.raises(spamd.SpamdError) as e:
+        spamd.optimise(spectrum=3.0)
+    assert e.value.field == "spectrum"

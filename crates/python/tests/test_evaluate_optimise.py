@@ -89,3 +89,41 @@ def test_regress_readme_heave_limited_pure_damper():
     assert o["heave_amplitude_m"] <= 0.5 * (1 + 1e-6)
     assert math.isclose(o["unconstrained"]["power_w"], 58.1e3, rel_tol=1e-3)
     assert math.isclose(o["unconstrained"]["heave_amplitude_m"], 1.09, rel_tol=5e-3)
+
+
+def pm_series(hs_m: float, tp_s: float):
+    """Pierson-Moskowitz from its closed form as a pandas Series of S in
+    m^2/Hz indexed by frequency in Hz (0.001 Hz steps over 0.02-1 Hz), the
+    shape MHKiT hands over."""
+    import numpy as np
+    import pandas as pd
+
+    f = np.round(np.arange(0.02, 1.0 + 1e-9, 0.001), 6)
+    fp = 1.0 / tp_s
+    s = 5.0 / 16.0 * hs_m**2 * fp**4 * f**-5 * np.exp(-1.25 * (fp / f) ** 4)
+    return pd.Series(s, index=pd.Index(f, name="frequency_hz"))
+
+
+def test_analytic_tabulated_pm_spectrum_gives_the_parametric_sea_state():
+    """A table of the closed form against the parametric spectrum, both
+    converged to 1e-5: the tabulation's own error (linear interpolation in
+    0.001 Hz steps, the tails beyond 0.02-1 Hz: about 1e-4 of m0)."""
+    table = dict(spectrum=pm_series(2.0, 10.0), frequency_unit="hz", density_unit="m2_per_hz")
+    parametric = dict(spectrum="pierson_moskowitz", hs_m=2.0, tp_s=10.0)
+    design = (1.3e5, 7.5e4, 17.6)
+    a = spamd.evaluate(*design, quadrature_rel_tol=1e-5, **table)
+    b = spamd.evaluate(*design, quadrature_rel_tol=1e-5, **parametric)
+    assert a["spectrum"] == "table" and b["spectrum"] == "pierson_moskowitz"
+    assert math.isclose(a["tp_s"], 10.0, rel_tol=1e-9)  # 0.1 Hz is a node
+    assert math.isclose(a["hs_m"], 2.0, rel_tol=2e-4), a["hs_m"]
+    assert math.isclose(a["power_w"], b["power_w"], rel_tol=5e-4), (a["power_w"], b["power_w"])
+    o = spamd.optimise(**table)
+    p = spamd.optimise(**parametric)
+    assert math.isclose(o["power_w"], p["power_w"], rel_tol=1e-3), (o["power_w"], p["power_w"])
+    # The same table as a (frequency, density) pair in rad/s.
+    import numpy as np
+
+    series = pm_series(2.0, 10.0)
+    pair = (2 * np.pi * series.index.to_numpy(), series.to_numpy() / (2 * np.pi))
+    c = spamd.evaluate(*design, quadrature_rel_tol=1e-5, spectrum=pair, frequency_unit="rad_s", density_unit="m2_s_per_rad")
+    assert math.isclose(c["power_w"], a["power_w"], rel_tol=1e-9)

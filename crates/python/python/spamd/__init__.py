@@ -46,6 +46,9 @@ __all__ = [
 __version__: str = _native.__version__
 
 Buoy = Union[str, Mapping[str, Any], None]
+#: A sea state's spectrum: a shape's name, a pandas Series of densities
+#: indexed by frequency, or a (frequency, density) pair of sequences.
+Spectrum = Union[str, Any, Tuple[Sequence[float], Sequence[float]], None]
 
 
 def _dataset(raw: Mapping[str, Any]) -> "xarray.Dataset":  # noqa: F821
@@ -127,6 +130,35 @@ def _given(**kwargs: Any) -> Dict[str, Any]:
     return {k: v for k, v in kwargs.items() if v is not None}
 
 
+def _spectrum(
+    spectrum: Any, frequency_unit: Optional[str], density_unit: Optional[str]
+) -> Dict[str, Any]:
+    """The native keywords of ``spectrum``: a shape's name, or a table (a
+    pandas Series indexed by frequency, or a (frequency, density) pair of
+    sequences) with its stated units."""
+    if spectrum is None or isinstance(spectrum, str):
+        return _given(spectrum=spectrum, frequency_unit=frequency_unit, density_unit=density_unit)
+    if hasattr(spectrum, "index") and hasattr(spectrum, "to_numpy"):
+        frequency = [float(f) for f in spectrum.index]
+        density = [float(d) for d in spectrum.to_numpy()]
+    else:
+        try:
+            frequency_values, density_values = spectrum
+        except (TypeError, ValueError):
+            rule = 'must be "jonswap", "pierson_moskowitz", a pandas Series indexed by frequency, or a (frequency, density) pair'
+            given = type(spectrum).__name__
+            raise SpamdError(f"spectrum: {rule}, got {given}", "spectrum", given, rule) from None
+        frequency = [float(f) for f in frequency_values]
+        density = [float(d) for d in density_values]
+    return _given(
+        spectrum="table",
+        spectrum_frequency=frequency,
+        spectrum_density=density,
+        frequency_unit=frequency_unit,
+        density_unit=density_unit,
+    )
+
+
 def evaluate(
     pto_stiffness_n_m: float,
     pto_damping_n_s_m: float,
@@ -134,7 +166,9 @@ def evaluate(
     *,
     omega_rad_s: Optional[float] = None,
     wave_amplitude_m: Optional[float] = None,
-    spectrum: Optional[str] = None,
+    spectrum: Spectrum = None,
+    frequency_unit: Optional[str] = None,
+    density_unit: Optional[str] = None,
     hs_m: Optional[float] = None,
     tp_s: Optional[float] = None,
     gamma: Optional[float] = None,
@@ -167,7 +201,14 @@ def evaluate(
         wave_amplitude_m: ... and amplitude, m (default 0.1).
         spectrum: ... or a sea state: ``"jonswap"`` or
             ``"pierson_moskowitz"``, with ``hs_m`` (m) and ``tp_s`` (peak
-            period, s), ``gamma`` (JONSWAP, default 3.3).
+            period, s), ``gamma`` (JONSWAP, default 3.3); or a tabulated
+            spectrum (a measured one, MHKiT's or wavespectra's): a pandas
+            Series of densities indexed by frequency, or a (frequency,
+            density) pair of sequences, with
+        frequency_unit: ``"hz"`` or ``"rad_s"`` and
+        density_unit: ``"m2_per_hz"`` or ``"m2_s_per_rad"`` (stated, never
+            guessed; docs/SPEC.md 10.1: frequencies increasing, at most
+            100 rad/s, densities >= 0).
         exposure_s: limits held as the most probable maximum over this many
             seconds (default 10800), or ``significant=True`` for 2 sigma.
         quadrature_rel_tol: target error of the spectral integrals (1e-3).
@@ -201,7 +242,6 @@ def evaluate(
         tether_length_m=tether_length_m,
         omega_rad_s=omega_rad_s,
         wave_amplitude_m=wave_amplitude_m,
-        spectrum=spectrum,
         hs_m=hs_m,
         tp_s=tp_s,
         gamma=gamma,
@@ -223,6 +263,7 @@ def evaluate(
         surface_margin_m=surface_margin_m,
         bed_margin_m=bed_margin_m,
     )
+    kwargs.update(_spectrum(spectrum, frequency_unit, density_unit))
     return _native.evaluate(kwargs)
 
 
@@ -230,7 +271,9 @@ def optimise(
     *,
     omega_rad_s: Optional[float] = None,
     wave_amplitude_m: Optional[float] = None,
-    spectrum: Optional[str] = None,
+    spectrum: Spectrum = None,
+    frequency_unit: Optional[str] = None,
+    density_unit: Optional[str] = None,
     hs_m: Optional[float] = None,
     tp_s: Optional[float] = None,
     gamma: Optional[float] = None,
@@ -260,7 +303,8 @@ def optimise(
     optimise --json`` prints.
 
     Args:
-        omega_rad_s, wave_amplitude_m, spectrum, hs_m, tp_s, gamma,
+        omega_rad_s, wave_amplitude_m, spectrum, frequency_unit,
+            density_unit, hs_m, tp_s, gamma,
             exposure_s, significant, quadrature_rel_tol, buoy, drag,
             depth_factor, hydro_rel_tol, admissibility, max_*, *_margin_*:
             as in :func:`evaluate`.
@@ -284,7 +328,6 @@ def optimise(
     kwargs = _given(
         omega_rad_s=omega_rad_s,
         wave_amplitude_m=wave_amplitude_m,
-        spectrum=spectrum,
         hs_m=hs_m,
         tp_s=tp_s,
         gamma=gamma,
@@ -309,6 +352,7 @@ def optimise(
         surface_margin_m=surface_margin_m,
         bed_margin_m=bed_margin_m,
     )
+    kwargs.update(_spectrum(spectrum, frequency_unit, density_unit))
     return _native.optimise(kwargs)
 
 

@@ -14,7 +14,7 @@ mod design_sweep;
 mod evaluate;
 mod frequency_sweep;
 mod hydro;
-mod sea_states;
+pub(crate) mod sea_states;
 mod tether_sweep;
 mod time_domain_check;
 

@@ -8,8 +8,13 @@
 
 mod sea;
 
+/// A spectrum from two columns in stated units (as a study's spectrum
+/// file is read), and those units.
+pub use crate::kinds::sea_states::table_spectrum;
+pub use crate::kinds::sea_states::wire::{DensityUnitWire, FrequencyUnitWire};
 pub use sea::{
     evaluate_sea, optimise_sea, unstable_in_sea, SeaCase, SeaOptimum, SeaOptimumRecord, SeaRecord,
+    SeaSpectrumKind,
 };
 
 use serde_json::{Map, Value};

@@ -7,7 +7,7 @@ use spamd_model::limits::{Admissibility, SeaStatistic};
 use spamd_model::sea::{
     converged_sea_response, discretise, solve_sea_response, FrequencyGrid, Normalisation,
     ParametricSpectrum, PeriodKind, SeaDragModel, SeaDragSettings, SeaResponse, SpectralQuadrature,
-    Spectrum, SpectrumShape,
+    Spectrum, SpectrumShape, TableSpectrum,
 };
 use spamd_model::{
     Buoy, DepthFactor, HydroCoefficients, HydroSource, LimitName, LimitValue, Limits,
@@ -53,6 +53,32 @@ impl SeaCase {
         drag: SeaDragModel,
     ) -> Result<Self, ModelError> {
         let p = ParametricSpectrum::new(shape, hs_m, tp_s, PeriodKind::Peak)?;
+        Self::of(Spectrum::Parametric(p), statistic, quadrature_rel_tol, drag)
+    }
+
+    /// A sea state of a tabulated spectrum (see [`crate::single::table_spectrum`]),
+    /// otherwise as [`SeaCase::parametric`].
+    pub fn table(
+        spectrum: TableSpectrum,
+        statistic: SeaStatistic,
+        quadrature_rel_tol: f64,
+        drag: SeaDragModel,
+    ) -> Result<Self, ModelError> {
+        Self::of(
+            Spectrum::Table(spectrum),
+            statistic,
+            quadrature_rel_tol,
+            drag,
+        )
+    }
+
+    /// `spectrum` with the rest checked.
+    fn of(
+        spectrum: Spectrum,
+        statistic: SeaStatistic,
+        quadrature_rel_tol: f64,
+        drag: SeaDragModel,
+    ) -> Result<Self, ModelError> {
         statistic.validate()?;
         let (lo, hi) = QUADRATURE_TOL_RANGE;
         if !(quadrature_rel_tol.is_finite() && (lo..=hi).contains(&quadrature_rel_tol)) {
@@ -63,7 +89,7 @@ impl SeaCase {
             });
         }
         Ok(Self {
-            spectrum: Spectrum::Parametric(p),
+            spectrum,
             statistic,
             quadrature: SpectralQuadrature {
                 rel_tol: quadrature_rel_tol,
@@ -74,6 +100,21 @@ impl SeaCase {
     }
 }
 
+/// Which spectrum a sea-state record is of.
+#[derive(Debug, Clone, Copy, PartialEq, serde::Serialize)]
+#[serde(rename_all = "snake_case")]
+pub enum SeaSpectrumKind {
+    /// JONSWAP with its peak enhancement.
+    Jonswap {
+        /// gamma.
+        gamma: f64,
+    },
+    /// Pierson-Moskowitz / Bretschneider.
+    PiersonMoskowitz,
+    /// A tabulated spectrum (Hs from its m0, Tp from its largest density).
+    Table,
+}
+
 /// A design in a sea state (`spamd evaluate --spectrum ... --json`, and
 /// the design part of `spamd optimise --spectrum ... --json`).
 #[derive(Debug, Clone, serde::Serialize)]
@@ -82,8 +123,8 @@ pub struct SeaRecord {
     pub hs_m: f64,
     /// Tp, s.
     pub tp_s: f64,
-    /// The spectrum's shape.
-    pub spectrum: SpectrumShape,
+    /// The spectrum: its parametric shape, or a table.
+    pub spectrum: SeaSpectrumKind,
     /// The statistic the limits bound.
     pub statistic: SeaStatistic,
     /// PTO stiffness, N/m.
@@ -149,11 +190,18 @@ impl SeaRecord {
         unstable: bool,
     ) -> Self {
         let (hs_m, tp_s, spectrum) = match &sea.spectrum {
-            Spectrum::Parametric(p) => (p.hs_m, p.tp_s, p.shape),
-            Spectrum::Table(_) => (
+            Spectrum::Parametric(p) => (
+                p.hs_m,
+                p.tp_s,
+                match p.shape {
+                    SpectrumShape::Jonswap { gamma } => SeaSpectrumKind::Jonswap { gamma },
+                    SpectrumShape::PiersonMoskowitz => SeaSpectrumKind::PiersonMoskowitz,
+                },
+            ),
+            Spectrum::Table(t) => (
                 sea.spectrum.hs_m(),
-                f64::NAN,
-                SpectrumShape::PiersonMoskowitz,
+                2.0 * std::f64::consts::PI / t.peak_rad_s(),
+                SeaSpectrumKind::Table,
             ),
         };
         Self {

@@ -25,6 +25,7 @@ use crate::study::{root, Common, Ctx, Layout, Variant};
 pub(crate) use record::{SeaBody, SEA_CASE_COLUMNS};
 pub(crate) use section::SeaStudy;
 pub(crate) use solve::{sea_generic_memo, sea_state_case, sea_state_optimum, SeaGenericMemo};
+pub use spectrum_file::table_spectrum;
 pub(crate) use summary::{sea_digest, sea_summary, sea_table, SeaDigest, SeaSummary};
 pub(crate) use validate::{frequencies_rule, frequencies_unused, sea_study, site_objective_rule};
 use wire::SeaStatesStudyWire;

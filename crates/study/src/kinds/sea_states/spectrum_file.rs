@@ -65,16 +65,68 @@ fn rows(text: &str) -> Result<Vec<(usize, f64, f64)>, String> {
 }
 
 /// The spectrum of a table file's `text` in the given units. `Err` names
-/// the line (in the file's own units) or the rule broken: at least 2 rows,
-/// frequencies >= 0, strictly increasing and at most 100 rad/s (15.9 Hz),
-/// densities >= 0, a positive variance, and S = 0 at a frequency of 0,
-/// where the energy period's m_{-1} would diverge.
+/// the line (in the file's own units) or the rule broken: see
+/// [`checked_table`].
 pub(crate) fn read_spectrum(
     text: &str,
     frequency_unit: FrequencyUnitWire,
     density_unit: DensityUnitWire,
 ) -> Result<TableSpectrum, String> {
     let rows = rows(text)?;
+    checked_table(&rows, frequency_unit, density_unit, &|n| {
+        format!("line {n}")
+    })
+}
+
+/// A spectrum given as two columns (a notebook's arrays) in the given
+/// units, as a study's spectrum file is read (docs/SPEC.md 10.1). `Err`
+/// names the 0-based index, in the given units, or the rule broken: as
+/// many densities as frequencies, at least 2 rows and at most 100 000,
+/// frequencies >= 0, strictly increasing and at most 100 rad/s (15.9 Hz),
+/// densities >= 0 and finite, a positive variance, and S = 0 at a
+/// frequency of 0.
+pub fn table_spectrum(
+    frequency: &[f64],
+    density: &[f64],
+    frequency_unit: FrequencyUnitWire,
+    density_unit: DensityUnitWire,
+) -> Result<TableSpectrum, String> {
+    if frequency.len() != density.len() {
+        return Err(format!(
+            "{} frequencies but {} densities: give one density per frequency",
+            frequency.len(),
+            density.len()
+        ));
+    }
+    if frequency.len() > MAX_ROWS {
+        return Err(format!("more than {MAX_ROWS} rows: at most {MAX_ROWS}"));
+    }
+    let rows: Vec<(usize, f64, f64)> = frequency
+        .iter()
+        .zip(density)
+        .enumerate()
+        .map(|(i, (&f, &d))| (i, f, d))
+        .collect();
+    if let Some(&(i, _, _)) = rows.iter().find(|r| !(r.1.is_finite() && r.2.is_finite())) {
+        return Err(format!("index {i}: values must be finite"));
+    }
+    checked_table(&rows, frequency_unit, density_unit, &|i| {
+        format!("index {i}")
+    })
+}
+
+/// The table of `rows` ((where, frequency, density) as given) in rad/s and
+/// m^2 s/rad. `Err` names the row by `at(where)`, in the given units, or
+/// the rule broken: at least 2 rows, frequencies >= 0, strictly increasing
+/// and at most 100 rad/s (15.9 Hz), densities >= 0, a positive variance,
+/// and S = 0 at a frequency of 0, where the energy period's m_{-1} would
+/// diverge.
+fn checked_table(
+    rows: &[(usize, f64, f64)],
+    frequency_unit: FrequencyUnitWire,
+    density_unit: DensityUnitWire,
+    at: &dyn Fn(usize) -> String,
+) -> Result<TableSpectrum, String> {
     let (omega_per_unit, f_unit) = match frequency_unit {
         FrequencyUnitWire::Hz => (2.0 * PI, "hz"),
         FrequencyUnitWire::RadS => (1.0, "rad_s"),
@@ -91,28 +143,29 @@ pub(crate) fn read_spectrum(
         ));
     }
     for (i, &(n, f, d)) in rows.iter().enumerate() {
+        let n = at(n);
         if f < 0.0 {
-            return Err(format!("line {n}: frequency {f} {f_unit} must be >= 0"));
+            return Err(format!("{n}: frequency {f} {f_unit} must be >= 0"));
         }
         if let Some(&(_, previous, _)) = i.checked_sub(1).and_then(|j| rows.get(j)) {
             if f <= previous {
                 return Err(format!(
-                    "line {n}: frequency {f} {f_unit} must be above the previous line's {previous}"
+                    "{n}: frequency {f} {f_unit} must be above the previous row's {previous}"
                 ));
             }
         }
         if f * omega_per_unit > MAX_OMEGA_RAD_S {
             return Err(format!(
-                "line {n}: frequency {f} {f_unit} is above {MAX_OMEGA_RAD_S} rad/s ({:.2} Hz), the highest a study takes: end the table there",
+                "{n}: frequency {f} {f_unit} is above {MAX_OMEGA_RAD_S} rad/s ({:.2} Hz), the highest a study takes: end the table there",
                 MAX_OMEGA_RAD_S / (2.0 * PI)
             ));
         }
         if d < 0.0 {
-            return Err(format!("line {n}: density {d} {s_unit} must be >= 0"));
+            return Err(format!("{n}: density {d} {s_unit} must be >= 0"));
         }
         if f == 0.0 && d > 0.0 {
             return Err(format!(
-                "line {n}: density {d} {s_unit} at frequency 0 must be 0 (the energy period's integral of S / omega diverges otherwise)"
+                "{n}: density {d} {s_unit} at frequency 0 must be 0 (the energy period's integral of S / omega diverges otherwise)"
             ));
         }
     }
@@ -168,6 +221,29 @@ mod tests {
     }
 
     #[test]
+    fn analytic_arrays_read_as_the_same_table() {
+        let (f, d) = ([0.05, 0.1, 0.15], [0.0, 2.0, 1.0]);
+        let t = table_spectrum(&f, &d, FrequencyUnitWire::Hz, DensityUnitWire::M2PerHz).unwrap();
+        assert!((t.variance_m2() - 0.125).abs() < 1e-15);
+        let bad = table_spectrum(
+            &[0.1, 0.05],
+            &[1.0, 1.0],
+            FrequencyUnitWire::Hz,
+            DensityUnitWire::M2PerHz,
+        )
+        .unwrap_err();
+        assert!(bad.contains("index 1: frequency 0.05 hz"), "{bad}");
+        assert!(table_spectrum(
+            &[0.1],
+            &[1.0, 2.0],
+            FrequencyUnitWire::Hz,
+            DensityUnitWire::M2PerHz
+        )
+        .unwrap_err()
+        .contains("one density per frequency"));
+    }
+
+    #[test]
     fn bad_tables_name_the_line_and_the_rule() {
         let units = (FrequencyUnitWire::Hz, DensityUnitWire::M2PerHz);
         let bad = |text: &str| read_spectrum(text, units.0, units.1).unwrap_err();
@@ -180,7 +256,7 @@ mod tests {
         assert!(bad("0.1,1,3\n").contains("index=False"));
         let decreasing = bad("# c\n0.1,1\n0.05,2\n");
         assert!(
-            decreasing.contains("line 3: frequency 0.05 hz must be above the previous line's 0.1"),
+            decreasing.contains("line 3: frequency 0.05 hz must be above the previous row's 0.1"),
             "{decreasing}"
         );
         assert!(bad("0.1,1\n0.2,-2\n").contains("line 2: density -2 m2_per_hz must be >= 0"));

@@ -372,6 +372,17 @@ impl TableSpectrum {
         2.0 * std::f64::consts::PI * self.inverse_moment_m2_s_rad() / self.variance_m2()
     }
 
+    /// Significant wave height 4 sqrt(m0), m.
+    pub fn hs_m(&self) -> f64 {
+        4.0 * self.variance_m2().sqrt()
+    }
+
+    /// Peak period 2 pi / omega of the largest tabulated density, s (the
+    /// table's resolution, as a wave buoy's processing reports it).
+    pub fn peak_period_s(&self) -> f64 {
+        2.0 * std::f64::consts::PI / self.peak_rad_s()
+    }
+
     /// Frequency of the largest tabulated density, rad/s.
     pub fn peak_rad_s(&self) -> f64 {
         let i = (0..self.density_m2_s_rad.len())

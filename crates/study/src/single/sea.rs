@@ -198,11 +198,7 @@ impl SeaRecord {
                     SpectrumShape::PiersonMoskowitz => SeaSpectrumKind::PiersonMoskowitz,
                 },
             ),
-            Spectrum::Table(t) => (
-                sea.spectrum.hs_m(),
-                2.0 * std::f64::consts::PI / t.peak_rad_s(),
-                SeaSpectrumKind::Table,
-            ),
+            Spectrum::Table(t) => (t.hs_m(), t.peak_period_s(), SeaSpectrumKind::Table),
         };
         Self {
             hs_m,

@@ -184,10 +184,10 @@ impl SeaStudy {
                 })
             }
             (None, Some(f)) => {
-                let tp_s = 2.0 * std::f64::consts::PI / f.spectrum.peak_rad_s();
+                let tp_s = f.spectrum.peak_period_s();
                 Ok(SeaStateFacts {
                     cell,
-                    hs_m: 4.0 * f.spectrum.variance_m2().sqrt(),
+                    hs_m: f.spectrum.hs_m(),
                     period_s: tp_s,
                     tp_s,
                     te_s: f.spectrum.energy_period_s(),

@@ -53,9 +53,6 @@ fn rows(text: &str) -> Result<Vec<(usize, f64, f64)>, String> {
         if v.len() != 2 {
             return Err(format!("line {n}: {} fields; {FIELDS_HINT}", v.len()));
         }
-        if !(v[0].is_finite() && v[1].is_finite()) {
-            return Err(format!("line {n}: values must be finite"));
-        }
         out.push((n, v[0], v[1]));
         if out.len() > MAX_ROWS {
             return Err(format!("more than {MAX_ROWS} rows: at most {MAX_ROWS}"));
@@ -107,9 +104,6 @@ pub fn table_spectrum(
         .enumerate()
         .map(|(i, (&f, &d))| (i, f, d))
         .collect();
-    if let Some(&(i, _, _)) = rows.iter().find(|r| !(r.1.is_finite() && r.2.is_finite())) {
-        return Err(format!("index {i}: values must be finite"));
-    }
     checked_table(&rows, frequency_unit, density_unit, &|i| {
         format!("index {i}")
     })
@@ -117,8 +111,9 @@ pub fn table_spectrum(
 
 /// The table of `rows` ((where, frequency, density) as given) in rad/s and
 /// m^2 s/rad. `Err` names the row by `at(where)`, in the given units, or
-/// the rule broken: at least 2 rows, frequencies >= 0, strictly increasing
-/// and at most 100 rad/s (15.9 Hz), densities >= 0, a positive variance,
+/// the rule broken: at least 2 rows, finite values, frequencies >= 0,
+/// strictly increasing and at most 100 rad/s (15.9 Hz), densities >= 0, a
+/// positive variance,
 /// and S = 0 at a frequency of 0, where the energy period's m_{-1} would
 /// diverge.
 fn checked_table(
@@ -144,6 +139,9 @@ fn checked_table(
     }
     for (i, &(n, f, d)) in rows.iter().enumerate() {
         let n = at(n);
+        if !(f.is_finite() && d.is_finite()) {
+            return Err(format!("{n}: values must be finite"));
+        }
         if f < 0.0 {
             return Err(format!("{n}: frequency {f} {f_unit} must be >= 0"));
         }

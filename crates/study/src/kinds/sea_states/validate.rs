@@ -310,14 +310,8 @@ pub(crate) fn sea_study(
                     hs_m, periods_s, ..
                 } => (hs_m.clone(), periods_s.clone()),
                 SeaSet::Files(files) => (
-                    vec![files
-                        .iter()
-                        .map(|f| 4.0 * f.spectrum.variance_m2().sqrt())
-                        .fold(0.0, f64::max)],
-                    files
-                        .iter()
-                        .map(|f| 2.0 * std::f64::consts::PI / f.spectrum.peak_rad_s())
-                        .collect(),
+                    vec![files.iter().map(|f| f.spectrum.hs_m()).fold(0.0, f64::max)],
+                    files.iter().map(|f| f.spectrum.peak_period_s()).collect(),
                 ),
             };
             Some(

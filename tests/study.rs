@@ -197,6 +197,46 @@ fn resume_repairs_a_torn_last_line_and_matches_an_uninterrupted_run() {
     assert_eq!(snapshot(&full), snapshot(&crashed));
 }
 
+/// A record damaged after its case index (not by a kill, which can only
+/// tear the last line) is found when the final files are written: the
+/// resumed run fails naming the case and the folder, and keeps its records.
+#[test]
+fn regress_resume_names_a_damaged_record_and_keeps_the_folder() {
+    let s = study_path(EVALUATE);
+    let full = tmp("damaged-full");
+    run_ok(&["run", &s, "--out", &full.display().to_string(), "--quiet"]);
+    let damaged = tmp("damaged");
+    fs::create_dir_all(&damaged).unwrap();
+    let jsonl = fs::read_to_string(full.join("results.jsonl")).unwrap();
+    let mut lines: Vec<String> = jsonl.lines().map(str::to_string).collect();
+    let at = lines[4].find("\"buoy\"").unwrap();
+    lines[4].replace_range(at..at + 7, "\"bu\u{0}y\"");
+    let text: String = lines[..6].iter().map(|l| format!("{l}\n")).collect();
+    fs::write(damaged.join("results.jsonl"), &text).unwrap();
+    fs::copy(full.join("study.json"), damaged.join("study.json")).unwrap();
+    let mut m: serde_json::Value =
+        serde_json::from_str(&fs::read_to_string(full.join("manifest.json")).unwrap()).unwrap();
+    m["state"] = "running".into();
+    m["finished_at"] = serde_json::Value::Null;
+    fs::write(damaged.join("manifest.json"), m.to_string()).unwrap();
+    let out = spamd(&[
+        "run",
+        &s,
+        "--out",
+        &damaged.display().to_string(),
+        "--resume",
+    ]);
+    let stderr = String::from_utf8_lossy(&out.stderr);
+    assert!(!out.status.success(), "{stderr}");
+    assert!(!stderr.contains("panicked"), "{stderr}");
+    assert!(
+        stderr.contains("results.jsonl: the record of case 4 does not parse"),
+        "{stderr}"
+    );
+    let kept = fs::read_to_string(damaged.join("results.jsonl")).unwrap();
+    assert!(kept.starts_with(&text), "the records on disk are kept");
+}
+
 #[test]
 fn kill_9_mid_run_then_resume_equals_uninterrupted_run() {
     // 500 cases of about a millisecond each on one thread: killed early.

@@ -63,28 +63,43 @@ impl Leaf<'_> {
     /// The cell text: numbers as serde_json writes them in `results.jsonl`
     /// (shortest round-trip form), a non-finite number and `null` empty,
     /// strings neutralised ([`neutralise`]).
+    #[cfg(test)]
     pub fn cell(self) -> String {
+        let mut out = Vec::new();
+        self.write_cell(&mut out);
+        // Only UTF-8 is written: str cells and serde_json's number text.
+        String::from_utf8(out).unwrap_or_default()
+    }
+
+    /// Appends the cell text ([`Leaf::cell`]) to `out`, without allocating
+    /// a string per cell (a sweep's final CSV has millions of cells).
+    pub fn write_cell(self, out: &mut Vec<u8>) {
         match self {
-            Leaf::Str(s) => neutralise(s),
-            Leaf::F64(x) => {
-                serde_json::Number::from_f64(x).map_or_else(String::new, |n| n.to_string())
-            }
-            Leaf::U64(x) => x.to_string(),
-            Leaf::I64(x) => x.to_string(),
-            Leaf::Bool(b) => b.to_string(),
-            Leaf::Null => String::new(),
+            Leaf::Str(s) => neutralise(s, out),
+            Leaf::F64(x) if x.is_finite() => json(x, out),
+            Leaf::F64(_) | Leaf::Null => {}
+            Leaf::U64(x) => json(x, out),
+            Leaf::I64(x) => json(x, out),
+            Leaf::Bool(b) => out.extend_from_slice(if b { b"true" } else { b"false" }),
         }
     }
 }
 
-/// The CSV cell of a string: cells a spreadsheet would run as a formula
-/// (starting with `=`, `+`, `-`, `@`, tab or carriage return) get a leading
-/// apostrophe. Numbers are not strings here and keep their sign.
-fn neutralise(s: &str) -> String {
-    match s.chars().next() {
-        Some('=' | '+' | '-' | '@' | '\t' | '\r') => format!("'{s}"),
-        _ => s.to_string(),
+/// Appends `x` as serde_json writes it (into a `Vec` it cannot fail; a
+/// number it could not write would leave the cell empty, never wrong).
+fn json<T: Serialize>(x: T, out: &mut Vec<u8>) {
+    let _ = serde_json::to_writer(out, &x);
+}
+
+/// The CSV cell of a string, appended to `out`: cells a spreadsheet would
+/// run as a formula (starting with `=`, `+`, `-`, `@`, tab or carriage
+/// return) get a leading apostrophe. Numbers are not strings here and keep
+/// their sign.
+fn neutralise(s: &str, out: &mut Vec<u8>) {
+    if let Some('=' | '+' | '-' | '@' | '\t' | '\r') = s.chars().next() {
+        out.push(b'\'');
     }
+    out.extend_from_slice(s.as_bytes());
 }
 
 /// Where the rows of records go: each row starts with [`RowSink::start`],
@@ -281,31 +296,78 @@ impl RowSink for RowColumns {
     }
 }
 
-/// A [`RowSink`] that lays the cells out in the final columns.
+/// The position of each final column by name.
+pub(crate) type ColumnIndex = HashMap<String, usize, foldhash::fast::FixedState>;
+
+/// The index of the final `columns`.
+pub(crate) fn column_index(columns: &[String]) -> ColumnIndex {
+    columns
+        .iter()
+        .enumerate()
+        .map(|(i, c)| (c.clone(), i))
+        .collect()
+}
+
+/// A [`RowSink`] that lays the cells out in the final columns, as text
+/// kept in one buffer per row (reused from record to record).
 pub(crate) struct RowCells<'a> {
-    index: &'a HashMap<String, usize>,
-    /// The rows, one cell per column.
-    pub rows: Vec<Vec<String>>,
+    index: &'a ColumnIndex,
+    rows: Vec<CellRow>,
+    used: usize,
+}
+
+/// One row's cells: their text, and each column's span of it (empty for a
+/// column the row has no leaf of).
+#[derive(Default)]
+struct CellRow {
+    text: Vec<u8>,
+    spans: Vec<(usize, usize)>,
 }
 
 impl<'a> RowCells<'a> {
     /// Rows of the columns `index` (name to position).
-    pub fn new(index: &'a HashMap<String, usize>) -> Self {
+    pub fn new(index: &'a ColumnIndex) -> Self {
         Self {
             index,
             rows: Vec::new(),
+            used: 0,
         }
+    }
+
+    /// Forgets the rows (keeping their buffers) for the next record.
+    pub fn clear(&mut self) {
+        self.used = 0;
+    }
+
+    /// Writes the rows since [`RowCells::clear`] to `csv`, one record each.
+    pub fn write<W: std::io::Write>(&self, csv: &mut ::csv::Writer<W>) -> ::csv::Result<()> {
+        for row in &self.rows[..self.used] {
+            csv.write_record(row.spans.iter().map(|&(a, b)| &row.text[a..b]))?;
+        }
+        Ok(())
     }
 }
 
 impl RowSink for RowCells<'_> {
     fn start(&mut self) {
-        self.rows.push(vec![String::new(); self.index.len()]);
+        if self.used == self.rows.len() {
+            self.rows.push(CellRow::default());
+        }
+        let row = &mut self.rows[self.used];
+        row.text.clear();
+        row.spans.clear();
+        row.spans.resize(self.index.len(), (0, 0));
+        self.used += 1;
     }
 
     fn leaf(&mut self, column: &str, leaf: Leaf<'_>) {
-        if let (Some(&i), Some(row)) = (self.index.get(column), self.rows.last_mut()) {
-            row[i] = leaf.cell();
+        let Some(row) = self.used.checked_sub(1).and_then(|r| self.rows.get_mut(r)) else {
+            return;
+        };
+        if let Some(&i) = self.index.get(column) {
+            let start = row.text.len();
+            leaf.write_cell(&mut row.text);
+            row.spans[i] = (start, row.text.len());
         }
     }
 }
@@ -1019,7 +1081,7 @@ mod tests {
                 .enumerate()
                 .for_each(|(i, x)| json_cells(&name(&i.to_string()), x, out)),
             Value::Array(_) => {}
-            Value::String(s) => out.push((path.to_string(), neutralise(s))),
+            Value::String(s) => out.push((path.to_string(), Leaf::Str(s).cell())),
             Value::Null => out.push((path.to_string(), String::new())),
             other => out.push((path.to_string(), other.to_string())),
         }
@@ -1087,6 +1149,26 @@ mod tests {
         fn leaf(&mut self, column: &str, leaf: Leaf<'_>) {
             self.0.push((column.to_string(), leaf.cell()));
         }
+    }
+
+    /// Cell texts: numbers exactly as `results.jsonl` writes them, a
+    /// non-finite number and null empty, booleans as words, and a string a
+    /// spreadsheet would run as a formula behind an apostrophe.
+    #[test]
+    fn analytic_cell_texts() {
+        for x in [0.1, -0.0, 1e-7, 45.0, 1.0 / 3.0, f64::MAX, 5e-324] {
+            assert_eq!(Leaf::F64(x).cell(), serde_json::to_string(&x).unwrap());
+        }
+        assert_eq!(Leaf::F64(f64::NAN).cell(), "");
+        assert_eq!(Leaf::F64(f64::NEG_INFINITY).cell(), "");
+        assert_eq!(Leaf::Null.cell(), "");
+        assert_eq!(Leaf::U64(u64::MAX).cell(), u64::MAX.to_string());
+        assert_eq!(Leaf::I64(-7).cell(), "-7");
+        assert_eq!(Leaf::Bool(false).cell(), "false");
+        assert_eq!(Leaf::Str("=1+1").cell(), "'=1+1");
+        assert_eq!(Leaf::Str("-3").cell(), "'-3");
+        assert_eq!(Leaf::Str("\tx").cell(), "'\tx");
+        assert_eq!(Leaf::Str("spamd, generic").cell(), "spamd, generic");
     }
 
     /// The typed flattening gives the cells the JSON of the same value

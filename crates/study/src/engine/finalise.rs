@@ -6,18 +6,17 @@
 //! so memory does not grow with the number of cases beyond the index of
 //! byte offsets.
 
-use std::collections::{BTreeSet, HashMap, HashSet};
+use std::collections::{BTreeSet, HashMap};
 use std::fs::File;
 use std::io::{BufWriter, Write};
 use std::path::{Path, PathBuf};
 
 use rayon::prelude::*;
-use serde_json::Value;
 
-use super::csv::{ColumnPlan, Columns, CsvRows, RowCells, RowColumns, RowSink};
+use super::csv::{column_index, ColumnPlan, Columns, CsvRows, RowCells, RowColumns, RowSink};
 use super::output::{shape_key, write_atomic, RESULTS_CSV, RESULTS_JSONL, SUMMARY};
-use super::record::{Outcome, Record};
-use super::stream::{sorted_entries, Entry, Lines};
+use super::record::{read_record, Outcome, Record};
+use super::stream::{sorted_entries_with, Entry, Lines};
 use super::summary::{
     summary_text, InfeasibleDesign, InfeasibleDesigns, VariantHeader, VariantSummary,
 };
@@ -26,8 +25,14 @@ use crate::error::StudyError;
 use crate::kinds::kind::Kind;
 use crate::study::common::Common;
 
-fn bad_record(e: serde_json::Error) -> StudyError {
-    StudyError::Failure(format!("internal: a record on disk does not parse: {e}"))
+/// A record of `results.jsonl` that does not parse: the folder was damaged
+/// or edited (spamd reads back every line it writes the same way).
+fn bad_record(case: usize) -> impl FnOnce(serde_json::Error) -> StudyError {
+    move |e| {
+        StudyError::Failure(format!(
+        "{RESULTS_JSONL}: the record of case {case} does not parse ({e}): the folder is damaged or was edited; start again with --force"
+    ))
+    }
 }
 
 /// Feeds sorted records one variant at a time to the kind's digest; returns
@@ -100,6 +105,24 @@ pub(crate) struct Finalised {
 /// Lines parsed in parallel at a time by [`write_final`].
 const FINAL_CHUNK: usize = 4096;
 
+/// Lines laid out into CSV text by one task of [`write_final`]: enough to
+/// amortise the task, few enough to share a chunk among the threads.
+const CSV_BATCH: usize = 64;
+
+/// The CSV text `write` writes (rows without a header), with the one
+/// writer configuration every part of `results.csv` uses.
+fn csv_text(
+    write: impl FnOnce(&mut ::csv::Writer<Vec<u8>>) -> Result<(), StudyError>,
+) -> Result<Vec<u8>, StudyError> {
+    let mut w = ::csv::Writer::from_writer(Vec::new());
+    write(&mut w)?;
+    w.into_inner().map_err(|e| csv_err(e.into_error().into()))
+}
+
+fn csv_err(e: ::csv::Error) -> StudyError {
+    StudyError::Request(format!("csv: {e}"))
+}
+
 /// Write buffer of each final file.
 const WRITE_BUFFER_BYTES: usize = 1 << 20;
 
@@ -119,36 +142,36 @@ pub(crate) fn write_final<K: Kind>(
     inputs: &[PathBuf],
     out: &Path,
 ) -> Result<Finalised, StudyError> {
-    let entries = sorted_entries(inputs)?;
-    let mut lines = Lines::open(inputs)?;
-    // Pass 1: the union of the CSV's columns. The columns of a line's rows
-    // follow from its shape alone (keys, nesting, array lengths, which
-    // leaves are numbers), so only the first line of each shape is parsed:
-    // a sweep's records share a few shapes. Memory stays bounded by the
-    // chunk and 16 bytes a shape.
-    let mut columns = Columns::default();
-    let mut shapes: HashSet<u128> = HashSet::new();
-    for chunk in entries.chunks(FINAL_CHUNK) {
-        let texts = read_chunk(&mut lines, chunk)?;
-        let keys: Vec<u128> = texts.par_iter().map(|line| shape_key(line)).collect();
-        for (line, key) in texts.iter().zip(keys) {
-            if shapes.insert(key) {
-                let v: Value = serde_json::from_slice(line).map_err(bad_record)?;
-                let record = Record::<K::Body>::from_value(&v).map_err(bad_record)?;
-                let mut names = RowColumns::default();
-                record_rows::<K>(&record, &mut names)?;
-                for row in &names.rows {
-                    columns.add_row(row);
-                }
+    // The union of the CSV's columns. The columns of a line's rows follow
+    // from its shape alone (keys, nesting, array lengths, which leaves are
+    // numbers), so only the first line (by case) of each shape is parsed: a
+    // sweep's records share a few shapes. The shapes are hashed as the
+    // index of the lines is read; memory stays bounded by a block of lines
+    // and 40 bytes a shape.
+    let mut shapes: HashMap<u128, Entry> = HashMap::new();
+    let entries = sorted_entries_with(inputs, &mut |block| {
+        let keys: Vec<u128> = block.par_iter().map(|(_, line)| shape_key(line)).collect();
+        for (&(e, _), key) in block.iter().zip(keys) {
+            let first = shapes.entry(key).or_insert(e);
+            if e.case < first.case {
+                *first = e;
             }
+        }
+    })?;
+    let mut lines = Lines::open(inputs)?;
+    let mut firsts: Vec<Entry> = shapes.into_values().collect();
+    firsts.sort_unstable();
+    let mut columns = Columns::default();
+    for e in &firsts {
+        let record = read_record(kind, lines.get(e)?).map_err(bad_record(e.case))?;
+        let mut names = RowColumns::default();
+        record_rows::<K>(&record, &mut names)?;
+        for row in &names.rows {
+            columns.add_row(row);
         }
     }
     let columns = ColumnPlan::new(K::csv_case_columns()).order(columns);
-    let index: HashMap<String, usize> = columns
-        .iter()
-        .enumerate()
-        .map(|(i, c)| (c.clone(), i))
-        .collect();
+    let index = column_index(&columns);
     // Pass 2: sorted lines, CSV rows and the digests.
     let jsonl_tmp = out.join(format!("{RESULTS_JSONL}.sorting"));
     let csv_tmp = out.join(format!("{RESULTS_CSV}.writing"));
@@ -160,40 +183,48 @@ pub(crate) fn write_final<K: Kind>(
         Ok(BufWriter::with_capacity(WRITE_BUFFER_BYTES, f))
     };
     let mut jsonl = create(&jsonl_tmp)?;
-    let csv_file = create(&csv_tmp)?;
-    let mut csv = ::csv::Writer::from_writer(csv_file);
-    let csv_err = |e: ::csv::Error| StudyError::Request(format!("csv: {e}"));
-    csv.write_record(&columns).map_err(csv_err)?;
+    let mut csv = create(&csv_tmp)?;
+    let header = csv_text(|w| w.write_record(&columns).map_err(csv_err))?;
+    csv.write_all(&header).map_err(|err| io(&csv_tmp, err))?;
     let mut digester = Digester::new(kind, common);
     let mut failed = 0;
     for chunk in entries.chunks(FINAL_CHUNK) {
         let texts = read_chunk(&mut lines, chunk)?;
-        // Parse and lay out in parallel; write and digest in case order.
+        // Parse and lay out into CSV text in parallel, a batch of lines at
+        // a time; write and digest in case order.
         let parsed = texts
-            .par_iter()
-            .map(|line| {
-                let v: Value = serde_json::from_slice(line).map_err(bad_record)?;
-                let record = Record::<K::Body>::from_value(&v).map_err(bad_record)?;
+            .par_chunks(CSV_BATCH)
+            .zip(chunk.par_chunks(CSV_BATCH))
+            .map(|(batch, at)| {
                 let mut cells = RowCells::new(&index);
-                record_rows::<K>(&record, &mut cells)?;
-                Ok((cells.rows, record))
+                let mut records = Vec::with_capacity(batch.len());
+                let text = csv_text(|w| {
+                    for (line, e) in batch.iter().zip(at) {
+                        let record = read_record(kind, line).map_err(bad_record(e.case))?;
+                        cells.clear();
+                        record_rows::<K>(&record, &mut cells)?;
+                        cells.write(w).map_err(csv_err)?;
+                        records.push(record);
+                    }
+                    Ok(())
+                })?;
+                Ok((text, records))
             })
             .collect::<Result<Vec<_>, StudyError>>()?;
-        for (line, (rows, record)) in texts.iter().zip(parsed) {
-            jsonl.write_all(line).map_err(|err| io(&jsonl_tmp, err))?;
-            jsonl.write_all(b"\n").map_err(|err| io(&jsonl_tmp, err))?;
-            for row in &rows {
-                csv.write_record(row).map_err(csv_err)?;
+        for (batch, (text, records)) in texts.chunks(CSV_BATCH).zip(parsed) {
+            for line in batch {
+                jsonl.write_all(line).map_err(|err| io(&jsonl_tmp, err))?;
+                jsonl.write_all(b"\n").map_err(|err| io(&jsonl_tmp, err))?;
             }
-            failed += usize::from(record.failed());
-            digester.push(record);
+            csv.write_all(&text).map_err(|err| io(&csv_tmp, err))?;
+            for record in records {
+                failed += usize::from(record.failed());
+                digester.push(record);
+            }
         }
     }
     finish_file(jsonl, &jsonl_tmp)?;
-    let csv_file = csv
-        .into_inner()
-        .map_err(|e| StudyError::Request(format!("csv: {e}")))?;
-    finish_file(csv_file, &csv_tmp)?;
+    finish_file(csv, &csv_tmp)?;
     let (variants, infeasible) = digester.finish();
     let summary = kind.summary(common, variants);
     let infeasible = InfeasibleDesigns::of(common, infeasible);
@@ -261,7 +292,7 @@ pub(crate) fn for_figures<K: Kind>(
     let mut lines = Lines::open(std::slice::from_ref(&path))?;
     let mut digester = Digester::new(kind, common);
     for e in &entries {
-        digester.push(serde_json::from_slice(lines.get(e)?).map_err(bad_record)?);
+        digester.push(read_record(kind, lines.get(e)?).map_err(bad_record(e.case))?);
     }
     let summary = kind.summary(common, digester.finish().0);
     let chosen: BTreeSet<usize> = kind.figure_variants(common, &summary).into_iter().collect();
@@ -273,11 +304,11 @@ pub(crate) fn for_figures<K: Kind>(
     let mut records = Vec::new();
     for e in &entries {
         let line = lines.get(e)?;
-        let v: VariantOnly = serde_json::from_slice(line).map_err(bad_record)?;
+        let v: VariantOnly = serde_json::from_slice(line).map_err(bad_record(e.case))?;
         if !chosen.contains(&v.variant) {
             continue;
         }
-        let r: Record<K::Body> = serde_json::from_slice(line).map_err(bad_record)?;
+        let r = read_record(kind, line).map_err(bad_record(e.case))?;
         // Failed cases and infeasible designs have nothing to draw.
         if r.body().is_some() {
             records.push(r);

@@ -12,7 +12,7 @@ use std::path::Path;
 use rayon::prelude::*;
 
 use super::plan::Case;
-use super::record::Record;
+use super::record::{read_record, Record};
 use super::stream::{Entry, Lines};
 use crate::error::StudyError;
 use crate::kinds::kind::Kind;
@@ -38,7 +38,7 @@ pub(super) fn records_on_disk<K: Kind>(
     }
     let mut lines = Lines::open(&[results.to_path_buf()])?;
     for e in on_disk {
-        let record = serde_json::from_slice(lines.get(e)?).map_err(|err| {
+        let record = read_record(kind, lines.get(e)?).map_err(|err| {
             StudyError::Failure(format!(
                 "internal: the record of case {} on disk does not parse: {err}",
                 e.case
@@ -50,8 +50,8 @@ pub(super) fn records_on_disk<K: Kind>(
 }
 
 /// The record of a line this run wrote.
-pub(super) fn parse_line<K: Kind>(line: &str) -> Result<Record<K::Body>, StudyError> {
-    serde_json::from_str(line).map_err(|e| {
+pub(super) fn parse_line<K: Kind>(kind: &K, line: &str) -> Result<Record<K::Body>, StudyError> {
+    read_record(kind, line.as_bytes()).map_err(|e| {
         StudyError::Failure(format!(
             "internal: a record this run wrote does not parse back: {e}"
         ))

@@ -286,16 +286,11 @@ pub(crate) fn to_line<T: Serialize>(record: &T) -> Result<String, StudyError> {
 /// columns (`engine::csv`). Strings are told from keys by the `:` after
 /// them; escapes inside strings are skipped.
 pub(crate) fn shape_key(line: &[u8]) -> u128 {
-    use std::hash::Hasher;
-    // Two independent 64-bit hashes of the same bytes: a collision of
-    // both between two of a study's shapes is not a practical concern.
-    let mut a = std::hash::DefaultHasher::new();
-    let mut b = std::hash::DefaultHasher::new();
-    b.write_u8(0x5a);
-    let mut put = |bytes: &[u8]| {
-        a.write(bytes);
-        b.write(bytes);
-    };
+    use std::hash::BuildHasher;
+    // The shape as bytes, hashed once by two independently seeded 64-bit
+    // hashes: a collision of both between two of a study's shapes is not a
+    // practical concern (and no shape comes from an adversary).
+    let mut shape = Vec::with_capacity(line.len() / 2);
     let mut i = 0;
     while i < line.len() {
         match line[i] {
@@ -307,34 +302,35 @@ pub(crate) fn shape_key(line: &[u8]) -> u128 {
                 }
                 i += 1;
                 if line.get(i) == Some(&b':') {
-                    put(&line[start..i]);
+                    shape.extend_from_slice(&line[start..i]);
                 } else {
-                    put(b"s");
+                    shape.push(b's');
                 }
             }
             b'-' | b'0'..=b'9' => {
                 while i < line.len() && !matches!(line[i], b',' | b']' | b'}') {
                     i += 1;
                 }
-                put(b"n");
+                shape.push(b'n');
             }
             b't' | b'f' => {
                 while i < line.len() && line[i].is_ascii_alphabetic() {
                     i += 1;
                 }
-                put(b"b");
+                shape.push(b'b');
             }
             b'n' => {
                 i += 4;
-                put(b"z");
+                shape.push(b'z');
             }
             c => {
-                put(&[c]);
+                shape.push(c);
                 i += 1;
             }
         }
     }
-    (u128::from(a.finish()) << 64) | u128::from(b.finish())
+    let hash = |seed: u64| foldhash::quality::FixedState::with_seed(seed).hash_one(&shape[..]);
+    (u128::from(hash(0x5350_414d_4431)) << 64) | u128::from(hash(0x7368_6170_6532))
 }
 
 #[cfg(test)]

@@ -198,7 +198,7 @@ pub(crate) fn run<K: Kind>(
                 // A lane goes on from its records as a resumed run reads
                 // them: the line parsed back, not the numbers in memory.
                 let record = match in_lanes {
-                    true => lanes::parse_line::<K>(&line)?,
+                    true => lanes::parse_line(kind, &line)?,
                     false => record,
                 };
                 Ok((record.failed(), record))

@@ -103,6 +103,14 @@ pub(crate) trait Kind: Sized + Send + Sync + 'static {
         rows.design(body, &[])
     }
 
+    /// The body of a record line (the header's fields are there too, and
+    /// ignored). Default: the body's derived deserialisation; a kind whose
+    /// body is an untagged enum reads the variant its study writes, which
+    /// spares serde buffering the line to try each variant.
+    fn read_body(&self, line: &[u8]) -> Result<Self::Body, serde_json::Error> {
+        serde_json::from_slice(line)
+    }
+
     /// What a user should know about how the study file was read (a
     /// normalised table, say); printed by the CLI, kept in the summary where
     /// the kind has one. Default: nothing.

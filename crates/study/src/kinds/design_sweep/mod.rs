@@ -59,6 +59,14 @@ impl Kind for DesignSweep {
         }
     }
 
+    fn read_body(&self, line: &[u8]) -> Result<DesignBody, serde_json::Error> {
+        // A run's records are all of its objective's body.
+        Ok(match self.objective {
+            Objective::Rcw { .. } => DesignBody::Frequency(serde_json::from_slice(line)?),
+            Objective::AnnualEnergy(_) => DesignBody::Sea(serde_json::from_slice(line)?),
+        })
+    }
+
     fn schema_rules() -> serde_json::Value {
         serde_json::json!([
             { "properties": { "parameters": { "minItems": 1 } } },

@@ -103,7 +103,7 @@ pub(crate) struct Finalised {
 }
 
 /// Lines parsed in parallel at a time by [`write_final`].
-const FINAL_CHUNK: usize = 4096;
+const FINAL_CHUNK: usize = 1024;
 
 /// Lines laid out into CSV text by one task of [`write_final`]: enough to
 /// amortise the task, few enough to share a chunk among the threads.

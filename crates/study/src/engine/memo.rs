@@ -4,30 +4,64 @@
 //! on the run's rayon pool, and dropped after the last case the run
 //! planned for it.
 //!
-//! The key of a result is the `Debug` text of every input it depends on
-//! ([`MemoKey::of`]): Rust writes an `f64` as the shortest decimal that
-//! reads back to the same bits (and `-0.0` as such), so two keys are equal
-//! exactly when every input is bit for bit the same, and a field added to an
-//! input type later is in the key without anyone remembering it. A shared
-//! result is then the one the case would have computed itself, whatever
-//! the thread count, the scheduling or the shard.
+//! The key of a result is the SHA-256 of the CBOR encoding of every input
+//! it depends on ([`MemoKey::of`]), cut to 128 bits. CBOR writes an `f64`
+//! in the narrowest width that holds it exactly (so `-0.0` and each
+//! infinity stay themselves) and delimits every field, so the encodings of
+//! two inputs are equal exactly when every input is bit for bit the same,
+//! and a field added to an input type later is in the key without anyone
+//! remembering it; two different encodings share a digest with a
+//! probability below 1e-24 for the 1e7 cases a study may have. A shared
+//! result is then the one the case would have computed itself, whatever the
+//! thread count, the scheduling or the shard. (The keys were the inputs'
+//! `Debug` text, equally exact, until formatting a design sweep's 60,000
+//! keys in decimal took a tenth of its run and holding them 90 MB.)
 
 use std::collections::HashMap;
-use std::fmt::Debug;
 use std::sync::atomic::{AtomicUsize, Ordering};
 use std::sync::{Arc, Mutex, OnceLock};
 
-/// The exact inputs of a shared result (see the module documentation).
-#[derive(Debug, Clone, PartialEq, Eq, Hash)]
-pub(crate) struct MemoKey(String);
+use sha2::{Digest, Sha256};
+
+/// The exact inputs of a shared result, as a digest (see the module
+/// documentation); a key whose inputs do not encode is shared with nothing.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Hash)]
+pub(crate) struct MemoKey(Option<[u8; 16]>);
 
 impl MemoKey {
     /// The key of a result computed from `inputs` (a tuple of everything it
     /// reads) and nothing else.
-    pub fn of(inputs: impl Debug) -> Self {
-        Self(format!("{inputs:?}"))
+    pub fn of(inputs: impl serde::Serialize) -> Self {
+        let mut hasher = DigestWriter(Sha256::new());
+        let encoded = ciborium::into_writer(&inputs, &mut hasher).is_ok();
+        let digest = hasher.0.finalize();
+        let mut key = [0; 16];
+        key.copy_from_slice(&digest[..16]);
+        Self(encoded.then_some(key))
+    }
+
+    /// False for a key that must not be shared.
+    fn shareable(&self) -> bool {
+        self.0.is_some()
     }
 }
+
+/// Feeds an encoding to a digest as it is written, without holding it.
+struct DigestWriter(Sha256);
+
+impl std::io::Write for DigestWriter {
+    fn write(&mut self, bytes: &[u8]) -> std::io::Result<usize> {
+        self.0.update(bytes);
+        Ok(bytes.len())
+    }
+
+    fn flush(&mut self) -> std::io::Result<()> {
+        Ok(())
+    }
+}
+
+/// The memo's map: its keys are long and none comes from an adversary.
+type Slots<V> = HashMap<MemoKey, Slot<V>, foldhash::fast::RandomState>;
 
 /// One shared result and the planned cases that have not taken it yet.
 struct Slot<V> {
@@ -41,14 +75,14 @@ struct Slot<V> {
 /// for at least two cases are kept; any other key is computed where it is
 /// asked for, as without a memo ([`Memo::default`] shares nothing).
 pub(crate) struct Memo<V> {
-    slots: Mutex<HashMap<MemoKey, Slot<V>>>,
+    slots: Mutex<Slots<V>>,
     computed: AtomicUsize,
 }
 
 impl<V> Default for Memo<V> {
     fn default() -> Self {
         Self {
-            slots: Mutex::new(HashMap::new()),
+            slots: Mutex::new(Slots::default()),
             computed: AtomicUsize::new(0),
         }
     }
@@ -57,8 +91,8 @@ impl<V> Default for Memo<V> {
 impl<V: Clone> Memo<V> {
     /// A memo for the planned uses `keys` (one key per use, in any order).
     pub fn expecting(keys: impl IntoIterator<Item = MemoKey>) -> Self {
-        let mut counts: HashMap<MemoKey, usize> = HashMap::new();
-        for k in keys {
+        let mut counts: HashMap<MemoKey, usize, foldhash::fast::RandomState> = HashMap::default();
+        for k in keys.into_iter().filter(MemoKey::shareable) {
             *counts.entry(k).or_default() += 1;
         }
         let slots = counts
@@ -162,13 +196,19 @@ mod tests {
         assert_eq!(none.computed(), 2);
     }
 
-    /// Keys are exact: values one ulp apart, or zeros of either sign, are
-    /// different inputs.
+    /// Keys are exact: values one ulp apart, zeros of either sign, the
+    /// infinities and the largest number are different inputs.
     #[test]
     fn regress_memo_key_exact_bits() {
         let x = 0.1_f64;
         assert_ne!(MemoKey::of(x), MemoKey::of(f64::from_bits(x.to_bits() + 1)));
         assert_ne!(MemoKey::of(0.0_f64), MemoKey::of(-0.0_f64));
+        assert_ne!(MemoKey::of(f64::INFINITY), MemoKey::of(f64::NEG_INFINITY));
+        assert_ne!(MemoKey::of(f64::INFINITY), MemoKey::of(f64::MAX));
+        assert_ne!(
+            MemoKey::of((Some(1.0_f64), 2)),
+            MemoKey::of((None::<f64>, 2))
+        );
         assert_eq!(MemoKey::of((x, 2)), MemoKey::of((0.1_f64, 2)));
     }
 }

@@ -102,7 +102,8 @@ pub(crate) struct Finalised {
     pub table: SummaryTable,
 }
 
-/// Lines parsed in parallel at a time by [`write_final`].
+/// Lines laid out in parallel at a time by [`write_final`] (one chunk is
+/// written while the next is laid out).
 const FINAL_CHUNK: usize = 1024;
 
 /// Lines laid out into CSV text by one task of [`write_final`]: enough to
@@ -126,12 +127,12 @@ fn csv_err(e: ::csv::Error) -> StudyError {
 /// Write buffer of each final file.
 const WRITE_BUFFER_BYTES: usize = 1 << 20;
 
-/// The lines of `chunk`, copied out of `lines`.
-fn read_chunk(lines: &mut Lines, chunk: &[Entry]) -> Result<Vec<Vec<u8>>, StudyError> {
-    chunk
-        .iter()
-        .map(|e| lines.get(e).map(<[u8]>::to_vec))
-        .collect()
+/// A batch of records laid out for the final files: their lines, their
+/// CSV rows and the records, in case order.
+struct Laid<B> {
+    jsonl: Vec<u8>,
+    csv: Vec<u8>,
+    records: Vec<Record<B>>,
 }
 
 /// Writes the final files of `kind` into `out` from the records of the
@@ -188,40 +189,63 @@ pub(crate) fn write_final<K: Kind>(
     csv.write_all(&header).map_err(|err| io(&csv_tmp, err))?;
     let mut digester = Digester::new(kind, common);
     let mut failed = 0;
-    for chunk in entries.chunks(FINAL_CHUNK) {
-        let texts = read_chunk(&mut lines, chunk)?;
-        // Parse and lay out into CSV text in parallel, a batch of lines at
-        // a time; write and digest in case order.
-        let parsed = texts
+    // Read, parse and lay out a chunk into text in parallel batches...
+    let lay_out = |chunk: &[Entry]| -> Result<Vec<Laid<K::Body>>, StudyError> {
+        chunk
             .par_chunks(CSV_BATCH)
-            .zip(chunk.par_chunks(CSV_BATCH))
-            .map(|(batch, at)| {
+            .map(|batch| {
                 let mut cells = RowCells::new(&index);
+                let mut line = Vec::new();
+                let mut jsonl = Vec::new();
                 let mut records = Vec::with_capacity(batch.len());
-                let text = csv_text(|w| {
-                    for (line, e) in batch.iter().zip(at) {
-                        let record = read_record(kind, line).map_err(bad_record(e.case))?;
+                let csv = csv_text(|w| {
+                    for e in batch {
+                        lines.read_into(e, &mut line)?;
+                        let record = read_record(kind, &line).map_err(bad_record(e.case))?;
                         cells.clear();
                         record_rows::<K>(&record, &mut cells)?;
                         cells.write(w).map_err(csv_err)?;
+                        jsonl.extend_from_slice(&line);
+                        jsonl.push(b'\n');
                         records.push(record);
                     }
                     Ok(())
                 })?;
-                Ok((text, records))
+                Ok(Laid {
+                    jsonl,
+                    csv,
+                    records,
+                })
             })
-            .collect::<Result<Vec<_>, StudyError>>()?;
-        for (batch, (text, records)) in texts.chunks(CSV_BATCH).zip(parsed) {
-            for line in batch {
-                jsonl.write_all(line).map_err(|err| io(&jsonl_tmp, err))?;
-                jsonl.write_all(b"\n").map_err(|err| io(&jsonl_tmp, err))?;
-            }
-            csv.write_all(&text).map_err(|err| io(&csv_tmp, err))?;
-            for record in records {
+            .collect()
+    };
+    // ... and write and digest it in case order while the next chunk is
+    // laid out.
+    let mut write_out = |laid: Vec<Laid<K::Body>>| -> Result<(), StudyError> {
+        for batch in laid {
+            jsonl
+                .write_all(&batch.jsonl)
+                .map_err(|err| io(&jsonl_tmp, err))?;
+            csv.write_all(&batch.csv).map_err(|err| io(&csv_tmp, err))?;
+            for record in batch.records {
                 failed += usize::from(record.failed());
                 digester.push(record);
             }
         }
+        Ok(())
+    };
+    let mut laid_out: Option<Vec<Laid<K::Body>>> = None;
+    for chunk in entries.chunks(FINAL_CHUNK) {
+        let previous = laid_out.take();
+        let (written, laid) = rayon::join(
+            || previous.map_or(Ok(()), &mut write_out),
+            || lay_out(chunk),
+        );
+        written?;
+        laid_out = Some(laid?);
+    }
+    if let Some(laid) = laid_out {
+        write_out(laid)?;
     }
     finish_file(jsonl, &jsonl_tmp)?;
     finish_file(csv, &csv_tmp)?;

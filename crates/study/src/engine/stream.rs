@@ -5,7 +5,7 @@
 //! records themselves.
 
 use std::fs::{File, OpenOptions};
-use std::io::{BufRead, BufReader, Read, Seek, SeekFrom};
+use std::io::{BufRead, BufReader, Read};
 use std::path::{Path, PathBuf};
 
 use serde::Deserialize;
@@ -171,17 +171,43 @@ impl Lines {
         })
     }
 
+    /// The line of `e`, without its newline, into `buf`: a positional read
+    /// that threads may make at once.
+    pub fn read_into(&self, e: &Entry, buf: &mut Vec<u8>) -> Result<(), StudyError> {
+        let path = &self.paths[e.file];
+        buf.resize(e.len, 0);
+        read_exact_at(&self.files[e.file], buf, e.offset).map_err(|err| StudyError::io(path, err))
+    }
+
     /// The line of `e`, without its newline.
     pub fn get(&mut self, e: &Entry) -> Result<&[u8], StudyError> {
-        let path = &self.paths[e.file];
-        let f = &mut self.files[e.file];
-        f.seek(SeekFrom::Start(e.offset))
-            .map_err(|err| StudyError::io(path, err))?;
-        self.buf.resize(e.len, 0);
-        f.read_exact(&mut self.buf)
-            .map_err(|err| StudyError::io(path, err))?;
-        Ok(&self.buf)
+        let mut buf = std::mem::take(&mut self.buf);
+        let read = self.read_into(e, &mut buf);
+        self.buf = buf;
+        read.map(|()| &self.buf[..])
     }
+}
+
+/// Fills `buf` from `file` at `offset`, without moving a shared cursor.
+#[cfg(unix)]
+fn read_exact_at(file: &File, buf: &mut [u8], offset: u64) -> std::io::Result<()> {
+    std::os::unix::fs::FileExt::read_exact_at(file, buf, offset)
+}
+
+/// Fills `buf` from `file` at `offset` (Windows moves the cursor, which
+/// no other read relies on).
+#[cfg(windows)]
+fn read_exact_at(file: &File, mut buf: &mut [u8], mut offset: u64) -> std::io::Result<()> {
+    while !buf.is_empty() {
+        match std::os::windows::fs::FileExt::seek_read(file, buf, offset)? {
+            0 => return Err(std::io::ErrorKind::UnexpectedEof.into()),
+            n => {
+                buf = &mut buf[n..];
+                offset += n as u64;
+            }
+        }
+    }
+    Ok(())
 }
 
 /// The entries of the results files `paths` sorted by case; a case found

@@ -47,7 +47,7 @@ pub(crate) trait Kind: Sized + Send + Sync + 'static {
     /// The result fields of one case (after the shared record header).
     type Body: Serialize + DeserializeOwned + Send + Sync;
     /// The digest of one variant's records in `summary.json`.
-    type Digest: Serialize;
+    type Digest: Serialize + Send;
     /// The kind's part of `summary.json`.
     type Summary: Serialize;
     /// Data built once per run and shared by every case (`()` for most).

@@ -189,6 +189,11 @@ pub(crate) fn write_final<K: Kind>(
     csv.write_all(&header).map_err(|err| io(&csv_tmp, err))?;
     let mut digester = Digester::new(kind, common);
     let mut failed = 0;
+    // Handles of the files for the helper thread that syncs them (below).
+    let flushing = [
+        jsonl.get_ref().try_clone().map_err(|e| io(&jsonl_tmp, e))?,
+        csv.get_ref().try_clone().map_err(|e| io(&csv_tmp, e))?,
+    ];
     // Read, parse and lay out a chunk into text in parallel batches...
     let lay_out = |chunk: &[Entry]| -> Result<Vec<Laid<K::Body>>, StudyError> {
         chunk
@@ -234,19 +239,36 @@ pub(crate) fn write_final<K: Kind>(
         }
         Ok(())
     };
-    let mut laid_out: Option<Vec<Laid<K::Body>>> = None;
-    for chunk in entries.chunks(FINAL_CHUNK) {
-        let previous = laid_out.take();
-        let (written, laid) = rayon::join(
-            || previous.map_or(Ok(()), &mut write_out),
-            || lay_out(chunk),
-        );
-        written?;
-        laid_out = Some(laid?);
-    }
-    if let Some(laid) = laid_out {
-        write_out(laid)?;
-    }
+    // The disk takes the files while the records are still being laid
+    // out: a helper thread syncs what has been written so far (at most one
+    // sync at a time, a request skipped while one runs), so the final sync
+    // finds little left. Its errors are the final sync's to report.
+    let (flush, flush_requests) = std::sync::mpsc::sync_channel::<()>(0);
+    std::thread::scope(|scope| -> Result<(), StudyError> {
+        scope.spawn(move || {
+            while flush_requests.recv().is_ok() {
+                for f in &flushing {
+                    let _ = f.sync_data();
+                }
+            }
+        });
+        let mut laid_out: Option<Vec<Laid<K::Body>>> = None;
+        for chunk in entries.chunks(FINAL_CHUNK) {
+            let previous = laid_out.take();
+            let (written, laid) = rayon::join(
+                || previous.map_or(Ok(()), &mut write_out),
+                || lay_out(chunk),
+            );
+            written?;
+            let _ = flush.try_send(());
+            laid_out = Some(laid?);
+        }
+        drop(flush);
+        if let Some(laid) = laid_out {
+            write_out(laid)?;
+        }
+        Ok(())
+    })?;
     finish_file(jsonl, &jsonl_tmp)?;
     finish_file(csv, &csv_tmp)?;
     let (variants, infeasible) = digester.finish();

@@ -251,6 +251,9 @@ pub(crate) struct RecordWriter {
     out: BufWriter<File>,
 }
 
+/// Bytes of records a [`RecordWriter`] holds before it writes them.
+const RECORD_BUFFER_BYTES: usize = 256 << 10;
+
 impl RecordWriter {
     /// Opens `results.jsonl` of `dir` for appending.
     pub fn open(dir: &Path) -> Result<Self, StudyError> {
@@ -261,15 +264,21 @@ impl RecordWriter {
         )?;
         Ok(Self {
             path,
-            out: BufWriter::new(file),
+            out: BufWriter::with_capacity(RECORD_BUFFER_BYTES, file),
         })
     }
 
-    /// Appends one record line (without its newline) and flushes it to the OS.
+    /// Appends one record line (without its newline). It reaches the
+    /// system at the next [`RecordWriter::flush`] or when the buffer fills
+    /// (a system call per record was a tenth of a fast sweep's run).
     pub fn append(&mut self, line: &str) -> Result<(), StudyError> {
-        let mut line = line.to_string();
-        line.push('\n');
         io(&self.path, self.out.write_all(line.as_bytes()))?;
+        io(&self.path, self.out.write_all(b"\n"))
+    }
+
+    /// Hands the records appended so far to the system, where a killed
+    /// process no longer loses them.
+    pub fn flush(&mut self) -> Result<(), StudyError> {
         io(&self.path, self.out.flush())
     }
 }

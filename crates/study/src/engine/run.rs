@@ -5,7 +5,9 @@
 use std::fs;
 use std::path::{Path, PathBuf};
 use std::sync::atomic::{AtomicBool, AtomicUsize, Ordering};
+use std::sync::mpsc::{self, RecvTimeoutError};
 use std::sync::Mutex;
+use std::time::Duration;
 
 use rayon::prelude::*;
 
@@ -169,76 +171,100 @@ pub(crate) fn run<K: Kind>(
         computed.fetch_add(1, Ordering::SeqCst);
         job.progress.advance();
     }
-    let built = pool.install(|| -> Result<(), StudyError> {
-        if pending.is_empty() {
-            return Ok(());
-        }
-        let hydro = HydroProvider::build(
-            common.hydro.clone(),
-            common.variants.iter().map(|v| &v.buoy),
-            &common.frequencies_rad_s,
-        )?;
-        let context = RunContext {
-            common,
-            hydro: &hydro,
-        };
-        let shared = kind.prepare(&context, &pending)?;
-        let best = Mutex::new(f64::NEG_INFINITY);
-        // Computes a case, appends its line and returns its record as
-        // parsed back (what a resumed run would read); `None` once stopped.
-        let in_lanes = earlier.is_some();
-        let execute = |case: &Case<K::Item>, history: &[Record<K::Body>]| {
-            if cancel.load(Ordering::SeqCst) {
-                return None;
-            }
-            let outcome = run_case(kind, &context, &shared, case, history);
-            let mut w = writer.lock().unwrap_or_else(|e| e.into_inner());
-            let written = outcome.and_then(|(line, record)| {
-                w.append(&line)?;
-                // A lane goes on from its records as a resumed run reads
-                // them: the line parsed back, not the numbers in memory.
-                let record = match in_lanes {
-                    true => lanes::parse_line(kind, &line)?,
-                    false => record,
-                };
-                Ok((record.failed(), record))
-            });
-            drop(w);
-            match written {
-                Ok((failed, record)) => {
-                    computed.fetch_add(1, Ordering::SeqCst);
-                    failed_now.fetch_add(usize::from(failed), Ordering::SeqCst);
-                    if let Some((score, text)) = record.body().and_then(|b| kind.score(b)) {
-                        let mut b = best.lock().unwrap_or_else(|e| e.into_inner());
-                        if score > *b {
-                            *b = score;
-                            job.progress.best(&text);
-                        }
-                    }
-                    job.progress.advance();
-                    Some(record)
-                }
-                Err(e) => {
-                    *write_error.lock().unwrap_or_else(|e| e.into_inner()) = Some(e);
+    // Records reach the system within FLUSH_INTERVAL of their case: a
+    // helper thread flushes the writer's buffer (a system call per record
+    // was a tenth of a fast sweep's run; a kill loses at most that much,
+    // which a resumed run computes again).
+    let (stop_flushing, ticks) = mpsc::channel::<()>();
+    let (writer_ref, error_ref) = (&writer, &write_error);
+    let built = std::thread::scope(|scope| {
+        scope.spawn(move || {
+            while let Err(RecvTimeoutError::Timeout) = ticks.recv_timeout(FLUSH_INTERVAL) {
+                let flushed = writer_ref.lock().unwrap_or_else(|e| e.into_inner()).flush();
+                if let Err(e) = flushed {
+                    *error_ref.lock().unwrap_or_else(|e| e.into_inner()) = Some(e);
                     cancel.store(true, Ordering::SeqCst);
-                    None
+                    break;
                 }
             }
-        };
-        match earlier {
-            None => pending.par_iter().for_each(|case| {
-                execute(case, &[]);
-            }),
-            Some(earlier) => lanes::run_lanes(kind, &mine, earlier, &execute)?,
-        }
-        Ok(())
+        });
+        let built = pool.install(|| -> Result<(), StudyError> {
+            if pending.is_empty() {
+                return Ok(());
+            }
+            let hydro = HydroProvider::build(
+                common.hydro.clone(),
+                common.variants.iter().map(|v| &v.buoy),
+                &common.frequencies_rad_s,
+            )?;
+            let context = RunContext {
+                common,
+                hydro: &hydro,
+            };
+            let shared = kind.prepare(&context, &pending)?;
+            let best = Mutex::new(f64::NEG_INFINITY);
+            // Computes a case, appends its line and returns its record as
+            // parsed back (what a resumed run would read); `None` once stopped.
+            let in_lanes = earlier.is_some();
+            let execute = |case: &Case<K::Item>, history: &[Record<K::Body>]| {
+                if cancel.load(Ordering::SeqCst) {
+                    return None;
+                }
+                let outcome = run_case(kind, &context, &shared, case, history);
+                let mut w = writer.lock().unwrap_or_else(|e| e.into_inner());
+                let written = outcome.and_then(|(line, record)| {
+                    w.append(&line)?;
+                    // A lane goes on from its records as a resumed run reads
+                    // them: the line parsed back, not the numbers in memory.
+                    let record = match in_lanes {
+                        true => lanes::parse_line(kind, &line)?,
+                        false => record,
+                    };
+                    Ok((record.failed(), record))
+                });
+                drop(w);
+                match written {
+                    Ok((failed, record)) => {
+                        computed.fetch_add(1, Ordering::SeqCst);
+                        failed_now.fetch_add(usize::from(failed), Ordering::SeqCst);
+                        if let Some((score, text)) = record.body().and_then(|b| kind.score(b)) {
+                            let mut b = best.lock().unwrap_or_else(|e| e.into_inner());
+                            if score > *b {
+                                *b = score;
+                                job.progress.best(&text);
+                            }
+                        }
+                        job.progress.advance();
+                        Some(record)
+                    }
+                    Err(e) => {
+                        *write_error.lock().unwrap_or_else(|e| e.into_inner()) = Some(e);
+                        cancel.store(true, Ordering::SeqCst);
+                        None
+                    }
+                }
+            };
+            match earlier {
+                None => pending.par_iter().for_each(|case| {
+                    execute(case, &[]);
+                }),
+                Some(earlier) => lanes::run_lanes(kind, &mine, earlier, &execute)?,
+            }
+            Ok(())
+        });
+        drop(stop_flushing);
+        built
     });
     job.progress.finish();
+    let flushed = writer
+        .into_inner()
+        .unwrap_or_else(|e| e.into_inner())
+        .flush();
     built?;
     if let Some(e) = write_error.into_inner().unwrap_or_else(|e| e.into_inner()) {
         return Err(e);
     }
-    drop(writer);
+    flushed?;
     let computed = computed.into_inner();
     let interrupted = reused + computed < mine_count;
     let (failed, table) = if interrupted {
@@ -331,6 +357,10 @@ fn infeasible_line(
     };
     to_line(&record)
 }
+
+/// Longest a finished record waits in the writer's buffer before it is
+/// handed to the system.
+const FLUSH_INTERVAL: Duration = Duration::from_millis(100);
 
 /// Most worker threads a run may ask for: far above any machine's cores,
 /// low enough that a typo cannot exhaust the process table.

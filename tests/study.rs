@@ -199,7 +199,9 @@ fn resume_repairs_a_torn_last_line_and_matches_an_uninterrupted_run() {
 
 /// A record damaged after its case index (not by a kill, which can only
 /// tear the last line) is found when the final files are written: the
-/// resumed run fails naming the case and the folder, and keeps its records.
+/// resumed run fails naming the file and the case, and keeps its records;
+/// a merge of the damaged folder fails the same way and leaves its output
+/// folder empty, so that it can be retried.
 #[test]
 fn regress_resume_names_a_damaged_record_and_keeps_the_folder() {
     let s = study_path(EVALUATE);
@@ -235,6 +237,45 @@ fn regress_resume_names_a_damaged_record_and_keeps_the_folder() {
     );
     let kept = fs::read_to_string(damaged.join("results.jsonl")).unwrap();
     assert!(kept.starts_with(&text), "the records on disk are kept");
+    let shard = tmp("damaged-shard");
+    run_ok(&[
+        "run",
+        &s,
+        "--out",
+        &shard.display().to_string(),
+        "--shard",
+        "1/1",
+        "--quiet",
+    ]);
+    let sorted = fs::read_to_string(shard.join("results.jsonl")).unwrap();
+    let broken: String = sorted
+        .lines()
+        .enumerate()
+        .map(|(i, l)| match i {
+            2 => format!("{}\n", l.replacen("\"buoy\"", "\"bu\u{0}y\"", 1)),
+            _ => format!("{l}\n"),
+        })
+        .collect();
+    fs::write(shard.join("results.jsonl"), broken).unwrap();
+    let merged = tmp("damaged-merged");
+    let out = spamd(&[
+        "merge",
+        "--out",
+        &merged.display().to_string(),
+        &shard.display().to_string(),
+    ]);
+    let stderr = String::from_utf8_lossy(&out.stderr);
+    assert!(!out.status.success(), "{stderr}");
+    assert!(
+        stderr.contains("the record of case 2 does not parse"),
+        "{stderr}"
+    );
+    let left: Vec<_> = fs::read_dir(&merged)
+        .unwrap()
+        .map(|e| e.unwrap().file_name())
+        .filter(|n| n != ".lock")
+        .collect();
+    assert!(left.is_empty(), "{left:?}");
 }
 
 #[test]

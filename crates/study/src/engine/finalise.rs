@@ -1,8 +1,9 @@
 //! The final files of a complete run (or of merged shards), written by
 //! streaming the records in case order: sorted `results.jsonl`,
-//! `results.csv` (rows laid out by `engine::csv`) and `summary.json`. The lines are read a chunk at a time
-//! and parsed in parallel (the run's pool), then written and digested in
-//! case order; only one chunk and one variant's records are held at a time,
+//! `results.csv` (rows laid out by `engine::csv`) and `summary.json`. The
+//! lines are read and laid out a chunk at a time in parallel (the run's
+//! pool), then written and digested in case order while the next chunk is
+//! laid out; only two chunks and one variant's records are held at a time,
 //! so memory does not grow with the number of cases beyond the index of
 //! byte offsets.
 
@@ -25,13 +26,14 @@ use crate::error::StudyError;
 use crate::kinds::kind::Kind;
 use crate::study::common::Common;
 
-/// A record of `results.jsonl` that does not parse: the folder was damaged
-/// or edited (spamd reads back every line it writes the same way).
-fn bad_record(case: usize) -> impl FnOnce(serde_json::Error) -> StudyError {
+/// A record of the results file `path` that does not parse: the file was
+/// damaged or edited (spamd reads back every line it writes the same way).
+fn bad_record(path: &Path, case: usize) -> impl FnOnce(serde_json::Error) -> StudyError + '_ {
     move |e| {
         StudyError::Failure(format!(
-        "{RESULTS_JSONL}: the record of case {case} does not parse ({e}): the folder is damaged or was edited; start again with --force"
-    ))
+            "{}: the record of case {case} does not parse ({e}): the file is damaged or was edited",
+            path.display()
+        ))
     }
 }
 
@@ -148,7 +150,7 @@ pub(crate) fn write_final<K: Kind>(
     // numbers), so only the first line (by case) of each shape is parsed: a
     // sweep's records share a few shapes. The shapes are hashed as the
     // index of the lines is read; memory stays bounded by a block of lines
-    // and 40 bytes a shape.
+    // and 48 bytes a shape.
     let mut shapes: HashMap<u128, Entry> = HashMap::new();
     let entries = sorted_entries_with(inputs, &mut |block| {
         let keys: Vec<u128> = block.par_iter().map(|(_, line)| shape_key(line)).collect();
@@ -164,7 +166,8 @@ pub(crate) fn write_final<K: Kind>(
     firsts.sort_unstable();
     let mut columns = Columns::default();
     for e in &firsts {
-        let record = read_record(kind, lines.get(e)?).map_err(bad_record(e.case))?;
+        let record =
+            read_record(kind, lines.get(e)?).map_err(bad_record(&inputs[e.file], e.case))?;
         let mut names = RowColumns::default();
         record_rows::<K>(&record, &mut names)?;
         for row in &names.rows {
@@ -206,7 +209,8 @@ pub(crate) fn write_final<K: Kind>(
                 let csv = csv_text(|w| {
                     for e in batch {
                         lines.read_into(e, &mut line)?;
-                        let record = read_record(kind, &line).map_err(bad_record(e.case))?;
+                        let record = read_record(kind, &line)
+                            .map_err(bad_record(&inputs[e.file], e.case))?;
                         cells.clear();
                         record_rows::<K>(&record, &mut cells)?;
                         cells.write(w).map_err(csv_err)?;
@@ -242,15 +246,18 @@ pub(crate) fn write_final<K: Kind>(
     // The disk takes the files while the records are still being laid
     // out: a helper thread syncs what has been written so far (at most one
     // sync at a time, a request skipped while one runs), so the final sync
-    // finds little left. Its errors are the final sync's to report.
+    // finds little left. Its first error is reported (the system reports a
+    // write-back error once, to whichever sync comes first).
     let (flush, flush_requests) = std::sync::mpsc::sync_channel::<()>(0);
+    let tmps = [&jsonl_tmp, &csv_tmp];
     std::thread::scope(|scope| -> Result<(), StudyError> {
-        scope.spawn(move || {
+        let syncer = scope.spawn(move || -> Result<(), StudyError> {
             while flush_requests.recv().is_ok() {
-                for f in &flushing {
-                    let _ = f.sync_data();
+                for (f, p) in flushing.iter().zip(tmps) {
+                    f.sync_data().map_err(|e| io(p, e))?;
                 }
             }
+            Ok(())
         });
         let mut laid_out: Option<Vec<Laid<K::Body>>> = None;
         for chunk in entries.chunks(FINAL_CHUNK) {
@@ -267,7 +274,11 @@ pub(crate) fn write_final<K: Kind>(
         if let Some(laid) = laid_out {
             write_out(laid)?;
         }
-        Ok(())
+        syncer.join().unwrap_or_else(|_| {
+            Err(StudyError::Failure(
+                "internal: the file sync thread panicked".into(),
+            ))
+        })
     })?;
     finish_file(jsonl, &jsonl_tmp)?;
     finish_file(csv, &csv_tmp)?;
@@ -338,7 +349,7 @@ pub(crate) fn for_figures<K: Kind>(
     let mut lines = Lines::open(std::slice::from_ref(&path))?;
     let mut digester = Digester::new(kind, common);
     for e in &entries {
-        digester.push(read_record(kind, lines.get(e)?).map_err(bad_record(e.case))?);
+        digester.push(read_record(kind, lines.get(e)?).map_err(bad_record(&path, e.case))?);
     }
     let summary = kind.summary(common, digester.finish().0);
     let chosen: BTreeSet<usize> = kind.figure_variants(common, &summary).into_iter().collect();
@@ -350,11 +361,11 @@ pub(crate) fn for_figures<K: Kind>(
     let mut records = Vec::new();
     for e in &entries {
         let line = lines.get(e)?;
-        let v: VariantOnly = serde_json::from_slice(line).map_err(bad_record(e.case))?;
+        let v: VariantOnly = serde_json::from_slice(line).map_err(bad_record(&path, e.case))?;
         if !chosen.contains(&v.variant) {
             continue;
         }
-        let r = read_record(kind, line).map_err(bad_record(e.case))?;
+        let r = read_record(kind, line).map_err(bad_record(&path, e.case))?;
         // Failed cases and infeasible designs have nothing to draw.
         if r.body().is_some() {
             records.push(r);

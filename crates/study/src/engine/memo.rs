@@ -60,7 +60,7 @@ impl std::io::Write for DigestWriter {
     }
 }
 
-/// The memo's map: its keys are long and none comes from an adversary.
+/// The memo's map: its keys are digests, none from an adversary.
 type Slots<V> = HashMap<MemoKey, Slot<V>, foldhash::fast::RandomState>;
 
 /// One shared result and the planned cases that have not taken it yet.

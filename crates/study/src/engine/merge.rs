@@ -72,6 +72,22 @@ pub(crate) fn shard_manifests(inputs: &[PathBuf]) -> Result<Vec<Manifest>, Study
     Ok(manifests)
 }
 
+/// Removes what a failed merge wrote into `out` (which it found empty),
+/// leaving the lock to be released.
+fn empty_again(out: &Path) {
+    for entry in fs::read_dir(out).into_iter().flatten().flatten() {
+        if entry.file_name() == super::lock::LOCK {
+            continue;
+        }
+        let path = entry.path();
+        let _ = if path.is_dir() {
+            fs::remove_dir_all(&path)
+        } else {
+            fs::remove_file(&path)
+        };
+    }
+}
+
 /// Merges the shards of `job` for `kind`: every shard's study matches its
 /// manifest's hash, every record belongs to its shard and to the plan, and
 /// together they hold every case exactly once.
@@ -175,7 +191,9 @@ pub(crate) fn merge<K: Kind>(
         record_version: RECORD_VERSION,
     };
     write_manifest(out, &manifest)?;
-    let finalised = write_final(kind, common, &inputs, out)?;
+    // A record damaged after its case index is found only here: the folder,
+    // empty before, is emptied again so that the merge can be retried.
+    let finalised = write_final(kind, common, &inputs, out).inspect_err(|_| empty_again(out))?;
     complete(out, manifest)?;
     Ok(RunReport {
         planned: total,

@@ -1,6 +1,6 @@
 //! The output folder: `study.json` (the study file as run), `manifest.json`,
-//! `results.jsonl` (one record per finished case, appended and flushed as
-//! cases finish), and at the end `results.csv` and `summary.json`.
+//! `results.jsonl` (one record per finished case, appended as cases finish
+//! and handed to the system within 0.1 s), and at the end `results.csv` and `summary.json`.
 //! Final files are sorted by case index, so their content does not depend on
 //! thread count, scheduling, interruptions or sharding.
 
@@ -245,10 +245,15 @@ pub(crate) fn write_manifest(dir: &Path, m: &Manifest) -> Result<(), StudyError>
     write_atomic(&dir.join(MANIFEST), text.as_bytes())
 }
 
-/// Appends records to `results.jsonl`, one line each, flushed per record.
+/// Appends records to `results.jsonl`, one line each, through a buffer
+/// that [`RecordWriter::flush`] hands to the system.
 pub(crate) struct RecordWriter {
     path: PathBuf,
     out: BufWriter<File>,
+    line: Vec<u8>,
+    /// A write failed: the buffer may hold part of a line, so nothing more
+    /// is written (a later line would join it into one torn line).
+    failed: bool,
 }
 
 /// Bytes of records a [`RecordWriter`] holds before it writes them.
@@ -265,6 +270,8 @@ impl RecordWriter {
         Ok(Self {
             path,
             out: BufWriter::with_capacity(RECORD_BUFFER_BYTES, file),
+            line: Vec::new(),
+            failed: false,
         })
     }
 
@@ -272,14 +279,35 @@ impl RecordWriter {
     /// system at the next [`RecordWriter::flush`] or when the buffer fills
     /// (a system call per record was a tenth of a fast sweep's run).
     pub fn append(&mut self, line: &str) -> Result<(), StudyError> {
-        io(&self.path, self.out.write_all(line.as_bytes()))?;
-        io(&self.path, self.out.write_all(b"\n"))
+        self.line.clear();
+        self.line.extend_from_slice(line.as_bytes());
+        self.line.push(b'\n');
+        self.guarded(|out, line| out.write_all(line))
     }
 
     /// Hands the records appended so far to the system, where a killed
     /// process no longer loses them.
     pub fn flush(&mut self) -> Result<(), StudyError> {
-        io(&self.path, self.out.flush())
+        self.guarded(|out, _| out.flush())
+    }
+
+    /// Runs `op` on the buffer (with the line being appended), unless an
+    /// earlier write failed; a failure stops every later write.
+    fn guarded(
+        &mut self,
+        op: impl FnOnce(&mut BufWriter<File>, &[u8]) -> std::io::Result<()>,
+    ) -> Result<(), StudyError> {
+        if self.failed {
+            return Err(StudyError::Output {
+                dir: self.path.parent().unwrap_or(&self.path).to_path_buf(),
+                message: format!(
+                    "{RESULTS_JSONL}: an earlier write failed; nothing more is written"
+                ),
+            });
+        }
+        let result = op(&mut self.out, &self.line);
+        self.failed = result.is_err();
+        io(&self.path, result)
     }
 }
 

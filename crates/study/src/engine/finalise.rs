@@ -16,7 +16,8 @@ use rayon::prelude::*;
 
 use super::csv::{column_index, ColumnPlan, Columns, CsvRows, RowCells, RowColumns, RowSink};
 use super::output::{shape_key, write_atomic, RESULTS_CSV, RESULTS_JSONL, SUMMARY};
-use super::record::{read_record, Outcome, Record};
+use super::read::read_record;
+use super::record::{Outcome, Record};
 use super::stream::{sorted_entries_with, Entry, Lines};
 use super::summary::{
     summary_text, InfeasibleDesign, InfeasibleDesigns, VariantHeader, VariantSummary,

@@ -12,7 +12,8 @@ use std::path::Path;
 use rayon::prelude::*;
 
 use super::plan::Case;
-use super::record::{read_record, Record};
+use super::read::read_record;
+use super::record::Record;
 use super::stream::{Entry, Lines};
 use crate::error::StudyError;
 use crate::kinds::kind::Kind;

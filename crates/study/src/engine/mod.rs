@@ -12,12 +12,14 @@ pub(crate) mod memo;
 mod merge;
 pub(crate) mod output;
 mod plan;
+mod read;
 pub(crate) mod record;
 mod run;
 mod shard;
 mod stream;
 pub(crate) mod summary;
 pub(crate) mod table;
+mod tap;
 
 pub(crate) use case::Case;
 pub(crate) use context::RunContext;

@@ -6,7 +6,6 @@ use std::collections::BTreeMap;
 
 use serde::{Deserialize, Serialize};
 
-use crate::kinds::kind::Kind;
 use crate::records::Descriptors;
 use crate::study::common::{Infeasibility, InfeasibleVariant, Variant};
 
@@ -120,59 +119,6 @@ impl<'de> Deserialize<'de> for NotFeasible {
     }
 }
 
-/// What a record line says besides its body: the header, and the fields
-/// of a failed case (`error`) or an infeasible design (`feasible` false).
-/// Read in one pass that skips the body's fields unparsed.
-#[derive(Deserialize)]
-struct LineHead {
-    case: usize,
-    variant: usize,
-    buoy: String,
-    parameters: BTreeMap<String, f64>,
-    #[serde(default)]
-    descriptors: Option<Descriptors>,
-    #[serde(default)]
-    error: Option<serde::de::IgnoredAny>,
-    #[serde(default)]
-    feasible: Option<serde_json::Value>,
-}
-
-impl<B: serde::de::DeserializeOwned> Record<B> {
-    /// The record of a JSON line, as deserialising it would give, but a
-    /// body (the common case) read by `body` straight from the line (its
-    /// fields there, the header's ignored) without the buffering of the
-    /// flattened, untagged layout (the whole record copied once per field
-    /// group and per variant tried).
-    pub fn from_line(
-        line: &[u8],
-        body: impl FnOnce(&[u8]) -> Result<B, serde_json::Error>,
-    ) -> Result<Self, serde_json::Error> {
-        let head: LineHead = serde_json::from_slice(line)?;
-        if head.error.is_some() || head.feasible == Some(serde_json::Value::Bool(false)) {
-            return serde_json::from_slice(line);
-        }
-        Ok(Self {
-            header: Header {
-                case: head.case,
-                variant: head.variant,
-                buoy: head.buoy,
-                parameters: head.parameters,
-                descriptors: head.descriptors,
-            },
-            outcome: Outcome::Done(body(line)?),
-        })
-    }
-}
-
-/// The record of a line of `kind`'s results ([`Record::from_line`] with the
-/// kind's [`Kind::read_body`]).
-pub(crate) fn read_record<K: Kind>(
-    kind: &K,
-    line: &[u8],
-) -> Result<Record<K::Body>, serde_json::Error> {
-    Record::from_line(line, |l| kind.read_body(l))
-}
-
 impl<B> Record<B> {
     /// The body, unless the case failed or its design is infeasible.
     pub fn body(&self) -> Option<&B> {
@@ -209,39 +155,5 @@ pub(crate) fn first_null(v: &serde_json::Value, prefix: &str) -> Option<String> 
             .enumerate()
             .find_map(|(i, x)| first_null(x, &format!("{prefix}[{i}]"))),
         _ => None,
-    }
-}
-
-#[cfg(test)]
-mod tests {
-    use super::*;
-
-    /// A body with a nested object, as the kinds' bodies have.
-    #[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
-    struct Body {
-        power_w: f64,
-        generic: BTreeMap<String, f64>,
-    }
-
-    /// [`Record::from_line`] reads every outcome as deserialising the
-    /// line does: a body, a failed case and an infeasible design.
-    #[test]
-    fn prop_record_from_line_matches_the_derived_layout() {
-        let lines = [
-            r#"{"case":3,"variant":1,"buoy":"spamd","parameters":{"buoy.radius_m":5.0},"power_w":1.5,"generic":{"power_w":2.0}}"#,
-            r#"{"case":4,"variant":1,"buoy":"spamd","parameters":{},"error":"the result is not finite: power_w"}"#,
-            r#"{"case":5,"variant":2,"buoy":"spamd","parameters":{"buoy.radius_m":3.0},"feasible":false,"infeasible":{"field":"buoy.offset_radius_m","value":4.5,"rule":"must be <= radius_m"},"omega_rad_s":0.5}"#,
-        ];
-        for line in lines {
-            let derived: Record<Body> = serde_json::from_str(line).unwrap();
-            let fast =
-                Record::<Body>::from_line(line.as_bytes(), |l| serde_json::from_slice(l)).unwrap();
-            assert_eq!(
-                serde_json::to_string(&fast).unwrap(),
-                serde_json::to_string(&derived).unwrap(),
-                "{line}"
-            );
-            assert_eq!(fast.failed(), derived.failed(), "{line}");
-        }
     }
 }

@@ -103,12 +103,12 @@ pub(crate) trait Kind: Sized + Send + Sync + 'static {
         rows.design(body, &[])
     }
 
-    /// The body of a record line (the header's fields are there too, and
-    /// ignored). Default: the body's derived deserialisation; a kind whose
+    /// The body of a record line (a deserializer of its fields but the
+    /// header's). Default: the body's derived deserialisation; a kind whose
     /// body is an untagged enum reads the variant its study writes, which
     /// spares serde buffering the line to try each variant.
-    fn read_body(&self, line: &[u8]) -> Result<Self::Body, serde_json::Error> {
-        serde_json::from_slice(line)
+    fn read_body<'de, D: serde::Deserializer<'de>>(&self, line: D) -> Result<Self::Body, D::Error> {
+        serde::Deserialize::deserialize(line)
     }
 
     /// What a user should know about how the study file was read (a

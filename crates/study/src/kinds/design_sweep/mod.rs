@@ -59,11 +59,12 @@ impl Kind for DesignSweep {
         }
     }
 
-    fn read_body(&self, line: &[u8]) -> Result<DesignBody, serde_json::Error> {
+    fn read_body<'de, D: serde::Deserializer<'de>>(&self, line: D) -> Result<DesignBody, D::Error> {
+        use serde::Deserialize;
         // A run's records are all of its objective's body.
         Ok(match self.objective {
-            Objective::Rcw { .. } => DesignBody::Frequency(serde_json::from_slice(line)?),
-            Objective::AnnualEnergy(_) => DesignBody::Sea(serde_json::from_slice(line)?),
+            Objective::Rcw { .. } => DesignBody::Frequency(Deserialize::deserialize(line)?),
+            Objective::AnnualEnergy(_) => DesignBody::Sea(Deserialize::deserialize(line)?),
         })
     }
 

@@ -159,6 +159,18 @@ fn shards_merge_into_the_single_run() {
     assert!(String::from_utf8_lossy(&out.stderr).contains("shard is missing"));
 }
 
+/// Makes `dir` the folder of a run of `full`'s study that died with the
+/// records `jsonl` on disk (its manifest still says running).
+fn as_if_crashed(full: &Path, dir: &Path, jsonl: &str) {
+    fs::write(dir.join("results.jsonl"), jsonl).unwrap();
+    fs::copy(full.join("study.json"), dir.join("study.json")).unwrap();
+    let mut m: serde_json::Value =
+        serde_json::from_str(&fs::read_to_string(full.join("manifest.json")).unwrap()).unwrap();
+    m["state"] = "running".into();
+    m["finished_at"] = serde_json::Value::Null;
+    fs::write(dir.join("manifest.json"), m.to_string()).unwrap();
+}
+
 #[test]
 fn resume_repairs_a_torn_last_line_and_matches_an_uninterrupted_run() {
     let s = study_path(EVALUATE);
@@ -174,13 +186,7 @@ fn resume_repairs_a_torn_last_line_and_matches_an_uninterrupted_run() {
         .map(|l| format!("{l}\n"))
         .collect();
     partial.push_str(&lines[9][..lines[9].len() / 2]);
-    fs::write(crashed.join("results.jsonl"), partial).unwrap();
-    fs::copy(full.join("study.json"), crashed.join("study.json")).unwrap();
-    let mut m: serde_json::Value =
-        serde_json::from_str(&fs::read_to_string(full.join("manifest.json")).unwrap()).unwrap();
-    m["state"] = "running".into();
-    m["finished_at"] = serde_json::Value::Null;
-    fs::write(crashed.join("manifest.json"), m.to_string()).unwrap();
+    as_if_crashed(&full, &crashed, &partial);
     let out = spamd(&[
         "run",
         &s,
@@ -214,13 +220,7 @@ fn regress_resume_names_a_damaged_record_and_keeps_the_folder() {
     let at = lines[4].find("\"buoy\"").unwrap();
     lines[4].replace_range(at..at + 7, "\"bu\u{0}y\"");
     let text: String = lines[..6].iter().map(|l| format!("{l}\n")).collect();
-    fs::write(damaged.join("results.jsonl"), &text).unwrap();
-    fs::copy(full.join("study.json"), damaged.join("study.json")).unwrap();
-    let mut m: serde_json::Value =
-        serde_json::from_str(&fs::read_to_string(full.join("manifest.json")).unwrap()).unwrap();
-    m["state"] = "running".into();
-    m["finished_at"] = serde_json::Value::Null;
-    fs::write(damaged.join("manifest.json"), m.to_string()).unwrap();
+    as_if_crashed(&full, &damaged, &text);
     let out = spamd(&[
         "run",
         &s,

@@ -79,12 +79,7 @@ fn empty_again(out: &Path) {
         if entry.file_name() == super::lock::LOCK {
             continue;
         }
-        let path = entry.path();
-        let _ = if path.is_dir() {
-            fs::remove_dir_all(&path)
-        } else {
-            fs::remove_file(&path)
-        };
+        let _ = remove_entry(&entry.path());
     }
 }
 

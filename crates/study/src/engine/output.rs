@@ -169,12 +169,7 @@ pub(crate) fn clear_run(dir: &Path) -> Result<(), StudyError> {
             continue;
         }
         let path = entry.path();
-        let removed = if path.is_dir() {
-            fs::remove_dir_all(&path)
-        } else {
-            fs::remove_file(&path)
-        };
-        removed.map_err(|e| StudyError::io(&path, e))?;
+        remove_entry(&path).map_err(|e| StudyError::io(&path, e))?;
     }
     Ok(())
 }
@@ -237,6 +232,15 @@ pub(crate) fn write_inputs(
         write_atomic(&folder.join(&input.name), &input.bytes)?;
     }
     Ok(())
+}
+
+/// Removes the file or folder `path`.
+pub(crate) fn remove_entry(path: &Path) -> std::io::Result<()> {
+    if path.is_dir() {
+        fs::remove_dir_all(path)
+    } else {
+        fs::remove_file(path)
+    }
 }
 
 /// Writes `manifest.json`.

@@ -80,20 +80,32 @@ def test_regress_frequency_sweep_from_file_and_force(tmp_path):
 
 def test_regress_ctrl_c_stops_cleanly_and_resumes(tmp_path):
     """SIGINT during a run raises KeyboardInterrupt once the cases in flight
-    finish; the folder resumes to the full set of records."""
+    finish; the folder resumes to the full set of records. The signal comes
+    when the first records reach the file (not after a fixed time: the
+    whole run now takes about half a second on one thread)."""
     study = small_design_sweep()
     study["name"] = "interrupted"
     study["frequencies"] = {"range": {"from": 0.3, "to": 1.5, "count": 30}}
     study["parameters"][0]["values"] = {"range": {"from": 0.3, "to": 0.7, "count": 20}}
     study["parameters"][1]["values"] = {"range": {"from": 0.0, "to": 60.0, "count": 10}}
     out = tmp_path / "int"
-    timer = threading.Timer(0.5, lambda: os.kill(os.getpid(), signal.SIGINT))
-    timer.start()
+    results = out / "results.jsonl"
+    stop = threading.Event()
+
+    def interrupt_at_the_first_records():
+        while not stop.wait(0.001):
+            if results.exists() and results.stat().st_size > 0:
+                os.kill(os.getpid(), signal.SIGINT)
+                return
+
+    watcher = threading.Thread(target=interrupt_at_the_first_records, daemon=True)
+    watcher.start()
     try:
         with pytest.raises(KeyboardInterrupt):
             spamd.run_study(study, out=out, threads=1, quiet=True)
     finally:
-        timer.cancel()
+        stop.set()
+        watcher.join()
     manifest = json.loads((out / "manifest.json").read_text())
     assert manifest.get("state") != "complete"
     done = spamd.run_study(study, out=out, resume=True, threads=2, quiet=True)

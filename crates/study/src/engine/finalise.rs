@@ -16,7 +16,7 @@ use rayon::prelude::*;
 
 use super::csv::{column_index, ColumnPlan, Columns, CsvRows, RowCells, RowColumns, RowSink};
 use super::output::{shape_key, write_atomic, RESULTS_CSV, RESULTS_JSONL, SUMMARY};
-use super::read::read_record;
+use super::read::{bad_record, read_record};
 use super::record::{Outcome, Record};
 use super::stream::{sorted_entries_with, Entry, Lines};
 use super::summary::{
@@ -26,17 +26,6 @@ use super::table::SummaryTable;
 use crate::error::StudyError;
 use crate::kinds::kind::Kind;
 use crate::study::common::Common;
-
-/// A record of the results file `path` that does not parse: the file was
-/// damaged or edited (spamd reads back every line it writes the same way).
-fn bad_record(path: &Path, case: usize) -> impl FnOnce(serde_json::Error) -> StudyError + '_ {
-    move |e| {
-        StudyError::Failure(format!(
-            "{}: the record of case {case} does not parse ({e}): the file is damaged or was edited",
-            path.display()
-        ))
-    }
-}
 
 /// Feeds sorted records one variant at a time to the kind's digest; returns
 /// every feasible variant's summary (variants without records included)

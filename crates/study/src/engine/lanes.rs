@@ -12,7 +12,7 @@ use std::path::Path;
 use rayon::prelude::*;
 
 use super::plan::Case;
-use super::read::read_record;
+use super::read::{bad_record, read_record};
 use super::record::Record;
 use super::stream::{Entry, Lines};
 use crate::error::StudyError;
@@ -39,12 +39,7 @@ pub(super) fn records_on_disk<K: Kind>(
     }
     let mut lines = Lines::open(&[results.to_path_buf()])?;
     for e in on_disk {
-        let record = read_record(kind, lines.get(e)?).map_err(|err| {
-            StudyError::Failure(format!(
-                "internal: the record of case {} on disk does not parse: {err}",
-                e.case
-            ))
-        })?;
+        let record = read_record(kind, lines.get(e)?).map_err(bad_record(results, e.case))?;
         out.insert(e.case, record);
     }
     Ok(Some(out))

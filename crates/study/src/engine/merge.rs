@@ -72,17 +72,6 @@ pub(crate) fn shard_manifests(inputs: &[PathBuf]) -> Result<Vec<Manifest>, Study
     Ok(manifests)
 }
 
-/// Removes what a failed merge wrote into `out` (which it found empty),
-/// leaving the lock to be released.
-fn empty_again(out: &Path) {
-    for entry in fs::read_dir(out).into_iter().flatten().flatten() {
-        if entry.file_name() == super::lock::LOCK {
-            continue;
-        }
-        let _ = remove_entry(&entry.path());
-    }
-}
-
 /// Merges the shards of `job` for `kind`: every shard's study matches its
 /// manifest's hash, every record belongs to its shard and to the plan, and
 /// together they hold every case exactly once.
@@ -187,8 +176,11 @@ pub(crate) fn merge<K: Kind>(
     };
     write_manifest(out, &manifest)?;
     // A record damaged after its case index is found only here: the folder,
-    // empty before, is emptied again so that the merge can be retried.
-    let finalised = write_final(kind, common, &inputs, out).inspect_err(|_| empty_again(out))?;
+    // empty before, is emptied again so that the merge can be retried (its
+    // error, not the clean-up's, is the one to report).
+    let finalised = write_final(kind, common, &inputs, out).inspect_err(|_| {
+        let _ = clear_run(out);
+    })?;
     complete(out, manifest)?;
     Ok(RunReport {
         planned: total,

@@ -1,6 +1,7 @@
 //! The output folder: `study.json` (the study file as run), `manifest.json`,
 //! `results.jsonl` (one record per finished case, appended as cases finish
-//! and handed to the system within 0.1 s), and at the end `results.csv` and `summary.json`.
+//! and handed to the system within 0.1 s), and at the end `results.csv`
+//! and `summary.json`.
 //! Final files are sorted by case index, so their content does not depend on
 //! thread count, scheduling, interruptions or sharding.
 
@@ -235,7 +236,7 @@ pub(crate) fn write_inputs(
 }
 
 /// Removes the file or folder `path`.
-pub(crate) fn remove_entry(path: &Path) -> std::io::Result<()> {
+fn remove_entry(path: &Path) -> std::io::Result<()> {
     if path.is_dir() {
         fs::remove_dir_all(path)
     } else {

@@ -2,16 +2,19 @@
 //! in one pass ([`Tap`]), a failed case or an infeasible design through
 //! the derived layout.
 
+use std::path::Path;
+
 use serde_json::de::SliceRead;
 
 use super::record::{Outcome, Record};
 use super::tap::{HeaderSlots, Tap};
+use crate::error::StudyError;
 use crate::kinds::kind::Kind;
 
 /// The deserializer [`record_from_line`] hands a body reader: the line
 /// with the header's fields taken out.
 /// (`'a`: the line; `'m`, `'h`: the borrows of the pass.)
-pub(crate) type LineTap<'a, 'm, 'h> = Tap<'h, &'m mut serde_json::Deserializer<SliceRead<'a>>>;
+type LineTap<'a, 'm, 'h> = Tap<'h, &'m mut serde_json::Deserializer<SliceRead<'a>>>;
 
 /// The record of a JSON line, as deserialising it would give, but a
 /// body (the common case) read by `body` in the same pass as the header
@@ -47,6 +50,20 @@ pub(crate) fn read_record<K: Kind>(
     line: &[u8],
 ) -> Result<Record<K::Body>, serde_json::Error> {
     record_from_line(line, |tap| kind.read_body(tap))
+}
+
+/// A record of the results file `path` that does not parse: the file was
+/// damaged or edited (spamd reads back every line it writes the same way).
+pub(super) fn bad_record(
+    path: &Path,
+    case: usize,
+) -> impl FnOnce(serde_json::Error) -> StudyError + '_ {
+    move |e| {
+        StudyError::Failure(format!(
+            "{}: the record of case {case} does not parse ({e}): the file is damaged or was edited",
+            path.display()
+        ))
+    }
 }
 
 #[cfg(test)]
